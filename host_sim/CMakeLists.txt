@@ -1,0 +1,1 @@
+# Host simulator (being written): scene loading, reference renderer, reports.

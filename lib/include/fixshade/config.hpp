@@ -1,0 +1,49 @@
+// fixshade/config.hpp — the whole-build choices, in one place.
+//
+// Everything else is a template parameter or an argument. Define these before including
+// any fixshade header (or on the compiler command line).
+//
+//   FIXSHADE_ASSERT_HOOK(file, line, expr)
+//       Called when an internal invariant breaks (never for bad input, which gets a
+//       Status). Default: __builtin_trap(). A firmware project may route it to its own
+//       fault handler; host tests route it to a failing check.
+//   FIXSHADE_ENABLE_ASSERTS
+//       1 to evaluate invariant checks (default: 1 unless NDEBUG is defined).
+//   FIXSHADE_PRECISION
+//       The precision preset type (fixshade::precision::*) the renderer is instantiated
+//       with by default; the accuracy sweep rebuilds with others. Default: precision::Default.
+//   FIXSHADE_EFFECT_SETS
+//       The effect sets compiled into this build (effects.hpp); draws needing another one
+//       return Status::kEffectNotCompiled. Default: all of them.
+#pragma once
+
+#include <cstdint>
+
+#ifndef FIXSHADE_ENABLE_ASSERTS
+#ifdef NDEBUG
+#define FIXSHADE_ENABLE_ASSERTS 0
+#else
+#define FIXSHADE_ENABLE_ASSERTS 1
+#endif
+#endif
+
+#ifndef FIXSHADE_ASSERT_HOOK
+#define FIXSHADE_ASSERT_HOOK(file, line, expr) __builtin_trap()
+#endif
+
+#if FIXSHADE_ENABLE_ASSERTS
+#define FIXSHADE_ASSERT(expr) \
+  ((expr) ? static_cast<void>(0) : static_cast<void>(FIXSHADE_ASSERT_HOOK(__FILE__, __LINE__, #expr)))
+#else
+#define FIXSHADE_ASSERT(expr) static_cast<void>(0)
+#endif
+
+namespace fixshade {
+
+inline constexpr int kMaxLights = 8;             // lights per draw
+inline constexpr int kMaxShininess = 2048;       // n_shiny range is [0, kMaxShininess]
+inline constexpr int kMaxSpotExponent = 128;     // spot exponent range [0, 128]
+inline constexpr int kMaxBufferDim = 4096;       // width and height of a colour/depth view
+inline constexpr uint32_t kMaxVertices = 65535;  // uint16 indices
+
+}  // namespace fixshade

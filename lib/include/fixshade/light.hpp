@@ -1,0 +1,84 @@
+// fixshade/light.hpp — lights, materials and the lighting parameters of a draw.
+//
+// The model is GL 1.x fixed function (ES 1.1 §2.12.1), as in the lecture:
+//   c = e + a_m·a_global + Σ_i att_i·spot_i·[a_m·a_i + (n⊙l_i)·d_m·d_i + f_i·(n⊙h_i)^s·s_m·s_i]
+// with u⊙v = max(u·v, 0), f_i = 1 iff n·l_i > 0, h_i = normalize(l_i + v) (Blinn) or the
+// Phong term (r⊙v)^s with r = 2(n·l)n − l; 0^0 = 1; each channel clamped to [0, 1] once,
+// after the sum. Everything here is in eye space (the camera at the origin, looking
+// down −z); to_eye_space() moves a world-space light there.
+//
+// Units: colours and coefficients are linear intensities in Q16.16, ≥ 0 (a light may be
+// brighter than 1; the sum is clamped at the end). Positions in scene units, Q16.16.
+// Directions are unit vectors in Q2.14 (|v| within 2^-12 of 1, else kBadLight).
+#pragma once
+
+#include "fixshade/config.hpp"
+#include "fixshade/fixed.hpp"
+#include "fixshade/mat.hpp"
+#include "fixshade/status.hpp"
+#include "fixshade/vec.hpp"
+
+namespace fixshade {
+
+struct Rgb {
+  Q16_16 r, g, b;
+  friend constexpr bool operator==(Rgb a, Rgb c) { return a.r == c.r && a.g == c.g && a.b == c.b; }
+};
+
+// Nearest Rgb to (r, g, b) / den.
+constexpr Rgb rgb_ratio(int64_t r, int64_t g, int64_t b, int64_t den) {
+  return {Q16_16::from_ratio(r, den), Q16_16::from_ratio(g, den), Q16_16::from_ratio(b, den)};
+}
+
+enum class LightType : uint8_t {
+  kDirectional,  // at infinity: direction only, att = 1
+  kPoint,        // at position, attenuated by 1/(kc + kl·d + kq·d²)
+  kSpot,         // a point light with a cone: spot_direction, cos_cutoff, spot_exponent
+};
+
+struct Light {
+  LightType type = LightType::kDirectional;
+  Vec3q position{};        // kPoint, kSpot: eye-space position
+  Vec3u direction{};       // kDirectional: unit vector from the surface towards the light
+  Vec3u spot_direction{};  // kSpot: unit vector along which the spot shines
+  Rgb ambient{};
+  Rgb diffuse{};
+  Rgb specular{};
+  Q16_16 kc = Q16_16::one();  // attenuation; kc, kl, kq ≥ 0, not all zero
+  Q16_16 kl{};
+  Q16_16 kq{};
+  // kSpot: cos(cutoff) for a cutoff in [0°, 90°] (GL's 180° "no cone" is kPoint).
+  // A point is inside the cone when −l·spot_direction ≥ cos_cutoff.
+  Q2_14 cos_cutoff = Q2_14::zero();
+  uint8_t spot_exponent = 0;  // [0, kMaxSpotExponent]
+};
+
+struct Material {
+  Rgb emission{};
+  Rgb ambient{};
+  Rgb diffuse{};
+  Rgb specular{};
+  uint16_t shininess = 0;  // n_shiny in [0, kMaxShininess]
+};
+
+enum class SpecularModel : uint8_t { kPhong, kBlinnPhong };
+enum class Viewer : uint8_t { kInfinite, kLocal };  // v = (0,0,1), or towards the eye
+
+struct LightingParams {
+  Rgb global_ambient{};
+  const Light* lights = nullptr;  // light_count entries, eye space
+  uint8_t light_count = 0;        // ≤ kMaxLights
+  SpecularModel specular = SpecularModel::kBlinnPhong;
+  Viewer viewer = Viewer::kInfinite;
+};
+
+// The light moved from world to eye space by the view matrix: positions are transformed
+// as points, directions by the view's rotation (the view matrix from look_at is
+// orthonormal, so no normal matrix is needed) and renormalised.
+[[nodiscard]] Status to_eye_space(const Light& world, const Mat4& view, Light* eye);
+
+// kOk, kTooManyLights, kBadLight or kBadMaterial: checks every range stated above.
+[[nodiscard]] Status validate(const LightingParams& params);
+[[nodiscard]] Status validate(const Material& m);
+
+}  // namespace fixshade

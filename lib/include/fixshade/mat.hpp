@@ -1,0 +1,114 @@
+// fixshade/mat.hpp — 4×4 matrices in Q16.16 and the model transforms.
+//
+// Convention: column vectors, p' = M·p; m[row][col]; right-handed; angles are binary
+// angles (Angle, 65536 per turn) so no float is ever needed. Entries are Q16_16
+// (range ±32768, step 2^-16); products are exact in 64 bits and rounded half up once per
+// entry, so composing k matrices adds at most k·2^-17 per entry.
+#pragma once
+
+#include "fixshade/fixed.hpp"
+#include "fixshade/internal/imath.hpp"
+#include "fixshade/vec.hpp"
+
+namespace fixshade {
+
+// A binary angle: 65536 units per turn (so 16384 = 90°). Wraps naturally.
+struct Angle {
+  uint16_t units;
+  // Nearest binary angle to deg degrees; deg in any range (wraps).
+  static constexpr Angle degrees(int64_t num, int64_t den = 1) {
+    const int64_t u = internal::div_round(num * 65536, den * 360);
+    return {static_cast<uint16_t>(static_cast<uint64_t>(u) & 0xFFFF)};
+  }
+};
+
+struct Mat4 {
+  Q16_16 m[4][4];
+
+  static constexpr Mat4 identity() {
+    Mat4 r{};
+    for (int i = 0; i < 4; ++i) r.m[i][i] = Q16_16::one();
+    return r;
+  }
+
+  // Exact 64-bit dot products, each entry rounded half up and saturated.
+  friend constexpr Mat4 operator*(const Mat4& a, const Mat4& b) {
+    Mat4 r{};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        int64_t s = 0;
+        for (int k = 0; k < 4; ++k) s += int64_t{a.m[i][k].raw()} * b.m[k][j].raw();
+        r.m[i][j] = Q16_16::from_raw(Q16_16::clamp_rep(detail::shift_round(s, 16)));
+      }
+    return r;
+  }
+};
+
+// M·(p, 1). Each component exact in 64 bits, rounded half up, saturated to ±32768.
+constexpr Vec4q transform_point(const Mat4& a, Vec3q p) {
+  Q16_16 out[4];
+  for (int i = 0; i < 4; ++i) {
+    const int64_t s = int64_t{a.m[i][0].raw()} * p.x.raw() + int64_t{a.m[i][1].raw()} * p.y.raw() +
+                      int64_t{a.m[i][2].raw()} * p.z.raw() + (int64_t{a.m[i][3].raw()} << 16);
+    out[i] = Q16_16::from_raw(Q16_16::clamp_rep(detail::shift_round(s, 16)));
+  }
+  return {out[0], out[1], out[2], out[3]};
+}
+
+// Upper-left 3×3 of M times v (a direction; no translation). Same rounding.
+constexpr Vec3q transform_dir(const Mat4& a, Vec3q v) {
+  Q16_16 out[3];
+  for (int i = 0; i < 3; ++i) {
+    const int64_t s = int64_t{a.m[i][0].raw()} * v.x.raw() + int64_t{a.m[i][1].raw()} * v.y.raw() +
+                      int64_t{a.m[i][2].raw()} * v.z.raw();
+    out[i] = Q16_16::from_raw(Q16_16::clamp_rep(detail::shift_round(s, 16)));
+  }
+  return {out[0], out[1], out[2]};
+}
+
+constexpr Mat4 translate(Vec3q t) {
+  Mat4 r = Mat4::identity();
+  r.m[0][3] = t.x;
+  r.m[1][3] = t.y;
+  r.m[2][3] = t.z;
+  return r;
+}
+
+constexpr Mat4 scale(Q16_16 sx, Q16_16 sy, Q16_16 sz) {
+  Mat4 r = Mat4::identity();
+  r.m[0][0] = sx;
+  r.m[1][1] = sy;
+  r.m[2][2] = sz;
+  return r;
+}
+
+enum class Axis : uint8_t { kX, kY, kZ };
+
+// Right-handed rotation by a about the axis (counter-clockwise looking down the axis).
+// cos and sin are rounded from Q2.30 to Q16.16 (error ≤ 2^-17 + 1.2e-7).
+constexpr Mat4 rotate(Axis axis, Angle a) {
+  const internal::SinCos sc = internal::sincos_binary(a.units);
+  const Q16_16 c = Q16_16::from_raw(static_cast<int32_t>(detail::shift_round(sc.cos_q30, 14)));
+  const Q16_16 s = Q16_16::from_raw(static_cast<int32_t>(detail::shift_round(sc.sin_q30, 14)));
+  Mat4 r = Mat4::identity();
+  const int i = axis == Axis::kX ? 1 : axis == Axis::kY ? 2 : 0;
+  const int j = axis == Axis::kX ? 2 : axis == Axis::kY ? 0 : 1;
+  r.m[i][i] = c;
+  r.m[i][j] = -s;
+  r.m[j][i] = s;
+  r.m[j][j] = c;
+  return r;
+}
+
+// Normal matrix for M: the cofactor matrix of M's upper 3×3, which equals det·M^-T and so
+// transforms normals correctly up to a positive or negative scale. Normals are renormalised
+// after transformation, so the scale does not matter, only its sign: for det < 0 (a
+// mirroring transform) the cofactors are negated. The result is scaled by a power of two
+// so its largest entry lies in [0.5, 1) (keeps 16 significant bits). A singular M (det = 0)
+// yields the zero matrix; the caller then falls back to face normals.
+struct NormalMatrix {
+  Q16_16 m[3][3];
+};
+NormalMatrix normal_matrix(const Mat4& a);
+
+}  // namespace fixshade

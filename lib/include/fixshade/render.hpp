@@ -1,0 +1,100 @@
+// fixshade/render.hpp — the draw call: transform, light, clip, rasterise, shade.
+//
+// Two phases, so a frame can be rendered in bands that fit small RAM:
+//   prepare() transforms and lights the mesh's vertices once into caller scratch;
+//   raster()  draws the prepared mesh into a Target, which may hold the whole frame or a
+//             band of rows of it (band_y); drawing every band gives bit-identical pixels
+//             to a full-frame render, because a triangle's setup never depends on the band.
+// draw() is prepare() followed by raster() for a full-frame target.
+//
+// Memory: nothing is allocated. Scratch is one PreparedVertex per mesh vertex
+// (sizeof(PreparedVertex) bytes each, see docs); Prepared itself is a few hundred bytes
+// (the lighting setup for up to kMaxLights lights).
+#pragma once
+
+#include <cstdint>
+
+#include "fixshade/buffer.hpp"
+#include "fixshade/camera.hpp"
+#include "fixshade/effects.hpp"
+#include "fixshade/light.hpp"
+#include "fixshade/lighting.hpp"
+#include "fixshade/mesh.hpp"
+#include "fixshade/status.hpp"
+
+namespace fixshade {
+
+enum class ShadingMode : uint8_t {
+  kFlat,     // one lighting evaluation per triangle, at its centroid with the face normal
+  kGouraud,  // lit per vertex, colours interpolated across the triangle
+  kPhong,    // normals (and eye positions) interpolated, renormalised and lit per pixel
+};
+
+// One rasterised triangle as the pipeline saw it, for host tools (the double reference,
+// coverage diagnostics). Screen coordinates in subpixels (kSubpixelBits, raster.hpp);
+// each vertex is a combination of the source triangle's three vertices with weights
+// bary[k] in Q2.30 summing to 2^30 (clipping creates vertices inside the source triangle).
+struct TracedTriangle {
+  uint32_t source_triangle;  // index into the mesh's triangle list
+  uint16_t source_vertex[3];
+  int32_t x[3], y[3];        // subpixels, frame coordinates
+  int32_t bary_q30[3][3];    // [traced vertex][source vertex]
+};
+
+class TriangleSink {
+ public:
+  virtual void triangle(const TracedTriangle& t) = 0;
+
+ protected:
+  ~TriangleSink() = default;
+};
+
+struct DrawOptions {
+  ShadingMode shading = ShadingMode::kGouraud;
+  bool cull_back = true;
+  bool depth_test = true;
+  bool dither = false;
+  // Use the general path (every lighting effect, decided at run time) instead of the
+  // minimal instantiation for this draw. Output is identical; only the cost differs.
+  bool force_general = false;
+  TriangleSink* trace = nullptr;  // host tools; null in firmware
+};
+
+struct DrawCall {
+  const Mesh* mesh = nullptr;
+  Mat4 model = Mat4::identity();
+  const Camera* camera = nullptr;
+  LightingParams lighting{};  // lights in eye space (to_eye_space)
+  DrawOptions options{};
+};
+
+struct DrawStats {
+  uint32_t triangles_in = 0;       // triangles in the mesh
+  uint32_t triangles_culled = 0;   // back-facing or outside the view volume
+  uint32_t triangles_clipped = 0;  // crossing a clip plane (near, far or guard band)
+  uint32_t triangles_drawn = 0;    // rasterised (after clipping, may exceed triangles_in)
+  uint32_t pixels_tested = 0;      // pixel centres covered
+  uint32_t pixels_written = 0;     // passed the depth test
+};
+
+}  // namespace fixshade
+
+#include "fixshade/internal/prepared.hpp"
+
+namespace fixshade {
+
+// Transform and light mesh vertices into scratch[0 .. mesh->vertex_count).
+// Statuses: kBadMesh, kBadBuffer (frame size), kTooManyLights, kBadLight, kBadMaterial,
+// kScratchTooSmall, kEffectNotCompiled. On error *out is unusable and nothing was drawn.
+[[nodiscard]] Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height,
+                             PreparedVertex* scratch, uint32_t scratch_count, Prepared* out);
+
+// Rasterise a prepared draw into target (the whole frame or a band of it).
+// kBadBuffer / kBufferMismatch for a target that does not match the prepared frame size.
+[[nodiscard]] Status raster(const Prepared& prepared, const Target& target, DrawStats* stats = nullptr);
+
+// prepare() then raster() into a full-frame target.
+[[nodiscard]] Status draw(const DrawCall& call, const Target& target, PreparedVertex* scratch,
+                          uint32_t scratch_count, DrawStats* stats = nullptr);
+
+}  // namespace fixshade

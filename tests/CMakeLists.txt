@@ -1,0 +1,16 @@
+# One doctest executable per module: tests/test_<module>.cpp. Each is a ctest test.
+find_package(doctest REQUIRED)
+
+add_library(fixshade_test_main OBJECT test_main.cpp)
+target_link_libraries(fixshade_test_main PUBLIC doctest::doctest)
+
+file(GLOB fixshade_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+list(REMOVE_ITEM fixshade_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
+foreach(src ${fixshade_test_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE fixshade fixshade_test_main fixshade_warnings
+                        $<TARGET_NAME_IF_EXISTS:fixshade_host>)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+endforeach()
