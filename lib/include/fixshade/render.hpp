@@ -58,6 +58,11 @@ struct DrawOptions {
   // minimal instantiation for this draw. Output is identical; only the cost differs.
   bool force_general = false;
   TriangleSink* trace = nullptr;  // host tools; null in firmware
+  // Host diagnostics: if set, frame_width × frame_height counters (row-major, stride =
+  // frame width, frame coordinates even when drawing a band), incremented (saturating at
+  // 255) for every pixel centre a triangle covers, before the depth test. A closed convex
+  // mesh with back faces culled covers each pixel at most once; more is a fill-rule fault.
+  uint8_t* coverage_counts = nullptr;
 };
 
 struct DrawCall {
