@@ -1,0 +1,254 @@
+// host_sim/fixed_scene.cpp — see fixed_scene.hpp.
+#include "fixed_scene.hpp"
+
+#include <cmath>
+
+#include "host_math.hpp"
+
+namespace fixshade::host {
+
+namespace {
+
+using fixshade::Q16_16;
+using fixshade::Q2_14;
+
+std::string nm(const std::string& what) { return "fixed scene: " + what; }
+
+bool q3(V3 v, fixshade::Vec3q* out) { return to_q16(v.x, &out->x) && to_q16(v.y, &out->y) && to_q16(v.z, &out->z); }
+bool u3(V3 v, fixshade::Vec3u* out) { return to_q14(v.x, &out->x) && to_q14(v.y, &out->y) && to_q14(v.z, &out->z); }
+V3 d3(fixshade::Vec3q v) { return {to_double(v.x), to_double(v.y), to_double(v.z)}; }
+V3 d3(fixshade::Vec3u v) { return {to_double(v.x), to_double(v.y), to_double(v.z)}; }
+bool rgb(V3 v, fixshade::Rgb* out) { return to_q16(v.x, &out->r) && to_q16(v.y, &out->g) && to_q16(v.z, &out->b); }
+V3 d3(fixshade::Rgb c) { return {to_double(c.r), to_double(c.g), to_double(c.b)}; }
+
+// A unit vector: renormalised in double, then quantised.
+bool unit(V3 v, fixshade::Vec3u* out) {
+  const V3 n = normalize(v);
+  if (!(length(n) > 0.5)) return false;
+  return u3(n, out);
+}
+
+}  // namespace
+
+bool to_q16(double v, Q16_16* out) {
+  if (!std::isfinite(v)) return false;
+  const double r = std::round(v * 65536.0);  // std::round: ties away from zero
+  if (r < -2147483648.0 || r > 2147483647.0) return false;
+  *out = Q16_16::from_raw(static_cast<int32_t>(r));
+  return true;
+}
+
+bool to_q14(double v, Q2_14* out) {
+  if (!std::isfinite(v)) return false;
+  const double r = std::round(v * 16384.0);
+  if (r < -32768.0 || r > 32767.0) return false;
+  *out = Q2_14::from_raw(static_cast<int16_t>(r));
+  return true;
+}
+
+M4 to_m4(const fixshade::Mat4& m) {
+  M4 r{};
+  for (size_t i = 0; i < 4; ++i)
+    for (size_t j = 0; j < 4; ++j) r[i][j] = to_double(m.m[i][j]);
+  return r;
+}
+
+bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) {
+  FixedScene& f = *out;
+  f.draws.clear();
+  f.meshes.clear();
+  f.lights.clear();
+  f.snapped = scene;
+  SceneD& sn = f.snapped;
+  f.width = scene.width;
+  f.height = scene.height;
+  f.clear_color = scene.clear_color;
+
+  // Camera.
+  const CameraD& cam = scene.camera;
+  fixshade::Vec3q eye, target, up;
+  Q16_16 nearq, farq;
+  if (!q3(cam.eye, &eye) || !q3(cam.target, &target) || !q3(cam.up, &up) || !to_q16(cam.near, &nearq) ||
+      !to_q16(cam.far, &farq)) {
+    *error = nm("camera values outside Q16.16");
+    return false;
+  }
+  sn.camera.eye = d3(eye);
+  sn.camera.target = d3(target);
+  sn.camera.up = d3(up);
+  sn.camera.near = to_double(nearq);
+  sn.camera.far = to_double(farq);
+  fixshade::Status st = fixshade::look_at(eye, target, up, &f.camera.view);
+  if (st != fixshade::Status::kOk) {
+    *error = nm(std::string("look_at: ") + fixshade::to_string(st));
+    return false;
+  }
+  f.camera.orthographic = cam.orthographic;
+  if (cam.orthographic) {
+    Q16_16 hw, hh;
+    if (!to_q16(cam.ortho_half_width, &hw) ||
+        !to_q16(cam.ortho_half_width * scene.height / scene.width, &hh)) {
+      *error = nm("orthographic half width outside Q16.16");
+      return false;
+    }
+    sn.camera.ortho_half_width = to_double(hw);
+    st = fixshade::orthographic(hw, hh, nearq, farq, &f.camera.projection);
+  } else {
+    const long units = std::lround(cam.fov_x_deg * 65536.0 / 360.0);
+    if (units <= 0 || units >= 32768) {
+      *error = nm("fov_x_deg outside (0, 180)");
+      return false;
+    }
+    f.fov_x = fixshade::Angle{static_cast<uint16_t>(units)};
+    sn.camera.fov_x_deg = static_cast<double>(units) * 360.0 / 65536.0;
+    st = fixshade::perspective(f.fov_x, scene.width, scene.height, nearq, farq, &f.camera.projection);
+  }
+  if (st != fixshade::Status::kOk) {
+    *error = nm(std::string("projection: ") + fixshade::to_string(st));
+    return false;
+  }
+  f.view_d = to_m4(f.camera.view);
+  f.projection_d = to_m4(f.camera.projection);
+
+  M4 view;
+  if (!m4_look_at(sn.camera.eye, sn.camera.target, sn.camera.up, &view)) {
+    *error = nm("degenerate camera");
+    return false;
+  }
+
+  if (!rgb(scene.global_ambient, &f.global_ambient)) {
+    *error = nm("global ambient outside Q16.16");
+    return false;
+  }
+  sn.global_ambient = d3(f.global_ambient);
+
+  // Lights, into eye space.
+  if (scene.lights.size() > static_cast<size_t>(fixshade::kMaxLights)) {
+    *error = nm("more than 8 lights");
+    return false;
+  }
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const LightD& L = scene.lights[i];
+    LightD& S = sn.lights[i];
+    fixshade::Light q{};
+    const std::string who = "lights[" + std::to_string(i) + "]";
+    bool ok = rgb(L.ambient, &q.ambient) && rgb(L.diffuse, &q.diffuse) && rgb(L.specular, &q.specular) &&
+              to_q16(L.kc, &q.kc) && to_q16(L.kl, &q.kl) && to_q16(L.kq, &q.kq);
+    switch (L.kind) {
+      case LightKind::kDirectional:
+        q.type = fixshade::LightType::kDirectional;
+        ok = ok && unit(L.view_space ? L.direction : transform_dir(view, L.direction), &q.direction);
+        break;
+      case LightKind::kPoint:
+      case LightKind::kSpot:
+        q.type = L.kind == LightKind::kSpot && L.spot_cutoff_deg <= 90 ? fixshade::LightType::kSpot
+                                                                       : fixshade::LightType::kPoint;
+        ok = ok && q3(L.view_space ? L.position : transform_point(view, L.position), &q.position);
+        if (q.type == fixshade::LightType::kSpot) {
+          ok = ok && unit(L.view_space ? L.spot_direction : transform_dir(view, L.spot_direction), &q.spot_direction) &&
+               to_q14(std::cos(L.spot_cutoff_deg * kPi / 180.0), &q.cos_cutoff) && L.spot_exponent >= 0 &&
+               L.spot_exponent <= fixshade::kMaxSpotExponent;
+          q.spot_exponent = static_cast<uint8_t>(std::lround(L.spot_exponent));
+        }
+        break;
+    }
+    if (!ok) {
+      *error = nm(who + ": a value the fixed formats cannot hold");
+      return false;
+    }
+    f.lights.push_back(q);
+    S.view_space = true;
+    S.ambient = d3(q.ambient);
+    S.diffuse = d3(q.diffuse);
+    S.specular = d3(q.specular);
+    S.kc = to_double(q.kc);
+    S.kl = to_double(q.kl);
+    S.kq = to_double(q.kq);
+    S.position = d3(q.position);
+    S.direction = d3(q.direction);
+    S.spot_direction = d3(q.spot_direction);
+    if (q.type == fixshade::LightType::kSpot) {
+      const double c = to_double(q.cos_cutoff);
+      S.spot_cutoff_deg = std::acos(c < -1 ? -1 : c > 1 ? 1 : c) * 180.0 / kPi;
+      S.spot_exponent = q.spot_exponent;
+    } else if (L.kind == LightKind::kSpot) {
+      S.kind = LightKind::kPoint;
+      S.spot_cutoff_deg = 180;
+    }
+  }
+
+  // Meshes.
+  f.meshes.resize(scene.meshes.size());
+  for (size_t i = 0; i < scene.meshes.size(); ++i) {
+    const MeshD& m = scene.meshes[i];
+    MeshD& sm = sn.meshes[i];
+    FixedMesh& fm = f.meshes[i];
+    const std::string who = "mesh '" + m.name + "'";
+    fm.name = m.name;
+    if (m.positions.empty() || m.positions.size() > fixshade::kMaxVertices || m.indices.empty() ||
+        m.indices.size() % 3 != 0 || m.indices.size() / 3 > 65535 || m.normals.size() != m.positions.size()) {
+      *error = nm(who + ": needs 1..65535 vertices, each with a normal, and 1..65535 triangles");
+      return false;
+    }
+    fm.positions.resize(m.positions.size());
+    fm.normals.resize(m.normals.size());
+    for (size_t v = 0; v < m.positions.size(); ++v) {
+      if (!q3(m.positions[v], &fm.positions[v]) || !unit(m.normals[v], &fm.normals[v])) {
+        *error = nm(who + ": vertex " + std::to_string(v) + " outside Q16.16 or its normal is zero");
+        return false;
+      }
+      sm.positions[v] = d3(fm.positions[v]);
+      sm.normals[v] = d3(fm.normals[v]);
+    }
+    fm.indices.resize(m.indices.size());
+    for (size_t k = 0; k < m.indices.size(); ++k) {
+      if (m.indices[k] >= m.positions.size()) {
+        *error = nm(who + ": index out of range");
+        return false;
+      }
+      fm.indices[k] = static_cast<uint16_t>(m.indices[k]);
+    }
+    fixshade::Material mat{};
+    if (!rgb(m.material.emission, &mat.emission) || !rgb(m.material.ambient, &mat.ambient) ||
+        !rgb(m.material.diffuse, &mat.diffuse) || !rgb(m.material.specular, &mat.specular) ||
+        !(m.material.shininess >= 0 && m.material.shininess <= fixshade::kMaxShininess)) {
+      *error = nm(who + ": material outside the fixed ranges");
+      return false;
+    }
+    mat.shininess = static_cast<uint16_t>(std::lround(m.material.shininess));
+    sm.material = {d3(mat.emission), d3(mat.ambient), d3(mat.diffuse), d3(mat.specular), double(mat.shininess)};
+    fm.mesh.positions = fm.positions.data();
+    fm.mesh.normals = fm.normals.data();
+    fm.mesh.indices = fm.indices.data();
+    fm.mesh.vertex_count = static_cast<uint16_t>(fm.positions.size());
+    fm.mesh.triangle_count = static_cast<uint16_t>(fm.indices.size() / 3);
+    fm.mesh.material = mat;
+
+    fixshade::DrawCall dc{};
+    dc.mesh = &fm.mesh;
+    for (size_t r = 0; r < 4; ++r)
+      for (size_t c = 0; c < 4; ++c) {
+        if (!to_q16(m.model[r][c], &dc.model.m[r][c])) {
+          *error = nm(who + ": model matrix entry outside Q16.16");
+          return false;
+        }
+        sm.model[r][c] = to_double(dc.model.m[r][c]);
+      }
+    dc.camera = &f.camera;
+    dc.lighting.global_ambient = f.global_ambient;
+    dc.lighting.light_count = static_cast<uint8_t>(f.lights.size());
+    dc.lighting.specular = scene.blinn ? fixshade::SpecularModel::kBlinnPhong : fixshade::SpecularModel::kPhong;
+    dc.lighting.viewer = scene.local_viewer ? fixshade::Viewer::kLocal : fixshade::Viewer::kInfinite;
+    dc.options.shading = scene.shading == Shading::kFlat      ? fixshade::ShadingMode::kFlat
+                         : scene.shading == Shading::kGouraud ? fixshade::ShadingMode::kGouraud
+                                                              : fixshade::ShadingMode::kPhong;
+    dc.options.cull_back = scene.cull_back;
+    dc.options.depth_test = true;
+    dc.options.dither = scene.dither;
+    f.draws.push_back(dc);
+  }
+  for (fixshade::DrawCall& dc : f.draws) dc.lighting.lights = f.lights.empty() ? nullptr : f.lights.data();
+  return true;
+}
+
+}  // namespace fixshade::host

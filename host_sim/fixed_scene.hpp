@@ -1,0 +1,75 @@
+// host_sim/fixed_scene.hpp — a SceneD quantised into exactly what the library draws.
+//
+// Quantisation (each value rounded to nearest, ties away from zero):
+//   positions, colours, coefficients, attenuation, matrix entries, near/far → Q16.16
+//   normals, light directions, cos(spot cutoff)                             → Q2.14
+//   shininess, spot exponent → integers (the loader has already rounded them)
+//   fov_x → the binary angle round(fov_x_deg·65536/360) (units of 360°/65536)
+// The camera is built by fixshade::look_at and fixshade::perspective/orthographic from the
+// quantised eye/target/up/near/far/fov. World-space lights are moved to eye space in double
+// with the double view matrix of the *quantised* eye/target/up (host_math m4_look_at),
+// then quantised; view-space lights are quantised directly. Directions are renormalised in
+// double before quantising. A spot with cutoff 180° becomes a kPoint light.
+//
+// `snapped` is the input scene with every one of those values replaced by the double that
+// the fixed value represents exactly (lights in view space, fov_x_deg = units·360/65536),
+// so a double reference rendering `snapped` sees the same inputs as the library and
+// differs only by arithmetic. (Exceptions: the library's view/projection matrices carry
+// their own rounding — view_d/projection_d below decode them; an orthographic camera's
+// half height is half_w·height/width rounded to Q16.16.)
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fixshade/camera.hpp"
+#include "fixshade/light.hpp"
+#include "fixshade/mesh.hpp"
+#include "fixshade/render.hpp"
+#include "scene.hpp"
+
+namespace fixshade::host {
+
+struct FixedMesh {
+  std::string name;
+  std::vector<fixshade::Vec3q> positions;  // model space
+  std::vector<fixshade::Vec3u> normals;    // one per vertex (estimated ones included)
+  std::vector<uint16_t> indices;
+  fixshade::Mesh mesh;                     // points into the three vectors above
+};
+
+// Holds pointers into itself (Mesh → vectors, DrawCall → meshes, camera, lights), so it
+// cannot be copied or moved: declare it, then fill it with make_fixed_scene.
+struct FixedScene {
+  FixedScene() = default;
+  FixedScene(const FixedScene&) = delete;
+  FixedScene& operator=(const FixedScene&) = delete;
+
+  int width = 0, height = 0;
+  uint16_t clear_color = 0;
+  fixshade::Angle fov_x{0};            // perspective: the binary angle passed to perspective()
+  fixshade::Camera camera{};
+  fixshade::Rgb global_ambient{};
+  std::vector<fixshade::Light> lights;  // eye space; draws[i].lighting.lights points here
+  std::vector<FixedMesh> meshes;
+  std::vector<fixshade::DrawCall> draws;  // one per mesh, same order as SceneD::meshes
+  SceneD snapped;
+  M4 view_d{}, projection_d{};  // camera.view / camera.projection decoded to double exactly
+};
+
+// Quantises scene into *out (whatever *out held is replaced). False with *error naming the
+// value on anything the fixed formats cannot hold or the library rejects (the loader has
+// already checked files it loaded; this guards hand-built SceneD values).
+bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error);
+
+// Exact decodings of fixed values.
+inline double to_double(fixshade::Q16_16 v) { return v.raw() / 65536.0; }
+inline double to_double(fixshade::Q2_14 v) { return v.raw() / 16384.0; }
+M4 to_m4(const fixshade::Mat4& m);
+
+// Nearest fixed values (ties away from zero); false when |v| does not fit.
+bool to_q16(double v, fixshade::Q16_16* out);
+bool to_q14(double v, fixshade::Q2_14* out);
+
+}  // namespace fixshade::host

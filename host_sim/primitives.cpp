@@ -1,0 +1,164 @@
+// host_sim/primitives.cpp — see primitives.hpp.
+#include "primitives.hpp"
+
+#include <cmath>
+
+#include "host_math.hpp"
+
+namespace fixshade::host {
+
+namespace {
+
+uint32_t u32(int v) { return static_cast<uint32_t>(v); }
+
+void add_tri(MeshD* m, uint32_t a, uint32_t b, uint32_t c) {
+  m->indices.push_back(a);
+  m->indices.push_back(b);
+  m->indices.push_back(c);
+}
+
+// Makes every triangle counter-clockwise seen from the side its vertex normals point to:
+// the generators below emit a consistent order, this only guards the convention.
+void orient_to_normals(MeshD* m) {
+  for (size_t t = 0; t + 2 < m->indices.size(); t += 3) {
+    const V3 a = m->positions[m->indices[t]], b = m->positions[m->indices[t + 1]],
+             c = m->positions[m->indices[t + 2]];
+    const V3 n = m->normals[m->indices[t]] + m->normals[m->indices[t + 1]] + m->normals[m->indices[t + 2]];
+    if (dot(cross(b - a, c - a), n) < 0) std::swap(m->indices[t + 1], m->indices[t + 2]);
+  }
+}
+
+}  // namespace
+
+PrimitiveCounts sphere_counts(int slices, int stacks) {
+  const uint64_t s = static_cast<uint64_t>(slices), k = static_cast<uint64_t>(stacks);
+  return {s * (k - 1) + 2, 2 * s * (k - 1)};
+}
+
+MeshD make_sphere(double radius, int slices, int stacks) {
+  MeshD m;
+  m.name = "sphere";
+  auto add = [&](V3 n) {
+    m.normals.push_back(n);
+    m.positions.push_back(radius * n);
+  };
+  add({0, 1, 0});
+  for (int i = 1; i < stacks; ++i) {
+    const double theta = kPi * i / stacks;
+    for (int j = 0; j < slices; ++j) {
+      const double phi = 2 * kPi * j / slices;
+      add({std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)});
+    }
+  }
+  add({0, -1, 0});
+  const uint32_t south = u32(slices * (stacks - 1) + 1);
+  auto ring = [&](int i, int j) { return u32(1 + (i - 1) * slices + (j % slices)); };  // i in 1..stacks-1
+  for (int j = 0; j < slices; ++j) add_tri(&m, 0, ring(1, j), ring(1, j + 1));
+  for (int i = 1; i + 1 < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      add_tri(&m, ring(i, j), ring(i + 1, j), ring(i + 1, j + 1));
+      add_tri(&m, ring(i, j), ring(i + 1, j + 1), ring(i, j + 1));
+    }
+  for (int j = 0; j < slices; ++j) add_tri(&m, south, ring(stacks - 1, j + 1), ring(stacks - 1, j));
+  orient_to_normals(&m);
+  return m;
+}
+
+PrimitiveCounts torus_counts(int segments, int sides) {
+  const uint64_t n = static_cast<uint64_t>(segments) * static_cast<uint64_t>(sides);
+  return {n, 2 * n};
+}
+
+MeshD make_torus(double major, double minor, int segments, int sides) {
+  MeshD m;
+  m.name = "torus";
+  for (int i = 0; i < segments; ++i) {
+    const double phi = 2 * kPi * i / segments;
+    const V3 c{major * std::cos(phi), 0, -major * std::sin(phi)};
+    for (int j = 0; j < sides; ++j) {
+      const double th = 2 * kPi * j / sides;
+      const V3 n{std::cos(th) * std::cos(phi), std::sin(th), -std::cos(th) * std::sin(phi)};
+      m.normals.push_back(n);
+      m.positions.push_back(c + minor * n);
+    }
+  }
+  auto at = [&](int i, int j) { return u32((i % segments) * sides + (j % sides)); };
+  for (int i = 0; i < segments; ++i)
+    for (int j = 0; j < sides; ++j) {
+      add_tri(&m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      add_tri(&m, at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  orient_to_normals(&m);
+  return m;
+}
+
+PrimitiveCounts plane_counts(int subdivisions) {
+  const uint64_t n = static_cast<uint64_t>(subdivisions);
+  return {(n + 1) * (n + 1), 2 * n * n};
+}
+
+namespace {
+// An n × n grid on the square centre + s·(u, v), s ∈ [−h, h]², all with normal nrm.
+void add_grid(MeshD* m, V3 centre, V3 u, V3 v, V3 nrm, double h, int n) {
+  const uint32_t base = static_cast<uint32_t>(m->positions.size());
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const double a = -h + 2 * h * i / n, b = -h + 2 * h * j / n;
+      m->positions.push_back(centre + a * u + b * v);
+      m->normals.push_back(nrm);
+    }
+  auto at = [&](int i, int j) { return base + u32(i * (n + 1) + j); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      add_tri(m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      add_tri(m, at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+}
+}  // namespace
+
+MeshD make_plane(double size, int subdivisions) {
+  MeshD m;
+  m.name = "plane";
+  add_grid(&m, {0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {0, 1, 0}, size / 2, subdivisions);
+  orient_to_normals(&m);
+  return m;
+}
+
+PrimitiveCounts cube_counts(int subdivisions) {
+  const PrimitiveCounts f = plane_counts(subdivisions);
+  return {6 * f.vertices, 6 * f.triangles};
+}
+
+MeshD make_cube(double size, int subdivisions) {
+  MeshD m;
+  m.name = "cube";
+  const double h = size / 2;
+  const V3 ax[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int a = 0; a < 3; ++a) {
+    const V3 n = ax[a], u = ax[(a + 1) % 3], v = ax[(a + 2) % 3];
+    add_grid(&m, h * n, u, v, n, h, subdivisions);
+    add_grid(&m, -h * n, u, v, -n, h, subdivisions);
+  }
+  orient_to_normals(&m);
+  return m;
+}
+
+void estimate_normals_area(MeshD* mesh) {
+  std::vector<V3> sum(mesh->positions.size());
+  for (size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+    const uint32_t i0 = mesh->indices[t], i1 = mesh->indices[t + 1], i2 = mesh->indices[t + 2];
+    const V3 a = mesh->positions[i0];
+    const V3 fn = cross(mesh->positions[i1] - a, mesh->positions[i2] - a);  // |fn| = 2·area
+    sum[i0] = sum[i0] + fn;
+    sum[i1] = sum[i1] + fn;
+    sum[i2] = sum[i2] + fn;
+  }
+  mesh->normals.resize(sum.size());
+  for (size_t i = 0; i < sum.size(); ++i) {
+    const double l = length(sum[i]);
+    mesh->normals[i] = l > 0 && std::isfinite(l) ? (1.0 / l) * sum[i] : V3{0, 0, 1};
+  }
+  mesh->normals_estimated = true;
+}
+
+}  // namespace fixshade::host

@@ -1,0 +1,48 @@
+// host_sim/primitives.hpp — built-in meshes, generated in double precision.
+//
+// Every primitive is centred on the origin, has counter-clockwise front faces seen from
+// outside, and outward unit per-vertex normals (the cube: one normal per face, its vertices
+// not shared between faces). Parameters must lie in the ranges the *_counts functions
+// accept; the scene loader checks them first (docs/scene-format.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "scene.hpp"
+
+namespace fixshade::host {
+
+struct PrimitiveCounts {
+  uint64_t vertices = 0, triangles = 0;
+};
+
+// UV sphere of the given radius, poles on ±y, one vertex per pole:
+// slices·(stacks − 1) + 2 vertices, 2·slices·(stacks − 1) triangles
+// (32 × 16 → 482 vertices, 960 triangles). slices ≥ 3, stacks ≥ 2.
+PrimitiveCounts sphere_counts(int slices, int stacks);
+MeshD make_sphere(double radius, int slices, int stacks);
+
+// Torus around the y axis: tube centre circle of radius major in the xz plane, tube radius
+// minor (0 < minor < major). segments around y, sides around the tube, each ≥ 3:
+// segments·sides vertices, 2·segments·sides triangles.
+PrimitiveCounts torus_counts(int segments, int sides);
+MeshD make_torus(double major, double minor, int segments, int sides);
+
+// Square in the xz plane (y = 0), edge length size, facing +y, subdivisions ≥ 1 cells per
+// edge: (n + 1)² vertices, 2n² triangles.
+PrimitiveCounts plane_counts(int subdivisions);
+MeshD make_plane(double size, int subdivisions);
+
+// Axis-aligned cube of edge length size, each face an n × n grid with its own flat normal:
+// 6(n + 1)² vertices, 12n² triangles.
+PrimitiveCounts cube_counts(int subdivisions);
+MeshD make_cube(double size, int subdivisions);
+
+// Per-vertex normals from the adjacent faces, each face weighted by its area (the
+// un-normalised cross product; lecture slide 54), then normalised. A vertex no face uses,
+// or whose sum cancels, gets (0, 0, 1), as fixshade::estimate_normals. Sets
+// normals_estimated.
+void estimate_normals_area(MeshD* mesh);
+
+}  // namespace fixshade::host
