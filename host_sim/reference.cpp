@@ -1,0 +1,271 @@
+// host_sim/reference.cpp — see reference.hpp.
+#include "reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "host_math.hpp"
+
+#if __has_include("ref_lighting.hpp")
+#include "ref_lighting.hpp"
+#define FIXSHADE_HAVE_REF_LIGHTING 1
+#else
+#define FIXSHADE_HAVE_REF_LIGHTING 0
+#endif
+
+namespace fixshade::host {
+
+int64_t signed_area2(const int64_t x[3], const int64_t y[3]) {
+  return (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
+}
+
+bool covers_exact(const int64_t xin[3], const int64_t yin[3], int64_t cx, int64_t cy) {
+  int64_t x[3] = {xin[0], xin[1], xin[2]}, y[3] = {yin[0], yin[1], yin[2]};
+  const int64_t a2 = signed_area2(x, y);
+  if (a2 == 0) return false;
+  if (a2 < 0) {
+    std::swap(x[1], x[2]);
+    std::swap(y[1], y[2]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const int64_t dx = x[j] - x[i], dy = y[j] - y[i];
+    const int64_t e = dx * (cy - y[i]) - dy * (cx - x[i]);
+    const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+    if (!(e > 0 || (e == 0 && top_left))) return false;
+  }
+  return true;
+}
+
+int bayer4(int px, int py) {
+  static constexpr int kBayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+  return kBayer[py & 3][px & 3];
+}
+
+unsigned quantize_channel(double v, unsigned max_value) {
+  const double c = std::clamp(v, 0.0, 1.0);
+  const double q = std::floor(c * max_value + 0.5);
+  return static_cast<unsigned>(std::clamp(q, 0.0, static_cast<double>(max_value)));
+}
+
+unsigned quantize_channel_dither(double v, unsigned max_value, int bayer) {
+  const double c = std::clamp(v, 0.0, 1.0);
+  const double q = std::floor(c * max_value + (bayer + 0.5) / 16.0);
+  return static_cast<unsigned>(std::clamp(q, 0.0, static_cast<double>(max_value)));
+}
+
+namespace {
+
+struct Rgbd {
+  double r = 0, g = 0, b = 0;
+};
+
+Rgbd operator*(double s, Rgbd c) { return {s * c.r, s * c.g, s * c.b}; }
+Rgbd operator+(Rgbd a, Rgbd c) { return {a.r + c.r, a.g + c.g, a.b + c.b}; }
+
+// A light moved to eye space by the double view matrix.
+LightD light_to_eye(const LightD& l, const M4& view) {
+  if (l.view_space) return l;
+  LightD e = l;
+  e.view_space = true;
+  e.position = transform_point(view, l.position);
+  e.direction = normalize(transform_dir(view, l.direction));
+  e.spot_direction = normalize(transform_dir(view, l.spot_direction));
+  return e;
+}
+
+#if FIXSHADE_HAVE_REF_LIGHTING
+Rgbd shade(const SceneD& scene, const std::vector<LightD>& eye_lights, const MaterialD& m, V3 p, V3 n) {
+  const V3 c = ref_shade(scene, eye_lights, m, p, n);
+  return {c.x, c.y, c.z};
+}
+#else
+// Until ref_lighting.hpp lands: the GL 1.x equation of light.hpp in double, exact pow.
+double pow0(double x, double s) { return s == 0 ? 1.0 : std::pow(std::max(x, 0.0), s); }
+Rgbd shade(const SceneD& scene, const std::vector<LightD>& eye_lights, const MaterialD& m, V3 p, V3 n) {
+  V3 c = m.emission + mul(m.ambient, scene.global_ambient);
+  const V3 v = scene.local_viewer ? normalize(-p) : V3{0, 0, 1};
+  for (const LightD& li : eye_lights) {
+    V3 l;
+    double att = 1, spot = 1;
+    if (li.kind == LightKind::kDirectional) {
+      l = normalize(li.direction);
+    } else {
+      const V3 d = li.position - p;
+      const double dist = length(d);
+      l = normalize(d);
+      att = 1.0 / (li.kc + li.kl * dist + li.kq * dist * dist);
+      if (li.kind == LightKind::kSpot && li.spot_cutoff_deg < 180) {
+        const double ca = dot(-l, li.spot_direction);
+        spot = ca >= std::cos(li.spot_cutoff_deg * kPi / 180.0) ? pow0(ca, li.spot_exponent) : 0.0;
+      }
+    }
+    const double nl = dot(n, l);
+    V3 term = mul(m.ambient, li.ambient) + std::max(nl, 0.0) * mul(m.diffuse, li.diffuse);
+    if (nl > 0) {
+      double sp;
+      if (scene.blinn) {
+        sp = pow0(dot(n, normalize(l + v)), m.shininess);
+      } else {
+        const V3 r = (2 * nl) * n - l;
+        sp = pow0(dot(r, v), m.shininess);
+      }
+      term = term + sp * mul(m.specular, li.specular);
+    }
+    c = c + (att * spot) * term;
+  }
+  return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)};
+}
+#endif
+
+}  // namespace
+
+bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFrame* out, std::string* error,
+                      const ReferenceOptions& options) {
+  auto fail = [&](const std::string& what) {
+    if (error) *error = scene.source_path + ": reference: " + what;
+    return false;
+  };
+  if (traces.size() != scene.meshes.size()) return fail("trace has a different number of meshes than the scene");
+  const int w = scene.width, h = scene.height;
+  if (w < 1 || h < 1) return fail("empty frame");
+  M4 view;
+  if (options.view != nullptr)
+    view = *options.view;
+  else if (!m4_look_at(scene.camera.eye, scene.camera.target, scene.camera.up, &view))
+    return fail("degenerate camera");
+  const CameraD& cam = scene.camera;
+  const M4 proj = options.projection != nullptr ? *options.projection
+                  : cam.orthographic
+                      ? m4_orthographic(cam.ortho_half_width, cam.ortho_half_width * h / w, cam.near, cam.far)
+                      : m4_perspective(cam.fov_x_deg, w, h, cam.near, cam.far);
+  std::vector<LightD> eye_lights;
+  for (const LightD& l : scene.lights) eye_lights.push_back(light_to_eye(l, view));
+
+  ReferenceFrame& f = *out;
+  f = ReferenceFrame{};
+  f.width = w;
+  f.height = h;
+  const size_t npix = static_cast<size_t>(w) * static_cast<size_t>(h);
+  f.color.assign(npix, scene.clear_color);
+  f.color_undithered.assign(npix, scene.clear_color);
+  f.depth.assign(npix, 0xFFFF);
+  f.written.assign(npix, 0);
+  f.exact.resize(npix * 3);
+  for (size_t i = 0; i < npix; ++i) {
+    f.exact[3 * i] = (scene.clear_color >> 11 & 31) / 31.0;
+    f.exact[3 * i + 1] = (scene.clear_color >> 5 & 63) / 63.0;
+    f.exact[3 * i + 2] = (scene.clear_color & 31) / 31.0;
+  }
+  f.coverage.resize(scene.meshes.size());
+
+  double geom_sum = 0;
+  for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
+    const MeshD& mesh = scene.meshes[mi];
+    std::vector<uint8_t>& cov = f.coverage[mi];
+    cov.assign(npix, 0);
+    const M4 mv = view * mesh.model;
+    const M4 nm = normal_matrix(mv);
+    const size_t nv = mesh.positions.size();
+    const bool has_normals = mesh.normals.size() == nv && nv > 0;
+    std::vector<V3> pe(nv), ne(has_normals ? nv : 0);
+    std::vector<std::array<double, 4>> clip(nv);
+    for (size_t v = 0; v < nv; ++v) {
+      pe[v] = transform_point(mv, mesh.positions[v]);
+      transform_point4(proj, pe[v], clip[v].data());
+      if (has_normals) ne[v] = normalize(transform_dir(nm, mesh.normals[v]));
+    }
+    const size_t ntri = mesh.indices.size() / 3;
+    for (const TracedTriangle& t : traces[mi]) {
+      if (t.source_triangle >= ntri) return fail("traced triangle index out of range in mesh " + mesh.name);
+      size_t s[3];
+      for (int j = 0; j < 3; ++j) {
+        s[j] = t.source_vertex[j];
+        if (s[j] >= nv) return fail("traced vertex index out of range in mesh " + mesh.name);
+      }
+      // The face normal in the mesh's own winding (the trace may list the vertices in
+      // another order; its weights refer to source_vertex).
+      size_t o[3];
+      for (int j = 0; j < 3; ++j) o[j] = mesh.indices[3 * t.source_triangle + static_cast<size_t>(j)];
+      for (int j = 0; j < 3; ++j)
+        if (s[j] != o[0] && s[j] != o[1] && s[j] != o[2])
+          return fail("traced vertices are not those of the source triangle in mesh " + mesh.name);
+      ++f.triangles;
+      const V3 fn = normalize(cross(pe[o[1]] - pe[o[0]], pe[o[2]] - pe[o[0]]));
+      V3 nsrc[3];
+      for (int j = 0; j < 3; ++j) nsrc[j] = has_normals ? ne[s[j]] : fn;
+      Rgbd flat{}, col_src[3]{};
+      if (scene.shading == Shading::kFlat) {
+        flat = shade(scene, eye_lights, mesh.material, (1.0 / 3.0) * (pe[s[0]] + pe[s[1]] + pe[s[2]]), fn);
+      } else if (scene.shading == Shading::kGouraud) {
+        for (int j = 0; j < 3; ++j) col_src[j] = shade(scene, eye_lights, mesh.material, pe[s[j]], nsrc[j]);
+      }
+      // The traced vertices, rebuilt in double from the source vertices and the Q2.30 weights.
+      double depth_k[3];
+      V3 pos_k[3], nrm_k[3];
+      Rgbd col_k[3];
+      int64_t xs[3], ys[3];
+      for (int k = 0; k < 3; ++k) {
+        double c4[4] = {0, 0, 0, 0};
+        V3 p{}, n{};
+        Rgbd c{};
+        for (int j = 0; j < 3; ++j) {
+          const double wgt = t.bary_q30[k][j] / 1073741824.0;
+          for (size_t q = 0; q < 4; ++q) c4[q] += wgt * clip[s[j]][q];
+          p = p + wgt * pe[s[j]];
+          n = n + wgt * nsrc[j];
+          c = c + wgt * col_src[j];
+        }
+        pos_k[k] = p;
+        nrm_k[k] = n;
+        col_k[k] = c;
+        depth_k[k] = (c4[2] / c4[3] + 1.0) * 0.5 * 65535.0;
+        const double sx = (c4[0] / c4[3] + 1.0) * 0.5 * w * 16.0;
+        const double sy = (1.0 - c4[1] / c4[3]) * 0.5 * h * 16.0;
+        const double ge = std::hypot(sx - t.x[k], sy - t.y[k]);
+        f.max_geometry_error_subpx = std::max(f.max_geometry_error_subpx, ge);
+        geom_sum += ge;
+        ++f.traced_vertices;
+        xs[k] = t.x[k];
+        ys[k] = t.y[k];
+      }
+      rasterize_exact(xs, ys, w, h, [&](int px, int py, const double* l) {
+        const size_t i = static_cast<size_t>(py) * static_cast<size_t>(w) + static_cast<size_t>(px);
+        if (cov[i] < 255) ++cov[i];
+        const double d = l[0] * depth_k[0] + l[1] * depth_k[1] + l[2] * depth_k[2];
+        const uint16_t dz = static_cast<uint16_t>(std::clamp(std::floor(d + 0.5), 0.0, 65535.0));
+        if (!(dz < f.depth[i])) return;
+        f.depth[i] = dz;
+        f.written[i] = 1;
+        Rgbd c;
+        if (scene.shading == Shading::kFlat) {
+          c = flat;
+        } else if (scene.shading == Shading::kGouraud) {
+          c = l[0] * col_k[0] + l[1] * col_k[1] + l[2] * col_k[2];
+        } else {
+          const V3 n = l[0] * nrm_k[0] + l[1] * nrm_k[1] + l[2] * nrm_k[2];
+          const V3 p = l[0] * pos_k[0] + l[1] * pos_k[1] + l[2] * pos_k[2];
+          const V3 nn = dot(n, n) < 1e-4 ? fn : normalize(n);
+          c = shade(scene, eye_lights, mesh.material, p, nn);
+        }
+        f.exact[3 * i] = c.r;
+        f.exact[3 * i + 1] = c.g;
+        f.exact[3 * i + 2] = c.b;
+        f.color_undithered[i] = static_cast<uint16_t>(quantize_channel(c.r, 31) << 11 |
+                                                      quantize_channel(c.g, 63) << 5 | quantize_channel(c.b, 31));
+        if (scene.dither) {
+          const int b = bayer4(px, py);
+          f.color[i] = static_cast<uint16_t>(quantize_channel_dither(c.r, 31, b) << 11 |
+                                             quantize_channel_dither(c.g, 63, b) << 5 |
+                                             quantize_channel_dither(c.b, 31, b));
+        } else {
+          f.color[i] = f.color_undithered[i];
+        }
+      });
+    }
+  }
+  if (f.traced_vertices > 0) f.mean_geometry_error_subpx = geom_sum / static_cast<double>(f.traced_vertices);
+  return true;
+}
+
+}  // namespace fixshade::host

@@ -1,0 +1,144 @@
+// host_sim/reference.hpp — the double-precision reference renderer (same algorithm).
+//
+// The reference redraws exactly the triangles the fixed pipeline rasterised (the
+// TracedTriangles it reported), so geometry and fill rule are shared by construction, and
+// everything that is arithmetic is redone in double:
+//   - coverage of the traced, snapped subpixel vertices with exact int64 edge functions and
+//     the top-left rule (docs: notes/conventions.md) — an independent implementation, not the
+//     library's scanline walker;
+//   - each traced vertex's attributes rebuilt from the SceneD in double: eye-space
+//     positions and normals of the source vertices (double model and view matrices, normal
+//     matrix = inverse transpose) combined with the traced Q2.30 weights; clip coordinates in
+//     double give z_ndc and the depth;
+//   - interpolation in screen space with exact barycentrics at pixel centres; lighting with
+//     ref_shade (exact pow); depth test in uint16 (floor(depth + ½), GL_LESS); RGB565 with
+//     round-to-nearest, and the 4×4 Bayer dither when the scene dithers.
+// It also keeps the exact linear colour per pixel and the distance between every traced
+// (snapped) vertex and its double projection (the geometry error).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fixshade/render.hpp"
+#include "scene.hpp"
+
+namespace fixshade::host {
+
+// The triangles the fixed pipeline rasterised, per mesh in draw order (index = mesh index).
+using TraceLog = std::vector<std::vector<fixshade::TracedTriangle>>;
+
+// Exact top-left coverage of the pixel centre (cx, cy) (subpixels; a centre is
+// (16·px + 8, 16·py + 8)) by the triangle with snapped vertices (x[i], y[i]) (subpixels),
+// in either winding. Zero-area triangles cover nothing.
+bool covers_exact(const int64_t x[3], const int64_t y[3], int64_t cx, int64_t cy);
+
+// Twice the signed area in subpixels², positive for front faces (counter-clockwise in y-up
+// NDC, i.e. clockwise on the y-down screen).
+int64_t signed_area2(const int64_t x[3], const int64_t y[3]);
+
+// Every pixel of the frame [0, w) × [0, h) whose centre the triangle covers (top-left rule),
+// with the exact barycentric weights of that centre: l[i] is the weight of vertex i
+// (non-negative, summing to 1). visit(px, py, l) is called once per covered pixel.
+template <typename Visit>
+void rasterize_exact(const int64_t x[3], const int64_t y[3], int w, int h, Visit&& visit);
+
+struct ReferenceFrame {
+  int width = 0, height = 0;
+  std::vector<uint16_t> color;             // RGB565, dithered iff the scene dithers
+  std::vector<uint16_t> color_undithered;  // RGB565, always round-to-nearest
+  std::vector<double> exact;               // 3 per pixel: the linear colour in [0, 1]
+  std::vector<uint16_t> depth;             // cleared to 65535
+  std::vector<uint8_t> written;            // 1 where some triangle passed the depth test
+  std::vector<std::vector<uint8_t>> coverage;  // per mesh: covered-centre counts (≤ 255)
+  double max_geometry_error_subpx = 0;     // max |traced − double-projected| over vertices
+  double mean_geometry_error_subpx = 0;
+  int64_t traced_vertices = 0;
+  int64_t triangles = 0;                   // traced triangles drawn
+};
+
+struct ReferenceOptions {
+  // View and projection matrices to use instead of the double ones built from
+  // scene.camera (e.g. FixedScene::view_d / projection_d, the library's own rounded
+  // matrices decoded exactly). Null: build them in double (host_math.hpp).
+  const M4* view = nullptr;
+  const M4* projection = nullptr;
+};
+
+// Renders scene (its shading, dither and clear settings) from the traced triangles, which
+// the fixed pipeline produced for the same scene (normally FixedScene::snapped, the inputs
+// as the library sees them, so that only arithmetic differs).
+// Returns false with *error set if the traces do not fit the scene (wrong mesh count,
+// out-of-range indices) or the camera is degenerate.
+bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFrame* out, std::string* error,
+                      const ReferenceOptions& options = {});
+
+// 565 conversion of a linear colour channel v in [0, 1] to max_value (31 or 63) steps:
+// floor(max·v + ½), or with dither threshold index b in 0..15 (Bayer[py&3][px&3]):
+// min(max, floor(max·v + (b + ½)/16)).
+unsigned quantize_channel(double v, unsigned max_value);
+unsigned quantize_channel_dither(double v, unsigned max_value, int bayer);
+int bayer4(int px, int py);  // the 4×4 Bayer matrix of conventions.md, [py&3][px&3]
+
+// --- implementation of the template ---
+
+template <typename Visit>
+void rasterize_exact(const int64_t xin[3], const int64_t yin[3], int w, int h, Visit&& visit) {
+  int64_t x[3] = {xin[0], xin[1], xin[2]}, y[3] = {yin[0], yin[1], yin[2]};
+  int idx[3] = {0, 1, 2};
+  int64_t a2 = signed_area2(x, y);
+  if (a2 == 0) return;
+  if (a2 < 0) {  // orient so that every edge function is ≥ 0 inside
+    std::swap(x[1], x[2]);
+    std::swap(y[1], y[2]);
+    std::swap(idx[1], idx[2]);
+    a2 = -a2;
+  }
+  int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
+  for (int i = 1; i < 3; ++i) {
+    minx = x[i] < minx ? x[i] : minx;
+    maxx = x[i] > maxx ? x[i] : maxx;
+    miny = y[i] < miny ? y[i] : miny;
+    maxy = y[i] > maxy ? y[i] : maxy;
+  }
+  // Pixels whose centre 16·p + 8 lies in [min, max]; floor division for negatives.
+  auto floor_div16 = [](int64_t v) { return v >= 0 ? v / 16 : -((-v + 15) / 16); };
+  int64_t px0 = floor_div16(minx - 8), px1 = floor_div16(maxx - 8) + 1;
+  int64_t py0 = floor_div16(miny - 8), py1 = floor_div16(maxy - 8) + 1;
+  px0 = px0 < 0 ? 0 : px0;
+  py0 = py0 < 0 ? 0 : py0;
+  px1 = px1 > w - 1 ? w - 1 : px1;
+  py1 = py1 > h - 1 ? h - 1 : py1;
+  bool top_left[3];
+  int64_t dx[3], dy[3];
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    dx[i] = x[j] - x[i];
+    dy[i] = y[j] - y[i];
+    top_left[i] = dy[i] < 0 || (dy[i] == 0 && dx[i] > 0);
+  }
+  const double inv = 1.0 / static_cast<double>(a2);
+  for (int64_t py = py0; py <= py1; ++py) {
+    const int64_t cy = 16 * py + 8;
+    for (int64_t px = px0; px <= px1; ++px) {
+      const int64_t cx = 16 * px + 8;
+      int64_t e[3];
+      bool in = true;
+      for (int i = 0; i < 3 && in; ++i) {
+        e[i] = dx[i] * (cy - y[i]) - dy[i] * (cx - x[i]);
+        in = e[i] > 0 || (e[i] == 0 && top_left[i]);
+      }
+      if (!in) continue;
+      // Edge i (from vertex i to i+1) is opposite vertex i+2.
+      double l[3];
+      l[idx[2]] = static_cast<double>(e[0]) * inv;
+      l[idx[0]] = static_cast<double>(e[1]) * inv;
+      l[idx[1]] = static_cast<double>(e[2]) * inv;
+      visit(static_cast<int>(px), static_cast<int>(py), static_cast<const double*>(l));
+    }
+  }
+}
+
+}  // namespace fixshade::host
