@@ -1,0 +1,37 @@
+# Host reference for the firmware tests: the same programs (firmware/programs) and the same
+# library sources, built for the host and run at build time. Their output files, in
+# <build>/out/<program>/, are what each firmware build's files must equal byte for byte.
+#   cmake -S firmware/host -B build/firmware-host -G Ninja && cmake --build build/firmware-host
+cmake_minimum_required(VERSION 3.20)
+project(fixshade_firmware_host LANGUAGES CXX)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(fw_dir ${CMAKE_CURRENT_SOURCE_DIR}/..)
+
+add_subdirectory(${fw_dir}/.. fixshade)
+
+function(fw_program name)
+  cmake_parse_arguments(P "" "RAM_SIZE;STACK_SIZE" "SOURCES;OUTPUTS;DEFINITIONS" ${ARGN})
+  list(TRANSFORM P_SOURCES PREPEND ${fw_dir}/programs/)
+  add_executable(host_${name} ${P_SOURCES} ${fw_dir}/runtime/host.cpp)
+  target_compile_definitions(host_${name} PRIVATE ${P_DEFINITIONS})
+  target_include_directories(host_${name} PRIVATE ${fw_dir}/runtime ${fw_dir}/programs)
+  target_link_libraries(host_${name} PRIVATE fixshade fixshade_warnings)
+  if(P_OUTPUTS)
+    set(dir ${CMAKE_BINARY_DIR}/out/${name})
+    file(MAKE_DIRECTORY ${dir})
+    list(TRANSFORM P_OUTPUTS PREPEND ${dir}/ OUTPUT_VARIABLE outputs)
+    add_custom_command(OUTPUT ${outputs}
+                       COMMAND host_${name}
+                       WORKING_DIRECTORY ${dir}
+                       DEPENDS host_${name}
+                       COMMENT "Reference output of ${name} on the host")
+    add_custom_target(ref_${name} ALL DEPENDS ${outputs})
+  endif()
+endfunction()
+
+include(${fw_dir}/programs/programs.cmake)
