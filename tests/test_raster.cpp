@@ -1,0 +1,174 @@
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "fixshade/raster.hpp"
+#include "raster_reference.hpp"
+
+using fixshade::raster::for_each_span;
+using fixshade::testing::covers;
+
+namespace {
+
+struct Grid {
+  int32_t w, h;
+  std::vector<int> hits;
+  Grid(int32_t w_, int32_t h_) : w(w_), h(h_), hits(static_cast<size_t>(w_ * h_), 0) {}
+  void draw(const int32_t x[3], const int32_t y[3]) {
+    for_each_span(x, y, w, 0, h, [&](int32_t py, int32_t x0, int32_t x1) {
+      REQUIRE(py >= 0);
+      REQUIRE(py < h);
+      REQUIRE(x0 >= 0);
+      REQUIRE(x1 <= w);
+      REQUIRE(x0 < x1);
+      for (int32_t px = x0; px < x1; ++px) ++hits[static_cast<size_t>(py * w + px)];
+    });
+  }
+  int at(int32_t px, int32_t py) const { return hits[static_cast<size_t>(py * w + px)]; }
+};
+
+// Every pixel of the grid matches the exact edge-function rule for one triangle.
+void check_against_reference(const int32_t x[3], const int32_t y[3], int32_t w, int32_t h) {
+  Grid g(w, h);
+  g.draw(x, y);
+  for (int32_t py = 0; py < h; ++py)
+    for (int32_t px = 0; px < w; ++px) {
+      const int expect = covers(x, y, px, py) ? 1 : 0;
+      if (g.at(px, py) != expect) {
+        INFO("triangle (" << x[0] << "," << y[0] << ") (" << x[1] << "," << y[1] << ") (" << x[2] << ","
+                          << y[2] << ") pixel " << px << "," << py);
+        CHECK(g.at(px, py) == expect);
+        return;
+      }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("raster: a pixel centre on a shared edge is drawn by exactly one of the two triangles") {
+  // A square split along its diagonal, with the diagonal passing exactly through pixel centres.
+  const int32_t ax[3] = {8, 168, 8}, ay[3] = {8, 168, 168};
+  const int32_t bx[3] = {8, 168, 168}, by[3] = {8, 8, 168};
+  Grid g(12, 12);
+  g.draw(ax, ay);
+  g.draw(bx, by);
+  for (int py = 0; py < 12; ++py)
+    for (int px = 0; px < 12; ++px) {
+      const bool inside = px < 10 && py < 10;  // centres in [8, 168) on both axes
+      CHECK(g.at(px, py) == (inside ? 1 : 0));
+    }
+}
+
+TEST_CASE("raster: a centre exactly on a left or top edge is drawn, on a right or bottom edge it is not") {
+  // Axis-aligned right triangle whose edges lie on pixel centres x = 24 and y = 24.
+  const int32_t x[3] = {24, 88, 24}, y[3] = {24, 24, 88};
+  Grid g(8, 8);
+  g.draw(x, y);
+  CHECK(g.at(1, 1) == 1);  // centre (24,24): on the top edge and the left edge
+  CHECK(g.at(1, 4) == 1);  // centre (24, 72): on the left edge, inside the hypotenuse
+  check_against_reference(x, y, 8, 8);
+  // Mirror it so the vertical edge is a right edge: its centres are excluded.
+  const int32_t mx[3] = {88, 88, 24}, my[3] = {24, 88, 24};
+  Grid m(8, 8);
+  m.draw(mx, my);
+  for (int py = 0; py < 8; ++py) CHECK(m.at(5, py) == 0);  // centre x = 88 lies on the right edge
+  check_against_reference(mx, my, 8, 8);
+}
+
+TEST_CASE("raster: zero-area and collinear triangles cover nothing") {
+  const int32_t x[3] = {0, 50, 100}, y[3] = {0, 50, 100};
+  Grid g(10, 10);
+  g.draw(x, y);
+  const int32_t px[3] = {40, 40, 40}, py[3] = {40, 40, 40};
+  g.draw(px, py);
+  for (int v : g.hits) CHECK(v == 0);
+}
+
+TEST_CASE("raster: random triangles match the exact 64-bit edge-function rule pixel for pixel") {
+  std::mt19937 rng(1234);
+  std::uniform_int_distribution<int32_t> coord(-200, 64 * 16 + 200);
+  std::uniform_int_distribution<int32_t> small(0, 40);
+  for (int n = 0; n < 2000; ++n) {
+    int32_t x[3], y[3];
+    if (n % 4 == 0) {  // small triangles near pixel centres, where ties happen
+      const int32_t bx = coord(rng) / 16 * 16 + 8, by = coord(rng) / 16 * 16 + 8;
+      for (int k = 0; k < 3; ++k) {
+        x[k] = bx + small(rng) / 8 * 8 - 16;
+        y[k] = by + small(rng) / 8 * 8 - 16;
+      }
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        x[k] = coord(rng);
+        y[k] = coord(rng);
+      }
+    }
+    check_against_reference(x, y, 64, 64);
+  }
+}
+
+TEST_CASE("raster: a jittered grid mesh is watertight — every covered pixel drawn exactly once") {
+  std::mt19937 rng(99);
+  std::uniform_int_distribution<int32_t> jit(-7, 7);
+  const int N = 9;  // (N+1)² vertices over a 96×96 area, extending past the frame edges
+  int32_t vx[N + 1][N + 1], vy[N + 1][N + 1];
+  for (int i = 0; i <= N; ++i)
+    for (int j = 0; j <= N; ++j) {
+      vx[i][j] = -64 + j * 208 + ((j > 0 && j < N) ? jit(rng) * 8 : 0);
+      vy[i][j] = -64 + i * 208 + ((i > 0 && i < N) ? jit(rng) * 8 : 0);
+    }
+  Grid g(96, 96);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) {
+      const int32_t ax[3] = {vx[i][j], vx[i][j + 1], vx[i + 1][j]}, ay[3] = {vy[i][j], vy[i][j + 1], vy[i + 1][j]};
+      const int32_t bx[3] = {vx[i][j + 1], vx[i + 1][j + 1], vx[i + 1][j]},
+                    by[3] = {vy[i][j + 1], vy[i + 1][j + 1], vy[i + 1][j]};
+      g.draw(ax, ay);
+      g.draw(bx, by);
+    }
+  for (int v : g.hits) CHECK(v == 1);
+}
+
+TEST_CASE("raster: a fan of 64 slivers around a shared vertex covers every pixel once") {
+  Grid g(64, 64);
+  const int32_t cx = 32 * 16 + 3, cy = 32 * 16 + 5;  // centre off the pixel grid
+  // Fan vertices on the border of a square larger than the frame (so the union covers it).
+  std::vector<std::pair<int32_t, int32_t>> ring;
+  const int32_t lo = -100, hi = 64 * 16 + 100;
+  for (int k = 0; k < 16; ++k) ring.push_back({lo + (hi - lo) * k / 16, lo});
+  for (int k = 0; k < 16; ++k) ring.push_back({hi, lo + (hi - lo) * k / 16});
+  for (int k = 0; k < 16; ++k) ring.push_back({hi - (hi - lo) * k / 16, hi});
+  for (int k = 0; k < 16; ++k) ring.push_back({lo, hi - (hi - lo) * k / 16});
+  for (size_t k = 0; k < ring.size(); ++k) {
+    const auto a = ring[k], b = ring[(k + 1) % ring.size()];
+    const int32_t x[3] = {cx, a.first, b.first}, y[3] = {cy, a.second, b.second};
+    g.draw(x, y);
+  }
+  for (int v : g.hits) CHECK(v == 1);
+}
+
+TEST_CASE("raster: spans are clipped to the width and the row range, never outside") {
+  const int32_t x[3] = {-fixshade::raster::kMaxCoord, fixshade::raster::kMaxCoord, 0};
+  const int32_t y[3] = {-fixshade::raster::kMaxCoord, -fixshade::raster::kMaxCoord, fixshade::raster::kMaxCoord};
+  int rows = 0;
+  for_each_span(x, y, 40, 10, 20, [&](int32_t py, int32_t x0, int32_t x1) {
+    CHECK(py >= 10);
+    CHECK(py < 20);
+    CHECK(x0 >= 0);
+    CHECK(x1 <= 40);
+    ++rows;
+  });
+  CHECK(rows == 10);
+}
+
+TEST_CASE("raster: a 1-pixel-wide, 300-pixel-tall sliver covers one pixel per row") {
+  const int32_t x[3] = {100 * 16, 101 * 16, 100 * 16}, y[3] = {0, 0, 300 * 16};
+  Grid g(200, 300);
+  g.draw(x, y);
+  int total = 0;
+  for (int v : g.hits) total += v;
+  check_against_reference(x, y, 200, 300);
+  CHECK(total > 0);
+  CHECK(total <= 300);
+}
