@@ -55,11 +55,15 @@ target_link_libraries(fw_runtime PRIVATE fixshade_warnings)
 set(fw_run_script ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_qemu.cmake)
 set(fw_check_script ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_binary.cmake)
 
-# fw_program(NAME SOURCES src... [OUTPUTS file...] [RAM_SIZE bytes] [STACK_SIZE bytes])
+# fw_program(NAME SOURCES src... [OUTPUTS file...] [RAM_SIZE bytes] [STACK_SIZE bytes]
+#            [EXPECT_EXIT code] [FIRMWARE_ONLY])
 # Builds NAME.elf and adds the test <target>.NAME: run under QEMU, pass when the exit code is
-# 0 and every OUTPUTS file equals the host build's file of the same name.
+# EXPECT_EXIT (default 0) and every OUTPUTS file equals the host build's file of the same name.
 function(fw_program name)
-  cmake_parse_arguments(P "" "RAM_SIZE;STACK_SIZE" "SOURCES;OUTPUTS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT" "SOURCES;OUTPUTS;DEFINITIONS" ${ARGN})
+  if(NOT P_EXPECT_EXIT)
+    set(P_EXPECT_EXIT 0)
+  endif()
   if(NOT P_RAM_SIZE)
     set(P_RAM_SIZE 0x400000)
   endif()
@@ -91,7 +95,7 @@ function(fw_program name)
   add_test(NAME ${FIXSHADE_FW_TARGET}.${name}
            COMMAND ${CMAKE_COMMAND} -DQEMU=${FIXSHADE_QEMU} -DMACHINE=${FIXSHADE_FW_MACHINE}
                    -DELF=$<TARGET_FILE:${name}> -DWORKDIR=${CMAKE_BINARY_DIR}/run/${name}
-                   -DEXPECTED_DIR=${expected} "-DOUTPUTS=${P_OUTPUTS}"
+                   -DEXPECTED_DIR=${expected} "-DOUTPUTS=${P_OUTPUTS}" -DEXPECT_EXIT=${P_EXPECT_EXIT}
                    -DTIMEOUT=${FIXSHADE_FW_QEMU_TIMEOUT} -P ${fw_run_script})
   set_tests_properties(${FIXSHADE_FW_TARGET}.${name} PROPERTIES LABELS "firmware;qemu")
   set_property(GLOBAL APPEND PROPERTY fw_programs ${name})
@@ -118,3 +122,13 @@ else()
                    -DARCHIVE=$<TARGET_FILE:fixshade> -P ${fw_check_script})
 endif()
 set_tests_properties(${FIXSHADE_FW_TARGET}.check.no_heap PROPERTIES LABELS "firmware;check")
+
+# Using fixshade from a firmware project (issue 6 §6): once, on the M0+ build.
+if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
+  add_test(NAME ${FIXSHADE_FW_TARGET}.consumer
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/..
+                   -DWORK=${CMAKE_BINARY_DIR}/consumer -DTOOLCHAIN=${CMAKE_CURRENT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
+                   -DCPU=${FIXSHADE_FW_CPU} -DQEMU=${FIXSHADE_QEMU} -DMACHINE=${FIXSHADE_FW_MACHINE}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer_test.cmake)
+  set_tests_properties(${FIXSHADE_FW_TARGET}.consumer PROPERTIES LABELS "firmware;consumer")
+endif()

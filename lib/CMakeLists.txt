@@ -8,3 +8,23 @@ target_include_directories(fixshade PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_compile_features(fixshade PUBLIC cxx_std_17)
 target_compile_options(fixshade PRIVATE -fno-exceptions -fno-rtti)
 target_link_libraries(fixshade PRIVATE $<BUILD_INTERFACE:fixshade_warnings>)
+
+# Install and export (cmake --install): headers, the archive, and a package config so that
+# find_package(fixshade) gives the imported target fixshade::fixshade. The version file
+# accepts requests for the same major.minor (0.x releases may change the API).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS fixshade EXPORT fixshadeTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION include)
+install(DIRECTORY include/fixshade DESTINATION include)
+set(fixshade_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/fixshade)
+install(EXPORT fixshadeTargets NAMESPACE fixshade:: DESTINATION ${fixshade_cmake_dir})
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/fixshadeConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/fixshadeConfig.cmake
+                              INSTALL_DESTINATION ${fixshade_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fixshadeConfigVersion.cmake
+                                 VERSION ${fixshade_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fixshadeConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/fixshadeConfigVersion.cmake
+        DESTINATION ${fixshade_cmake_dir})

@@ -1,7 +1,10 @@
 # Runs one firmware ELF under QEMU and checks it: cmake -DQEMU=… -DMACHINE=… -DELF=…
-#   -DWORKDIR=… [-DEXPECTED_DIR=… -DOUTPUTS=a;b] [-DTIMEOUT=s] -P run_qemu.cmake
-# Fails (non-zero exit) when QEMU's exit code — the program's, via SYS_EXIT_EXTENDED — is not 0,
-# or when an output file differs from EXPECTED_DIR's. The console goes to WORKDIR/console.txt.
+#   -DWORKDIR=… [-DEXPECTED_DIR=… -DOUTPUTS=a;b] [-DEXPECT_EXIT=n] [-DTIMEOUT=s] -P run_qemu.cmake
+# Fails (non-zero exit) when QEMU's exit code — the program's, via SYS_EXIT_EXTENDED — is not
+# EXPECT_EXIT (default 0), or when an output file differs from EXPECTED_DIR's. The console goes to WORKDIR/console.txt.
+if(NOT EXPECT_EXIT)
+  set(EXPECT_EXIT 0)
+endif()
 if(NOT TIMEOUT)
   set(TIMEOUT 120)
 endif()
@@ -15,8 +18,8 @@ execute_process(COMMAND ${cmd} WORKING_DIRECTORY "${WORKDIR}" RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE out TIMEOUT ${TIMEOUT})
 file(WRITE "${WORKDIR}/console.txt" "${out}")
 message("${out}")
-if(NOT rc STREQUAL "0")
-  message(FATAL_ERROR "${ELF}: exit code ${rc} (3 = fault, 134 = QEMU lockup)")
+if(NOT rc STREQUAL "${EXPECT_EXIT}")
+  message(FATAL_ERROR "${ELF}: exit code ${rc}, expected ${EXPECT_EXIT} (3 = fault, 134 = QEMU lockup)")
 endif()
 set(failed "")
 foreach(f IN LISTS OUTPUTS)

@@ -2,3 +2,7 @@
 # reference build (firmware/host/CMakeLists.txt), which define fw_program() each their way.
 # OUTPUTS are files the program writes; the firmware's must equal the host's byte for byte.
 fw_program(smoke SOURCES smoke.cpp OUTPUTS smoke.bin)
+# The fault path works: a trap (the library's default assert hook) and, on the M0+ build, an
+# unaligned load must end the program with the fault exit code 3, not hang or pass.
+fw_program(fault_trap SOURCES fault.cpp EXPECT_EXIT 3 FIRMWARE_ONLY DEFINITIONS FAULT_KIND=1)
+fw_program(fault_unaligned SOURCES fault.cpp EXPECT_EXIT 3 FIRMWARE_ONLY DEFINITIONS FAULT_KIND=2)
