@@ -47,6 +47,7 @@ enable_testing()
 # function's frame size next to its object (.su), for tools/firmware-report.
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. fixshade)
 target_compile_options(fixshade PRIVATE -fstack-usage)
+get_directory_property(fixshade_VERSION DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/.. DEFINITION fixshade_VERSION)
 
 add_library(fw_runtime OBJECT runtime/startup.cpp runtime/semihost.cpp)
 target_include_directories(fw_runtime PUBLIC runtime)
@@ -130,5 +131,13 @@ if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
                    -DWORK=${CMAKE_BINARY_DIR}/consumer -DTOOLCHAIN=${CMAKE_CURRENT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
                    -DCPU=${FIXSHADE_FW_CPU} -DQEMU=${FIXSHADE_QEMU} -DMACHINE=${FIXSHADE_FW_MACHINE}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer_test.cmake)
-  set_tests_properties(${FIXSHADE_FW_TARGET}.consumer PROPERTIES LABELS "firmware;consumer")
+  add_test(NAME ${FIXSHADE_FW_TARGET}.manifests
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/.. -DVERSION=${fixshade_VERSION}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_manifests.cmake)
+  add_test(NAME ${FIXSHADE_FW_TARGET}.arduino_layout
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/.. -DWORK=${CMAKE_BINARY_DIR}/arduino
+                   -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${CMAKE_CXX_FLAGS}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/arduino_layout_test.cmake)
+  set_tests_properties(${FIXSHADE_FW_TARGET}.consumer ${FIXSHADE_FW_TARGET}.manifests
+                       ${FIXSHADE_FW_TARGET}.arduino_layout PROPERTIES LABELS "firmware;consumer")
 endif()

@@ -9,6 +9,7 @@
 #                where hard-float code needs no helper symbol and nm cannot see it.
 # Symbols come from `nm -C` (undefined U references and definitions alike), so a helper that
 # was linked into an ELF is caught as well as one an object file asks for.
+cmake_minimum_required(VERSION 3.20)
 set(bad "")
 
 function(symbols file out)

@@ -5,6 +5,7 @@
 # 3. checks that find_package(fixshade 99) is refused by the version file;
 # 4. builds tests/consumer with add_subdirectory(<fixshade>), runs it.
 # Any failing step fails the test (non-zero exit).
+cmake_minimum_required(VERSION 3.20)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(common -G Ninja -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN} -DFIXSHADE_FW_CPU=${CPU} -DCMAKE_BUILD_TYPE=Release)

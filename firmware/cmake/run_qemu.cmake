@@ -2,6 +2,7 @@
 #   -DWORKDIR=… [-DEXPECTED_DIR=… -DOUTPUTS=a;b] [-DEXPECT_EXIT=n] [-DTIMEOUT=s] -P run_qemu.cmake
 # Fails (non-zero exit) when QEMU's exit code — the program's, via SYS_EXIT_EXTENDED — is not
 # EXPECT_EXIT (default 0), or when an output file differs from EXPECTED_DIR's. The console goes to WORKDIR/console.txt.
+cmake_minimum_required(VERSION 3.20)
 if(NOT EXPECT_EXIT)
   set(EXPECT_EXIT 0)
 endif()
