@@ -7,7 +7,7 @@
 #include "fixshade/raster.hpp"
 #include "raster_reference.hpp"
 
-using fixshade::raster::for_each_span;
+using fixshade::scanline::for_each_span;
 using fixshade::testing::covers;
 
 namespace {
@@ -149,8 +149,8 @@ TEST_CASE("raster: a fan of 64 slivers around a shared vertex covers every pixel
 }
 
 TEST_CASE("raster: spans are clipped to the width and the row range, never outside") {
-  const int32_t x[3] = {-fixshade::raster::kMaxCoord, fixshade::raster::kMaxCoord, 0};
-  const int32_t y[3] = {-fixshade::raster::kMaxCoord, -fixshade::raster::kMaxCoord, fixshade::raster::kMaxCoord};
+  const int32_t x[3] = {-fixshade::scanline::kMaxCoord, fixshade::scanline::kMaxCoord, 0};
+  const int32_t y[3] = {-fixshade::scanline::kMaxCoord, -fixshade::scanline::kMaxCoord, fixshade::scanline::kMaxCoord};
   int rows = 0;
   for_each_span(x, y, 40, 10, 20, [&](int32_t py, int32_t x0, int32_t x1) {
     CHECK(py >= 10);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "fixshade/mat.hpp"
+#include "fixshade/config.hpp"
 #include "fixshade/status.hpp"
 
 namespace fixshade {

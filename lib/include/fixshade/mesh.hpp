@@ -27,19 +27,16 @@ struct Mesh {
   [[nodiscard]] Status validate() const;
 };
 
-enum class NormalWeighting : uint8_t {
-  kArea,   // each face's normal weighted by its area (the un-normalised cross product)
-  kAngle,  // weighted by the face's angle at the vertex (Thürmer–Wüthrich); needs acos,
-           // done with an integer atan2 (error ≤ 0.002 rad)
-};
-
-// Per-vertex normals from the adjacent faces (lecture slide 54) into out[vertex_count].
-// A vertex no face uses, or whose weighted sum cancels to zero, gets (0, 0, 1).
-// Degenerate (zero-area) faces contribute nothing. kBadMesh as Mesh::validate, and
-// kOutOfRange when a face's edge vectors exceed ±16384 units (the cross product would
-// overflow). Output components are within 2^-13 of the exact normalised sum.
+// Per-vertex normals from the adjacent faces (lecture slide 54): each vertex gets the
+// normalised sum of the un-normalised cross products of its faces, i.e. the face normals
+// weighted by face area. Written to out[vertex_count]; scratch[vertex_count] is caller
+// memory for the int32 sums. A vertex no face uses, or whose sum cancels, gets (0, 0, 1).
+// Degenerate faces contribute nothing. Precision: cross products are exact in 64 bits, then
+// all scaled by one power of two so the largest fits 2^20 — faces below 2^-20 of the largest
+// face's area lose their weight (documented limit). kBadMesh as Mesh::validate; kOutOfRange
+// when an edge exceeds ±2^24 raw (256 units) so the cross product could overflow.
 [[nodiscard]] Status estimate_normals(const Vec3q* positions, uint16_t vertex_count,
                                       const uint16_t* indices, uint16_t triangle_count,
-                                      NormalWeighting weighting, Vec3u* out);
+                                      Vec3<int32_t>* scratch, Vec3u* out);
 
 }  // namespace fixshade

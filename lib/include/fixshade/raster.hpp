@@ -27,7 +27,7 @@
 
 #include "fixshade/config.hpp"
 
-namespace fixshade::raster {
+namespace fixshade::scanline {
 
 inline constexpr int kSubpixelBits = 4;
 inline constexpr int32_t kSubpixel = 1 << kSubpixelBits;
@@ -132,4 +132,4 @@ void for_each_span(const int32_t x[3], const int32_t y[3], int32_t width, int32_
   }
 }
 
-}  // namespace fixshade::raster
+}  // namespace fixshade::scanline

@@ -78,8 +78,7 @@ struct DrawStats {
   uint32_t triangles_culled = 0;   // back-facing or outside the view volume
   uint32_t triangles_clipped = 0;  // crossing a clip plane (near, far or guard band)
   uint32_t triangles_drawn = 0;    // rasterised (after clipping, may exceed triangles_in)
-  uint32_t pixels_tested = 0;      // pixel centres covered
-  uint32_t pixels_written = 0;     // passed the depth test
+  uint32_t pixels_covered = 0;     // pixel centres covered (before the depth test)
 };
 
 }  // namespace fixshade

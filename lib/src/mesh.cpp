@@ -1,0 +1,73 @@
+#include "fixshade/mesh.hpp"
+
+#include "fixshade/internal/imath.hpp"
+#include "fixshade/math.hpp"
+
+namespace fixshade {
+
+Status Mesh::validate() const {
+  if (positions == nullptr || indices == nullptr || vertex_count == 0 || triangle_count == 0)
+    return Status::kBadMesh;
+  for (uint32_t i = 0; i < uint32_t{triangle_count} * 3; ++i)
+    if (indices[i] >= vertex_count) return Status::kBadMesh;
+  return fixshade::validate(material);
+}
+
+namespace {
+struct Cross {
+  int64_t x, y, z;
+};
+bool face_cross(const Vec3q* p, const uint16_t* idx, Cross* out) {
+  const Vec3q a = p[idx[0]], b = p[idx[1]], c = p[idx[2]];
+  const int64_t e1[3] = {int64_t{b.x.raw()} - a.x.raw(), int64_t{b.y.raw()} - a.y.raw(), int64_t{b.z.raw()} - a.z.raw()};
+  const int64_t e2[3] = {int64_t{c.x.raw()} - a.x.raw(), int64_t{c.y.raw()} - a.y.raw(), int64_t{c.z.raw()} - a.z.raw()};
+  constexpr int64_t kLim = int64_t{1} << 24;
+  for (int i = 0; i < 3; ++i)
+    if (internal::abs64(e1[i]) > kLim || internal::abs64(e2[i]) > kLim) return false;
+  *out = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  return true;
+}
+}  // namespace
+
+Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uint16_t* indices,
+                        uint16_t triangle_count, Vec3<int32_t>* scratch, Vec3u* out) {
+  if (positions == nullptr || indices == nullptr || scratch == nullptr || out == nullptr || vertex_count == 0)
+    return Status::kBadMesh;
+  for (uint32_t i = 0; i < uint32_t{triangle_count} * 3; ++i)
+    if (indices[i] >= vertex_count) return Status::kBadMesh;
+  // Pass 1: the largest cross-product component sets one common scale.
+  int64_t mx = 0;
+  for (uint32_t t = 0; t < triangle_count; ++t) {
+    Cross c;
+    if (!face_cross(positions, indices + 3 * t, &c)) return Status::kOutOfRange;
+    const int64_t m = internal::abs64(c.x) > internal::abs64(c.y) ? internal::abs64(c.x) : internal::abs64(c.y);
+    mx = m > mx ? m : mx;
+    mx = internal::abs64(c.z) > mx ? internal::abs64(c.z) : mx;
+  }
+  int shift = 0;
+  while ((mx >> shift) > (int64_t{1} << 20)) ++shift;
+  for (uint32_t i = 0; i < vertex_count; ++i) scratch[i] = {0, 0, 0};
+  // Pass 2: sum the scaled face vectors per vertex (≤ 2^20 each; 2^10 faces per vertex fit).
+  for (uint32_t t = 0; t < triangle_count; ++t) {
+    Cross c;
+    (void)face_cross(positions, indices + 3 * t, &c);
+    const int32_t cx = static_cast<int32_t>(c.x >> shift), cy = static_cast<int32_t>(c.y >> shift),
+                  cz = static_cast<int32_t>(c.z >> shift);
+    for (int k = 0; k < 3; ++k) {
+      Vec3<int32_t>& s = scratch[indices[3 * t + k]];
+      s.x += cx;
+      s.y += cy;
+      s.z += cz;
+    }
+  }
+  for (uint32_t i = 0; i < vertex_count; ++i) {
+    Vec3u n;
+    if (normalize(scratch[i].x, scratch[i].y, scratch[i].z, &n))
+      out[i] = n;
+    else
+      out[i] = raw3u(0, 0, 16384);
+  }
+  return Status::kOk;
+}
+
+}  // namespace fixshade

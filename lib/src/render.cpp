@@ -1,0 +1,145 @@
+// The draw pipeline: vertex stage (prepare), then per triangle: trivial reject, clipping in
+// homogeneous space, culling, setup of exact edges and attribute gradients, and span
+// shading specialised per effect set.
+#include "fixshade/render.hpp"
+
+#include "fixshade/internal/imath.hpp"
+#include "fixshade/internal/pipeline.hpp"
+#include "fixshade/math.hpp"
+#include "fixshade/raster.hpp"
+
+namespace fixshade {
+
+using internal::TriangleSetup;
+
+namespace {
+
+// ---- vertex stage ----------------------------------------------------------------------
+
+// Normal-matrix product of a Q2.14 normal (entries of nm are in [−1, 1]): the sums are
+// Q30-scaled and fit int32 after one shift, then renormalised.
+Vec3u transform_normal(const NormalMatrix& nm, Vec3u n, bool* ok) {
+  int32_t c[3];
+  for (int i = 0; i < 3; ++i) {
+    const int64_t s = int64_t{nm.m[i][0].raw()} * n.x.raw() + int64_t{nm.m[i][1].raw()} * n.y.raw() +
+                      int64_t{nm.m[i][2].raw()} * n.z.raw();  // ≤ 3·2^16·2^15 < 2^33
+    c[i] = static_cast<int32_t>(s >> 4);
+  }
+  Vec3u out{};
+  *ok = normalize(c[0], c[1], c[2], &out);
+  return out;
+}
+
+}  // namespace
+
+namespace internal {
+
+void project_vertex(const Prepared& p, PreparedVertex& v) {
+  const int64_t w = v.clip[3];
+  FIXSHADE_ASSERT(w > 0);
+  // sx = round(8·W·(x + w)/w): x_ndc = −1 → 0, +1 → 16·W. y is flipped.
+  const int64_t sx = div_round(int64_t{8} * p.frame_width * (int64_t{v.clip[0]} + w), w);
+  const int64_t sy = div_round(int64_t{8} * p.frame_height * (w - int64_t{v.clip[1]}), w);
+  // depth·2^14 = (z/w + 1)/2 · 65535 · 2^14, plus ½ LSB so that >> 14 rounds.
+  int64_t d = div_round(int64_t{65535} * 8192 * (int64_t{v.clip[2]} + w), w);
+  if (d < 0) d = 0;
+  if (d > int64_t{65535} << 14) d = int64_t{65535} << 14;
+  v.sx = static_cast<int32_t>(sx < -scanline::kMaxCoord ? -scanline::kMaxCoord
+                                                      : (sx > scanline::kMaxCoord ? scanline::kMaxCoord : sx));
+  v.sy = static_cast<int32_t>(sy < -scanline::kMaxCoord ? -scanline::kMaxCoord
+                                                      : (sy > scanline::kMaxCoord ? scanline::kMaxCoord : sy));
+  v.depth = static_cast<int32_t>(d) + (1 << 13);
+}
+
+uint8_t outcode(const int32_t c[4], int32_t guard) {
+  const int64_t x = c[0], y = c[1], z = c[2], w = c[3];
+  const int64_t gw = w * guard;
+  uint8_t oc = 0;
+  if (z < -w) oc |= kClipNear;
+  if (z > w) oc |= kClipFar;
+  if (x < -gw) oc |= kClipLeft;
+  if (x > gw) oc |= kClipRight;
+  if (y < -gw) oc |= kClipBottom;
+  if (y > gw) oc |= kClipTop;
+  return oc;
+}
+
+}  // namespace internal
+
+Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height,
+               PreparedVertex* scratch, uint32_t scratch_count, Prepared* out) {
+  if (call.mesh == nullptr || call.camera == nullptr) return Status::kBadMesh;
+  const Mesh& mesh = *call.mesh;
+  if (const Status s = mesh.validate(); s != Status::kOk) return s;
+  if (frame_width < 1 || frame_height < 1 || frame_width > kMaxBufferDim || frame_height > kMaxBufferDim)
+    return Status::kBadBuffer;
+  if (scratch == nullptr || scratch_count < mesh.vertex_count) return Status::kScratchTooSmall;
+
+  Prepared p{};
+  p.mesh = call.mesh;
+  p.vertices = scratch;
+  p.frame_width = frame_width;
+  p.frame_height = frame_height;
+  // Guard band: screen coordinates stay within ±2^16 subpixels = ±4096 px when
+  // |x_ndc| ≤ guard, since x_screen = (x_ndc + 1)·W/2 ≤ (guard + 1)·W/2.
+  const int32_t dim = frame_width > frame_height ? frame_width : frame_height;
+  p.guard = 8192 / dim - 1;
+  if (p.guard < 1) p.guard = 1;
+  p.depth_test = call.options.depth_test;
+  p.dither = call.options.dither;
+  p.cull_back = call.options.cull_back;
+  p.trace = call.options.trace;
+  p.coverage_counts = call.options.coverage_counts;
+  if (const Status s = prepare_lighting(call.lighting, mesh.material, &p.lighting); s != Status::kOk)
+    return s;
+
+  const Mat4 mv = call.camera->view * call.model;
+  const Mat4& proj = call.camera->projection;
+  const NormalMatrix nm = normal_matrix(mv);
+  for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
+    PreparedVertex& v = scratch[i];
+    const Vec4q e = transform_point(mv, mesh.positions[i]);
+    v.eye = {e.x, e.y, e.z};
+    const Vec4q c = transform_point(proj, v.eye);
+    v.clip[0] = c.x.raw();
+    v.clip[1] = c.y.raw();
+    v.clip[2] = c.z.raw();
+    v.clip[3] = c.w.raw();
+    v.normal = {};
+    if (mesh.normals != nullptr) {
+      bool ok = false;
+      v.normal = transform_normal(nm, mesh.normals[i], &ok);
+      if (!ok) v.normal = {};
+    }
+    v.lit = 0;
+    v.outcode = internal::outcode(v.clip, p.guard);
+    if (v.outcode == 0) internal::project_vertex(p, v);
+  }
+
+  p.derived_mask = internal::derive_mask(p, call.options);
+  const EffectMask want = call.options.force_general ? general_mask(p.derived_mask) : p.derived_mask;
+  p.fn = internal::find_instantiation(want, &p.mask);
+  if (p.fn == nullptr) return Status::kEffectNotCompiled;
+  *out = p;
+  return Status::kOk;
+}
+
+Status raster(const Prepared& prepared, const Target& target, DrawStats* stats) {
+  if (const Status s = target.validate(); s != Status::kOk) return s;
+  if (target.frame_width != prepared.frame_width || target.frame_height != prepared.frame_height)
+    return Status::kBufferMismatch;
+  if (prepared.fn == nullptr || prepared.mesh == nullptr) return Status::kBadMesh;
+  return prepared.fn(prepared, target, stats);
+}
+
+Status draw(const DrawCall& call, const Target& target, PreparedVertex* scratch, uint32_t scratch_count,
+            DrawStats* stats) {
+  if (const Status s = target.validate(); s != Status::kOk) return s;
+  Prepared p;
+  if (const Status s = prepare(call, target.frame_width, target.frame_height, scratch, scratch_count, &p);
+      s != Status::kOk)
+    return s;
+  return raster(p, target, stats);
+}
+
+}  // namespace fixshade

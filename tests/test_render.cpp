@@ -1,0 +1,233 @@
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "fixshade/render.hpp"
+#include "test_meshes.hpp"
+
+using namespace fixshade;
+using fixshade::testing::q14;
+using fixshade::testing::q16;
+
+namespace {
+
+struct Frame {
+  int32_t w, h;
+  std::vector<uint16_t> color, depth;
+  Frame(int32_t w_, int32_t h_) : w(w_), h(h_), color(static_cast<size_t>(w_ * h_), 0), depth(static_cast<size_t>(w_ * h_), kDepthClear) {}
+  Target target() {
+    Target t;
+    t.color = {color.data(), w, h, w};
+    t.depth = {depth.data(), w, h, w};
+    t.frame_width = w;
+    t.frame_height = h;
+    return t;
+  }
+};
+
+struct Scene {
+  testing::OwnedMesh owned;
+  Mesh mesh;
+  Camera cam;
+  Light light;
+  DrawCall call;
+  std::vector<PreparedVertex> scratch;
+
+  explicit Scene(ShadingMode mode, int32_t w = 160, int32_t h = 120, double eye_z = 2.0) {
+    owned = testing::uv_sphere(1.0, 32, 16);
+    mesh = owned.mesh();
+    mesh.material.ambient = rgb_ratio(85, 55, 25, 1000);
+    mesh.material.diffuse = rgb_ratio(595, 385, 175, 1000);
+    mesh.material.specular = rgb_ratio(5, 5, 5, 10);
+    mesh.material.shininess = 32;
+    REQUIRE(look_at({q16(0), q16(0), q16(eye_z)}, {}, {q16(0), q16(1), q16(0)}, &cam.view) == Status::kOk);
+    REQUIRE(perspective(Angle::degrees(90), w, h, q16(0.1), q16(10), &cam.projection) == Status::kOk);
+    light.type = LightType::kDirectional;
+    const double s = 0.57735026918962576;
+    light.direction = {q14(-s), q14(s), q14(s)};
+    light.diffuse = rgb_ratio(1, 1, 1, 1);
+    light.specular = rgb_ratio(1, 1, 1, 1);
+    call.mesh = &mesh;
+    call.camera = &cam;
+    call.lighting.global_ambient = rgb_ratio(1, 1, 1, 1);
+    call.lighting.lights = &light;
+    call.lighting.light_count = 1;
+    call.options.shading = mode;
+    scratch.resize(mesh.vertex_count);
+  }
+  Status draw(Frame& f, DrawStats* st = nullptr) {
+    return fixshade::draw(call, f.target(), scratch.data(), static_cast<uint32_t>(scratch.size()), st);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("render: the benchmark sphere draws, covering about a third of the frame") {
+  Scene s(ShadingMode::kGouraud, 320, 240);
+  Frame f(320, 240);
+  DrawStats st;
+  REQUIRE(s.draw(f, &st) == Status::kOk);
+  CHECK(st.triangles_in == 960);
+  CHECK(st.pixels_covered > 20000);
+  CHECK(st.pixels_covered < 35000);
+  // Centre pixel is lit and orange-ish: red > green > blue.
+  const uint16_t c = f.color[static_cast<size_t>(120 * 320 + 160)];
+  CHECK((c >> 11) > 10);
+  CHECK(((c >> 5) & 63) / 2 < (c >> 11) + 1);
+}
+
+TEST_CASE("render: a closed sphere with back faces culled covers each pixel at most once") {
+  for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong}) {
+    Scene s(mode);
+    Frame f(160, 120);
+    std::vector<uint8_t> counts(160 * 120, 0);
+    s.call.options.coverage_counts = counts.data();
+    REQUIRE(s.draw(f) == Status::kOk);
+    int covered = 0;
+    for (uint8_t c : counts) {
+      CHECK(c <= 1);
+      covered += c;
+    }
+    CHECK(covered > 3000);
+  }
+}
+
+TEST_CASE("render: banded rendering is bit-identical to a full-frame render") {
+  for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong}) {
+    Scene s(mode);
+    Frame full(160, 120);
+    REQUIRE(s.draw(full) == Status::kOk);
+    for (int32_t band_h : {1, 7, 16, 40}) {
+      Prepared p;
+      REQUIRE(prepare(s.call, 160, 120, s.scratch.data(), static_cast<uint32_t>(s.scratch.size()), &p) == Status::kOk);
+      std::vector<uint16_t> out(160 * 120, 0);
+      std::vector<uint16_t> bc(static_cast<size_t>(160 * band_h)), bd(static_cast<size_t>(160 * band_h));
+      for (int32_t y0 = 0; y0 < 120; y0 += band_h) {
+        const int32_t hh = (y0 + band_h <= 120) ? band_h : 120 - y0;
+        Target t;
+        t.color = {bc.data(), 160, hh, 160};
+        t.depth = {bd.data(), 160, hh, 160};
+        t.color.fill(0);
+        t.depth.fill(kDepthClear);
+        t.frame_width = 160;
+        t.frame_height = 120;
+        t.band_y = y0;
+        REQUIRE(raster(p, t) == Status::kOk);
+        for (int32_t y = 0; y < hh; ++y)
+          for (int32_t x = 0; x < 160; ++x) out[static_cast<size_t>((y0 + y) * 160 + x)] = bc[static_cast<size_t>(y * 160 + x)];
+      }
+      CHECK(out == full.color);
+    }
+  }
+}
+
+TEST_CASE("render: the general path gives the same pixels as the specialised one") {
+  for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong}) {
+    Scene s(mode);
+    Frame a(160, 120), b(160, 120);
+    REQUIRE(s.draw(a) == Status::kOk);
+    s.call.options.force_general = true;
+    REQUIRE(s.draw(b) == Status::kOk);
+    CHECK(a.color == b.color);
+    CHECK(a.depth == b.depth);
+  }
+}
+
+TEST_CASE("render: nothing is written outside the target (guard words around both buffers)") {
+  const int32_t w = 61, h = 43, stride = 67, guard = 64;
+  for (double eye_z : {2.0, 1.05, 0.5, 0.1}) {  // from outside to inside the sphere
+    for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong}) {
+      Scene s(mode, w, h, eye_z);
+      s.call.options.cull_back = eye_z > 1.0;
+      std::vector<uint16_t> cbuf(static_cast<size_t>(stride * h + 2 * guard), 0xABCD), dbuf(cbuf.size(), 0xABCD);
+      Target t;
+      t.color = {cbuf.data() + guard, w, h, stride};
+      t.depth = {dbuf.data() + guard, w, h, stride};
+      t.depth.fill(kDepthClear);
+      t.frame_width = w;
+      t.frame_height = h;
+      REQUIRE(fixshade::draw(s.call, t, s.scratch.data(), static_cast<uint32_t>(s.scratch.size())) == Status::kOk);
+      for (int32_t i = 0; i < guard; ++i) {
+        CHECK(cbuf[static_cast<size_t>(i)] == 0xABCD);
+        CHECK(cbuf[cbuf.size() - 1 - static_cast<size_t>(i)] == 0xABCD);
+        CHECK(dbuf[static_cast<size_t>(i)] == 0xABCD);
+      }
+      for (int32_t y = 0; y < h; ++y)
+        for (int32_t x = w; x < stride; ++x) {
+          CHECK(cbuf[static_cast<size_t>(guard + y * stride + x)] == 0xABCD);
+          CHECK(dbuf[static_cast<size_t>(guard + y * stride + x)] == 0xABCD);
+        }
+    }
+  }
+}
+
+TEST_CASE("render: a triangle crossing the near plane is clipped, not dropped") {
+  // One big floor triangle passing under and behind the camera.
+  std::vector<Vec3q> pos = {{q16(-5), q16(-1), q16(5)}, {q16(5), q16(-1), q16(5)}, {q16(0), q16(-1), q16(-20)}};
+  std::vector<Vec3u> nor(3, Vec3u{q14(0), q14(1), q14(0)});
+  std::vector<uint16_t> idx = {0, 1, 2};
+  Mesh m;
+  m.positions = pos.data();
+  m.normals = nor.data();
+  m.indices = idx.data();
+  m.vertex_count = 3;
+  m.triangle_count = 1;
+  m.material.ambient = rgb_ratio(1, 1, 1, 1);
+  Camera cam;
+  REQUIRE(look_at({}, {q16(0), q16(0), q16(-1)}, {q16(0), q16(1), q16(0)}, &cam.view) == Status::kOk);
+  REQUIRE(perspective(Angle::degrees(90), 64, 48, q16(0.1), q16(100), &cam.projection) == Status::kOk);
+  DrawCall call;
+  call.mesh = &m;
+  call.camera = &cam;
+  call.lighting.global_ambient = rgb_ratio(1, 1, 1, 1);
+  Frame f(64, 48);
+  std::vector<PreparedVertex> scratch(3);
+  DrawStats st;
+  REQUIRE(fixshade::draw(call, f.target(), scratch.data(), 3, &st) == Status::kOk);
+  CHECK(st.triangles_clipped == 1);
+  // The floor fills the bottom rows (the part nearest the eye, which clipping produced) and
+  // nothing appears above the horizon.
+  int upper = 0, bottom = 0;
+  for (int32_t y = 0; y < 48; ++y)
+    for (int32_t x = 0; x < 64; ++x) {
+      const bool lit = f.color[static_cast<size_t>(y * 64 + x)] != 0;
+      if (y < 24) upper += lit ? 1 : 0;
+      if (y >= 44) bottom += lit ? 1 : 0;
+    }
+  CHECK(upper == 0);
+  CHECK(bottom == 64 * 4);
+}
+
+TEST_CASE("render: bad input gets a status, never a crash") {
+  Scene s(ShadingMode::kGouraud);
+  Frame f(160, 120);
+  CHECK(fixshade::draw(s.call, f.target(), s.scratch.data(), 10) == Status::kScratchTooSmall);
+  Target t = f.target();
+  t.color.stride = 3;
+  CHECK(fixshade::draw(s.call, t, s.scratch.data(), 482) == Status::kBadBuffer);
+  t = f.target();
+  t.band_y = 5;
+  CHECK(fixshade::draw(s.call, t, s.scratch.data(), 482) == Status::kBufferMismatch);
+  std::vector<uint16_t> bad_idx(s.owned.indices);
+  bad_idx[7] = 9999;
+  s.mesh.indices = bad_idx.data();
+  CHECK(fixshade::draw(s.call, f.target(), s.scratch.data(), 482) == Status::kBadMesh);
+  s.mesh.indices = s.owned.indices.data();
+  DrawCall none = s.call;
+  none.mesh = nullptr;
+  CHECK(fixshade::draw(none, f.target(), s.scratch.data(), 482) == Status::kBadMesh);
+}
+
+TEST_CASE("camera: a degenerate camera is rejected with a clear status") {
+  Mat4 m;
+  CHECK(look_at({q16(1), q16(2), q16(3)}, {q16(1), q16(2), q16(3)}, {q16(0), q16(1), q16(0)}, &m) ==
+        Status::kDegenerateCamera);
+  CHECK(look_at({q16(0), q16(0), q16(3)}, {}, {q16(0), q16(0), q16(1)}, &m) == Status::kDegenerateCamera);
+  CHECK(look_at({q16(0), q16(0), q16(3)}, {}, {}, &m) == Status::kDegenerateCamera);
+  CHECK(perspective(Angle::degrees(0), 10, 10, q16(0.1), q16(1), &m) == Status::kBadProjection);
+  CHECK(perspective(Angle::degrees(180), 10, 10, q16(0.1), q16(1), &m) == Status::kBadProjection);
+  CHECK(perspective(Angle::degrees(60), 10, 10, q16(1), q16(1), &m) == Status::kBadProjection);
+  CHECK(perspective(Angle::degrees(60), 10, 10, q16(-1), q16(1), &m) == Status::kBadProjection);
+  CHECK(orthographic(q16(1), q16(0), q16(0), q16(1), &m) == Status::kBadProjection);
+}
