@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include "fixshade/raster.hpp"
+
 namespace fixshade::testing {
 
 // True when the centre of pixel (px, py) is covered by the triangle (subpixel vertices, any
@@ -16,7 +18,8 @@ inline bool covers(const int32_t x[3], const int32_t y[3], int32_t px, int32_t p
     int64_t t = X[1]; X[1] = X[2]; X[2] = t;
     t = Y[1]; Y[1] = Y[2]; Y[2] = t;
   }
-  const int64_t cx = int64_t{px} * 16 + 8, cy = int64_t{py} * 16 + 8;
+  const int64_t cx = int64_t{px} * scanline::kSubpixel + scanline::kHalf;
+  const int64_t cy = int64_t{py} * scanline::kSubpixel + scanline::kHalf;
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
     const int64_t dx = X[j] - X[i], dy = Y[j] - Y[i];

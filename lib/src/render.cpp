@@ -37,18 +37,24 @@ namespace internal {
 void project_vertex(const Prepared& p, PreparedVertex& v) {
   const int64_t w = v.clip[3];
   FIXSHADE_ASSERT(w > 0);
-  // sx = round(8·W·(x + w)/w): x_ndc = −1 → 0, +1 → 16·W. y is flipped.
-  const int64_t sx = div_round(int64_t{8} * p.frame_width * (int64_t{v.clip[0]} + w), w);
-  const int64_t sy = div_round(int64_t{8} * p.frame_height * (w - int64_t{v.clip[1]}), w);
-  // depth·2^14 = (z/w + 1)/2 · 65535 · 2^14, plus ½ LSB so that >> 14 rounds.
-  int64_t d = div_round(int64_t{65535} * 8192 * (int64_t{v.clip[2]} + w), w);
+  // sx = round(S/2·W·(x + w)/w) with S subpixels per pixel: x_ndc = −1 → 0, +1 → S·W.
+  // y is flipped.
+  constexpr int64_t kHalfS = int64_t{1} << (scanline::kSubpixelBits + 16) >> 17;  // S/2 (0 when S = 1)
+  constexpr bool kOdd = scanline::kSubpixelBits == 0;
+  const int64_t sx = kOdd ? div_round(int64_t{p.frame_width} * (int64_t{v.clip[0]} + w), 2 * w)
+                          : div_round(kHalfS * p.frame_width * (int64_t{v.clip[0]} + w), w);
+  const int64_t sy = kOdd ? div_round(int64_t{p.frame_height} * (w - int64_t{v.clip[1]}), 2 * w)
+                          : div_round(kHalfS * p.frame_height * (w - int64_t{v.clip[1]}), w);
+  // depth·2^F = (z/w + 1)/2 · 65535 · 2^F, plus ½ LSB so that >> F rounds.
+  constexpr int kF = kDepthFrac;
+  int64_t d = div_round(int64_t{65535} * (int64_t{1} << (kF - 1)) * (int64_t{v.clip[2]} + w), w);
   if (d < 0) d = 0;
-  if (d > int64_t{65535} << 14) d = int64_t{65535} << 14;
+  if (d > int64_t{65535} << kF) d = int64_t{65535} << kF;
   v.sx = static_cast<int32_t>(sx < -scanline::kMaxCoord ? -scanline::kMaxCoord
                                                       : (sx > scanline::kMaxCoord ? scanline::kMaxCoord : sx));
   v.sy = static_cast<int32_t>(sy < -scanline::kMaxCoord ? -scanline::kMaxCoord
                                                       : (sy > scanline::kMaxCoord ? scanline::kMaxCoord : sy));
-  v.depth = static_cast<int32_t>(d) + (1 << 13);
+  v.depth = static_cast<int32_t>(d) + (1 << (kF - 1));
 }
 
 uint8_t outcode(const int32_t c[4], int32_t guard) {

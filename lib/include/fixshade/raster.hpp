@@ -2,8 +2,9 @@
 //
 // Coordinate system: frame pixels, origin at the top-left corner, x to the right, y down.
 // Pixel (px, py) covers [px, px+1) × [py, py+1); its centre is (px + ½, py + ½).
-// Vertices are in subpixels: kSubpixel = 16 units per pixel (kSubpixelBits = 4), so the
-// centre of pixel (px, py) is (16·px + 8, 16·py + 8).
+// Vertices are in subpixels: kSubpixel = 2^kSubpixelBits units per pixel (16 in the
+// default precision, precision.hpp), so the centre of pixel (px, py) is
+// (kSubpixel·px + kHalf, kSubpixel·py + kHalf).
 //
 // Fill rule (top-left, as D3D10 and GL implementations): a pixel centre is covered when it
 // lies inside the triangle, or exactly on a left edge or on a horizontal top edge; a centre
@@ -17,7 +18,7 @@
 // quotient and remainder of the exact rational x(y_c) (Bresenham-style), so the rule above
 // holds exactly for every representable input: no drift, no epsilon.
 //
-// Bounds: vertex coordinates must satisfy |x|, |y| ≤ kMaxCoord (2^16 subpixels = 4096 px);
+// Bounds: vertex coordinates must satisfy |x|, |y| ≤ kMaxCoord (4096 px in subpixels);
 // the pipeline guarantees it by clipping against a guard band. Spans are clipped to
 // [0, width) × [row_begin, row_end) before the callback sees them, so a caller that writes
 // only the pixels it is given never writes outside its buffer.
@@ -26,13 +27,16 @@
 #include <cstdint>
 
 #include "fixshade/config.hpp"
+#include "fixshade/precision.hpp"
 
 namespace fixshade::scanline {
 
-inline constexpr int kSubpixelBits = 4;
+inline constexpr int kSubpixelBits = BuildPrecision::subpixel_bits;
 inline constexpr int32_t kSubpixel = 1 << kSubpixelBits;
+// Half a pixel in subpixels. With 0 subpixel bits vertices sit on pixel corners and the
+// centre offset is rounded down (a half-pixel shift of the whole image).
 inline constexpr int32_t kHalf = kSubpixel / 2;
-inline constexpr int32_t kMaxCoord = 1 << 16;
+inline constexpr int32_t kMaxCoord = 4096 << kSubpixelBits;
 
 namespace detail {
 
@@ -50,12 +54,12 @@ constexpr int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }
 
 // One edge from (x0, y0) to (x1, y1), y1 > y0, walked one pixel row at a time.
 // q = first pixel whose centre is at or right of the edge in the current row:
-// q = ceil(N / D) with N = (x0 − 8)·dy + (y_c − y0)·dx, D = 16·dy; r = q·D − N ∈ [0, D).
+// q = ceil(N / D) with N = (x0 − kHalf)·dy + (y_c − y0)·dx, D = kSubpixel·dy; r = q·D − N ∈ [0, D).
 struct Edge {
   int32_t q = 0, r = 0;  // current column and remainder
   int32_t step = 0;      // floor(dx / dy): columns per row
-  int32_t rem = 0;       // 16·(dx − step·dy) ∈ [0, D)
-  int32_t den = 0;       // D = 16·dy ≤ 2^22
+  int32_t rem = 0;       // kSubpixel·(dx − step·dy) ∈ [0, D)
+  int32_t den = 0;       // D = kSubpixel·dy ≤ 2^26
 
   constexpr void init(int32_t x0, int32_t y0, int32_t x1, int32_t y1, int32_t row) {
     const int32_t dx = x1 - x0, dy = y1 - y0;
@@ -99,7 +103,7 @@ void for_each_span(const int32_t x[3], const int32_t y[3], int32_t width, int32_
   if (area2 == 0) return;
   const bool long_left = area2 > 0;
 
-  // Rows whose centre lies in [y_top, y_bottom): py from ceil((y − 8)/16).
+  // Rows whose centre lies in [y_top, y_bottom): py from ceil((y − kHalf)/kSubpixel).
   auto first_row = [](int32_t yy) {
     return static_cast<int32_t>(detail::ceil_div(int64_t{yy} - kHalf, kSubpixel));
   };

@@ -9,8 +9,9 @@
 // Interpolants (all screen-linear, int32, wrapping arithmetic; a value at pixel (px, py) is
 // A_ref + (px − px_ref)·Gx + (py − py_ref)·Gy, so rounding errors never accumulate across
 // rows, and within a span they grow by at most ½ raw unit per pixel):
-//   depth  depth·2^14 + 2^13 (so >> 14 rounds), in [2^13, 65535.5·2^14]: no wrap possible
-//   colour (31·r + ½)·2^16 for r and b, (63·g + ½)·2^16 for g: LSB units with 16 fraction bits
+//   depth  depth·2^F + 2^(F−1) (F = kDepthFrac, so >> F rounds), in [2^(F−1), 65535.5·2^F]
+//          ⊂ [0, 2^30]: the drift of ½ raw unit per pixel can never wrap it
+//   colour (31·r + ½)·2^C for r and b, (63·g + ½)·2^C for g (C = kColorFrac): LSB units
 //   normal Q2.14 components ·2^16 (Phong)
 //   eye    Q16.16 raw (Phong)
 // Gouraud spans use a packed colour word (see span_gouraud): one add per pixel for all three
@@ -24,6 +25,7 @@
 #include "fixshade/internal/imath.hpp"
 #include "fixshade/lighting.hpp"
 #include "fixshade/math.hpp"
+#include "fixshade/precision.hpp"
 #include "fixshade/raster.hpp"
 #include "fixshade/render.hpp"
 
@@ -38,7 +40,11 @@ EffectMask derive_mask(const Prepared& p, const DrawOptions& o);
 RasterFn find_instantiation(EffectMask want, EffectMask* chosen);
 
 inline constexpr int kMaxAttr = 7;
-inline constexpr int kChunk = 8;  // packed Gouraud restart interval, pixels
+inline constexpr int kChunk = BuildPrecision::color_chunk;  // packed Gouraud restart interval, pixels
+inline constexpr bool kPacked = BuildPrecision::color_packed;
+inline constexpr int kDepthFrac = BuildPrecision::depth_frac_bits;
+inline constexpr int kColorFrac = BuildPrecision::color_frac_bits;
+static_assert(!kPacked || kColorFrac == 16, "the packed colour word is derived from 16-bit fractions");
 
 // 4×4 Bayer matrix, [py & 3][px & 3].
 inline constexpr uint8_t kBayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
@@ -59,22 +65,27 @@ inline int32_t clamp32(int64_t v, bool* clamped) {
   return static_cast<int32_t>(v);
 }
 
-// Linear colour in [0, 65536] → (k·c + ½)·2^16 with k = 31 or 63 (LSB units, 16 fraction bits).
-inline int32_t to_lsb_units(int32_t c, int32_t k) { return c * k + (1 << 15); }
+// Linear colour in [0, 65536] → (k·c + ½)·2^C with k = 31 or 63 (LSB units, C = kColorFrac
+// fraction bits; truncated when C < 16).
+inline int32_t to_lsb_units(int32_t c, int32_t k) { return (c * k + (1 << 15)) >> (16 - kColorFrac); }
+
+// RGB565 from colour in LSB units (to_lsb_units): the integer parts.
+inline uint16_t pack565_units(int32_t r, int32_t g, int32_t b) {
+  return static_cast<uint16_t>(((static_cast<uint32_t>(r) >> kColorFrac) << 11) |
+                               ((static_cast<uint32_t>(g) >> kColorFrac) << 5) | (static_cast<uint32_t>(b) >> kColorFrac));
+}
 
 // RGB565 from linear Rgb [0, 1]: round(31·r) etc.
 inline uint16_t pack565(Rgb c) {
-  const uint32_t r = static_cast<uint32_t>(to_lsb_units(c.r.raw(), 31)) >> 16;
-  const uint32_t g = static_cast<uint32_t>(to_lsb_units(c.g.raw(), 63)) >> 16;
-  const uint32_t b = static_cast<uint32_t>(to_lsb_units(c.b.raw(), 31)) >> 16;
-  return static_cast<uint16_t>((r << 11) | (g << 5) | b);
+  return pack565_units(to_lsb_units(c.r.raw(), 31), to_lsb_units(c.g.raw(), 63), to_lsb_units(c.b.raw(), 31));
 }
 
 // Dithered 565 from LSB units (see to_lsb_units): min(max, floor(k·c + (B + ½)/16)).
 inline uint16_t pack565_dither(int32_t r, int32_t g, int32_t b, int32_t px, int32_t py) {
-  const int32_t off = (2 * kBayer[py & 3][px & 3] + 1) * 2048 - 32768;  // (B+½)/16 − ½, ·2^16
+  // (B+½)/16 − ½ in units of 2^-C.
+  const int32_t off = ((2 * kBayer[py & 3][px & 3] + 1) * 2048 - 32768) >> (16 - kColorFrac);
   auto q = [off](int32_t v, int32_t mx) {
-    int32_t t = (v + off) >> 16;
+    int32_t t = (v + off) >> kColorFrac;
     return t < 0 ? 0 : (t > mx ? mx : t);
   };
   return static_cast<uint16_t>((q(r, 31) << 11) | (q(g, 63) << 5) | q(b, 31));
@@ -213,13 +224,13 @@ struct Pipeline {
     const uint32_t dz = static_cast<uint32_t>(t.gx[0]);
     if (t.clamped) {
       for (int32_t x = x0; x < x1; ++x, ++cp, ++zp, z += dz) {
-        const uint16_t zv = static_cast<uint16_t>(t.clamp_attr(0, static_cast<int32_t>(z)) >> 14);
+        const uint16_t zv = static_cast<uint16_t>(t.clamp_attr(0, static_cast<int32_t>(z)) >> kDepthFrac);
         if (zv < *zp) { *zp = zv; *cp = c; }
       }
       return;
     }
     while (n-- > 0) {
-      const uint16_t zv = static_cast<uint16_t>(z >> 14);
+      const uint16_t zv = static_cast<uint16_t>(z >> kDepthFrac);
       if (zv < *zp) {
         *zp = zv;
         *cp = c;
@@ -242,7 +253,7 @@ struct Pipeline {
   // for a constant colour: bit-identical).
   static void span_gouraud(const SpanContext& s, int32_t py, int32_t x0, int32_t x1) {
     const TriangleSetup& t = *s.t;
-    if (t.clamped || s.dither) {
+    if (!kPacked || t.clamped || s.dither) {
       span_wide(s, py, x0, x1);
       return;
     }
@@ -269,7 +280,7 @@ struct Pipeline {
       uint32_t w = ((g >> 11) << 21) + ((r >> 10) << 10) + (b >> 11);
       if (depth) {
         for (int32_t k = 0; k < c; ++k) {
-          const uint16_t zv = static_cast<uint16_t>(z >> 14);
+          const uint16_t zv = static_cast<uint16_t>(z >> kDepthFrac);
           if (zv < zp[k]) {
             zp[k] = zv;
             const uint32_t y = w & kMask;
@@ -305,7 +316,7 @@ struct Pipeline {
     const bool colour_attrs = t.n_attr >= 4;
     for (int32_t x = x0; x < x1; ++x) {
       if (s.depth_test) {
-        const uint16_t zv = static_cast<uint16_t>(t.clamp_attr(0, t.at(0, x, py)) >> 14);
+        const uint16_t zv = static_cast<uint16_t>(t.clamp_attr(0, t.at(0, x, py)) >> kDepthFrac);
         if (zv >= zp[x]) continue;
         zp[x] = zv;
       }
@@ -313,10 +324,7 @@ struct Pipeline {
         const int32_t r = t.clamp_attr(1, t.at(1, x, py));
         const int32_t g = t.clamp_attr(2, t.at(2, x, py));
         const int32_t b = t.clamp_attr(3, t.at(3, x, py));
-        cp[x] = s.dither ? pack565_dither(r, g, b, x, py)
-                         : static_cast<uint16_t>(((static_cast<uint32_t>(r) >> 16) << 11) |
-                                                 ((static_cast<uint32_t>(g) >> 16) << 5) |
-                                                 (static_cast<uint32_t>(b) >> 16));
+        cp[x] = s.dither ? pack565_dither(r, g, b, x, py) : pack565_units(r, g, b);
       } else {
         cp[x] = s.flat565;
       }
@@ -335,7 +343,7 @@ struct Pipeline {
       bool draw = true;
       if (s.depth_test) {
         const int32_t zz = t.clamped ? t.clamp_attr(0, a[0]) : a[0];
-        const uint16_t zv = static_cast<uint16_t>(zz >> 14);
+        const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
         if (zv < zp[x])
           zp[x] = zv;
         else
@@ -382,9 +390,7 @@ struct Pipeline {
                                      attr[0][2] == attr[1][2] && attr[0][2] == attr[2][2] &&
                                      attr[0][3] == attr[1][3] && attr[0][3] == attr[2][3])) {
         constant = true;
-        s.flat565 = static_cast<uint16_t>(((static_cast<uint32_t>(attr[0][1]) >> 16) << 11) |
-                                          ((static_cast<uint32_t>(attr[0][2]) >> 16) << 5) |
-                                          (static_cast<uint32_t>(attr[0][3]) >> 16));
+        s.flat565 = pack565_units(attr[0][1], attr[0][2], attr[0][3]);
       }
     }
     uint32_t covered = 0;

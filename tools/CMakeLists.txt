@@ -1,0 +1,3 @@
+# Host tools: the instruction-count benchmark driver.
+add_executable(fixshade_bench bench_frame.cpp)
+target_link_libraries(fixshade_bench PRIVATE fixshade_host fixshade_warnings)
