@@ -9,6 +9,25 @@ target_compile_features(fixshade PUBLIC cxx_std_17)
 target_compile_options(fixshade PRIVATE -fno-exceptions -fno-rtti)
 target_link_libraries(fixshade PRIVATE $<BUILD_INTERFACE:fixshade_warnings>)
 
+# Whole-build choices (lib/include/fixshade/config.hpp documents both).
+set(FIXSHADE_PRECISION "" CACHE STRING
+    "Precision configuration type (precision.hpp), e.g. fixshade::precision::Config<...>; empty: Default")
+if(FIXSHADE_PRECISION)
+  # PUBLIC: every translation unit that includes fixshade headers must see the same type.
+  target_compile_definitions(fixshade PUBLIC "FIXSHADE_PRECISION=${FIXSHADE_PRECISION}")
+endif()
+set(FIXSHADE_EFFECT_SETS "" CACHE STRING
+    "Comma-separated effect masks to compile (effects.hpp names, e.g. kShadeGouraud|kDepthTest|kAmbient); empty: defaults")
+if(FIXSHADE_EFFECT_SETS)
+  target_compile_definitions(fixshade PRIVATE "FIXSHADE_EFFECT_SETS=${FIXSHADE_EFFECT_SETS}")
+endif()
+# Cortex-M with an FPU: GCC otherwise moves 64-bit integers through VFP d-registers
+# (vldr/vstr/vpush), so integer-only code would need the FPU enabled and make interrupts and
+# RTOS switches stack FPU state. The float-ABI attribute is unchanged: links with hard-float code.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^arm" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(fixshade PRIVATE -mgeneral-regs-only)
+endif()
+
 # Install and export (cmake --install): headers, the archive, and a package config so that
 # find_package(fixshade) gives the imported target fixshade::fixshade. The version file
 # accepts requests for the same major.minor (0.x releases may change the API).
