@@ -39,10 +39,15 @@ uint8_t outcode(const int32_t c[4], int32_t guard);
 EffectMask derive_mask(const Prepared& p, const DrawOptions& o);
 RasterFn find_instantiation(EffectMask want, EffectMask* chosen);
 
-inline constexpr int kMaxAttr = 7;
+inline constexpr int kMaxAttr = 8;  // depth + 6 Phong attributes + 1/w (perspective)
 inline constexpr int kChunk = BuildPrecision::color_chunk;  // packed Gouraud restart interval, pixels
 inline constexpr bool kPacked = BuildPrecision::color_packed;
 inline constexpr int kDepthFrac = BuildPrecision::depth_frac_bits;
+inline constexpr precision::Perspective kPersp = BuildPrecision::perspective;
+inline constexpr bool kPerspOn = kPersp != precision::Perspective::kAffine;
+inline constexpr int kPerspSpan = BuildPrecision::perspective_span;
+inline constexpr int kQBits = 28;  // q = 2^28·w_min/w ∈ (0, 2^28] per triangle
+static_assert(!(kPacked && kPerspOn), "perspective-correct colour needs the wide colour path");
 inline constexpr int kColorFrac = BuildPrecision::color_frac_bits;
 static_assert(!kPacked || kColorFrac == 16, "the packed colour word is derived from 16-bit fractions");
 
@@ -110,7 +115,10 @@ struct TriangleSetup {
 };
 
 // Gradients of n attributes over the triangle (x, y in subpixels; area2 ≠ 0).
-inline void setup_gradients(TriangleSetup& t, const int32_t attr[3][kMaxAttr], int n, int64_t area2) {
+// range[k][i]: the values whose [min, max] bounds attribute i (the vertex values themselves,
+// or for perspective-premultiplied attributes the uncorrected vertex values).
+inline void setup_gradients(TriangleSetup& t, const int32_t attr[3][kMaxAttr], const int32_t range[3][kMaxAttr],
+                            int n, int64_t area2) {
   t.n_attr = n;
   t.px_ref = static_cast<int32_t>(scanline::detail::floor_div(t.x[0], scanline::kSubpixel));
   t.py_ref = static_cast<int32_t>(scanline::detail::floor_div(t.y[0], scanline::kSubpixel));
@@ -128,10 +136,10 @@ inline void setup_gradients(TriangleSetup& t, const int32_t attr[3][kMaxAttr], i
     t.gx[i] = clamp32(rdiv(nx * scanline::kSubpixel, area2), &t.clamped);
     t.gy[i] = clamp32(rdiv(ny * scanline::kSubpixel, area2), &t.clamped);
     t.a_ref[i] = clamp32(a0 + rdiv(nx * ox + ny * oy, area2), &t.clamped);
-    int32_t mn = attr[0][i], mx = attr[0][i];
+    int32_t mn = range[0][i], mx = range[0][i];
     for (int k = 1; k < 3; ++k) {
-      mn = attr[k][i] < mn ? attr[k][i] : mn;
-      mx = attr[k][i] > mx ? attr[k][i] : mx;
+      mn = range[k][i] < mn ? range[k][i] : mn;
+      mx = range[k][i] > mx ? range[k][i] : mx;
     }
     t.a_min[i] = mn;
     t.a_max[i] = mx;
@@ -165,6 +173,66 @@ inline int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, int axis, 
   }
   return m;
 }
+
+// Consecutive pixel values of attributes [1, n) of a span, perspective-corrected when the
+// build asks for it: attributes 1..n−2 then hold a·q and attribute n−1 holds q (screen-linear),
+// and a = (a·q)·2^28/q exactly per pixel (kExact), or exactly every kPerspSpan pixels with
+// linear steps between (kEveryN). Affine: plain screen-linear stepping.
+struct AttrStream {
+  const TriangleSetup* t;
+  int n;
+  int32_t py;
+  int32_t x_end;
+  int32_t raw[kMaxAttr];   // screen-linear values at the current pixel
+  int32_t val[kMaxAttr];   // corrected values at the current pixel
+  int32_t step[kMaxAttr];  // kEveryN: per-pixel step within the chunk
+  int32_t left = 0;        // kEveryN: pixels left in the chunk
+
+  static int32_t correct(int32_t aq, int32_t q) {
+    if (q <= 0) return aq;  // outside the triangle by rounding only; keep it finite
+    return static_cast<int32_t>((int64_t{aq} << kQBits) / q);
+  }
+  void start(const TriangleSetup& ts, int32_t x, int32_t row, int32_t x1) {
+    t = &ts;
+    n = ts.n_attr;
+    py = row;
+    x_end = x1;
+    for (int i = 1; i < n; ++i) raw[i] = ts.at(i, x, py);
+    if constexpr (!kPerspOn) {
+      for (int i = 1; i < n; ++i) val[i] = raw[i];
+    } else if constexpr (kPersp == precision::Perspective::kExact) {
+      for (int i = 1; i + 1 < n; ++i) val[i] = correct(raw[i], raw[n - 1]);
+    } else {
+      chunk(x);
+    }
+  }
+  void chunk(int32_t x) {  // kEveryN: exact here and at the chunk's last pixel
+    int32_t len = x_end - x;
+    len = len < kPerspSpan ? len : kPerspSpan;
+    left = len;
+    const int32_t q0 = raw[n - 1];
+    const int32_t q1 = t->at(n - 1, x + len - 1, py);
+    for (int i = 1; i + 1 < n; ++i) {
+      val[i] = correct(raw[i], q0);
+      const int32_t end = correct(t->at(i, x + len - 1, py), q1);
+      step[i] = len > 1 ? static_cast<int32_t>((int64_t{end} - val[i]) / (len - 1)) : 0;
+    }
+  }
+  void next(int32_t x_next) {
+    for (int i = 1; i < n; ++i) raw[i] = static_cast<int32_t>(static_cast<uint32_t>(raw[i]) + static_cast<uint32_t>(t->gx[i]));
+    if constexpr (!kPerspOn) {
+      for (int i = 1; i < n; ++i) val[i] = raw[i];
+    } else if constexpr (kPersp == precision::Perspective::kExact) {
+      for (int i = 1; i + 1 < n; ++i) val[i] = correct(raw[i], raw[n - 1]);
+    } else {
+      if (--left > 0) {
+        for (int i = 1; i + 1 < n; ++i) val[i] += step[i];
+      } else if (x_next < x_end) {
+        chunk(x_next);
+      }
+    }
+  }
+};
 
 // Everything a span loop needs about the current triangle.
 struct SpanContext {
@@ -314,16 +382,18 @@ struct Pipeline {
     uint16_t* cp = s.target->color.row(band_row);
     uint16_t* zp = s.target->depth.row(band_row);
     const bool colour_attrs = t.n_attr >= 4;
-    for (int32_t x = x0; x < x1; ++x) {
+    AttrStream a;
+    a.start(t, x0, py, x1);
+    for (int32_t x = x0; x < x1; ++x, a.next(x)) {
       if (s.depth_test) {
         const uint16_t zv = static_cast<uint16_t>(t.clamp_attr(0, t.at(0, x, py)) >> kDepthFrac);
         if (zv >= zp[x]) continue;
         zp[x] = zv;
       }
       if (colour_attrs) {
-        const int32_t r = t.clamp_attr(1, t.at(1, x, py));
-        const int32_t g = t.clamp_attr(2, t.at(2, x, py));
-        const int32_t b = t.clamp_attr(3, t.at(3, x, py));
+        const int32_t r = t.clamp_attr(1, a.val[1]);
+        const int32_t g = t.clamp_attr(2, a.val[2]);
+        const int32_t b = t.clamp_attr(3, a.val[3]);
         cp[x] = s.dither ? pack565_dither(r, g, b, x, py) : pack565_units(r, g, b);
       } else {
         cp[x] = s.flat565;
@@ -337,37 +407,32 @@ struct Pipeline {
     const int32_t band_row = py - s.target->band_y;
     uint16_t* cp = s.target->color.row(band_row);
     uint16_t* zp = s.target->depth.row(band_row);
-    int32_t a[kMaxAttr];
-    for (int i = 0; i < kMaxAttr; ++i) a[i] = t.at(i, x0, py);
-    for (int32_t x = x0; x < x1; ++x) {
-      bool draw = true;
+    int32_t z = t.at(0, x0, py);
+    AttrStream a;
+    a.start(t, x0, py, x1);
+    for (int32_t x = x0; x < x1; ++x, a.next(x), z = static_cast<int32_t>(static_cast<uint32_t>(z) + static_cast<uint32_t>(t.gx[0]))) {
       if (s.depth_test) {
-        const int32_t zz = t.clamped ? t.clamp_attr(0, a[0]) : a[0];
+        const int32_t zz = t.clamped ? t.clamp_attr(0, z) : z;
         const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
-        if (zv < zp[x])
-          zp[x] = zv;
-        else
-          draw = false;
+        if (zv >= zp[x]) continue;
+        zp[x] = zv;
       }
-      if (draw) {
-        int32_t v[kMaxAttr];
-        for (int i = 1; i < kMaxAttr; ++i) v[i] = t.clamped ? t.clamp_attr(i, a[i]) : a[i];
-        Vec3u n = s.face_normal;
-        // Interpolated normals shrink (numerics §5); renormalise, falling back to the face
-        // normal when the length is below 1/100 of unit (squared < 1e-4).
-        const int64_t l2 = int64_t{v[1] >> 14} * (v[1] >> 14) + int64_t{v[2] >> 14} * (v[2] >> 14) +
-                           int64_t{v[3] >> 14} * (v[3] >> 14);  // unit ↦ 2^32
-        if (l2 > (int64_t{1} << 32) / 10000) {
-          Vec3u nn;
-          if (normalize(v[1] >> 2, v[2] >> 2, v[3] >> 2, &nn)) n = nn;
-        }
-        const Vec3q pos{Q16_16::from_raw(v[4]), Q16_16::from_raw(v[5]), Q16_16::from_raw(v[6])};
-        const Rgb c = light(*s.p, pos, n);
-        cp[x] = s.dither ? pack565_dither(to_lsb_units(c.r.raw(), 31), to_lsb_units(c.g.raw(), 63),
-                                          to_lsb_units(c.b.raw(), 31), x, py)
-                         : pack565(c);
+      int32_t v[7];
+      for (int i = 1; i < 7; ++i) v[i] = t.clamped ? t.clamp_attr(i, a.val[i]) : a.val[i];
+      Vec3u n = s.face_normal;
+      // Interpolated normals shrink (numerics §5); renormalise, falling back to the face
+      // normal when the length is below 1/100 of unit (squared < 1e-4).
+      const int64_t l2 = int64_t{v[1] >> 14} * (v[1] >> 14) + int64_t{v[2] >> 14} * (v[2] >> 14) +
+                         int64_t{v[3] >> 14} * (v[3] >> 14);  // unit ↦ 2^32
+      if (l2 > (int64_t{1} << 32) / 10000) {
+        Vec3u nn;
+        if (normalize(v[1] >> 2, v[2] >> 2, v[3] >> 2, &nn)) n = nn;
       }
-      for (int i = 0; i < kMaxAttr; ++i) a[i] = static_cast<int32_t>(static_cast<uint32_t>(a[i]) + static_cast<uint32_t>(t.gx[i]));
+      const Vec3q pos{Q16_16::from_raw(v[4]), Q16_16::from_raw(v[5]), Q16_16::from_raw(v[6])};
+      const Rgb c = light(*s.p, pos, n);
+      cp[x] = s.dither ? pack565_dither(to_lsb_units(c.r.raw(), 31), to_lsb_units(c.g.raw(), 63),
+                                        to_lsb_units(c.b.raw(), 31), x, py)
+                       : pack565(c);
     }
   }
 
@@ -375,10 +440,9 @@ struct Pipeline {
 
   // Draws one screen triangle (vertices already projected) with per-vertex attributes.
   // kind: 0 flat (attr 0 = depth), 1 Gouraud (depth, r, g, b), 2 Phong (depth, n, eye).
-  static void draw_screen_triangle(const SpanContext& base, TriangleSetup& t,
-                                   const int32_t attr[3][kMaxAttr], int n_attr, int64_t area2,
-                                   DrawStats* stats) {
-    setup_gradients(t, attr, n_attr, area2);
+  static void draw_screen_triangle(const SpanContext& base, TriangleSetup& t, const int32_t attr[3][kMaxAttr],
+                                   const int32_t range[3][kMaxAttr], int n_attr, int64_t area2, DrawStats* stats) {
+    setup_gradients(t, attr, range, n_attr, area2);
     SpanContext s = base;
     s.t = &t;
     const Target& tg = *s.target;
@@ -386,11 +450,11 @@ struct Pipeline {
     const int32_t row_end = tg.band_y + tg.color.height;
     bool constant = false;
     if constexpr (E::gouraud) {
-      if (!E::has_varying_color || (attr[0][1] == attr[1][1] && attr[0][1] == attr[2][1] &&
-                                     attr[0][2] == attr[1][2] && attr[0][2] == attr[2][2] &&
-                                     attr[0][3] == attr[1][3] && attr[0][3] == attr[2][3])) {
+      if (!E::has_varying_color || (range[0][1] == range[1][1] && range[0][1] == range[2][1] &&
+                                     range[0][2] == range[1][2] && range[0][2] == range[2][2] &&
+                                     range[0][3] == range[1][3] && range[0][3] == range[2][3])) {
         constant = true;
-        s.flat565 = pack565_units(attr[0][1], attr[0][2], attr[0][3]);
+        s.flat565 = pack565_units(range[0][1], range[0][2], range[0][3]);
       }
     }
     uint32_t covered = 0;
@@ -618,23 +682,45 @@ struct Pipeline {
         for (int i = 0; i < 3; ++i) attr[k][4 + i] = static_cast<int32_t>(detail::shift_round(acc[3 + i], 30));
       }
     }
+    int32_t orig[12][kMaxAttr];
+    for (int k = 0; k < n; ++k)
+      for (int i = 0; i < kMaxAttr; ++i) orig[k][i] = attr[k][i];
+    if constexpr (kPerspOn && !E::flat) {
+      // Premultiply by q = 2^28·w_min/w and add q as the last attribute.
+      int32_t wmin = INT32_MAX;
+      int32_t wv[12];
+      for (int k = 0; k < n; ++k) {
+        wv[k] = unclipped ? v[k]->clip[3] : poly[k].c[3];
+        wmin = wv[k] < wmin ? wv[k] : wmin;
+      }
+      for (int k = 0; k < n; ++k) {
+        const int64_t q = (int64_t{wmin} << kQBits) / wv[k];
+        for (int i = 1; i < n_attr; ++i) attr[k][i] = static_cast<int32_t>((int64_t{attr[k][i]} * q) >> kQBits);
+        attr[k][n_attr] = static_cast<int32_t>(q);
+        orig[k][n_attr] = static_cast<int32_t>(q);
+      }
+      ++n_attr;
+    }
     SpanContext s = base;
     s.face_normal = st.face;
     if constexpr (E::flat) s.flat565 = st.flat565;
     for (int k = 1; k + 1 < n; ++k) {
       const int idx[3] = {0, k, k + 1};
       TriangleSetup t;
-      int32_t a3[3][kMaxAttr];
+      int32_t a3[3][kMaxAttr], r3[3][kMaxAttr];
       for (int j = 0; j < 3; ++j) {
         t.x[j] = sx[idx[j]];
         t.y[j] = sy[idx[j]];
-        for (int i = 0; i < n_attr; ++i) a3[j][i] = attr[idx[j]][i];
+        for (int i = 0; i < n_attr; ++i) {
+          a3[j][i] = attr[idx[j]][i];
+          r3[j][i] = orig[idx[j]][i];
+        }
       }
       if (E::flat && base.dither) {
         // Dithered flat spans take the wide path: give it the exact colour units.
         n_attr = 4;
         for (int j = 0; j < 3; ++j)
-          for (int i = 0; i < 3; ++i) a3[j][1 + i] = st.flat_units[i];
+          for (int i = 0; i < 3; ++i) a3[j][1 + i] = r3[j][1 + i] = st.flat_units[i];
       }
       const int64_t area2 = int64_t{t.x[1] - t.x[0]} * (t.y[2] - t.y[0]) - int64_t{t.x[2] - t.x[0]} * (t.y[1] - t.y[0]);
       if (area2 == 0 || (cull && area2 > 0)) continue;
@@ -649,7 +735,7 @@ struct Pipeline {
         }
         sink->triangle(tt);
       }
-      draw_screen_triangle(s, t, a3, n_attr, area2, stats);
+      draw_screen_triangle(s, t, a3, r3, n_attr, area2, stats);
     }
   }
 };
