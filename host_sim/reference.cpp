@@ -201,7 +201,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         for (int j = 0; j < 3; ++j) col_src[j] = shade(scene, eye_lights, mesh.material, pe[s[j]], nsrc[j]);
       }
       // The traced vertices, rebuilt in double from the source vertices and the Q2.30 weights.
-      double depth_k[3];
+      double depth_k[3], inv_w[3];
       V3 pos_k[3], nrm_k[3];
       Rgbd col_k[3];
       int64_t xs[3], ys[3];
@@ -220,6 +220,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         nrm_k[k] = n;
         col_k[k] = c;
         depth_k[k] = (c4[2] / c4[3] + 1.0) * 0.5 * 65535.0;
+        inv_w[k] = 1.0 / c4[3];
         const double sx = (c4[0] / c4[3] + 1.0) * 0.5 * w * 16.0;
         const double sy = (1.0 - c4[1] / c4[3]) * 0.5 * h * 16.0;
         const double ge = std::hypot(sx - t.x[k], sy - t.y[k]);
@@ -229,14 +230,19 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         xs[k] = t.x[k];
         ys[k] = t.y[k];
       }
-      rasterize_exact(xs, ys, w, h, [&](int px, int py, const double* l) {
+      rasterize_exact(xs, ys, w, h, [&](int px, int py, const double* ls) {
         const size_t i = static_cast<size_t>(py) * static_cast<size_t>(w) + static_cast<size_t>(px);
         if (cov[i] < 255) ++cov[i];
-        const double d = l[0] * depth_k[0] + l[1] * depth_k[1] + l[2] * depth_k[2];
+        const double d = ls[0] * depth_k[0] + ls[1] * depth_k[1] + ls[2] * depth_k[2];
         const uint16_t dz = static_cast<uint16_t>(std::clamp(std::floor(d + 0.5), 0.0, 65535.0));
         if (!(dz < f.depth[i])) return;
         f.depth[i] = dz;
         f.written[i] = 1;
+        double l[3] = {ls[0], ls[1], ls[2]};
+        if (options.perspective_correct) {
+          const double q = ls[0] * inv_w[0] + ls[1] * inv_w[1] + ls[2] * inv_w[2];
+          for (int k = 0; k < 3; ++k) l[k] = ls[k] * inv_w[k] / q;
+        }
         Rgbd c;
         if (scene.shading == Shading::kFlat) {
           c = flat;

@@ -35,8 +35,8 @@ using TraceLog = std::vector<std::vector<fixshade::TracedTriangle>>;
 // in either winding. Zero-area triangles cover nothing.
 bool covers_exact(const int64_t x[3], const int64_t y[3], int64_t cx, int64_t cy);
 
-// Twice the signed area in subpixels², positive for front faces (counter-clockwise in y-up
-// NDC, i.e. clockwise on the y-down screen).
+// Twice the signed area in subpixels², (x1−x0)(y2−y0) − (y1−y0)(x2−x0) on the y-down screen:
+// negative for front faces (counter-clockwise in GL's y-up NDC).
 int64_t signed_area2(const int64_t x[3], const int64_t y[3]);
 
 // Every pixel of the frame [0, w) × [0, h) whose centre the triangle covers (top-left rule),
@@ -65,6 +65,10 @@ struct ReferenceOptions {
   // matrices decoded exactly). Null: build them in double (host_math.hpp).
   const M4* view = nullptr;
   const M4* projection = nullptr;
+  // Interpolate colour, normal and eye position perspective-correctly (weights λ_i/w_i,
+  // renormalised) instead of screen-linearly; depth stays screen-linear. For the
+  // accuracy sweep's perspective-correct builds; the default pipeline is affine.
+  bool perspective_correct = false;
 };
 
 // Renders scene (its shading, dither and clear settings) from the traced triangles, which

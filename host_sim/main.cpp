@@ -1,0 +1,412 @@
+// host_sim/main.cpp — fixshade_sim: render scenes with the fixed-point library and the
+// double reference, write PNGs and JSON reports, print the error table.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "image.hpp"
+#include "metrics.hpp"
+#include "render_host.hpp"
+#include "scene_load.hpp"
+
+namespace {
+
+using namespace fixshade::host;
+namespace fs = std::filesystem;
+
+constexpr int kExitOk = 0;
+constexpr int kExitUsage = 1;
+constexpr int kExitInput = 2;
+constexpr int kExitBounds = 3;
+
+const char* kHelp = R"(usage: fixshade_sim [options] SCENE.json [SCENE.json ...]
+
+Renders each scene with the fixed-point library and with the double-precision reference
+of the same algorithm, writes the images and a JSON report per run, and prints one table
+row per run (scene x shading mode).
+
+Files written to DIR (per run; NAME = the scene file's stem, plus _MODE when --shading is
+given):
+  NAME_fixed.png     the library's RGB565 frame (8-bit by bit replication)
+  NAME_ref.png       the reference's RGB565 frame (same dither setting)
+  NAME_diff.png      worst-channel error per pixel: 0 = reference dimmed, 1 LSB blue,
+                     2 cyan, 3 green, 4-7 yellow, >= 8 red; coverage mismatch magenta
+  NAME_overdraw.png  with --overdraw: per pixel the largest per-mesh coverage count,
+                     0 black, 1 grey, 2 yellow, >= 3 red
+  NAME.json          the report (docs/report-format.md)
+
+Options:
+  --out DIR              output directory (default: out); created if missing
+  --shading MODE         flat, gouraud, phong, or all (one run per mode); default: the
+                         mode each scene file names
+  --dither on|off        override the scenes' dither setting
+  --report FILE.json     also write every run's report into FILE.json ({"runs": [...]})
+  --overdraw             also write NAME_overdraw.png
+  --no-reference         render with the library only: no reference, no error metrics
+  --no-images            write no PNGs (reports and table only)
+  --library-matrices     the reference uses the library's rounded view and projection
+                         matrices (decoded exactly) instead of its own double ones
+  --check                exit with status 3 if any run exceeds the error bounds: max error
+                         > 1 LSB (flat, Gouraud) or > 2 LSB (Phong) in any channel, any
+                         coverage mismatch, or any pixel written by only one renderer
+  --html FILE            write an HTML page: per run fixed | reference | diff and metrics
+                         (image paths relative to FILE's directory)
+  --contact-sheet FILE   write one PNG of all runs' fixed frames, one row per scene and
+                         one column per shading mode, labelled
+  --sheet-columns N      contact-sheet columns (default: the number of shading modes
+                         given, or 1 without --shading)
+  --sheet-downscale N    shrink each contact-sheet cell by N (box filter; default 1)
+  --quiet                print nothing but errors
+  --help                 this text
+
+Exit status: 0 success; 1 bad command line; 2 a scene could not be loaded or rendered
+(the message names the file and line); 3 --check found a bound violated.
+)";
+
+struct Args {
+  std::vector<std::string> scenes;
+  std::string out = "out";
+  std::vector<Shading> modes;  // empty: the scene's own
+  int dither = -1;             // -1 scene, 0 off, 1 on
+  std::string report, html, sheet;
+  int sheet_downscale = 1;
+  int sheet_columns = 0;  // 0: the number of modes
+  bool overdraw = false, reference = true, images = true, library_matrices = false, check = false, quiet = false;
+};
+
+bool parse_mode(const std::string& s, std::vector<Shading>* m) {
+  if (s == "flat") *m = {Shading::kFlat};
+  else if (s == "gouraud") *m = {Shading::kGouraud};
+  else if (s == "phong") *m = {Shading::kPhong};
+  else if (s == "all") *m = {Shading::kFlat, Shading::kGouraud, Shading::kPhong};
+  else return false;
+  return true;
+}
+
+int usage_error(const std::string& msg) {
+  std::fprintf(stderr, "fixshade_sim: %s (see --help)\n", msg.c_str());
+  return kExitUsage;
+}
+
+// Returns -1 when parsing succeeded, else the exit code.
+int parse_args(int argc, char** argv, Args* a) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&](std::string* v) {
+      if (i + 1 >= argc) return false;
+      *v = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (s == "--help" || s == "-h") {
+      std::fputs(kHelp, stdout);
+      return kExitOk;
+    } else if (s == "--out") {
+      if (!value(&a->out)) return usage_error("--out needs a directory");
+    } else if (s == "--shading") {
+      if (!value(&v) || !parse_mode(v, &a->modes)) return usage_error("--shading takes flat, gouraud, phong or all");
+    } else if (s == "--dither") {
+      if (!value(&v) || (v != "on" && v != "off")) return usage_error("--dither takes on or off");
+      a->dither = v == "on" ? 1 : 0;
+    } else if (s == "--report") {
+      if (!value(&a->report)) return usage_error("--report needs a file name");
+    } else if (s == "--html") {
+      if (!value(&a->html)) return usage_error("--html needs a file name");
+    } else if (s == "--contact-sheet") {
+      if (!value(&a->sheet)) return usage_error("--contact-sheet needs a file name");
+    } else if (s == "--sheet-downscale") {
+      if (!value(&v)) return usage_error("--sheet-downscale needs a number");
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 1 || n > 16) return usage_error("--sheet-downscale takes 1..16");
+      a->sheet_downscale = static_cast<int>(n);
+    } else if (s == "--sheet-columns") {
+      if (!value(&v)) return usage_error("--sheet-columns needs a number");
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 1 || n > 64) return usage_error("--sheet-columns takes 1..64");
+      a->sheet_columns = static_cast<int>(n);
+    } else if (s == "--overdraw") {
+      a->overdraw = true;
+    } else if (s == "--no-reference") {
+      a->reference = false;
+    } else if (s == "--no-images") {
+      a->images = false;
+    } else if (s == "--library-matrices") {
+      a->library_matrices = true;
+    } else if (s == "--check") {
+      a->check = true;
+    } else if (s == "--quiet" || s == "-q") {
+      a->quiet = true;
+    } else if (!s.empty() && s[0] == '-') {
+      return usage_error("unknown option " + s);
+    } else {
+      a->scenes.push_back(s);
+    }
+  }
+  if (a->scenes.empty()) return usage_error("no scene file given");
+  if (a->check && !a->reference) return usage_error("--check needs the reference (drop --no-reference)");
+  return -1;
+}
+
+struct RunRecord {
+  std::string label;  // NAME[_MODE]
+  std::string stem;
+  SceneRun run;
+  nlohmann::json report;
+  bool ok = true;
+  std::string why;
+};
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string db(double v) { return std::isfinite(v) ? fmt("%.1f", v) : std::string("inf"); }
+
+void print_header() {
+  std::printf("%-22s %-8s %-9s %-17s %7s %7s %7s %7s %6s %8s %s\n", "scene", "mode", "max rgb", "mean rgb",
+              ">1LSB%", "=1LSB%", "PSNR565", "PSNR8", "cov≠", "overdraw", "check");
+}
+
+void print_row(const RunRecord& r, const Args& a) {
+  const SceneRun& run = r.run;
+  if (!run.has_reference) {
+    std::printf("%-22s %-8s %-9s %-17s %7s %7s %7s %7s %6s %8lld %s\n", r.stem.c_str(), shading_name(run.shading), "-",
+                "-", "-", "-", "-", "-", "-", static_cast<long long>(run.fixed.overdraw_total), "-");
+    return;
+  }
+  const ImageError& e = run.error;
+  const std::string mx = std::to_string(e.channel[0].max_abs) + "/" + std::to_string(e.channel[1].max_abs) + "/" +
+                         std::to_string(e.channel[2].max_abs);
+  const std::string mean = fmt("%.3f", e.channel[0].mean_abs) + "/" + fmt("%.3f", e.channel[1].mean_abs) + "/" +
+                           fmt("%.3f", e.channel[2].mean_abs);
+  std::printf("%-22s %-8s %-9s %-17s %7.3f %7.3f %7s %7s %6lld %8lld %s\n", r.stem.c_str(), shading_name(run.shading),
+              mx.c_str(), mean.c_str(), 100 * e.share_over1, 100 * e.share_eq1, db(e.psnr_native_db).c_str(),
+              db(e.psnr_8bit_db).c_str(), static_cast<long long>(run.coverage_mismatches),
+              static_cast<long long>(run.fixed.overdraw_total),
+              r.ok ? "ok" : (a.check ? ("FAIL: " + r.why).c_str() : ("over: " + r.why).c_str()));
+}
+
+bool write_text(const std::string& path, const std::string& text, std::string* error) {
+  std::ofstream f(path, std::ios::binary);
+  if (f) f << text;
+  if (!f) {
+    *error = path + ": cannot write";
+    return false;
+  }
+  return true;
+}
+
+Image8 downscale(const Image8& src, int n) {
+  if (n <= 1) return src;
+  Image8 d(src.width / n, src.height / n);
+  for (int y = 0; y < d.height; ++y)
+    for (int x = 0; x < d.width; ++x) {
+      int s[3] = {0, 0, 0};
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const Rgb8 c = src.get(x * n + i, y * n + j);
+          s[0] += c.r;
+          s[1] += c.g;
+          s[2] += c.b;
+        }
+      const int nn = n * n;
+      d.set(x, y, {static_cast<uint8_t>((s[0] + nn / 2) / nn), static_cast<uint8_t>((s[1] + nn / 2) / nn),
+                   static_cast<uint8_t>((s[2] + nn / 2) / nn)});
+    }
+  return d;
+}
+
+bool write_contact_sheet(const Args& a, const std::vector<RunRecord>& runs, size_t modes_per_scene,
+                         std::string* error) {
+  if (runs.empty()) return true;
+  const size_t cols = std::max<size_t>(1, modes_per_scene);
+  const size_t rows = (runs.size() + cols - 1) / cols;
+  int cw = 1, ch = 1;
+  std::vector<Image8> cells;
+  for (const RunRecord& r : runs) {
+    cells.push_back(downscale(image_from_rgb565(r.run.fixed.color, r.run.fixed.width, r.run.fixed.height), a.sheet_downscale));
+    cw = std::max(cw, cells.back().width);
+    ch = std::max(ch, cells.back().height);
+  }
+  const int pad = 6, label = 14;
+  const int w = static_cast<int>(cols) * (cw + pad) + pad;
+  const int h = static_cast<int>(rows) * (ch + label + pad) + pad;
+  Image8 sheet(w, h, {24, 24, 28});
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const int x = pad + static_cast<int>(i % cols) * (cw + pad);
+    const int y = pad + static_cast<int>(i / cols) * (ch + label + pad);
+    blit(sheet, cells[i], x, y);
+    draw_text(sheet, x + 2, y + ch + 3, runs[i].stem + "  " + shading_name(runs[i].run.shading), {220, 220, 220});
+  }
+  std::error_code ec;
+  const fs::path parent = fs::path(a.sheet).parent_path();
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  return write_png(a.sheet, sheet, error);
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else o += c;
+  }
+  return o;
+}
+
+bool write_html(const Args& a, const std::vector<RunRecord>& runs, std::string* error) {
+  std::error_code ec;
+  const fs::path page = fs::absolute(a.html, ec);
+  const fs::path outdir = fs::absolute(a.out, ec);
+  fs::path rel = outdir.lexically_relative(page.parent_path());
+  if (rel.empty()) rel = ".";
+  std::string h =
+      "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>fixshade: fixed vs reference</title>\n"
+      "<style>body{font-family:sans-serif;background:#16161a;color:#ddd}td{padding:4px;vertical-align:top}"
+      "img{image-rendering:pixelated}table{border-collapse:collapse}tr{border-bottom:1px solid #333}"
+      ".bad{color:#f66}.ok{color:#6c6}code{color:#aaf}</style></head><body>\n"
+      "<h1>fixshade: fixed-point pipeline vs double reference</h1>\n"
+      "<p>Columns: the library's RGB565 frame | the double reference (same algorithm) | the diff "
+      "(worst channel, native LSBs: reference dimmed = 0, blue 1, cyan 2, green 3, yellow 4&ndash;7, red &ge;8, "
+      "magenta = coverage mismatch). 8-bit images by bit replication.</p>\n<table>\n";
+  for (const RunRecord& r : runs) {
+    const std::string base = (rel / r.label).generic_string();
+    h += "<tr><td><b>" + html_escape(r.stem) + "</b><br>" + shading_name(r.run.shading) +
+         (r.run.dither ? "<br>dither" : "") + "<br><code>" + html_escape(effect_names(r.run.effects)) + "</code>";
+    if (r.run.has_reference) {
+      const ImageError& e = r.run.error;
+      h += "<br>max " + std::to_string(e.channel[0].max_abs) + "/" + std::to_string(e.channel[1].max_abs) + "/" +
+           std::to_string(e.channel[2].max_abs) + " LSB<br>&gt;1 LSB: " + fmt("%.3f", 100 * e.share_over1) +
+           " %<br>=1 LSB: " + fmt("%.3f", 100 * e.share_eq1) + " %<br>PSNR " + db(e.psnr_native_db) + " dB (565), " +
+           db(e.psnr_8bit_db) + " dB (8-bit)<br>coverage mismatches " + std::to_string(r.run.coverage_mismatches) +
+           "<br>overdraw " + std::to_string(r.run.fixed.overdraw_total) + "<br><span class=\"" +
+           (r.ok ? "ok\">within bounds" : "bad\">" + html_escape(r.why)) + "</span>";
+    }
+    h += "</td><td><img src=\"" + base + "_fixed.png\"></td>";
+    if (r.run.has_reference)
+      h += "<td><img src=\"" + base + "_ref.png\"></td><td><img src=\"" + base + "_diff.png\"></td>";
+    h += "</tr>\n";
+  }
+  h += "</table></body></html>\n";
+  return write_text(a.html, h, error);
+}
+
+int run(int argc, char** argv) {
+  Args a;
+  const int pa = parse_args(argc, argv, &a);
+  if (pa >= 0) return pa;
+  std::error_code ec;
+  {  // always: the JSON reports go there too
+    fs::create_directories(a.out, ec);
+    if (ec) {
+      std::fprintf(stderr, "fixshade_sim: %s: cannot create directory: %s\n", a.out.c_str(), ec.message().c_str());
+      return kExitInput;
+    }
+  }
+  std::vector<RunRecord> runs;
+  bool all_ok = true;
+  if (!a.quiet) print_header();
+  for (const std::string& path : a.scenes) {
+    SceneD scene;
+    std::string err;
+    if (!load_scene(path, &scene, &err)) {
+      std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
+      return kExitInput;
+    }
+    const std::string stem = fs::path(path).stem().string();
+    const std::vector<Shading> modes = a.modes.empty() ? std::vector<Shading>{scene.shading} : a.modes;
+    if (a.dither >= 0) scene.dither = a.dither == 1;
+    for (Shading m : modes) {
+      SceneD s = scene;
+      s.shading = m;
+      RunRecord rec;
+      rec.stem = stem;
+      rec.label = a.modes.empty() ? stem : stem + "_" + shading_name(m);
+      RunOptions ro;
+      ro.reference = a.reference;
+      ro.library_matrices = a.library_matrices;
+      if (!run_scene(s, ro, &rec.run, &err)) {
+        std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
+        return kExitInput;
+      }
+      if (a.reference) rec.ok = within_bounds(rec.run, &rec.why);
+      all_ok = all_ok && rec.ok;
+      rec.report = report_json(s, rec.run);
+      const std::string base = (fs::path(a.out) / rec.label).string();
+      const FixedFrame& f = rec.run.fixed;
+      bool ok = write_text(base + ".json", rec.report.dump(2) + "\n", &err);
+      if (ok && a.images) {
+        ok = write_png(base + "_fixed.png", image_from_rgb565(f.color, f.width, f.height), &err);
+        if (ok && rec.run.has_reference) {
+          ok = write_png(base + "_ref.png", image_from_rgb565(rec.run.ref.color, f.width, f.height), &err) &&
+               write_png(base + "_diff.png",
+                         diff_heatmap(f.color.data(), rec.run.ref.color.data(), rec.run.mismatch.data(), f.width, f.height),
+                         &err);
+        }
+        if (ok && a.overdraw) ok = write_png(base + "_overdraw.png", overdraw_image(f.max_coverage.data(), f.width, f.height), &err);
+      }
+      if (!ok) {
+        std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
+        return kExitInput;
+      }
+      if (!a.quiet) print_row(rec, a);
+      std::fflush(stdout);
+      // Keep only what the page and the sheet need.
+      rec.run.ref = ReferenceFrame{};
+      rec.run.fixed.traces.clear();
+      rec.run.fixed.coverage.clear();
+      runs.push_back(std::move(rec));
+    }
+  }
+  std::string err;
+  if (!a.report.empty()) {
+    nlohmann::json all;
+    all["format"] = "fixshade-report-set-1";
+    all["runs"] = nlohmann::json::array();
+    for (const RunRecord& r : runs) all["runs"].push_back(r.report);
+    if (!write_text(a.report, all.dump(2) + "\n", &err)) {
+      std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
+      return kExitInput;
+    }
+  }
+  if (!a.html.empty() && !write_html(a, runs, &err)) {
+    std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
+    return kExitInput;
+  }
+  if (!a.sheet.empty() && !write_contact_sheet(a, runs,
+                                                 a.sheet_columns > 0 ? static_cast<size_t>(a.sheet_columns)
+                                                 : a.modes.empty()   ? 1
+                                                                     : a.modes.size(),
+                                                 &err)) {
+    std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
+    return kExitInput;
+  }
+  if (a.check && !all_ok) {
+    if (!a.quiet) std::fprintf(stderr, "fixshade_sim: error bounds violated (see the table)\n");
+    return kExitBounds;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fixshade_sim: internal error: %s\n", e.what());
+    return kExitInput;
+  }
+}

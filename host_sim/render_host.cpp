@@ -1,0 +1,252 @@
+// host_sim/render_host.cpp — see render_host.hpp.
+#include "render_host.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "metrics.hpp"
+
+namespace fixshade::host {
+
+namespace {
+
+class TraceCollector final : public fixshade::TriangleSink {
+ public:
+  explicit TraceCollector(std::vector<fixshade::TracedTriangle>* out) : out_(out) {}
+  void triangle(const fixshade::TracedTriangle& t) override { out_->push_back(t); }
+
+ private:
+  std::vector<fixshade::TracedTriangle>* out_;
+};
+
+void add_stats(DrawStats& a, const DrawStats& b) {
+  a.triangles_in += b.triangles_in;
+  a.triangles_culled += b.triangles_culled;
+  a.triangles_clipped += b.triangles_clipped;
+  a.triangles_drawn += b.triangles_drawn;
+  a.pixels_covered += b.pixels_covered;
+}
+
+}  // namespace
+
+std::string effect_names(EffectMask m) {
+  static const struct {
+    EffectMask bit;
+    const char* name;
+  } kNames[] = {{effect::kAmbient, "ambient"},       {effect::kDiffuse, "diffuse"},
+                {effect::kSpecular, "specular"},     {effect::kBlinn, "blinn"},
+                {effect::kPositional, "positional"}, {effect::kAttenuation, "attenuation"},
+                {effect::kSpot, "spot"},             {effect::kLocalViewer, "local_viewer"},
+                {effect::kDepthTest, "depth_test"},  {effect::kDither, "dither"},
+                {effect::kVaryingColor, "varying_color"}, {effect::kShadeFlat, "flat"},
+                {effect::kShadeGouraud, "gouraud"},  {effect::kShadePhong, "phong"},
+                {effect::kCullBack, "cull_back"},    {effect::kGeneral, "general"}};
+  std::string s;
+  for (const auto& n : kNames)
+    if (m & n.bit) {
+      if (!s.empty()) s += '+';
+      s += n.name;
+    }
+  return s.empty() ? "none" : s;
+}
+
+bool render_fixed(const std::vector<fixshade::DrawCall>& calls, int width, int height, uint16_t clear_color,
+                  const HostRenderOptions& options, FixedFrame* out, std::string* error) {
+  FixedFrame& f = *out;
+  f = FixedFrame{};
+  f.width = width;
+  f.height = height;
+  const size_t npix = static_cast<size_t>(std::max(width, 0)) * static_cast<size_t>(std::max(height, 0));
+  f.color.assign(npix, clear_color);
+  f.depth.assign(npix, fixshade::kDepthClear);
+  f.max_coverage.assign(npix, 0);
+  const fixshade::Target target{{f.color.data(), width, height, width}, {f.depth.data(), width, height, width},
+                                width, height, 0};
+  if (target.validate() != Status::kOk) {
+    if (error) *error = "bad frame size " + std::to_string(width) + "x" + std::to_string(height);
+    return false;
+  }
+  uint32_t max_vertices = 1;
+  for (const DrawCall& c : calls)
+    if (c.mesh != nullptr) max_vertices = std::max<uint32_t>(max_vertices, c.mesh->vertex_count);
+  std::vector<fixshade::PreparedVertex> scratch(max_vertices);
+  f.traces.resize(calls.size());
+  if (options.coverage) f.coverage.resize(calls.size());
+  f.overdraw_pixels.assign(calls.size(), 0);
+  for (size_t i = 0; i < calls.size(); ++i) {
+    DrawCall call = calls[i];
+    TraceCollector sink(&f.traces[i]);
+    call.options.trace = options.trace ? &sink : nullptr;
+    if (options.coverage) {
+      f.coverage[i].assign(npix, 0);
+      call.options.coverage_counts = f.coverage[i].data();
+    } else {
+      call.options.coverage_counts = nullptr;
+    }
+    fixshade::Prepared prepared;
+    Status s = fixshade::prepare(call, width, height, scratch.data(), static_cast<uint32_t>(scratch.size()), &prepared);
+    DrawStats st{};
+    if (s == Status::kOk) s = fixshade::raster(prepared, target, &st);
+    if (s != Status::kOk) {
+      if (error) *error = "draw call " + std::to_string(i) + ": " + fixshade::to_string(s);
+      return false;
+    }
+    f.stats.push_back(st);
+    add_stats(f.total, st);
+    f.effects.push_back(prepared.mask);
+    f.derived_effects.push_back(prepared.derived_mask);
+    if (options.coverage) {
+      f.overdraw_pixels[i] = count_over_one(f.coverage[i].data(), npix);
+      f.overdraw_total += f.overdraw_pixels[i];
+      for (size_t p = 0; p < npix; ++p) f.max_coverage[p] = std::max(f.max_coverage[p], f.coverage[i][p]);
+    }
+  }
+  return true;
+}
+
+bool render_fixed(const FixedScene& scene, const HostRenderOptions& options, FixedFrame* out, std::string* error) {
+  return render_fixed(scene.draws, scene.width, scene.height, scene.clear_color, options, out, error);
+}
+
+const char* shading_name(Shading s) {
+  switch (s) {
+    case Shading::kFlat: return "flat";
+    case Shading::kGouraud: return "gouraud";
+    case Shading::kPhong: return "phong";
+  }
+  return "?";
+}
+
+int error_bound_lsb(Shading s) { return s == Shading::kPhong ? 2 : 1; }
+
+bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, std::string* error) {
+  SceneRun& r = *out;
+  r = SceneRun{};
+  r.scene_name = scene.name;
+  r.shading = scene.shading;
+  r.dither = scene.dither;
+  FixedScene fs;
+  if (!make_fixed_scene(scene, &fs, error)) return false;
+  HostRenderOptions ho;
+  ho.trace = options.reference;
+  ho.coverage = options.coverage;
+  if (!render_fixed(fs, ho, &r.fixed, error)) {
+    if (error) *error = scene.source_path + ": " + *error;
+    return false;
+  }
+  for (EffectMask m : r.fixed.effects) r.effects |= m;
+  if (!options.reference) return true;
+  ReferenceOptions ro;
+  if (options.library_matrices) {
+    ro.view = &fs.view_d;
+    ro.projection = &fs.projection_d;
+  }
+  if (!render_reference(fs.snapped, r.fixed.traces, &r.ref, error, ro)) return false;
+  r.has_reference = true;
+  const size_t npix = r.fixed.color.size();
+  r.mismatch.assign(npix, 0);
+  r.compared.assign(npix, 0);
+  for (size_t p = 0; p < npix; ++p) {
+    const bool fw = r.fixed.depth[p] != fixshade::kDepthClear;
+    const bool rw = r.ref.written[p] != 0;
+    bool cov_diff = false;
+    if (options.coverage)
+      for (size_t m = 0; m < r.fixed.coverage.size(); ++m) cov_diff = cov_diff || r.fixed.coverage[m][p] != r.ref.coverage[m][p];
+    r.coverage_mismatches += cov_diff ? 1 : 0;
+    r.written_mismatches += fw != rw ? 1 : 0;
+    r.mismatch[p] = (cov_diff || fw != rw) ? 1 : 0;
+    r.compared[p] = (fw || rw) ? 1 : 0;
+  }
+  r.error = compare_rgb565(r.fixed.color.data(), r.ref.color.data(), r.compared.data(), r.fixed.width,
+                           r.fixed.height, r.ref.exact.data());
+  return true;
+}
+
+bool within_bounds(const SceneRun& run, std::string* why) {
+  std::string w;
+  if (!run.has_reference) w = "no reference rendered";
+  else if (run.error.max_abs > error_bound_lsb(run.shading))
+    w = "max error " + std::to_string(run.error.max_abs) + " LSB > " + std::to_string(error_bound_lsb(run.shading));
+  else if (run.coverage_mismatches != 0)
+    w = std::to_string(run.coverage_mismatches) + " coverage mismatches";
+  else if (run.written_mismatches != 0)
+    w = std::to_string(run.written_mismatches) + " pixels written by only one renderer";
+  if (why) *why = w;
+  return w.empty();
+}
+
+namespace {
+
+nlohmann::json num_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json stats_json(const DrawStats& s) {
+  return {{"triangles_in", s.triangles_in},         {"triangles_culled", s.triangles_culled},
+          {"triangles_clipped", s.triangles_clipped}, {"triangles_drawn", s.triangles_drawn},
+          {"pixels_covered", s.pixels_covered}};
+}
+
+}  // namespace
+
+nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
+  using nlohmann::json;
+  json j;
+  j["format"] = "fixshade-report-1";
+  j["scene"] = {{"name", scene.name}, {"file", scene.source_path}};
+  j["size"] = {scene.width, scene.height};
+  j["shading"] = shading_name(run.shading);
+  j["dither"] = run.dither;
+  j["effects"] = {{"mask", run.effects}, {"names", effect_names(run.effects)}};
+  json meshes = json::array();
+  for (size_t i = 0; i < run.fixed.stats.size(); ++i) {
+    json m;
+    m["name"] = i < scene.meshes.size() ? scene.meshes[i].name : std::string();
+    m["effects"] = {{"mask", run.fixed.effects[i]}, {"names", effect_names(run.fixed.effects[i])},
+                    {"derived_mask", run.fixed.derived_effects[i]},
+                    {"derived_names", effect_names(run.fixed.derived_effects[i])}};
+    m["stats"] = stats_json(run.fixed.stats[i]);
+    if (!run.fixed.coverage.empty()) m["overdraw_pixels"] = run.fixed.overdraw_pixels[i];
+    meshes.push_back(m);
+  }
+  j["meshes"] = meshes;
+  j["stats"] = stats_json(run.fixed.total);
+  if (!run.fixed.coverage.empty()) j["overdraw_pixels"] = run.fixed.overdraw_total;
+  if (!run.has_reference) {
+    j["reference"] = nullptr;
+    return j;
+  }
+  const ImageError& e = run.error;
+  json err;
+  err["pixels"] = e.pixels;
+  err["pixels_compared"] = e.pixels_compared;
+  err["max_abs_lsb"] = e.max_abs;
+  err["share_over_1_lsb"] = e.share_over1;
+  err["share_exactly_1_lsb"] = e.share_eq1;
+  err["psnr_native_db"] = num_or_null(e.psnr_native_db);
+  err["psnr_8bit_db"] = num_or_null(e.psnr_8bit_db);
+  err["expansion_8bit"] = "bit replication";
+  static const char* kCh[3] = {"r", "g", "b"};
+  for (size_t c = 0; c < 3; ++c) {
+    const ChannelError& ce = e.channel[c];
+    err["channels"][kCh[c]] = {{"max_abs_lsb", ce.max_abs},
+                               {"mean_abs_lsb", ce.mean_abs},
+                               {"share_over_1_lsb", ce.share_over1},
+                               {"share_exactly_1_lsb", ce.share_eq1},
+                               {"rmse_lsb", ce.rmse},
+                               {"psnr_native_db", num_or_null(ce.psnr_native_db)},
+                               {"psnr_8bit_db", num_or_null(ce.psnr_8bit_db)},
+                               {"max_vs_exact_lsb", ce.max_vs_exact},
+                               {"mean_vs_exact_lsb", ce.mean_vs_exact}};
+  }
+  j["error"] = err;
+  j["coverage"] = {{"mismatched_pixels", run.coverage_mismatches}, {"written_mismatched_pixels", run.written_mismatches}};
+  j["geometry"] = {{"traced_vertices", run.ref.traced_vertices},
+                   {"max_snap_error_subpx", run.ref.max_geometry_error_subpx},
+                   {"mean_snap_error_subpx", run.ref.mean_geometry_error_subpx}};
+  std::string why;
+  const bool ok = within_bounds(run, &why);
+  j["bounds"] = {{"max_abs_lsb_allowed", error_bound_lsb(run.shading)}, {"ok", ok}, {"violation", why}};
+  return j;
+}
+
+}  // namespace fixshade::host

@@ -1,0 +1,95 @@
+// host_sim/render_host.hpp — renders a list of draw calls with the fixed-point library
+// into a full frame on the host, collecting the diagnostics the reference and the report
+// need: the traced triangles, per-mesh coverage counts, draw statistics and the effect set
+// each draw was dispatched to.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "fixed_scene.hpp"
+#include "fixshade/render.hpp"
+#include "metrics.hpp"
+#include "reference.hpp"
+
+namespace fixshade::host {
+
+struct FixedFrame {
+  int width = 0, height = 0;
+  std::vector<uint16_t> color;  // RGB565, row-major, stride = width
+  std::vector<uint16_t> depth;  // cleared to 65535
+  TraceLog traces;              // per draw call, the triangles rasterised
+  std::vector<std::vector<uint8_t>> coverage;  // per draw call: covered-centre counts (before the depth test)
+  std::vector<uint8_t> max_coverage;           // per pixel: the largest count of any one draw
+  std::vector<int64_t> overdraw_pixels;        // per draw call: pixels covered more than once
+  int64_t overdraw_total = 0;                  // sum over draws
+  std::vector<DrawStats> stats;                // per draw call
+  DrawStats total{};                           // summed
+  std::vector<EffectMask> effects;             // per draw call: the effect set dispatched to
+  std::vector<EffectMask> derived_effects;     // per draw call: the minimal effect set
+};
+
+struct HostRenderOptions {
+  bool trace = true;     // collect TracedTriangles (needed by the reference)
+  bool coverage = true;  // collect per-draw coverage counts
+};
+
+// Clears colour to clear_color and depth to 65535, then prepare() + raster() per call in
+// order. Returns false with *error naming the failing call and the library's status.
+bool render_fixed(const std::vector<fixshade::DrawCall>& calls, int width, int height, uint16_t clear_color,
+                  const HostRenderOptions& options, FixedFrame* out, std::string* error);
+
+// The same for a quantised scene: its draws, frame size and clear colour.
+bool render_fixed(const FixedScene& scene, const HostRenderOptions& options, FixedFrame* out, std::string* error);
+
+// "ambient+diffuse+specular+blinn+…+gouraud" for a mask (empty mask: "none").
+std::string effect_names(EffectMask mask);
+
+// --- one scene through both renderers, compared ---
+
+struct RunOptions {
+  bool reference = true;   // also render the double reference and compare
+  bool coverage = true;    // per-draw coverage counts (overdraw, coverage mismatches)
+  // The reference renders FixedScene::snapped (the inputs as quantised for the library)
+  // with its own double matrices; library_matrices uses the library's rounded view and
+  // projection matrices (decoded exactly) instead.
+  bool library_matrices = false;
+};
+
+struct SceneRun {
+  std::string scene_name;
+  Shading shading = Shading::kGouraud;
+  bool dither = false;
+  FixedFrame fixed;
+  bool has_reference = false;
+  ReferenceFrame ref;
+  ImageError error;             // fixed vs reference, both at the scene's dither setting
+  // Pixels where some draw's coverage count differs between the fixed pipeline and the
+  // reference's exact rasteriser (the fill-rule check).
+  int64_t coverage_mismatches = 0;
+  // Pixels written (passed the depth test) by one renderer and not the other.
+  int64_t written_mismatches = 0;
+  std::vector<uint8_t> mismatch;  // per pixel: 1 where coverage or written state differs
+  std::vector<uint8_t> compared;  // per pixel: 1 where either renderer wrote
+  EffectMask effects = 0;         // union over draws of the dispatched effect sets
+};
+
+// Quantises scene, renders it with the library and (options.reference) with the double
+// reference, and compares. False with *error on a scene the library rejects.
+bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, std::string* error);
+
+// The error bound of the shading mode: 1 LSB for flat and Gouraud, 2 for Phong.
+int error_bound_lsb(Shading s);
+// True when run has a reference, max error ≤ error_bound_lsb and no coverage mismatch;
+// otherwise *why says what failed.
+bool within_bounds(const SceneRun& run, std::string* why);
+
+const char* shading_name(Shading s);
+
+// The JSON report of one run (docs/report-format.md).
+nlohmann::json report_json(const SceneD& scene, const SceneRun& run);
+
+}  // namespace fixshade::host
