@@ -21,12 +21,6 @@ set(FIXSHADE_EFFECT_SETS "" CACHE STRING
 if(FIXSHADE_EFFECT_SETS)
   target_compile_definitions(fixshade PRIVATE "FIXSHADE_EFFECT_SETS=${FIXSHADE_EFFECT_SETS}")
 endif()
-# Cortex-M with an FPU: GCC otherwise moves 64-bit integers through VFP d-registers
-# (vldr/vstr/vpush), so integer-only code would need the FPU enabled and make interrupts and
-# RTOS switches stack FPU state. The float-ABI attribute is unchanged: links with hard-float code.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^arm" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(fixshade PRIVATE -mgeneral-regs-only)
-endif()
 
 # Install and export (cmake --install): headers, the archive, and a package config so that
 # find_package(fixshade) gives the imported target fixshade::fixshade. The version file
