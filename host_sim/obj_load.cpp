@@ -265,7 +265,26 @@ V3 rgb(const double c[3]) { return {c[0], c[1], c[2]}; }
 
 }  // namespace
 
+namespace {
+bool load_obj_impl(const std::string& path, std::vector<MeshD>* out, std::string* error);
+}
+
 bool load_obj(const std::string& path, std::vector<MeshD>* out, std::string* error) {
+  bool ok = false;
+  try {
+    ok = load_obj_impl(path, out, error);
+  } catch (const std::exception& e) {
+    *error = path + ": internal error while loading: " + e.what();
+  }
+  if (!ok)
+    for (char& ch : *error)
+      if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
+  return ok;
+}
+
+namespace {
+
+bool load_obj_impl(const std::string& path, std::vector<MeshD>* out, std::string* error) {
   std::string text;
   if (!read_text_file(path, kMaxObjBytes, &text, error)) return false;
   if (!check_obj(path, text, error)) return false;
@@ -352,5 +371,7 @@ bool load_obj(const std::string& path, std::vector<MeshD>* out, std::string* err
   for (MeshD& m : made) out->push_back(std::move(m));
   return true;
 }
+
+}  // namespace
 
 }  // namespace fixshade::host

@@ -1,6 +1,7 @@
 // host_sim/scene_load.cpp — see scene_load.hpp and docs/scene-format.md.
 #include "scene_load.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -580,6 +581,21 @@ bool load_impl(const std::string& text, const std::string& path, SceneD* out, st
     if (cut != std::string::npos) what = what.substr(cut + 2);
     *error = path + ", line " + std::to_string(line) + ": JSON " + what;
     return false;
+  } catch (const json::exception& e) {
+    // Thrown while parsing without a position, e.g. out_of_range.406 "number overflow
+    // parsing '1e999'": find the quoted token in the text for the line.
+    std::string what = e.what();
+    const size_t cut = what.find("] ");
+    if (cut != std::string::npos) what = what.substr(cut + 2);
+    std::string where;
+    const size_t q0 = what.find('\''), q1 = q0 == std::string::npos ? q0 : what.find('\'', q0 + 1);
+    if (q1 != std::string::npos && q1 > q0 + 1) {
+      const size_t at = text.find(what.substr(q0 + 1, q1 - q0 - 1));
+      if (at != std::string::npos)
+        where = ", line " + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    }
+    *error = path + where + ": JSON " + what;
+    return false;
   }
   std::string dup;
   if (!c.lines.build(text, &dup)) {
@@ -662,12 +678,17 @@ uint16_t rgb565_of(double r, double g, double b) {
 }
 
 bool load_scene_text(const std::string& text, const std::string& path, SceneD* out, std::string* error) {
+  bool ok = false;
   try {
-    return load_impl(text, path, out, error);
+    ok = load_impl(text, path, out, error);
   } catch (const std::exception& e) {
     *error = path + ": internal error while loading: " + e.what();
-    return false;
   }
+  // Messages quote input; keep control bytes and broken UTF-8 out of the terminal.
+  if (!ok)
+    for (char& ch : *error)
+      if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
+  return ok;
 }
 
 bool load_scene(const std::string& path, SceneD* out, std::string* error) {

@@ -1,0 +1,328 @@
+// Scene loading: bundled scenes, primitives, OBJ/MTL, transforms and the benchmark scene.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fixed_scene.hpp"
+#include "host_math.hpp"
+#include "obj_load.hpp"
+#include "primitives.hpp"
+#include "scene_load.hpp"
+
+namespace fs = std::filesystem;
+using namespace fixshade::host;
+
+namespace {
+
+const fs::path kScenes = fs::path(__FILE__).parent_path().parent_path() / "scenes";
+
+SceneD load(const std::string& name) {
+  SceneD s;
+  std::string err;
+  const bool ok = load_scene((kScenes / name).string(), &s, &err);
+  INFO(err);
+  REQUIRE(ok);
+  return s;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("fixshade_test_" + name);
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+// Unit normals; every triangle counter-clockwise seen from where its normals point.
+void check_orientation(const MeshD& m) {
+  REQUIRE(m.normals.size() == m.positions.size());
+  for (const V3& n : m.normals) REQUIRE(std::fabs(length(n) - 1) < 1e-12);
+  for (size_t t = 0; t < m.indices.size(); t += 3) {
+    const V3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    const V3 n = m.normals[m.indices[t]] + m.normals[m.indices[t + 1]] + m.normals[m.indices[t + 2]];
+    REQUIRE(dot(cross(b - a, c - a), n) > 0);
+  }
+}
+
+// Closed and consistently wound: every directed edge appears once, and its reverse once.
+void check_closed(const MeshD& m) {
+  std::map<std::pair<uint32_t, uint32_t>, int> e;
+  for (size_t t = 0; t < m.indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k) ++e[{m.indices[t + size_t(k)], m.indices[t + size_t((k + 1) % 3)]}];
+  for (const auto& [edge, n] : e) {
+    REQUIRE(n == 1);
+    REQUIRE(e.count({edge.second, edge.first}) == 1);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("scenes: every bundled scene loads, and together they cover the feature list") {
+  int count = 0;
+  std::set<int> shading, kinds;
+  bool blinn = false, phong = false, local = false, infinite = false, eight = false, estimated = false,
+       with_normals = false, view_light = false, world_light = false, ortho = false;
+  double min_n = 1e9, max_n = -1;
+  for (const auto& e : fs::directory_iterator(kScenes)) {
+    if (e.path().extension() != ".json") continue;
+    CAPTURE(e.path());
+    const SceneD s = load(e.path().filename().string());
+    ++count;
+    CHECK(s.width <= 320);
+    CHECK(s.height <= 240);
+    shading.insert(int(s.shading));
+    (s.blinn ? blinn : phong) = true;
+    (s.local_viewer ? local : infinite) = true;
+    eight = eight || s.lights.size() == 8;
+    ortho = ortho || s.camera.orthographic;
+    for (const LightD& l : s.lights) {
+      kinds.insert(int(l.kind));
+      (l.view_space ? view_light : world_light) = true;
+    }
+    for (const MeshD& m : s.meshes) {
+      (m.normals_estimated ? estimated : with_normals) = true;
+      min_n = std::min(min_n, m.material.shininess);
+      max_n = std::max(max_n, m.material.shininess);
+    }
+  }
+  CHECK(count >= 7);
+  CHECK(shading.size() == 3);
+  CHECK(kinds.size() == 3);
+  CHECK((blinn && phong && local && infinite && eight && estimated && with_normals && view_light && world_light && ortho));
+  CHECK(min_n <= 1);
+  CHECK(max_n >= 1000);
+}
+
+TEST_CASE("primitives: the 32 x 16 sphere has 482 vertices, 960 triangles, unit outward normals") {
+  const MeshD m = make_sphere(1, 32, 16);
+  CHECK(m.positions.size() == 482);
+  CHECK(m.indices.size() == 3 * 960);
+  CHECK(sphere_counts(32, 16).vertices == 482);
+  CHECK(sphere_counts(32, 16).triangles == 960);
+  check_orientation(m);
+  check_closed(m);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    CHECK(std::fabs(length(m.positions[i]) - 1) < 1e-12);
+    CHECK(length(m.normals[i] - m.positions[i]) < 1e-12);
+  }
+  const MeshD r = make_sphere(2.5, 7, 3);
+  CHECK(r.positions.size() == 7 * 2 + 2);
+  check_orientation(r);
+  check_closed(r);
+}
+
+TEST_CASE("primitives: torus, plane and cube have the stated counts and outward unit normals") {
+  const MeshD t = make_torus(1, 0.3, 20, 10);
+  CHECK(t.positions.size() == 200);
+  CHECK(t.indices.size() == 3 * 400);
+  check_orientation(t);
+  check_closed(t);
+  for (size_t i = 0; i < t.positions.size(); ++i) {
+    const V3 p = t.positions[i];
+    const V3 c = normalize(V3{p.x, 0, p.z});  // tube centre direction
+    CHECK(length(p - (c + 0.3 * t.normals[i])) < 1e-12);
+  }
+  const MeshD p = make_plane(4, 3);
+  CHECK(p.positions.size() == 16);
+  CHECK(p.indices.size() == 3 * 18);
+  check_orientation(p);
+  for (const V3& n : p.normals) CHECK(n.y == 1.0);
+  const MeshD c = make_cube(2, 2);
+  CHECK(c.positions.size() == 6 * 9);
+  CHECK(c.indices.size() == 3 * 6 * 8);
+  check_orientation(c);
+  for (size_t i = 0; i < c.positions.size(); ++i) CHECK(dot(c.positions[i], c.normals[i]) == doctest::Approx(1.0));
+}
+
+TEST_CASE("primitives: area-weighted normal estimation matches the sphere's analytic normals") {
+  MeshD m = make_sphere(1, 32, 16);
+  const std::vector<V3> exact = m.normals;
+  estimate_normals_area(&m);
+  CHECK(m.normals_estimated);
+  for (size_t i = 0; i < exact.size(); ++i) CHECK(dot(exact[i], m.normals[i]) > 0.998);
+}
+
+TEST_CASE("benchmark scene: the numbers of issue 2 section 6") {
+  const SceneD s = load("benchmark.json");
+  CHECK(s.width == 320);
+  CHECK(s.height == 240);
+  CHECK(!s.camera.orthographic);
+  CHECK(s.camera.fov_x_deg == 90);
+  CHECK(s.camera.eye.z == 2);
+  CHECK(length(s.camera.target) == 0);
+  CHECK(s.cull_back);
+  CHECK(s.shading == Shading::kGouraud);
+  CHECK(s.blinn);
+  CHECK(!s.local_viewer);
+  REQUIRE(s.lights.size() == 1);
+  const LightD& l = s.lights[0];
+  CHECK(l.kind == LightKind::kDirectional);
+  CHECK(l.view_space);
+  CHECK(length(l.direction - normalize(V3{-1, 1, 1})) < 1e-15);
+  REQUIRE(s.meshes.size() == 1);
+  const MeshD& m = s.meshes[0];
+  CHECK(m.positions.size() == 482);
+  CHECK(m.indices.size() == 3 * 960);
+  CHECK(m.material.shininess == 32);
+  // At every vertex (eye space = world rotated by nothing here: the view is a translation),
+  // the lighting formula gives ambient 0.1·C + Lambert 0.7·C·(n·l) + 0.5·(n·h)^32.
+  const V3 C{0.85, 0.55, 0.25};
+  const V3 h = normalize(l.direction + V3{0, 0, 1});
+  for (const V3& n : m.normals) {
+    const double nl = std::max(0.0, dot(n, l.direction)), nh = std::max(0.0, dot(n, h));
+    const double sp = nl > 0 ? std::pow(nh, m.material.shininess) : 0;
+    const V3 got = mul(m.material.ambient, s.global_ambient) + mul(m.material.ambient, l.ambient) +
+                   nl * mul(m.material.diffuse, l.diffuse) + sp * mul(m.material.specular, l.specular);
+    const V3 want = 0.1 * C + (0.7 * nl) * C + V3{0.5, 0.5, 0.5} * sp;
+    CHECK(length(got - want) < 1e-12);
+  }
+}
+
+TEST_CASE("OBJ: a file without normals gets area-weighted estimated normals pointing outward") {
+  const SceneD s = load("obj_vase.json");
+  REQUIRE(s.meshes.size() == 1);
+  const MeshD& m = s.meshes[0];
+  CHECK(m.normals_estimated);
+  CHECK(m.positions.size() == 24 * 12 + 2);
+  CHECK(m.indices.size() == 3 * (24 + 24 * 11 * 2 + 24));  // quads triangulated
+  check_orientation(m);
+  check_closed(m);
+  CHECK(m.material.shininess == 24);  // the scene's material override
+  for (const V3& p : m.positions)
+    if (p.x != 0 || p.z != 0) CHECK(std::hypot(p.x, p.z) > 0.1);
+}
+
+TEST_CASE("OBJ: a file with normals and an MTL keeps its normals and maps Ka Kd Ks Ke Ns per material") {
+  const SceneD s = load("obj_mushroom.json");
+  REQUIRE(s.meshes.size() == 2);
+  const MeshD& cap = s.meshes[0];
+  const MeshD& stem = s.meshes[1];
+  CHECK(cap.name.find("cap") != std::string::npos);
+  CHECK(stem.name.find("stem") != std::string::npos);
+  CHECK(!cap.normals_estimated);
+  CHECK(!stem.normals_estimated);
+  CHECK(cap.material.ambient.x == doctest::Approx(0.60));
+  CHECK(cap.material.diffuse.y == doctest::Approx(0.12));
+  CHECK(cap.material.specular.z == doctest::Approx(0.60));
+  CHECK(cap.material.shininess == 60);
+  CHECK(stem.material.emission.x == doctest::Approx(0.05));
+  CHECK(stem.material.shininess == 5);
+  check_orientation(cap);
+  check_orientation(stem);
+  CHECK(cap.indices.size() / 3 + stem.indices.size() / 3 == 480);
+}
+
+TEST_CASE("OBJ: quads are split, Ns is rounded, an override replaces only the keys it names") {
+  write_temp("m.mtl", "newmtl a\nKa 0.1 0.2 0.3\nKd 0.4 0.5 0.6\nKs 0.7 0.8 0.9\nNs 96.078431\n");
+  const std::string obj =
+      write_temp("quad.obj", "mtllib fixshade_test_m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl a\nf 1 2 3 4\n");
+  std::vector<MeshD> ms;
+  std::string err;
+  REQUIRE(load_obj(obj, &ms, &err));
+  REQUIRE(ms.size() == 1);
+  CHECK(ms[0].indices.size() == 6);
+  CHECK(ms[0].material.shininess == 96);
+  CHECK(ms[0].material.ambient.z == doctest::Approx(0.3));
+  CHECK(ms[0].normals_estimated);
+  for (const V3& n : ms[0].normals) CHECK(n.z == doctest::Approx(1.0));
+
+  const std::string scene = write_temp(
+      "quad.json", R"({"camera": {"eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 0]},
+        "meshes": [{"obj": "fixshade_test_quad.obj", "material": {"shininess": 7}}]})");
+  SceneD s;
+  INFO(err);
+  REQUIRE(load_scene(scene, &s, &err));
+  REQUIRE(s.meshes.size() == 1);
+  CHECK(s.meshes[0].material.shininess == 7);
+  CHECK(s.meshes[0].material.diffuse.y == doctest::Approx(0.5));  // still the MTL's Kd
+  for (const char* f : {"m.mtl", "quad.obj", "quad.json"}) fs::remove(fs::temp_directory_path() / (std::string("fixshade_test_") + f));
+}
+
+TEST_CASE("scene: transforms apply scale, then rotations in order, then translate") {
+  const std::string scene = write_temp("xf.json", R"({
+    "camera": {"eye": [0, 0, 30]},
+    "meshes": [{"primitive": "plane", "transform": {
+      "scale": [2, 1, 1],
+      "rotate": [{"axis": [0, 0, 1], "deg": 90}, {"axis": [1, 0, 0], "deg": 90}],
+      "translate": [0, 0, 5]}}]})");
+  SceneD s;
+  std::string err;
+  INFO(err);
+  REQUIRE(load_scene(scene, &s, &err));
+  // (1, 0, 0) → scale (2, 0, 0) → about z (0, 2, 0) → about x (0, 0, 2) → translate (0, 0, 7)
+  const V3 p = transform_point(s.meshes[0].model, V3{1, 0, 0});
+  CHECK(length(p - V3{0, 0, 7}) < 1e-12);
+  fs::remove(scene);
+}
+
+TEST_CASE("scene: defaults apply and the background becomes RGB565 with rounding") {
+  const std::string scene = write_temp("defaults.json", R"({"camera": {}, "background": [1, 0.5, 0],
+    "meshes": [{"primitive": "cube"}]})");
+  SceneD s;
+  std::string err;
+  INFO(err);
+  REQUIRE(load_scene(scene, &s, &err));
+  CHECK(s.width == 320);
+  CHECK(s.height == 240);
+  CHECK(s.shading == Shading::kGouraud);
+  CHECK(s.cull_back);
+  CHECK(s.lights.empty());
+  CHECK(s.clear_color == ((31 << 11) | (32 << 5)));  // round(63·0.5) = 32 (31.5 rounds up)
+  CHECK(s.meshes[0].positions.size() == 24);
+  CHECK(rgb565_of(1, 1, 1) == 0xFFFF);
+  fs::remove(scene);
+}
+
+TEST_CASE("fixed scene: the benchmark quantises to one draw with the exact 90 degree angle") {
+  const SceneD s = load("benchmark.json");
+  FixedScene f;
+  std::string err;
+  INFO(err);
+  REQUIRE(make_fixed_scene(s, &f, &err));
+  CHECK(f.fov_x.units == 16384);
+  CHECK(f.snapped.camera.fov_x_deg == 90.0);
+  REQUIRE(f.draws.size() == 1);
+  REQUIRE(f.lights.size() == 1);
+  const fixshade::DrawCall& d = f.draws[0];
+  CHECK(d.mesh == &f.meshes[0].mesh);
+  CHECK(d.camera == &f.camera);
+  CHECK(d.lighting.lights == f.lights.data());
+  CHECK(d.lighting.light_count == 1);
+  CHECK(d.mesh->vertex_count == 482);
+  CHECK(d.mesh->triangle_count == 960);
+  CHECK(d.mesh->material.shininess == 32);
+  CHECK(d.mesh->material.diffuse.r.raw() == std::lround(0.595 * 65536));
+  CHECK(d.options.shading == fixshade::ShadingMode::kGouraud);
+  CHECK(d.options.cull_back);
+  const int16_t c = static_cast<int16_t>(std::lround(16384 / std::sqrt(3.0)));  // 9459
+  CHECK(f.lights[0].direction.x.raw() == -c);
+  CHECK(f.lights[0].direction.y.raw() == c);
+  CHECK(f.lights[0].direction.z.raw() == c);
+  CHECK(f.global_ambient.r.raw() == std::lround(0.1 * 65536));
+  CHECK(f.view_d[2][3] == doctest::Approx(-2.0));
+}
+
+TEST_CASE("fixed scene: every bundled scene quantises, world lights land in eye space") {
+  for (const auto& e : fs::directory_iterator(kScenes)) {
+    if (e.path().extension() != ".json") continue;
+    CAPTURE(e.path());
+    const SceneD s = load(e.path().filename().string());
+    FixedScene f;
+    std::string err;
+    INFO(err);
+    REQUIRE(make_fixed_scene(s, &f, &err));
+    CHECK(f.draws.size() == s.meshes.size());
+    M4 view;
+    REQUIRE(m4_look_at(f.snapped.camera.eye, f.snapped.camera.target, f.snapped.camera.up, &view));
+    for (size_t i = 0; i < s.lights.size(); ++i) {
+      CHECK(f.snapped.lights[i].view_space);
+      if (s.lights[i].kind != LightKind::kDirectional && !s.lights[i].view_space)
+        CHECK(length(f.snapped.lights[i].position - transform_point(view, s.lights[i].position)) < 1e-4);
+    }
+  }
+}
