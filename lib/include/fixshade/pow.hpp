@@ -1,0 +1,157 @@
+// fixshade/pow.hpp — cosⁿ by table lookup for the specular and spot exponents.
+//
+// Input: t = 1 − cos, as an unsigned Q3.29 (t = raw / 2^29, range [0, 8)). Callers compute
+// it as |n − h|²/2 (Blinn), |r − v|²/2 (Phong) or |l + s|²/2 (spot): for Q2.14 unit vectors
+// that is simply the sum of the three squared integer differences, exact in uint32, and it
+// keeps the *relative* error of t small where the highlight is narrow (numerics.md §2).
+// Output: (max(1 − t, 0))ⁿ in Q16.16, 0 .. 65536; exactly 65536 at t = 0; n = 0 gives
+// 65536 for every t (0^0 = 1). Monotonically non-increasing in t for every n.
+//
+// Method, by exponent:
+//   n < 16  square-and-multiply on x = 1 − t rounded to UQ0.16 (≤ 4 squarings, ≤ 3 products,
+//           each rounded half up; monotonic because every step is).
+//   n ≥ 16  xⁿ = 2^(−w), w = n·G(t), G(t) = −log2(1 − t) = t·g(t). g is smooth on [0, ½)
+//           (1/ln2 … 2): 65-entry table, linear interpolation. 2^(−w) = 2^(−⌊w⌋)·2^(−frac):
+//           33-entry table of 2^(−j/32), linear interpolation, then a rounded shift.
+//           Beyond w ≥ 16 (t ≥ 16·ln2/n at the latest) the result is below 2^-16 and 0 is
+//           returned. Because n·t is formed exactly, the error does not grow with n.
+// Error against the exact (1 − t)ⁿ for the exact input t: ≤ 1/512 required for every
+// n in 1..2048; stated bound 4e-4, measured max in tests/test_pow.cpp (see docs/numerics.md).
+// Tables: 65 + 33 uint16 = 196 bytes, generated here by integer constexpr code.
+// Cost (n ≥ 16): two table lerps, three 32-bit multiplies, ~25 x86 instructions.
+#pragma once
+
+#include <cstdint>
+
+namespace fixshade {
+
+namespace pow_detail {
+
+// ln 2 in Q.56 from ln 2 = Σ_{k≥1} 1/(k·2^k); truncation error < 2^-50.
+constexpr int64_t ln2_q56() {
+  int64_t s = 0;
+  for (int k = 1; k < 56; ++k) s += (int64_t{1} << (56 - k)) / k;
+  return s;
+}
+inline constexpr int64_t kLn2Q56 = ln2_q56();
+static_assert(kLn2Q56 > (int64_t{49946518145322873} - 64) && kLn2Q56 < (int64_t{49946518145322873} + 64),
+              "ln2 series");  // round(ln 2 · 2^56) = 49946518145322873
+
+struct GTable {
+  uint16_t g[65];  // g(j/128) = −log2(1 − t)/t in Q2.14, j = 0..64 (t = 0 … ½)
+};
+constexpr GTable make_g_table() {
+  GTable tab{};
+  const int64_t ln2_36 = kLn2Q56 >> 20;
+  tab.g[0] = static_cast<uint16_t>(((int64_t{1} << 51) / ln2_36 + 1) / 2);  // 1/ln 2
+  for (int64_t j = 1; j <= 64; ++j) {
+    // −ln(1 − t) = Σ t^k/k with t = j/128 ≤ ½, in Q.56.
+    int64_t tk = int64_t{1} << 56, s = 0;
+    for (int k = 1; k < 64 && tk != 0; ++k) {
+      tk = (tk * j) >> 7;
+      s += tk / k;
+    }
+    // g = s / (t·ln 2) = s·128 / (j·ln 2), in Q2.14, rounded.
+    const int64_t num = (s >> 20) << 22;  // s in Q.36, ·2^21·2 (rounding below)
+    const int64_t den = j * ln2_36;
+    tab.g[j] = static_cast<uint16_t>((num / den + 1) / 2);
+  }
+  return tab;
+}
+inline constexpr GTable kG = make_g_table();
+
+struct ETable {
+  uint16_t e[33];  // 2^(−j/32) in Q0.16 minus 32768: 0 .. 32768, j = 0..32
+};
+constexpr ETable make_e_table() {
+  ETable tab{};
+  const int64_t ln2_40 = kLn2Q56 >> 16;
+  for (int64_t j = 0; j <= 32; ++j) {
+    const int64_t a = (j * ln2_40) >> 15;  // j·ln2/32 in Q.30, ≤ 0.694
+    int64_t term = int64_t{1} << 30, sum = term;
+    for (int k = 1; k < 30; ++k) {
+      term = -(term * a) / (int64_t{k} << 30);  // (−a)^k / k!, |term·a| < 2^61
+      sum += term;
+    }
+    tab.e[j] = static_cast<uint16_t>(((sum + (1 << 13)) >> 14) - 32768);
+  }
+  return tab;
+}
+inline constexpr ETable kE = make_e_table();
+
+constexpr bool tables_ok() {
+  if (kG.g[0] != 23637 || kG.g[64] != 32768) return false;  // 1/ln2·2^14, and g(½) = 2
+  for (int j = 0; j < 64; ++j)
+    if (kG.g[j + 1] <= kG.g[j]) return false;  // g strictly increasing
+  if (kE.e[0] != 32768 || kE.e[32] != 0) return false;  // 2^0 = 1, 2^-1 = ½ exactly
+  for (int j = 0; j < 32; ++j)
+    if (kE.e[j + 1] >= kE.e[j]) return false;  // strictly decreasing
+  return kE.e[16] == 46341 - 32768;            // round(2^16/√2)
+}
+static_assert(tables_ok(), "pow tables");
+
+// floor(16·ln2·2^28): for n·t above this (t in Q3.29, n·t formed in Q4.28),
+// w = n·G(t) ≥ n·t/ln2 ≥ 16, so the result is below 2^-16 and rounds to 0.
+inline constexpr uint32_t kTLimitNum = static_cast<uint32_t>((kLn2Q56 * 16) >> 28);
+static_assert(kTLimitNum == 2977044471u, "16·ln2·2^28");
+// The square-and-multiply method is used below this exponent.
+inline constexpr uint32_t kMinTableN = 16;
+
+constexpr uint32_t mul_uq16(uint32_t a, uint32_t b) { return (a * b + 0x8000u) >> 16; }  // a, b < 2^16
+
+}  // namespace pow_detail
+
+// A prepared exponent (setup: make_pow uses one 32-bit division).
+struct PowN {
+  uint16_t n = 0;       // exponent, 0 .. 2048
+  uint32_t t_lim = 0;   // n ≥ 16: t > t_lim gives 0
+};
+
+// n above 2048 is clamped to 2048.
+constexpr PowN make_pow(uint32_t n) {
+  PowN p{};
+  p.n = static_cast<uint16_t>(n > 2048 ? 2048 : n);
+  // t ≥ ½ is outside the g table; there w ≥ n ≥ 16 anyway, so the result rounds to 0.
+  // t ≤ 2·⌊K/n⌋ + 1 ⇔ n·⌊t/2⌋ ≤ K (no overflow); above it n·t > 2K, so w ≥ 16.
+  const uint32_t lim = 2 * (pow_detail::kTLimitNum / (p.n == 0 ? 1u : p.n)) + 1;
+  p.t_lim = p.n >= pow_detail::kMinTableN ? (lim < (1u << 28) ? lim : (1u << 28) - 1) : 0;
+  return p;
+}
+
+// (1 − t)ⁿ for t in Q3.29 (see the top of this file), result Q16.16 in [0, 65536].
+constexpr uint32_t pow_t(PowN p, uint32_t t) {
+  using namespace pow_detail;
+  if (p.n == 0) return 65536u;
+  if (t >= (1u << 29)) return 0;  // cos ≤ 0
+  if (p.n < kMinTableN) {
+    const uint32_t tr = (t + (1u << 12)) >> 13;  // t in UQ0.16, ≤ 65536
+    if (tr == 0) return 65536u;
+    uint32_t base = 65536u - tr;                 // x ≤ 65535
+    uint32_t acc = 0;
+    bool have = false;
+    for (uint32_t n = p.n;;) {
+      if (n & 1u) acc = have ? mul_uq16(acc, base) : base, have = true;
+      n >>= 1;
+      if (n == 0) break;
+      base = mul_uq16(base, base);
+    }
+    return acc;
+  }
+  if (t > p.t_lim) return 0;
+  const uint32_t j = t >> 22;                    // g bin, t < 2^28
+  const uint32_t f = (t >> 6) & 0xFFFFu;
+  const uint32_t g0 = kG.g[j];
+  const uint32_t g = g0 + (((kG.g[j + 1] - g0) * f) >> 16);  // Q2.14, ≤ 32768
+  const uint32_t nt = p.n * (t >> 1);                         // n·t in Q4.28, ≤ kTLimitNum
+  const uint32_t w = ((nt + (1u << 14)) >> 15) * g;          // n·G(t) in Q5.27, < 2^31.5
+  const uint32_t wi = w >> 27;
+  if (wi >= 16) return 0;
+  const uint32_t jj = (w >> 22) & 31u;
+  const uint32_t fr = (w >> 6) & 0xFFFFu;
+  const uint32_t e0 = kE.e[jj] + 32768u;
+  const uint32_t de = kE.e[jj] - kE.e[jj + 1];
+  const uint32_t v = e0 - ((de * fr + 0x8000u) >> 16);       // 2^(−frac) in Q0.16
+  return (v + ((1u << wi) >> 1)) >> wi;
+}
+
+}  // namespace fixshade

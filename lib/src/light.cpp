@@ -1,0 +1,78 @@
+// Lights: validation and the move to eye space.
+#include "fixshade/light.hpp"
+
+#include "fixshade/math.hpp"
+
+namespace fixshade {
+
+namespace {
+
+bool non_negative(Rgb c) { return c.r.raw() >= 0 && c.g.raw() >= 0 && c.b.raw() >= 0; }
+
+// |v| within 2^-12 (4 LSB of Q2.14) of 1: |v|_raw in [16380, 16388], compared squared.
+bool unit(Vec3u v) {
+  const int64_t s = int64_t{v.x.raw()} * v.x.raw() + int64_t{v.y.raw()} * v.y.raw() + int64_t{v.z.raw()} * v.z.raw();
+  return s >= int64_t{16380} * 16380 && s <= int64_t{16388} * 16388;
+}
+
+Status validate_light(const Light& l) {
+  if (l.type != LightType::kDirectional && l.type != LightType::kPoint && l.type != LightType::kSpot)
+    return Status::kBadLight;
+  if (!non_negative(l.ambient) || !non_negative(l.diffuse) || !non_negative(l.specular)) return Status::kBadLight;
+  if (l.type == LightType::kDirectional) return unit(l.direction) ? Status::kOk : Status::kBadLight;
+  if (l.kc.raw() < 0 || l.kl.raw() < 0 || l.kq.raw() < 0) return Status::kBadLight;
+  if (l.kc.raw() == 0 && l.kl.raw() == 0 && l.kq.raw() == 0) return Status::kBadLight;
+  if (l.type == LightType::kSpot) {
+    if (!unit(l.spot_direction)) return Status::kBadLight;
+    if (l.cos_cutoff.raw() < 0 || l.cos_cutoff.raw() > 16384) return Status::kBadLight;
+    if (l.spot_exponent > kMaxSpotExponent) return Status::kBadLight;
+  }
+  return Status::kOk;
+}
+
+// A Q2.14 direction through the upper 3×3 of view (in Q16.16), renormalised.
+bool move_direction(const Mat4& view, Vec3u d, Vec3u* out) {
+  const Vec3q v{Q16_16::from_raw(d.x.raw() * 4), Q16_16::from_raw(d.y.raw() * 4), Q16_16::from_raw(d.z.raw() * 4)};
+  return normalize(transform_dir(view, v), out);
+}
+
+bool saturated(Q16_16 v) { return v == Q16_16::max() || v == Q16_16::min(); }
+
+}  // namespace
+
+Status validate(const LightingParams& params) {
+  if (params.light_count > kMaxLights) return Status::kTooManyLights;
+  if (params.light_count > 0 && params.lights == nullptr) return Status::kBadLight;
+  if (!non_negative(params.global_ambient)) return Status::kBadLight;
+  if (params.specular != SpecularModel::kPhong && params.specular != SpecularModel::kBlinnPhong)
+    return Status::kBadLight;
+  if (params.viewer != Viewer::kInfinite && params.viewer != Viewer::kLocal) return Status::kBadLight;
+  for (int i = 0; i < params.light_count; ++i)
+    if (const Status s = validate_light(params.lights[i]); s != Status::kOk) return s;
+  return Status::kOk;
+}
+
+Status validate(const Material& m) {
+  if (!non_negative(m.emission) || !non_negative(m.ambient) || !non_negative(m.diffuse) || !non_negative(m.specular))
+    return Status::kBadMaterial;
+  if (m.shininess > kMaxShininess) return Status::kBadMaterial;
+  return Status::kOk;
+}
+
+Status to_eye_space(const Light& world, const Mat4& view, Light* eye) {
+  if (const Status s = validate_light(world); s != Status::kOk) return s;
+  Light e = world;
+  if (world.type == LightType::kDirectional) {
+    if (!move_direction(view, world.direction, &e.direction)) return Status::kBadLight;
+  } else {
+    const Vec4q q = transform_point(view, world.position);
+    if (saturated(q.x) || saturated(q.y) || saturated(q.z)) return Status::kOutOfRange;
+    e.position = {q.x, q.y, q.z};
+    if (world.type == LightType::kSpot && !move_direction(view, world.spot_direction, &e.spot_direction))
+      return Status::kBadLight;
+  }
+  *eye = e;
+  return Status::kOk;
+}
+
+}  // namespace fixshade
