@@ -57,11 +57,15 @@ set(fw_run_script ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_qemu.cmake)
 set(fw_check_script ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_binary.cmake)
 
 # fw_program(NAME SOURCES src... [OUTPUTS file...] [RAM_SIZE bytes] [STACK_SIZE bytes]
-#            [EXPECT_EXIT code] [FIRMWARE_ONLY])
+#            [EXPECT_EXIT code] [REFERENCE host_program] [FIRMWARE_ONLY])
 # Builds NAME.elf and adds the test <target>.NAME: run under QEMU, pass when the exit code is
-# EXPECT_EXIT (default 0) and every OUTPUTS file equals the host build's file of the same name.
+# EXPECT_EXIT (default 0) and every OUTPUTS file equals the file of the same name written by
+# the host build of REFERENCE (default: NAME itself). FIRMWARE_ONLY: no host build of NAME.
 function(fw_program name)
-  cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT" "SOURCES;OUTPUTS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT;REFERENCE" "SOURCES;OUTPUTS;DEFINITIONS" ${ARGN})
+  if(NOT P_REFERENCE)
+    set(P_REFERENCE ${name})
+  endif()
   if(NOT P_EXPECT_EXIT)
     set(P_EXPECT_EXIT 0)
   endif()
@@ -91,7 +95,7 @@ function(fw_program name)
       message(FATAL_ERROR "fw_program(${name}) compares with the host build: set -DFIXSHADE_FW_HOST_DIR "
                           "to a build of firmware/host (tools/firmware-test does)")
     endif()
-    set(expected ${FIXSHADE_FW_HOST_DIR}/out/${name})
+    set(expected ${FIXSHADE_FW_HOST_DIR}/out/${P_REFERENCE})
   endif()
   add_test(NAME ${FIXSHADE_FW_TARGET}.${name}
            COMMAND ${CMAKE_COMMAND} -DQEMU=${FIXSHADE_QEMU} -DMACHINE=${FIXSHADE_FW_MACHINE}

@@ -1,7 +1,8 @@
 # The Arduino layout compiles as the Arduino IDE would build it: cmake -DSOURCE_DIR=<fixshade>
 #   -DWORK=<dir> -DCXX=<arm-none-eabi-g++> "-DFLAGS=<cpu flags>" -P arduino_layout_test.cmake
 # Runs firmware/tools/arduino-layout, then compiles every src/*.cpp and a sketch that includes
-# <fixshade.h> with only src/ on the include path (warnings as errors).
+# <fixshade.h> with only src/ on the include path (warnings as errors; -O0: the layout is what
+# is tested, the optimised build is the other tests' job).
 cmake_minimum_required(VERSION 3.20)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -15,7 +16,7 @@ file(GLOB sources ${lib}/src/*.cpp)
 separate_arguments(flags UNIX_COMMAND "${FLAGS}")
 foreach(src ${sources} ${WORK}/sketch.cpp)
   get_filename_component(name ${src} NAME_WE)
-  execute_process(COMMAND ${CXX} ${flags} -std=gnu++17 -O2 -fno-exceptions -fno-rtti -Wall -Wextra -Werror
+  execute_process(COMMAND ${CXX} ${flags} -std=gnu++17 -O0 -fno-exceptions -fno-rtti -Wall -Wextra -Werror
                           -I${lib}/src -c ${src} -o ${WORK}/${name}.o
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
   if(NOT rc STREQUAL "0")

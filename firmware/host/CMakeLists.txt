@@ -15,7 +15,7 @@ set(fw_dir ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_subdirectory(${fw_dir}/.. fixshade)
 
 function(fw_program name)
-  cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT" "SOURCES;OUTPUTS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT;REFERENCE" "SOURCES;OUTPUTS;DEFINITIONS" ${ARGN})
   if(P_FIRMWARE_ONLY)
     return()
   endif()

@@ -6,3 +6,8 @@ fw_program(smoke SOURCES smoke.cpp OUTPUTS smoke.bin)
 # unaligned load must end the program with the fault exit code 3, not hang or pass.
 fw_program(fault_trap SOURCES fault.cpp EXPECT_EXIT 3 FIRMWARE_ONLY DEFINITIONS FAULT_KIND=1)
 fw_program(fault_unaligned SOURCES fault.cpp EXPECT_EXIT 3 FIRMWARE_ONLY DEFINITIONS FAULT_KIND=2)
+# The benchmark frame, full frame (4 MiB RAM board) and in 320×16 bands inside 64 KiB of RAM
+# (8 KiB stack); the banded frame must equal the host's full frame.
+fw_program(frame SOURCES frame.cpp OUTPUTS frame.rgb565)
+fw_program(band SOURCES band.cpp OUTPUTS frame.rgb565 REFERENCE frame RAM_SIZE 0x10000 STACK_SIZE 8192
+           FIRMWARE_ONLY)
