@@ -11,3 +11,5 @@ fw_program(fault_unaligned SOURCES fault.cpp EXPECT_EXIT 3 FIRMWARE_ONLY DEFINIT
 fw_program(frame SOURCES frame.cpp OUTPUTS frame.rgb565)
 fw_program(band SOURCES band.cpp OUTPUTS frame.rgb565 REFERENCE frame RAM_SIZE 0x10000 STACK_SIZE 8192
            FIRMWARE_ONLY)
+# Marginal instructions per pixel of the Gouraud + depth span loop (two quads, same rows).
+fw_program(span SOURCES span.cpp OUTPUTS span.rgb565)
