@@ -153,9 +153,11 @@ constexpr Mant rsqrt16(uint16_t x) { return rsqrt(x); }
 
 // 1/x for x ≥ 1: 1/x ≈ mant·2^-shift, mant in (2^30, 2^31], shift = 62 − clz(x).
 // Relative error ≤ 1.5e-6. x = 0 saturates: {UINT32_MAX, 0}. Four 32-bit multiplies.
+// Powers of two are exact (so 1/kc for kc = 2^k gives the exact attenuation).
 constexpr Mant recip(uint32_t x) {
   if (x == 0) return {UINT32_MAX, 0};
   const int z = math_detail::clz32(x);
+  if ((x & (x - 1)) == 0) return {1u << 30, 61 - z};  // 2^-(31−z)
   return {math_detail::recip_core(x << z), 62 - z};
 }
 constexpr Mant recip16(uint16_t x) { return recip(x); }
