@@ -12,6 +12,21 @@
 
 namespace fixshade {
 
+namespace detail {
+// Exact Σ of int32×int32 products (each |p| ≤ 2^62), rounded half up by 2^16. Up to four
+// products can reach 2^64, past int64, so each is split at bit 16 and the parts summed
+// separately: Σp = hi·2^16 + lo with |hi| < 2^49, 0 ≤ lo < 2^18 — no overflow, same result.
+struct SumQ16 {
+  int64_t hi = 0;
+  int64_t lo = 0;
+  constexpr void add(int64_t p) {
+    hi += p >> 16;  // arithmetic shift (floor), as shift_round assumes
+    lo += p & 0xFFFF;
+  }
+  constexpr int64_t rounded() const { return hi + ((lo + 0x8000) >> 16); }
+};
+}  // namespace detail
+
 // A binary angle: 65536 units per turn (so 16384 = 90°). Wraps naturally.
 struct Angle {
   uint16_t units;
@@ -36,9 +51,9 @@ struct Mat4 {
     Mat4 r{};
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
-        int64_t s = 0;
-        for (int k = 0; k < 4; ++k) s += int64_t{a.m[i][k].raw()} * b.m[k][j].raw();
-        r.m[i][j] = Q16_16::from_raw(Q16_16::clamp_rep(detail::shift_round(s, 16)));
+        detail::SumQ16 s;
+        for (int k = 0; k < 4; ++k) s.add(int64_t{a.m[i][k].raw()} * b.m[k][j].raw());
+        r.m[i][j] = Q16_16::from_raw(Q16_16::clamp_rep(s.rounded()));
       }
     return r;
   }
@@ -48,9 +63,12 @@ struct Mat4 {
 constexpr Vec4q transform_point(const Mat4& a, Vec3q p) {
   Q16_16 out[4];
   for (int i = 0; i < 4; ++i) {
-    const int64_t s = int64_t{a.m[i][0].raw()} * p.x.raw() + int64_t{a.m[i][1].raw()} * p.y.raw() +
-                      int64_t{a.m[i][2].raw()} * p.z.raw() + (int64_t{a.m[i][3].raw()} << 16);
-    out[i] = Q16_16::from_raw(Q16_16::clamp_rep(detail::shift_round(s, 16)));
+    detail::SumQ16 s;
+    s.add(int64_t{a.m[i][0].raw()} * p.x.raw());
+    s.add(int64_t{a.m[i][1].raw()} * p.y.raw());
+    s.add(int64_t{a.m[i][2].raw()} * p.z.raw());
+    s.hi += a.m[i][3].raw();  // the translation, exactly ·2^16
+    out[i] = Q16_16::from_raw(Q16_16::clamp_rep(s.rounded()));
   }
   return {out[0], out[1], out[2], out[3]};
 }
@@ -59,9 +77,11 @@ constexpr Vec4q transform_point(const Mat4& a, Vec3q p) {
 constexpr Vec3q transform_dir(const Mat4& a, Vec3q v) {
   Q16_16 out[3];
   for (int i = 0; i < 3; ++i) {
-    const int64_t s = int64_t{a.m[i][0].raw()} * v.x.raw() + int64_t{a.m[i][1].raw()} * v.y.raw() +
-                      int64_t{a.m[i][2].raw()} * v.z.raw();
-    out[i] = Q16_16::from_raw(Q16_16::clamp_rep(detail::shift_round(s, 16)));
+    detail::SumQ16 s;
+    s.add(int64_t{a.m[i][0].raw()} * v.x.raw());
+    s.add(int64_t{a.m[i][1].raw()} * v.y.raw());
+    s.add(int64_t{a.m[i][2].raw()} * v.z.raw());
+    out[i] = Q16_16::from_raw(Q16_16::clamp_rep(s.rounded()));
   }
   return {out[0], out[1], out[2]};
 }
