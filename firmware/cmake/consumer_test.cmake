@@ -8,7 +8,10 @@
 cmake_minimum_required(VERSION 3.20)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-set(common -G Ninja -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN} -DFIXSHADE_FW_CPU=${CPU} -DCMAKE_BUILD_TYPE=Release)
+# One effect set only (the benchmark's), as a product limiting its build would; it also keeps
+# the three library builds of this test short.
+set(common -G Ninja -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN} -DFIXSHADE_FW_CPU=${CPU} -DCMAKE_BUILD_TYPE=Release
+    "-DFIXSHADE_EFFECT_SETS=kShadeGouraud|kDepthTest|kCullBack|kAmbient|kDiffuse|kSpecular|kBlinn|kVaryingColor")
 
 function(step what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
