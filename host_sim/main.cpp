@@ -30,7 +30,11 @@ const char* kHelp = R"(usage: fixshade_sim [options] SCENE.json [SCENE.json ...]
 
 Renders each scene with the fixed-point library and with the double-precision reference
 of the same algorithm, writes the images and a JSON report per run, and prints one table
-row per run (scene x shading mode).
+row per run (scene x shading mode): per channel the max and mean absolute error in native
+RGB565 LSBs, the share of pixels more than / exactly 1 LSB off, PSNR (565 and 8-bit),
+coverage mismatches, overdraw pixels, and the ill-conditioned pixels (depth ties and
+lighting discontinuities, left out of the bounds; "max ill" is the max error over all
+pixels including them). docs/report-format.md defines every figure.
 
 Files written to DIR (per run; NAME = the scene file's stem, plus _MODE when --shading is
 given):
@@ -174,27 +178,30 @@ std::string fmt(const char* f, double v) {
 std::string db(double v) { return std::isfinite(v) ? fmt("%.1f", v) : std::string("inf"); }
 
 void print_header() {
-  std::printf("%-22s %-8s %-9s %-17s %7s %7s %7s %7s %6s %8s %s\n", "scene", "mode", "max rgb", "mean rgb",
-              ">1LSB%", "=1LSB%", "PSNR565", "PSNR8", "cov≠", "overdraw", "check");
+  std::printf("%-18s %-7s %-8s %-17s %7s %7s %7s %6s %5s %8s %6s %-7s %s\n", "scene", "mode", "max rgb", "mean rgb",
+              ">1LSB%", "=1LSB%", "PSNR565", "PSNR8", "cov≠", "overdraw", "ill", "max ill", "check");
 }
 
 void print_row(const RunRecord& r, const Args& a) {
   const SceneRun& run = r.run;
   if (!run.has_reference) {
-    std::printf("%-22s %-8s %-9s %-17s %7s %7s %7s %7s %6s %8lld %s\n", r.stem.c_str(), shading_name(run.shading), "-",
-                "-", "-", "-", "-", "-", "-", static_cast<long long>(run.fixed.overdraw_total), "-");
+    std::printf("%-18s %-7s %-8s %-17s %7s %7s %7s %6s %5s %8lld %6s %-7s %s\n", r.stem.c_str(), shading_name(run.shading),
+                "-", "-", "-", "-", "-", "-", "-", static_cast<long long>(run.fixed.overdraw_total), "-", "-", "-");
     return;
   }
   const ImageError& e = run.error;
-  const std::string mx = std::to_string(e.channel[0].max_abs) + "/" + std::to_string(e.channel[1].max_abs) + "/" +
-                         std::to_string(e.channel[2].max_abs);
+  auto max3 = [](const ImageError& x) {
+    return std::to_string(x.channel[0].max_abs) + "/" + std::to_string(x.channel[1].max_abs) + "/" +
+           std::to_string(x.channel[2].max_abs);
+  };
   const std::string mean = fmt("%.3f", e.channel[0].mean_abs) + "/" + fmt("%.3f", e.channel[1].mean_abs) + "/" +
                            fmt("%.3f", e.channel[2].mean_abs);
-  std::printf("%-22s %-8s %-9s %-17s %7.3f %7.3f %7s %7s %6lld %8lld %s\n", r.stem.c_str(), shading_name(run.shading),
-              mx.c_str(), mean.c_str(), 100 * e.share_over1, 100 * e.share_eq1, db(e.psnr_native_db).c_str(),
-              db(e.psnr_8bit_db).c_str(), static_cast<long long>(run.coverage_mismatches),
-              static_cast<long long>(run.fixed.overdraw_total),
-              r.ok ? "ok" : (a.check ? ("FAIL: " + r.why).c_str() : ("over: " + r.why).c_str()));
+  const std::string verdict = r.ok ? std::string("ok") : (a.check ? "FAIL: " : "over: ") + r.why;
+  std::printf("%-18s %-7s %-8s %-17s %7.3f %7.3f %7s %6s %5lld %8lld %6lld %-7s %s\n", r.stem.c_str(),
+              shading_name(run.shading), max3(e).c_str(), mean.c_str(), 100 * e.share_over1, 100 * e.share_eq1,
+              db(e.psnr_native_db).c_str(), db(e.psnr_8bit_db).c_str(), static_cast<long long>(run.coverage_mismatches),
+              static_cast<long long>(run.fixed.overdraw_total), static_cast<long long>(run.ill_conditioned_pixels),
+              run.ill_conditioned_pixels ? max3(run.error_all).c_str() : "-", verdict.c_str());
 }
 
 bool write_text(const std::string& path, const std::string& text, std::string* error) {

@@ -6,12 +6,7 @@
 
 #include "host_math.hpp"
 
-#if __has_include("ref_lighting.hpp")
 #include "ref_lighting.hpp"
-#define FIXSHADE_HAVE_REF_LIGHTING 1
-#else
-#define FIXSHADE_HAVE_REF_LIGHTING 0
-#endif
 
 namespace fixshade::host {
 
@@ -74,49 +69,53 @@ LightD light_to_eye(const LightD& l, const M4& view) {
   return e;
 }
 
-#if FIXSHADE_HAVE_REF_LIGHTING
 Rgbd shade(const SceneD& scene, const std::vector<LightD>& eye_lights, const MaterialD& m, V3 p, V3 n) {
   const V3 c = ref_shade(scene, eye_lights, m, p, n);
   return {c.x, c.y, c.z};
 }
-#else
-// Until ref_lighting.hpp lands: the GL 1.x equation of light.hpp in double, exact pow.
-double pow0(double x, double s) { return s == 0 ? 1.0 : std::pow(std::max(x, 0.0), s); }
-Rgbd shade(const SceneD& scene, const std::vector<LightD>& eye_lights, const MaterialD& m, V3 p, V3 n) {
-  V3 c = m.emission + mul(m.ambient, scene.global_ambient);
+
+// True when (p, n) lies within tol of a discontinuity of the lighting model, for some light,
+// whose jump there exceeds ½ LSB of the 6-bit channel: n·l = 0 (the specular switch f_i),
+// or −l·s = cos(cutoff) at a spot cone's edge.
+double pow_gl(double x, double e) { return e == 0 ? 1.0 : std::pow(std::max(x, 0.0), e); }
+double max3(V3 a) { return std::max({a.x, a.y, a.z}); }
+
+bool near_lighting_edge(const SceneD& scene, const std::vector<LightD>& eye_lights, const MaterialD& m, V3 p, V3 n,
+                        double tol) {
+  const double kHalfLsb = 0.5 / 63;
   const V3 v = scene.local_viewer ? normalize(-p) : V3{0, 0, 1};
   for (const LightD& li : eye_lights) {
     V3 l;
     double att = 1, spot = 1;
+    bool spot_edge = false;
     if (li.kind == LightKind::kDirectional) {
       l = normalize(li.direction);
     } else {
       const V3 d = li.position - p;
       const double dist = length(d);
       l = normalize(d);
-      att = 1.0 / (li.kc + li.kl * dist + li.kq * dist * dist);
+      const double den = li.kc + li.kl * dist + li.kq * dist * dist;
+      att = den > 0 ? 1.0 / den : 1e30;
       if (li.kind == LightKind::kSpot && li.spot_cutoff_deg < 180) {
-        const double ca = dot(-l, li.spot_direction);
-        spot = ca >= std::cos(li.spot_cutoff_deg * kPi / 180.0) ? pow0(ca, li.spot_exponent) : 0.0;
+        const double ca = dot(-l, li.spot_direction), cc = std::cos(li.spot_cutoff_deg * kPi / 180.0);
+        spot_edge = std::fabs(ca - cc) < tol;
+        spot = pow_gl(ca, li.spot_exponent);
+        if (!spot_edge && ca < cc) continue;  // well outside the cone: contributes nothing
       }
     }
     const double nl = dot(n, l);
-    V3 term = mul(m.ambient, li.ambient) + std::max(nl, 0.0) * mul(m.diffuse, li.diffuse);
-    if (nl > 0) {
-      double sp;
-      if (scene.blinn) {
-        sp = pow0(dot(n, normalize(l + v)), m.shininess);
-      } else {
-        const V3 r = (2 * nl) * n - l;
-        sp = pow0(dot(r, v), m.shininess);
-      }
-      term = term + sp * mul(m.specular, li.specular);
+    const double sp = scene.blinn ? pow_gl(dot(n, normalize(l + v)), m.shininess)
+                                  : pow_gl(dot((2 * nl) * n - l, v), m.shininess);
+    const double spec = sp * max3(mul(m.specular, li.specular));
+    if (std::fabs(nl) < tol && att * spot * spec > kHalfLsb) return true;
+    if (spot_edge) {
+      const double term = max3(mul(m.ambient, li.ambient) + std::max(nl, 0.0) * mul(m.diffuse, li.diffuse)) +
+                          (nl > 0 ? spec : 0.0);
+      if (att * spot * term > kHalfLsb) return true;
     }
-    c = c + (att * spot) * term;
   }
-  return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)};
+  return false;
 }
-#endif
 
 }  // namespace
 
@@ -151,6 +150,9 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
   f.color_undithered.assign(npix, scene.clear_color);
   f.depth.assign(npix, 0xFFFF);
   f.written.assign(npix, 0);
+  f.depth_exact.assign(npix, 65535.0);
+  f.ill_conditioned.assign(npix, 0);
+  const double tie_tol = options.depth_tie_tolerance, edge_tol = options.discontinuity_tolerance;
   f.exact.resize(npix * 3);
   for (size_t i = 0; i < npix; ++i) {
     f.exact[3 * i] = (scene.clear_color >> 11 & 31) / 31.0;
@@ -195,10 +197,16 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
       V3 nsrc[3];
       for (int j = 0; j < 3; ++j) nsrc[j] = has_normals ? ne[s[j]] : fn;
       Rgbd flat{}, col_src[3]{};
+      bool tri_edge = false;  // a per-face or per-vertex evaluation near a lighting discontinuity
       if (scene.shading == Shading::kFlat) {
-        flat = shade(scene, eye_lights, mesh.material, (1.0 / 3.0) * (pe[s[0]] + pe[s[1]] + pe[s[2]]), fn);
+        const V3 centre = (1.0 / 3.0) * (pe[s[0]] + pe[s[1]] + pe[s[2]]);
+        flat = shade(scene, eye_lights, mesh.material, centre, fn);
+        tri_edge = near_lighting_edge(scene, eye_lights, mesh.material, centre, fn, edge_tol);
       } else if (scene.shading == Shading::kGouraud) {
-        for (int j = 0; j < 3; ++j) col_src[j] = shade(scene, eye_lights, mesh.material, pe[s[j]], nsrc[j]);
+        for (int j = 0; j < 3; ++j) {
+          col_src[j] = shade(scene, eye_lights, mesh.material, pe[s[j]], nsrc[j]);
+          tri_edge = tri_edge || near_lighting_edge(scene, eye_lights, mesh.material, pe[s[j]], nsrc[j], edge_tol);
+        }
       }
       // The traced vertices, rebuilt in double from the source vertices and the Q2.30 weights.
       double depth_k[3], inv_w[3];
@@ -235,9 +243,15 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         if (cov[i] < 255) ++cov[i];
         const double d = ls[0] * depth_k[0] + ls[1] * depth_k[1] + ls[2] * depth_k[2];
         const uint16_t dz = static_cast<uint16_t>(std::clamp(std::floor(d + 0.5), 0.0, 65535.0));
-        if (!(dz < f.depth[i])) return;
+        const bool tie = std::fabs(d - f.depth_exact[i]) <= tie_tol;
+        if (!(dz < f.depth[i])) {
+          if (tie) f.ill_conditioned[i] |= kDepthTie;
+          return;
+        }
         f.depth[i] = dz;
+        f.depth_exact[i] = d;
         f.written[i] = 1;
+        f.ill_conditioned[i] = static_cast<uint8_t>((tie ? kDepthTie : 0) | (tri_edge ? kLightingEdge : 0));
         double l[3] = {ls[0], ls[1], ls[2]};
         if (options.perspective_correct) {
           const double q = ls[0] * inv_w[0] + ls[1] * inv_w[1] + ls[2] * inv_w[2];
@@ -253,6 +267,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
           const V3 p = l[0] * pos_k[0] + l[1] * pos_k[1] + l[2] * pos_k[2];
           const V3 nn = dot(n, n) < 1e-4 ? fn : normalize(n);
           c = shade(scene, eye_lights, mesh.material, p, nn);
+          if (near_lighting_edge(scene, eye_lights, mesh.material, p, nn, edge_tol)) f.ill_conditioned[i] |= kLightingEdge;
         }
         f.exact[3 * i] = c.r;
         f.exact[3 * i + 1] = c.g;
@@ -269,6 +284,10 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         }
       });
     }
+  }
+  for (size_t i = 0; i < npix; ++i) {
+    if (f.ill_conditioned[i] & kDepthTie) ++f.depth_tie_pixels;
+    else if (f.ill_conditioned[i] & kLightingEdge) ++f.lighting_edge_pixels;
   }
   if (f.traced_vertices > 0) f.mean_geometry_error_subpx = geom_sum / static_cast<double>(f.traced_vertices);
   return true;

@@ -53,6 +53,18 @@ struct ReferenceFrame {
   std::vector<uint16_t> depth;             // cleared to 65535
   std::vector<uint8_t> written;            // 1 where some triangle passed the depth test
   std::vector<std::vector<uint8_t>> coverage;  // per mesh: covered-centre counts (≤ 255)
+  std::vector<double> depth_exact;         // the unrounded depth of the visible surface (65535 clear)
+  // Per pixel, why its final colour is ill-conditioned (0: well-conditioned), bits:
+  //   kDepthTie: some depth test at this pixel compared values within depth_tie_tolerance
+  //     of each other, so a depth error that small could pick the other surface;
+  //   kLightingEdge: the visible surface's lighting was evaluated (at this pixel for Phong,
+  //     at a vertex or centroid of its triangle for Gouraud/flat) within
+  //     discontinuity_tolerance of a discontinuity of the lighting model: n·l = 0 for a
+  //     light with specular (the f_i switch), or −l·s = cos(cutoff) at a spot's cone edge.
+  //   There the exact result jumps, and any arithmetic error may land on the other side.
+  std::vector<uint8_t> ill_conditioned;
+  int64_t depth_tie_pixels = 0;            // final pixels with kDepthTie
+  int64_t lighting_edge_pixels = 0;        // final pixels with kLightingEdge (and not kDepthTie)
   double max_geometry_error_subpx = 0;     // max |traced − double-projected| over vertices
   double mean_geometry_error_subpx = 0;
   int64_t traced_vertices = 0;
@@ -69,7 +81,13 @@ struct ReferenceOptions {
   // renormalised) instead of screen-linearly; depth stays screen-linear. For the
   // accuracy sweep's perspective-correct builds; the default pipeline is affine.
   bool perspective_correct = false;
+  // Ill-conditioning thresholds (see ReferenceFrame::ill_conditioned): depth units (of
+  // 65535) and the distance of n·l or −l·s from its discontinuity.
+  double depth_tie_tolerance = 2.0;
+  double discontinuity_tolerance = 1.0 / 1024;
 };
+
+inline constexpr uint8_t kDepthTie = 1, kLightingEdge = 2;
 
 // Renders scene (its shading, dither and clear settings) from the traced triangles, which
 // the fixed pipeline produced for the same scene (normally FixedScene::snapped, the inputs

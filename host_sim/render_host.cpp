@@ -147,19 +147,29 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
   const size_t npix = r.fixed.color.size();
   r.mismatch.assign(npix, 0);
   r.compared.assign(npix, 0);
+  std::vector<uint8_t> well(npix, 0);
   for (size_t p = 0; p < npix; ++p) {
     const bool fw = r.fixed.depth[p] != fixshade::kDepthClear;
     const bool rw = r.ref.written[p] != 0;
+    const bool ill = r.ref.ill_conditioned[p] != 0;
     bool cov_diff = false;
     if (options.coverage)
       for (size_t m = 0; m < r.fixed.coverage.size(); ++m) cov_diff = cov_diff || r.fixed.coverage[m][p] != r.ref.coverage[m][p];
     r.coverage_mismatches += cov_diff ? 1 : 0;
-    r.written_mismatches += fw != rw ? 1 : 0;
-    r.mismatch[p] = (cov_diff || fw != rw) ? 1 : 0;
+    r.written_mismatches += (fw != rw && !ill) ? 1 : 0;
+    r.mismatch[p] = (cov_diff || (fw != rw && !ill)) ? 1 : 0;
     r.compared[p] = (fw || rw) ? 1 : 0;
+    well[p] = (r.compared[p] && !ill) ? 1 : 0;
+    r.ill_conditioned_pixels += (r.compared[p] && ill) ? 1 : 0;
+    if (fw && rw && !ill) {
+      r.max_depth_diff = std::max(r.max_depth_diff, std::abs(int{r.fixed.depth[p]} - int{r.ref.depth[p]}));
+      r.max_depth_vs_exact = std::max(r.max_depth_vs_exact, std::fabs(r.fixed.depth[p] - r.ref.depth_exact[p]));
+    }
   }
-  r.error = compare_rgb565(r.fixed.color.data(), r.ref.color.data(), r.compared.data(), r.fixed.width,
-                           r.fixed.height, r.ref.exact.data());
+  r.error = compare_rgb565(r.fixed.color.data(), r.ref.color.data(), well.data(), r.fixed.width, r.fixed.height,
+                           r.ref.exact.data());
+  r.error_all = compare_rgb565(r.fixed.color.data(), r.ref.color.data(), r.compared.data(), r.fixed.width,
+                               r.fixed.height, r.ref.exact.data());
   return true;
 }
 
@@ -215,7 +225,24 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
     j["reference"] = nullptr;
     return j;
   }
-  const ImageError& e = run.error;
+  j["error"] = error_json(run.error);
+  j["error_all_pixels"] = error_json(run.error_all);
+  j["ill_conditioned"] = {{"pixels", run.ill_conditioned_pixels},
+                          {"depth_tie_pixels", run.ref.depth_tie_pixels},
+                          {"lighting_edge_pixels", run.ref.lighting_edge_pixels}};
+  j["depth"] = {{"max_diff", run.max_depth_diff}, {"max_vs_exact", run.max_depth_vs_exact}};
+  j["coverage"] = {{"mismatched_pixels", run.coverage_mismatches}, {"written_mismatched_pixels", run.written_mismatches}};
+  j["geometry"] = {{"traced_vertices", run.ref.traced_vertices},
+                   {"max_snap_error_subpx", run.ref.max_geometry_error_subpx},
+                   {"mean_snap_error_subpx", run.ref.mean_geometry_error_subpx}};
+  std::string why;
+  const bool ok = within_bounds(run, &why);
+  j["bounds"] = {{"max_abs_lsb_allowed", error_bound_lsb(run.shading)}, {"ok", ok}, {"violation", why}};
+  return j;
+}
+
+nlohmann::json error_json(const ImageError& e) {
+  using nlohmann::json;
   json err;
   err["pixels"] = e.pixels;
   err["pixels_compared"] = e.pixels_compared;
@@ -238,15 +265,7 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
                                {"max_vs_exact_lsb", ce.max_vs_exact},
                                {"mean_vs_exact_lsb", ce.mean_vs_exact}};
   }
-  j["error"] = err;
-  j["coverage"] = {{"mismatched_pixels", run.coverage_mismatches}, {"written_mismatched_pixels", run.written_mismatches}};
-  j["geometry"] = {{"traced_vertices", run.ref.traced_vertices},
-                   {"max_snap_error_subpx", run.ref.max_geometry_error_subpx},
-                   {"mean_snap_error_subpx", run.ref.mean_geometry_error_subpx}};
-  std::string why;
-  const bool ok = within_bounds(run, &why);
-  j["bounds"] = {{"max_abs_lsb_allowed", error_bound_lsb(run.shading)}, {"ok", ok}, {"violation", why}};
-  return j;
+  return err;
 }
 
 }  // namespace fixshade::host

@@ -66,11 +66,19 @@ struct SceneRun {
   FixedFrame fixed;
   bool has_reference = false;
   ReferenceFrame ref;
-  ImageError error;             // fixed vs reference, both at the scene's dither setting
+  // Fixed vs reference, both at the scene's dither setting, over the compared pixels that
+  // are well-conditioned (ReferenceFrame::ill_conditioned == 0): the bounds apply to these.
+  ImageError error;
+  ImageError error_all;         // the same over every compared pixel
+  int64_t ill_conditioned_pixels = 0;  // compared pixels left out of `error`
+  // Depth: max |fixed − reference| stored value and max |fixed − exact| (uint16 units) over
+  // well-conditioned pixels both wrote.
+  int max_depth_diff = 0;
+  double max_depth_vs_exact = 0;
   // Pixels where some draw's coverage count differs between the fixed pipeline and the
   // reference's exact rasteriser (the fill-rule check).
   int64_t coverage_mismatches = 0;
-  // Pixels written (passed the depth test) by one renderer and not the other.
+  // Well-conditioned pixels written (passed the depth test) by one renderer and not the other.
   int64_t written_mismatches = 0;
   std::vector<uint8_t> mismatch;  // per pixel: 1 where coverage or written state differs
   std::vector<uint8_t> compared;  // per pixel: 1 where either renderer wrote
@@ -89,7 +97,8 @@ bool within_bounds(const SceneRun& run, std::string* why);
 
 const char* shading_name(Shading s);
 
-// The JSON report of one run (docs/report-format.md).
+// The JSON report of one run (docs/report-format.md), and its "error" object.
 nlohmann::json report_json(const SceneD& scene, const SceneRun& run);
+nlohmann::json error_json(const ImageError& e);
 
 }  // namespace fixshade::host
