@@ -63,11 +63,12 @@ struct ClipVertex {
 // Rounded quotient n/d for the gradient setup (d ≠ 0).
 inline int64_t rdiv(int64_t n, int64_t d) { return div_round(n, d); }
 
-// Clamp to int32, telling whether it had to.
-inline int32_t clamp32(int64_t v, bool* clamped) {
-  if (v > INT32_MAX) { *clamped = true; return INT32_MAX; }
-  if (v < INT32_MIN) { *clamped = true; return INT32_MIN; }
-  return static_cast<int32_t>(v);
+// v modulo 2^32 as int32, telling whether it did not fit. Interpolants are evaluated with
+// wrapping arithmetic, so A_ref + Δx·Gx + Δy·Gy is exact modulo 2^32 even when a sliver's
+// gradients exceed int32 — and the value at a covered pixel centre fits, so it is exact.
+inline int32_t wrap32(int64_t v, bool* huge) {
+  if (v > INT32_MAX || v < INT32_MIN) *huge = true;
+  return static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(v)));
 }
 
 // Linear colour in [0, 65536] → (k·c + ½)·2^C with k = 31 or 63 (LSB units, C = kColorFrac
@@ -104,7 +105,10 @@ struct TriangleSetup {
   int32_t a_ref[kMaxAttr];
   int32_t gx[kMaxAttr], gy[kMaxAttr];
   int32_t a_min[kMaxAttr], a_max[kMaxAttr];
-  bool clamped = false;  // some gradient saturated: spans must clamp every value
+  // Some gradient or reference value exceeded int32 (a sliver): the values are still exact
+  // modulo 2^32, but the packed colour word cannot be derived, so spans take the wide path,
+  // which also clamps every value to the vertices' range.
+  bool clamped = false;
 
   int32_t at(int i, int32_t px, int32_t py) const {
     return static_cast<int32_t>(static_cast<uint32_t>(a_ref[i]) +
@@ -133,9 +137,9 @@ inline void setup_gradients(TriangleSetup& t, const int32_t attr[3][kMaxAttr], c
     // dA/dx and dA/dy per subpixel are (da1·dy2 − da2·dy1)/area2 and (da2·dx1 − da1·dx2)/area2.
     const int64_t nx = da1 * dy2 - da2 * dy1;
     const int64_t ny = da2 * dx1 - da1 * dx2;
-    t.gx[i] = clamp32(rdiv(nx * scanline::kSubpixel, area2), &t.clamped);
-    t.gy[i] = clamp32(rdiv(ny * scanline::kSubpixel, area2), &t.clamped);
-    t.a_ref[i] = clamp32(a0 + rdiv(nx * ox + ny * oy, area2), &t.clamped);
+    t.gx[i] = wrap32(rdiv(nx * scanline::kSubpixel, area2), &t.clamped);
+    t.gy[i] = wrap32(rdiv(ny * scanline::kSubpixel, area2), &t.clamped);
+    t.a_ref[i] = wrap32(a0 + rdiv(nx * ox + ny * oy, area2), &t.clamped);
     int32_t mn = range[0][i], mx = range[0][i];
     for (int k = 1; k < 3; ++k) {
       mn = range[k][i] < mn ? range[k][i] : mn;
