@@ -5,9 +5,107 @@
 #include <cstdint>
 #include <vector>
 
+#include "fixshade/camera.hpp"
 #include "fixshade/mat.hpp"
+#include "fixshade/render.hpp"
+#include "test_meshes.hpp"
 
 using namespace fixshade;
+using fixshade::testing::q14;
+using fixshade::testing::q16;
+
+namespace {
+
+// A frame with guard words around both buffers and between rows (stride > width).
+struct Frame {
+  static constexpr uint16_t kGuard = 0xA5C3;
+  static constexpr int32_t kPad = 32;
+  int32_t w, h, stride;
+  std::vector<uint16_t> color, depth;
+  Frame(int32_t w_, int32_t h_)
+      : w(w_), h(h_), stride(w_ + 5), color(static_cast<size_t>(stride * h + 2 * kPad), kGuard), depth(color.size(), kGuard) {
+    clear();
+  }
+  void clear() {
+    cview().fill(0);
+    dview().fill(kDepthClear);
+  }
+  ColorView cview() { return {color.data() + kPad, w, h, stride}; }
+  DepthView dview() { return {depth.data() + kPad, w, h, stride}; }
+  Target target() { return {cview(), dview(), w, h, 0}; }
+  uint16_t c(int32_t x, int32_t y) { return cview().row(y)[x]; }
+  uint16_t z(int32_t x, int32_t y) { return dview().row(y)[x]; }
+  // True when no word outside the views was written.
+  bool guards_intact() const {
+    for (size_t i = 0; i < color.size(); ++i) {
+      const bool inside = i >= size_t{kPad} && i < size_t{kPad} + size_t(stride * h) && int32_t(i - kPad) % stride < w;
+      if (!inside && (color[i] != kGuard || depth[i] != kGuard)) return false;
+    }
+    return true;
+  }
+  int written() {
+    int n = 0;
+    for (int32_t y = 0; y < h; ++y)
+      for (int32_t x = 0; x < w; ++x) n += z(x, y) != kDepthClear ? 1 : 0;
+    return n;
+  }
+};
+
+// One draw: a mesh owned here, a camera, lights; defaults give a lit white mesh.
+struct Draw {
+  testing::OwnedMesh owned;
+  Mesh mesh;
+  Camera cam;
+  std::vector<Light> lights;
+  DrawCall call;
+  std::vector<PreparedVertex> scratch;
+  std::vector<uint8_t> counts;
+
+  Draw() {
+    mesh.material.ambient = rgb_ratio(1, 1, 1, 1);
+    mesh.material.diffuse = rgb_ratio(1, 1, 1, 1);
+    call.lighting.global_ambient = rgb_ratio(1, 1, 1, 5);
+    look(0, 0, 3, 0, 0, 0);
+    project(60, 64, 48, 0.1, 100);
+  }
+  void look(double ex, double ey, double ez, double tx, double ty, double tz) {
+    REQUIRE(look_at({q16(ex), q16(ey), q16(ez)}, {q16(tx), q16(ty), q16(tz)}, {q16(0), q16(1), q16(0)}, &cam.view) ==
+            Status::kOk);
+  }
+  void project(int deg, int32_t w, int32_t h, double n, double f) {
+    REQUIRE(perspective(Angle::degrees(deg), w, h, q16(n), q16(f), &cam.projection) == Status::kOk);
+  }
+  void set_mesh(testing::OwnedMesh m) {
+    const Material keep = mesh.material;
+    owned = std::move(m);
+    mesh = owned.mesh();
+    mesh.material = keep;
+  }
+  Status draw(Frame& f, DrawStats* st = nullptr) {
+    mesh.positions = owned.positions.data();
+    mesh.normals = owned.normals.empty() ? nullptr : owned.normals.data();
+    mesh.indices = owned.indices.data();
+    mesh.vertex_count = static_cast<uint16_t>(owned.positions.size());
+    mesh.triangle_count = static_cast<uint16_t>(owned.indices.size() / 3);
+    call.mesh = &mesh;
+    call.camera = &cam;
+    call.lighting.lights = lights.data();
+    call.lighting.light_count = static_cast<uint8_t>(lights.size());
+    scratch.assign(owned.positions.size() + 1, PreparedVertex{});
+    counts.assign(static_cast<size_t>(f.w * f.h), 0);
+    call.options.coverage_counts = counts.data();
+    return fixshade::draw(call, f.target(), scratch.data(), static_cast<uint32_t>(scratch.size()), st);
+  }
+};
+
+testing::OwnedMesh triangle(Vec3q a, Vec3q b, Vec3q c) {
+  testing::OwnedMesh m;
+  m.positions = {a, b, c};
+  m.indices = {0, 1, 2};
+  return m;
+}
+
+}  // namespace
 
 TEST_CASE("mat: products at the Q16.16 limits saturate, they never wrap (no int64 overflow)") {
   // Σ of three products of two int32 reaches 3·2^62: past int64 unless split.
@@ -36,4 +134,23 @@ TEST_CASE("mat: products at the Q16.16 limits saturate, they never wrap (no int6
   CHECK(o.x == Q16_16::from_int(-2));
   CHECK(o.y == Q16_16::min());
   CHECK(o.z.raw() == -1);
+}
+
+TEST_CASE("render: a vertex with w = 0 (a raw projection matrix) is clipped away, never divided by") {
+  Draw d;
+  d.set_mesh(triangle({q16(-1), q16(-1), q16(0)}, {q16(1), q16(-1), q16(0)}, {q16(0), q16(1), q16(0)}));
+  d.call.options.cull_back = false;
+  Frame f(32, 24);
+  d.cam.projection = Mat4{};  // every vertex lands on (0, 0, 0, 0)
+  CHECK(d.draw(f) == Status::kOk);
+  CHECK(f.written() == 0);
+  CHECK(f.guards_intact());
+  // w = 0 at one vertex only: the triangle is clipped at the near plane, the rest drawn.
+  d.cam.projection = Mat4::identity();
+  d.cam.projection.m[3][3] = Q16_16::zero();
+  d.cam.projection.m[3][1] = q16(1);  // w = y: 0 at y = 0, so the apex has w = 1 and the base w = −1
+  d.set_mesh(triangle({q16(-1), q16(0), q16(0)}, {q16(1), q16(0), q16(0)}, {q16(0), q16(1), q16(0)}));
+  f.clear();
+  CHECK(d.draw(f) == Status::kOk);
+  CHECK(f.guards_intact());
 }

@@ -61,7 +61,7 @@ uint8_t outcode(const int32_t c[4], int32_t guard) {
   const int64_t x = c[0], y = c[1], z = c[2], w = c[3];
   const int64_t gw = w * guard;
   uint8_t oc = 0;
-  if (z < -w) oc |= kClipNear;
+  if (z < -w || w <= 0) oc |= kClipNear;  // w = 0 with x = y = z = 0 passes every plane test
   if (z > w) oc |= kClipFar;
   if (x < -gw) oc |= kClipLeft;
   if (x > gw) oc |= kClipRight;
