@@ -128,6 +128,20 @@ else()
 endif()
 set_tests_properties(${FIXSHADE_FW_TARGET}.check.no_heap PROPERTIES LABELS "firmware;check")
 
+# The checks are not vacuous: each must fail on an archive that breaks its rule.
+add_library(fw_check_canary STATIC programs/check_canary.cpp)
+if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus" OR FIXSHADE_FW_CPU STREQUAL "cortex-m3")
+  set(fw_float_check no_soft_float)
+else()
+  set(fw_float_check no_vfp)
+endif()
+foreach(check no_heap ${fw_float_check})
+  add_test(NAME ${FIXSHADE_FW_TARGET}.check.catches_${check}
+           COMMAND ${CMAKE_COMMAND} -DCHECK=${check} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP}
+                   -DARCHIVE=$<TARGET_FILE:fw_check_canary> -P ${fw_check_script})
+  set_tests_properties(${FIXSHADE_FW_TARGET}.check.catches_${check} PROPERTIES WILL_FAIL TRUE LABELS "firmware;check")
+endforeach()
+
 # Using fixshade from a firmware project (issue 6 §6): once, on the M0+ build.
 if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
   add_test(NAME ${FIXSHADE_FW_TARGET}.consumer
