@@ -2,6 +2,8 @@
 // instantiation of shade().
 #include "fixshade/lighting.hpp"
 
+#include "fixshade/internal/imath.hpp"
+
 namespace fixshade {
 
 namespace {
@@ -50,8 +52,13 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
       // att = spot = 1: the ambient product is a constant of the draw.
       for (int c = 0; c < 3; ++c) st.base[c] = add_sat_u32(st.base[c], L.amb[c]), L.amb[c] = 0;
       L.l = src.direction;
-      L.h_valid = normalize(int32_t{src.direction.x.raw()}, int32_t{src.direction.y.raw()},
-                            int32_t{src.direction.z.raw()} + 16384, &L.h);
+      // h = normalize(l/|l| + (0,0,1)) with l made exactly unit first (in Q.30): the Q2.14 l
+      // is only unit within 2^-12, and h is ill-conditioned when l is near −v.
+      const int64_t lx = src.direction.x.raw(), ly = src.direction.y.raw(), lz = src.direction.z.raw();
+      const uint64_t r = internal::isqrt64(static_cast<uint64_t>(lx * lx + ly * ly + lz * lz) << 32);  // |l|·2^16
+      const int64_t k = int64_t{1} << 46;
+      const auto unit30 = [&](int64_t c) { return c * k / static_cast<int64_t>(r); };  // l̂·2^30
+      L.h_valid = normalize64(unit30(lx), unit30(ly), unit30(lz) + (int64_t{1} << 30), &L.h);
     } else {
       L.position = src.position;
       L.kc = u(src.kc), L.kl = u(src.kl), L.kq = u(src.kq);

@@ -117,6 +117,17 @@ constexpr int32_t dot_q28(Vec3u a, Vec3u b) {
   return math_detail::as_signed(s);
 }
 
+struct Vec3i28 {
+  int32_t x, y, z;
+};
+// u/|u| in Q.28 for a near-unit Q2.14 u: u·(1 − δ/2) with δ = |u|² − 1 (error O(δ²) ≈ 2^-28).
+constexpr Vec3i28 unit_q28(Vec3u u) {
+  const int32_t x = u.x.raw(), y = u.y.raw(), z = u.z.raw();
+  const int32_t e = (1 << 28) - (x * x + y * y + z * z);  // −δ·2^28, |e| ≤ 2^17 for |u| within 2^-12
+  const auto c = [e](int32_t a) { return a * (1 << 14) + ((a * e) >> 15); };  // a·e ≤ 2^14·2^17
+  return {c(x), c(y), c(z)};
+}
+
 }  // namespace lighting_detail
 
 // The lit colour at eye-space point p with unit normal n (Q2.14, |n| within 2^-12 of 1),
@@ -185,9 +196,11 @@ Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
             if (!positional && !local) {
               if (L.h_valid) t = dist2(n, L.h);
             } else {
+              // l and v are unit only within ~2^-14; h = normalize(l + v) amplifies that by
+              // 1/|l + v|, so both are rescaled to unit length first (first order, in Q.28).
+              const Vec3i28 a = unit_q28(l), b = unit_q28(v);
               Vec3u h{};
-              if (normalize(l.x.raw() + v.x.raw(), l.y.raw() + v.y.raw(), l.z.raw() + v.z.raw(), &h))
-                t = dist2(n, h);
+              if (normalize(a.x + b.x, a.y + b.y, a.z + b.z, &h)) t = dist2(n, h);
             }
           } else {
             // r = 2(n·l)n − l: ndl16·n_i ≤ (2^16 + 64)(2^15) < 2^31 (ndl16 ≤ 2^16 + 16 for
