@@ -142,10 +142,11 @@ template <EffectMask M>
 Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
   using E = Effects<M>;
   using namespace lighting_detail;
-  uint64_t acc[3] = {0, 0, 0};
-  if constexpr (E::has_ambient) {
-    acc[0] = setup.base[0], acc[1] = setup.base[1], acc[2] = setup.base[2];
-  }
+  uint64_t r = 0, g = 0, b = 0;  // non-negative terms, each < 2^48: no overflow
+  if constexpr (E::has_ambient) r = setup.base[0], g = setup.base[1], b = setup.base[2];
+  const auto add3 = [&r, &g, &b](const uint32_t c[3], uint32_t k) {
+    r += mul_q16_wide(c[0], k), g += mul_q16_wide(c[1], k), b += mul_q16_wide(c[2], k);
+  };
   if constexpr (E::needs_normals || E::has_positional) {
     const bool blinn = E::general ? setup.blinn : E::blinn;
     const bool local = E::general ? setup.local_viewer : E::local_viewer;
@@ -176,9 +177,7 @@ Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
           const uint32_t spot = ts <= L.spot_tcut ? pow_t(L.spot_pow, ts) : 0;
           s = mul_q16_small(s, spot);
         }
-        if constexpr (E::has_ambient) {
-          for (int c = 0; c < 3; ++c) acc[c] += mul_q16_wide(L.amb[c], s);
-        }
+        if constexpr (E::has_ambient) add3(L.amb, s);
       }
       if constexpr (E::needs_normals) {
         if (!l_valid) continue;
@@ -187,7 +186,7 @@ Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
         const uint32_t ndl16 = (static_cast<uint32_t>(ndl) + (1u << 11)) >> 12;  // Q.16
         if constexpr (E::has_diffuse) {
           const uint32_t kd = mul_q16_small(s, min_u32(ndl16, 65536));
-          for (int c = 0; c < 3; ++c) acc[c] += mul_q16_wide(L.dif[c], kd);
+          add3(L.dif, kd);
         }
         if constexpr (E::has_specular) {
           if (!L.specular) continue;
@@ -198,27 +197,27 @@ Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
             } else {
               // l and v are unit only within ~2^-14; h = normalize(l + v) amplifies that by
               // 1/|l + v|, so both are rescaled to unit length first (first order, in Q.28).
-              const Vec3i28 a = unit_q28(l), b = unit_q28(v);
+              const Vec3i28 lu = unit_q28(l), vu = unit_q28(v);
               Vec3u h{};
-              if (normalize(a.x + b.x, a.y + b.y, a.z + b.z, &h)) t = dist2(n, h);
+              if (normalize(lu.x + vu.x, lu.y + vu.y, lu.z + vu.z, &h)) t = dist2(n, h);
             }
           } else {
             // r = 2(n·l)n − l: ndl16·n_i ≤ (2^16 + 64)(2^15) < 2^31 (ndl16 ≤ 2^16 + 16 for
             // near-unit input; the clamp only keeps garbage input defined).
             const int32_t k = static_cast<int32_t>(min_u32(ndl16, 65600));
-            const auto r = [k](Q2_14 nc, Q2_14 lc) {
+            const auto refl = [k](Q2_14 nc, Q2_14 lc) {
               return static_cast<int16_t>(((k * nc.raw() + (1 << 14)) >> 15) - lc.raw());
             };
-            t = dist2(raw3u(r(n.x, l.x), r(n.y, l.y), r(n.z, l.z)), v);
+            t = dist2(raw3u(refl(n.x, l.x), refl(n.y, l.y), refl(n.z, l.z)), v);
           }
           const uint32_t ks = mul_q16_small(s, pow_t(setup.shiny, t));
-          for (int c = 0; c < 3; ++c) acc[c] += mul_q16_wide(L.spe[c], ks);
+          add3(L.spe, ks);
         }
       }
     }
   }
   const auto out = [](uint64_t a) { return Q16_16::from_raw(static_cast<int32_t>(a > 65536 ? 65536 : a)); };
-  return {out(acc[0]), out(acc[1]), out(acc[2])};
+  return {out(r), out(g), out(b)};
 }
 
 // The general path, compiled once in lighting.cpp.
