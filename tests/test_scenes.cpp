@@ -55,10 +55,53 @@ TEST_CASE("scenes: every bundled scene in every shading mode stays within the er
                                     << " of " << run.error_all.pixels_compared);
       CHECK(run.ref.triangles > 0);
       CHECK(run.error.max_abs <= error_bound_lsb(mode));
+      // Measured: Phong also stays within 1 LSB; say so (without failing) if that slips.
+      WARN(run.error.max_abs <= 1);
       CHECK(run.coverage_mismatches == 0);
       CHECK(run.written_mismatches == 0);
       // Depth ties and lighting discontinuities are left out of the bound; they must stay rare.
       CHECK(run.ill_conditioned_pixels * 20 <= run.error_all.pixels_compared);
     }
+  }
+}
+
+TEST_CASE("scenes: triangles clipped at the near plane and the guard band stay within the bounds too") {
+  // A large floor running under and behind the camera (near-plane clipping) and far out to
+  // the sides (guard band), a sphere half behind the near plane; every mode.
+  const std::string text = R"({
+    "size": [160, 120],
+    "camera": { "eye": [0, 0.4, 2], "target": [0, 0.2, 0], "up": [0, 1, 0], "fov_x_deg": 100, "near": 0.3, "far": 40 },
+    "ambient": 0.1,
+    "viewer": "local",
+    "lights": [ { "type": "point", "space": "world", "position": [0.5, 1, 1], "diffuse": [1, 0.9, 0.8],
+                  "specular": 0.7, "kc": 0.5, "kl": 0.1, "kq": 0.02 },
+                { "type": "directional", "space": "world", "direction": [-0.3, 1, 0.5], "diffuse": 0.4 } ],
+    "meshes": [
+      { "name": "floor", "primitive": "plane", "size": 200, "subdivisions": 3,
+        "material": { "diffuse": [0.6, 0.7, 0.8], "specular": 0.3, "shininess": 10 } },
+      { "name": "ball", "primitive": "sphere", "radius": 0.6, "slices": 24, "stacks": 12,
+        "transform": { "translate": [0.35, 0.3, 1.25] },
+        "material": { "diffuse": [0.9, 0.4, 0.2], "specular": 0.6, "shininess": 40 } }
+    ]
+  })";
+  SceneD scene;
+  std::string err;
+  REQUIRE_MESSAGE(load_scene_text(text, "clip_test.json", &scene, &err), err);
+  for (Shading mode : {Shading::kFlat, Shading::kGouraud, Shading::kPhong}) {
+    SceneD s = scene;
+    s.shading = mode;
+    SceneRun run;
+    REQUIRE_MESSAGE(run_scene(s, RunOptions{}, &run, &err), err);
+    INFO(std::string(shading_name(mode)) << ": max " << run.error.channel[0].max_abs << "/"
+                                         << run.error.channel[1].max_abs << "/" << run.error.channel[2].max_abs
+                                         << " LSB, coverage mismatches " << run.coverage_mismatches
+                                         << ", clipped " << run.fixed.total.triangles_clipped << ", ill-conditioned "
+                                         << run.ill_conditioned_pixels << " of " << run.error_all.pixels_compared);
+    CHECK(run.fixed.total.triangles_clipped > 0);
+    CHECK(run.error.max_abs <= error_bound_lsb(mode));
+    CHECK(run.coverage_mismatches == 0);
+    CHECK(run.written_mismatches == 0);
+    CHECK(run.ill_conditioned_pixels * 20 <= run.error_all.pixels_compared);
+    CHECK(run.ref.max_geometry_error_subpx < 2.0);
   }
 }
