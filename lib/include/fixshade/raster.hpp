@@ -112,27 +112,34 @@ void for_each_span(const int32_t x[3], const int32_t y[3], int32_t width, int32_
   const int32_t hi = r2 < row_end ? r2 : row_end;
   if (lo >= hi) return;
 
+  // Two parts, each a plain loop with fixed left and right edges: rows [lo, r1) between the
+  // long edge and v0→v1, rows [r1, hi) between the long edge and v1→v2.
   detail::Edge long_edge;
   long_edge.init(x0, y0, x2, y2, lo);
-  detail::Edge short_edge;
-  bool upper = lo < r1;
-  if (upper)
-    short_edge.init(x0, y0, x1, y1, lo);
-  else
-    short_edge.init(x1, y1, x2, y2, lo);
-
-  for (int32_t py = lo; py < hi; ++py) {
-    if (upper && py == r1) {
-      upper = false;
-      short_edge.init(x1, y1, x2, y2, py);
+  auto walk = [&](detail::Edge& left, detail::Edge& right, int32_t from, int32_t to) {
+    for (int32_t py = from; py < to; ++py) {
+      const int32_t xl = left.q < 0 ? 0 : left.q;
+      const int32_t xr = right.q > width ? width : right.q;
+      if (xl < xr) span(py, xl, xr);
+      left.advance();
+      right.advance();
     }
-    int32_t xl = long_left ? long_edge.q : short_edge.q;
-    int32_t xr = long_left ? short_edge.q : long_edge.q;
-    if (xl < 0) xl = 0;
-    if (xr > width) xr = width;
-    if (xl < xr) span(py, xl, xr);
-    long_edge.advance();
-    short_edge.advance();
+  };
+  detail::Edge short_edge;
+  const int32_t mid = r1 < lo ? lo : (r1 > hi ? hi : r1);
+  if (lo < mid) {
+    short_edge.init(x0, y0, x1, y1, lo);
+    if (long_left)
+      walk(long_edge, short_edge, lo, mid);
+    else
+      walk(short_edge, long_edge, lo, mid);
+  }
+  if (mid < hi) {
+    short_edge.init(x1, y1, x2, y2, mid);
+    if (long_left)
+      walk(long_edge, short_edge, mid, hi);
+    else
+      walk(short_edge, long_edge, mid, hi);
   }
 }
 

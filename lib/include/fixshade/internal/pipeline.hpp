@@ -161,8 +161,15 @@ inline int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, int axis, 
     const int64_t da = dist(a), db = dist(b);
     if (da >= 0) out[m++] = a;
     if ((da >= 0) != (db >= 0)) {
-      // t = da / (da − db) in Q30; the new point lies on the plane up to rounding.
-      const int64_t t = div_round(da * (int64_t{1} << 30), da - db);
+      // t = da / (da − db) in Q30; the new point lies on the plane up to rounding. |da| may
+      // reach (guard + 1)·2^31, so both terms are scaled down until da·2^30 fits int64
+      // (|da − db| < 2^33 keeps ≥ 32 bits in the denominator).
+      int64_t num = da, den = da - db;
+      while (den >= (int64_t{1} << 33) || den <= -(int64_t{1} << 33)) {
+        num /= 2;
+        den /= 2;
+      }
+      const int64_t t = div_round(num * (int64_t{1} << 30), den);
       ClipVertex v;
       for (int j = 0; j < 4; ++j)
         v.c[j] = static_cast<int32_t>(a.c[j] + detail::shift_round((int64_t{b.c[j]} - a.c[j]) * t, 30));
