@@ -2,10 +2,13 @@
 // docs/hard-cases.md. Host-side test code: double is allowed here, never in lib/.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "fixshade/camera.hpp"
+#include "fixshade/internal/pipeline.hpp"
 #include "fixshade/mat.hpp"
 #include "fixshade/render.hpp"
 #include "test_meshes.hpp"
@@ -153,4 +156,97 @@ TEST_CASE("render: a vertex with w = 0 (a raw projection matrix) is clipped away
   f.clear();
   CHECK(d.draw(f) == Status::kOk);
   CHECK(f.guards_intact());
+}
+
+namespace {
+// Screen position in subpixels of an eye-space point under Draw's default 60° camera model:
+// the exact double projection, for reference coverage of triangles the pipeline clips.
+struct Projector {
+  const Camera& cam;
+  int32_t w, h;
+  void operator()(double x, double y, double z, int64_t* sx, int64_t* sy) const {
+    auto e = [&](int r, int c) { return cam.projection.m[r][c].raw() / 65536.0; };
+    const double cx = e(0, 0) * x + e(0, 1) * y + e(0, 2) * z + e(0, 3);
+    const double cy = e(1, 0) * x + e(1, 1) * y + e(1, 2) * z + e(1, 3);
+    const double cw = e(3, 0) * x + e(3, 1) * y + e(3, 2) * z + e(3, 3);
+    *sx = std::llround(8.0 * w * (cx / cw + 1));
+    *sy = std::llround(8.0 * h * (1 - cy / cw));
+  }
+};
+// Pixels where the drawn coverage differs from the exact coverage of the unclipped triangle
+// (eye-space vertices, all in front of the eye), by the top-left rule in int64.
+int coverage_mismatches(const Draw& d, const Frame& f, const double v[3][3]) {
+  const Projector pr{d.cam, f.w, f.h};
+  int64_t X[3], Y[3];
+  for (int k = 0; k < 3; ++k) pr(v[k][0], v[k][1], v[k][2], &X[k], &Y[k]);
+  const int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+  if (area < 0) {
+    std::swap(X[1], X[2]);
+    std::swap(Y[1], Y[2]);
+  }
+  int bad = 0;
+  for (int32_t py = 0; py < f.h; ++py)
+    for (int32_t px = 0; px < f.w; ++px) {
+      const int64_t cx = int64_t{px} * 16 + 8, cy = int64_t{py} * 16 + 8;
+      bool in = area != 0;
+      for (int i = 0; i < 3 && in; ++i) {
+        const int j = (i + 1) % 3;
+        const long double dx = X[j] - X[i], dy = Y[j] - Y[i];
+        const long double e = dx * (cy - Y[i]) - dy * (cx - X[i]);
+        in = e > 0 || (e == 0 && (dy < 0 || (dy == 0 && dx > 0)));
+      }
+      bad += (d.counts[static_cast<size_t>(py * f.w + px)] != 0) != in ? 1 : 0;
+    }
+  return bad;
+}
+}  // namespace
+
+TEST_CASE("clip: a triangle from beyond the guard band to the far distance keeps its visible part") {
+  // One vertex far beyond the left guard plane near the eye, two far away: the guard-band
+  // clip distances reach (guard + 1)·2^31 and must not overflow.
+  Draw d;
+  d.project(90, 64, 48, 0.5, 32000);
+  d.look(0, 0, 0, 0, 0, -1);
+  const double v[3][3] = {{-20000, 0, -1}, {2000, -3000, -20000}, {2000, 6000, -20000}};
+  d.set_mesh(triangle({q16(v[0][0]), q16(v[0][1]), q16(v[0][2])}, {q16(v[1][0]), q16(v[1][1]), q16(v[1][2])},
+                      {q16(v[2][0]), q16(v[2][1]), q16(v[2][2])}));
+  d.call.options.cull_back = false;
+  Frame f(64, 48);
+  DrawStats st;
+  REQUIRE(d.draw(f, &st) == Status::kOk);
+  CHECK(st.triangles_clipped == 1);
+  CHECK(f.guards_intact());
+  int covered = 0;
+  for (uint8_t c : d.counts) covered += c;
+  CHECK(covered > 100);
+  CHECK(coverage_mismatches(d, f, v) <= 4);
+}
+
+TEST_CASE("clip: new vertices lie on the clip plane even when the clip distances pass 2^33") {
+  // Guard planes x ≥ −G·w with G up to 8191 and w up to 2^31: dist = x + G·w reaches 2^44,
+  // and dist·2^30 overflowed int64, putting the new vertex anywhere.
+  using internal::ClipVertex;
+  const int32_t big_w = 20000 << 16;
+  for (int32_t guard : {1, 24, 127, 1023, 8191}) {
+    for (int dir = 0; dir < 2; ++dir) {
+      ClipVertex in[3];
+      const int32_t c[3][4] = {{-20000 * 65536, 0, 0, 1 << 16}, {2000 << 16, -(3000 << 16), 0, big_w},
+                               {2000 << 16, 6000 << 16, 0, big_w}};
+      for (int k = 0; k < 3; ++k) {
+        const int src = dir == 0 ? k : 2 - k;  // both windings: each edge clipped from both ends
+        for (int j = 0; j < 4; ++j) in[k].c[j] = c[src][j];
+        for (int j = 0; j < 3; ++j) in[k].bary[j] = j == src ? (1 << 30) : 0;
+      }
+      ClipVertex out[12];
+      const int n = internal::clip_polygon(in, 3, out, 0, 1, guard);
+      REQUIRE(n == 4);
+      for (int i = 0; i < n; ++i) {
+        const int64_t dist = int64_t{out[i].c[0]} + int64_t{guard} * out[i].c[3];
+        INFO("guard " << guard << " vertex " << i << " x " << out[i].c[0] << " w " << out[i].c[3]);
+        CHECK(dist >= -int64_t{guard} * 4);  // inside the plane, up to rounding of each coordinate
+        const bool original = out[i].bary[0] == (1 << 30) || out[i].bary[1] == (1 << 30) || out[i].bary[2] == (1 << 30);
+        if (!original) CHECK(dist <= int64_t{guard} * 4 + 4);  // on the plane
+      }
+    }
+  }
 }

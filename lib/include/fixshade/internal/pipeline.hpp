@@ -35,6 +35,7 @@ inline constexpr uint8_t kClipNear = 1, kClipFar = 2, kClipLeft = 4, kClipRight 
                          kClipTop = 32;
 
 void project_vertex(const Prepared& p, PreparedVertex& v);
+void compute_eye(const Prepared& p, PreparedVertex& v);
 uint8_t outcode(const int32_t c[4], int32_t guard);
 EffectMask derive_mask(const Prepared& p, const DrawOptions& o);
 RasterFn find_instantiation(EffectMask want, EffectMask* chosen);
@@ -267,11 +268,15 @@ struct Pipeline {
 
   static Rgb light(const Prepared& p, Vec3q pos, Vec3u n) { return shade<M>(p.lighting, pos, n); }
 
+  static void ensure_eye(const Prepared& p, PreparedVertex& v) {
+    if ((v.state & kHasEye) == 0) compute_eye(p, v);
+  }
   // Lights a vertex on its first use (Gouraud with per-vertex normals).
   static void ensure_lit(const Prepared& p, PreparedVertex& v) {
-    if (!v.lit) {
+    if ((v.state & kLit) == 0) {
+      ensure_eye(p, v);
       v.color = light(p, v.eye, v.normal);
-      v.lit = 1;
+      v.state |= kLit;
     }
   }
 
@@ -612,6 +617,8 @@ struct Pipeline {
   };
 
   static bool shade_source_triangle(const Prepared& p, PreparedVertex* v[3], bool has_normals, TriangleState& st) {
+    if (!E::gouraud || !has_normals)
+      for (int k = 0; k < 3; ++k) ensure_eye(p, *v[k]);
     if constexpr (E::flat) {
       st.face = face_normal(*v[0], *v[1], *v[2]);
       // Centroid of the three eye positions, rounded.
