@@ -12,7 +12,7 @@ namespace fixshade {
 
 using internal::TriangleSetup;
 
-namespace {
+namespace internal {
 
 // ---- vertex stage ----------------------------------------------------------------------
 
@@ -30,9 +30,18 @@ Vec3u transform_normal(const NormalMatrix& nm, Vec3u n, bool* ok) {
   return out;
 }
 
-}  // namespace
-
-namespace internal {
+void compute_eye(const Prepared& p, PreparedVertex& v) {
+  const uint32_t i = static_cast<uint32_t>(&v - p.vertices);
+  const Vec4q e = transform_point(p.model_view, p.mesh->positions[i]);
+  v.eye = {e.x, e.y, e.z};
+  v.normal = {};
+  if (p.mesh->normals != nullptr) {
+    bool ok = false;
+    v.normal = transform_normal(p.normal_matrix, p.mesh->normals[i], &ok);
+    if (!ok) v.normal = {};
+  }
+  v.state |= kHasEye;
+}
 
 void project_vertex(const Prepared& p, PreparedVertex& v) {
   const int64_t w = v.clip[3];
@@ -99,25 +108,19 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height,
   if (const Status s = prepare_lighting(call.lighting, mesh.material, &p.lighting); s != Status::kOk)
     return s;
 
-  const Mat4 mv = call.camera->view * call.model;
-  const Mat4& proj = call.camera->projection;
-  const NormalMatrix nm = normal_matrix(mv);
+  // Clip coordinates from one transform by MVP; eye-space position and normal are computed
+  // later, only for vertices of triangles that survive culling (Pipeline::ensure_eye).
+  p.model_view = call.camera->view * call.model;
+  p.normal_matrix = normal_matrix(p.model_view);
+  const Mat4 mvp = call.camera->projection * p.model_view;
   for (uint32_t i = 0; i < mesh.vertex_count; ++i) {
     PreparedVertex& v = scratch[i];
-    const Vec4q e = transform_point(mv, mesh.positions[i]);
-    v.eye = {e.x, e.y, e.z};
-    const Vec4q c = transform_point(proj, v.eye);
+    const Vec4q c = transform_point(mvp, mesh.positions[i]);
     v.clip[0] = c.x.raw();
     v.clip[1] = c.y.raw();
     v.clip[2] = c.z.raw();
     v.clip[3] = c.w.raw();
-    v.normal = {};
-    if (mesh.normals != nullptr) {
-      bool ok = false;
-      v.normal = transform_normal(nm, mesh.normals[i], &ok);
-      if (!ok) v.normal = {};
-    }
-    v.lit = 0;
+    v.state = 0;
     v.outcode = internal::outcode(v.clip, p.guard);
     if (v.outcode == 0) internal::project_vertex(p, v);
   }

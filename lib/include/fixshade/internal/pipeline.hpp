@@ -111,10 +111,22 @@ struct TriangleSetup {
   // which also clamps every value to the vertices' range.
   bool clamped = false;
 
+  // Packed Gouraud constants (span_gouraud), set by setup_packed().
+  uint32_t dw = 0, dr_chunk = 0, dg_chunk = 0, db_chunk = 0;
+
   int32_t at(int i, int32_t px, int32_t py) const {
     return static_cast<int32_t>(static_cast<uint32_t>(a_ref[i]) +
                                 static_cast<uint32_t>(px - px_ref) * static_cast<uint32_t>(gx[i]) +
                                 static_cast<uint32_t>(py - py_ref) * static_cast<uint32_t>(gy[i]));
+  }
+  // The packed step: each channel's gradient rounded to its field's fraction (see
+  // span_gouraud), and the wide steps over one chunk.
+  void setup_packed() {
+    dw = (static_cast<uint32_t>((gx[2] + (1 << 10)) >> 11) << 21) +
+         (static_cast<uint32_t>((gx[1] + (1 << 9)) >> 10) << 10) + static_cast<uint32_t>((gx[3] + (1 << 10)) >> 11);
+    dr_chunk = static_cast<uint32_t>(gx[1]) * kChunk;
+    dg_chunk = static_cast<uint32_t>(gx[2]) * kChunk;
+    db_chunk = static_cast<uint32_t>(gx[3]) * kChunk;
   }
   int32_t clamp_attr(int i, int32_t v) const { return v < a_min[i] ? a_min[i] : (v > a_max[i] ? a_max[i] : v); }
 };
@@ -337,55 +349,49 @@ struct Pipeline {
   // for a constant colour: bit-identical).
   static void span_gouraud(const SpanContext& s, int32_t py, int32_t x0, int32_t x1) {
     const TriangleSetup& t = *s.t;
-    if (!kPacked || t.clamped || s.dither) {
-      span_wide(s, py, x0, x1);
-      return;
-    }
     const int32_t band_row = py - s.target->band_y;
     uint16_t* cp = s.target->color.row(band_row) + x0;
     uint16_t* zp = s.target->depth.row(band_row) + x0;
     uint32_t z = static_cast<uint32_t>(t.at(0, x0, py));
-    const uint32_t dz = static_cast<uint32_t>(t.gx[0]);
     uint32_t r = static_cast<uint32_t>(t.at(1, x0, py));
     uint32_t g = static_cast<uint32_t>(t.at(2, x0, py));
     uint32_t b = static_cast<uint32_t>(t.at(3, x0, py));
-    const uint32_t dr8 = static_cast<uint32_t>(t.gx[1]) * kChunk;
-    const uint32_t dg8 = static_cast<uint32_t>(t.gx[2]) * kChunk;
-    const uint32_t db8 = static_cast<uint32_t>(t.gx[3]) * kChunk;
-    // Packed step: each channel's gradient rounded to its field's fraction.
-    const uint32_t dw = (static_cast<uint32_t>((t.gx[2] + (1 << 10)) >> 11) << 21) +
-                        (static_cast<uint32_t>((t.gx[1] + (1 << 9)) >> 10) << 10) +
-                        static_cast<uint32_t>((t.gx[3] + (1 << 10)) >> 11);
+    const uint32_t dz = static_cast<uint32_t>(t.gx[0]);
+    const uint32_t dw = t.dw;
     constexpr uint32_t kMask = 0xFC1F03E0u;
-    const bool depth = s.depth_test;
+    const bool depth = E::general ? s.depth_test : E::depth_test;
     int32_t n = x1 - x0;
-    while (n > 0) {
+    for (;;) {
       const int32_t c = n < kChunk ? n : kChunk;
       uint32_t w = ((g >> 11) << 21) + ((r >> 10) << 10) + (b >> 11);
+      // Index from −c up to 0 against end pointers: the loop counter doubles as the index.
+      uint16_t* const ze = zp + c;
+      uint16_t* const ce = cp + c;
       if (depth) {
-        for (int32_t k = 0; k < c; ++k) {
+        for (intptr_t k = -c; k != 0; ++k) {
           const uint16_t zv = static_cast<uint16_t>(z >> kDepthFrac);
-          if (zv < zp[k]) {
-            zp[k] = zv;
+          if (zv < ze[k]) {
+            ze[k] = zv;
             const uint32_t y = w & kMask;
-            cp[k] = static_cast<uint16_t>((y >> 5) | (y >> 21));
+            ce[k] = static_cast<uint16_t>((y >> 5) | (y >> 21));
           }
           z += dz;
           w += dw;
         }
       } else {
-        for (int32_t k = 0; k < c; ++k) {
+        for (intptr_t k = -c; k != 0; ++k) {
           const uint32_t y = w & kMask;
-          cp[k] = static_cast<uint16_t>((y >> 5) | (y >> 21));
+          ce[k] = static_cast<uint16_t>((y >> 5) | (y >> 21));
           w += dw;
         }
       }
-      cp += c;
-      zp += c;
-      r += dr8;
-      g += dg8;
-      b += db8;
       n -= c;
+      if (n <= 0) break;
+      zp = ze;
+      cp = ce;
+      r += t.dr_chunk;
+      g += t.dg_chunk;
+      b += t.db_chunk;
     }
   }
 
@@ -473,6 +479,11 @@ struct Pipeline {
         s.flat565 = pack565_units(range[0][1], range[0][2], range[0][3]);
       }
     }
+    // One span kind per triangle, chosen here rather than per span.
+    const bool packed = kPacked && !t.clamped && !s.dither;
+    if constexpr (E::gouraud) {
+      if (packed && !constant) t.setup_packed();
+    }
     uint32_t covered = 0;
     scanline::for_each_span(t.x, t.y, tg.frame_width, row_begin, row_end,
                           [&](int32_t py, int32_t x0, int32_t x1) {
@@ -483,8 +494,10 @@ struct Pipeline {
                             } else if constexpr (E::gouraud) {
                               if (constant)
                                 span_flat(s, py, x0, x1);
-                              else
+                              else if (packed)
                                 span_gouraud(s, py, x0, x1);
+                              else
+                                span_wide(s, py, x0, x1);
                             } else {
                               span_phong(s, py, x0, x1);
                             }

@@ -7,6 +7,7 @@
 
 #include "fixshade/effects.hpp"
 #include "fixshade/lighting.hpp"
+#include "fixshade/mat.hpp"
 #include "fixshade/mesh.hpp"
 #include "fixshade/vec.hpp"
 
@@ -21,17 +22,22 @@ struct PreparedVertex {
   int32_t clip[4];   // clip coordinates x, y, z, w (Q16.16)
   int32_t sx, sy;    // screen position in subpixels (valid when outcode == 0)
   int32_t depth;     // depth·2^14 + 2^13 (valid when outcode == 0), see raster.hpp
-  Vec3q eye;         // eye-space position
-  Vec3u normal;      // eye-space unit normal (zero when the mesh has none)
+  Vec3q eye;         // eye-space position (valid when state & kHasEye)
+  Vec3u normal;      // eye-space unit normal, zero when the mesh has none (kHasEye)
   uint8_t outcode;   // bit per clip plane the vertex is outside of
-  uint8_t lit;       // color is valid (vertices are lit on first use)
+  uint8_t state;     // kHasEye | kLit: eye data and colour are computed on first use,
+                     // so vertices of culled triangles never pay for them
   Rgb color;         // lit colour, [0,1] per channel (Gouraud)
 };
 
 using RasterFn = Status (*)(const Prepared&, const Target&, DrawStats*);
 
+inline constexpr uint8_t kHasEye = 1, kLit = 2;
+
 struct Prepared {
   const Mesh* mesh = nullptr;
+  Mat4 model_view{};
+  NormalMatrix normal_matrix{};
   PreparedVertex* vertices = nullptr;
   LightingSetup lighting{};
   EffectMask mask = 0;          // the effect set this draw was dispatched to
