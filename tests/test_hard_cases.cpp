@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -249,4 +250,52 @@ TEST_CASE("clip: new vertices lie on the clip plane even when the clip distances
       }
     }
   }
+}
+
+namespace {
+// normal_matrix(m) against the exact cofactor matrix in long double, both scaled so the
+// largest entry is 1 (the documented result is the cofactor matrix up to a positive scale).
+double normal_matrix_error(const Mat4& m) {
+  const NormalMatrix nm = normal_matrix(m);
+  long double c[3][3], mx = 0, got_mx = 0;
+  auto e = [&](int r, int k) { return static_cast<long double>(m.m[r][k].raw()); };
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int r0 = (i + 1) % 3, r1 = (i + 2) % 3, c0 = (j + 1) % 3, c1 = (j + 2) % 3;
+      c[i][j] = e(r0, c0) * e(r1, c1) - e(r0, c1) * e(r1, c0);
+      mx = std::max(mx, std::fabs(c[i][j]));
+      got_mx = std::max<long double>(got_mx, std::fabs(static_cast<long double>(nm.m[i][j].raw())));
+    }
+  const long double det = e(0, 0) * c[0][0] + e(0, 1) * c[0][1] + e(0, 2) * c[0][2];
+  if (got_mx == 0) return det == 0 ? 0 : 1;
+  double err = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const long double want = (det < 0 ? -c[i][j] : c[i][j]) / mx;
+      err = std::max(err, static_cast<double>(std::fabs(nm.m[i][j].raw() / got_mx - want)));
+    }
+  return err;
+}
+}  // namespace
+
+TEST_CASE("mat: the normal matrix of entries at the Q16.16 limits keeps its direction and sign") {
+  // A cofactor reaches 2^63 − 2^31: its rounding add overflowed int64.
+  Mat4 m = Mat4::identity();
+  m.m[0][0] = Q16_16::min();
+  m.m[1][1] = Q16_16::min();
+  m.m[0][1] = Q16_16::max();
+  m.m[1][0] = Q16_16::min();
+  m.m[2][2] = Q16_16::one();
+  CHECK(normal_matrix_error(m) < 1e-4);
+  m.m[2][2] = Q16_16::min();
+  CHECK(normal_matrix_error(m) < 1e-4);
+  // Tiny entries: cofactors below 2^15 are scaled up (a negative one must not be shifted).
+  Mat4 t{};
+  t.m[0][0] = Q16_16::from_raw(3);
+  t.m[1][1] = Q16_16::from_raw(-2);
+  t.m[2][2] = Q16_16::from_raw(5);
+  t.m[0][1] = Q16_16::from_raw(1);
+  CHECK(normal_matrix_error(t) < 1e-4);
+  // A mirroring transform flips the cofactors so normals still point outwards.
+  CHECK(normal_matrix_error(fixshade::scale(Q16_16::from_int(-1), Q16_16::one(), Q16_16::one())) < 1e-6);
 }

@@ -3,6 +3,11 @@
 #include "fixshade/internal/imath.hpp"
 
 namespace fixshade {
+namespace {
+// shift_round for any int64: floor(v/2^s + ½) as (v >> s) + bit s−1, so the rounding add
+// cannot overflow (a cofactor reaches 2^63 − 2^31). s ≥ 1.
+constexpr int64_t shift_round_any(int64_t v, int s) { return (v >> s) + ((v >> (s - 1)) & 1); }
+}  // namespace
 
 NormalMatrix normal_matrix(const Mat4& a) {
   // Cofactors of the 3×3 block, exact in 64 bits (Q32 values).
@@ -22,7 +27,7 @@ NormalMatrix normal_matrix(const Mat4& a) {
   int s28 = 0;
   while ((mx >> s28) >= (int64_t{1} << 28)) ++s28;
   int64_t det = 0;
-  for (int j = 0; j < 3; ++j) det += e(0, j) * detail::shift_round(c[0][j], s28);
+  for (int j = 0; j < 3; ++j) det += e(0, j) * (s28 > 0 ? shift_round_any(c[0][j], s28) : c[0][j]);
   if (det == 0) return out;  // singular (or too close to it to orient normals)
   // Scale so the largest magnitude lands in [2^15, 2^16]: entries in [0.5, 1] as Q16.16.
   int shift = 0;
@@ -31,7 +36,7 @@ NormalMatrix normal_matrix(const Mat4& a) {
   while ((mx << left) < (int64_t{1} << 15)) ++left;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      int64_t v = shift > 0 ? detail::shift_round(c[i][j], shift) : (c[i][j] << left);
+      int64_t v = shift > 0 ? shift_round_any(c[i][j], shift) : c[i][j] * (int64_t{1} << left);
       if (det < 0) v = -v;
       out.m[i][j] = Q16_16::from_raw(static_cast<int32_t>(v));
     }
