@@ -314,17 +314,9 @@ int run(int argc, char** argv) {
   Args a;
   const int pa = parse_args(argc, argv, &a);
   if (pa >= 0) return pa;
-  std::error_code ec;
-  {  // always: the JSON reports go there too
-    fs::create_directories(a.out, ec);
-    if (ec) {
-      std::fprintf(stderr, "fixshade_sim: %s: cannot create directory: %s\n", a.out.c_str(), ec.message().c_str());
-      return kExitInput;
-    }
-  }
+  bool out_ready = false;  // the directory is created before the first file is written
   std::vector<RunRecord> runs;
   bool all_ok = true;
-  if (!a.quiet) print_header();
   for (const std::string& path : a.scenes) {
     SceneD scene;
     std::string err;
@@ -351,6 +343,16 @@ int run(int argc, char** argv) {
       if (a.reference) rec.ok = within_bounds(rec.run, &rec.why);
       all_ok = all_ok && rec.ok;
       rec.report = report_json(s, rec.run);
+      if (!out_ready) {
+        std::error_code ec;
+        fs::create_directories(a.out, ec);
+        if (ec) {
+          std::fprintf(stderr, "fixshade_sim: %s: cannot create directory: %s\n", a.out.c_str(), ec.message().c_str());
+          return kExitInput;
+        }
+        out_ready = true;
+        if (!a.quiet) print_header();
+      }
       const std::string base = (fs::path(a.out) / rec.label).string();
       const FixedFrame& f = rec.run.fixed;
       bool ok = write_text(base + ".json", rec.report.dump(2) + "\n", &err);
