@@ -298,7 +298,10 @@ bool write_html(const Args& a, const std::vector<RunRecord>& runs, std::string* 
            std::to_string(e.channel[2].max_abs) + " LSB<br>&gt;1 LSB: " + fmt("%.3f", 100 * e.share_over1) +
            " %<br>=1 LSB: " + fmt("%.3f", 100 * e.share_eq1) + " %<br>PSNR " + db(e.psnr_native_db) + " dB (565), " +
            db(e.psnr_8bit_db) + " dB (8-bit)<br>coverage mismatches " + std::to_string(r.run.coverage_mismatches) +
-           "<br>overdraw " + std::to_string(r.run.fixed.overdraw_total) + "<br><span class=\"" +
+           "<br>overdraw " + std::to_string(r.run.fixed.overdraw_total) + "<br>ill-conditioned " +
+           std::to_string(r.run.ill_conditioned_pixels) + " (max incl. them " +
+           std::to_string(r.run.error_all.channel[0].max_abs) + "/" + std::to_string(r.run.error_all.channel[1].max_abs) +
+           "/" + std::to_string(r.run.error_all.channel[2].max_abs) + ")<br><span class=\"" +
            (r.ok ? "ok\">within bounds" : "bad\">" + html_escape(r.why)) + "</span>";
     }
     h += "</td><td><img src=\"" + base + "_fixed.png\"></td>";
