@@ -347,19 +347,51 @@ struct Pipeline {
   // kChunk·2^-6 = 1/8 LSB, so no field ever borrows or carries into its neighbour. Each chunk
   // restarts from the exact wide values (truncated, which equals what the flat path computes
   // for a constant colour: bit-identical).
-  static void span_gouraud(const SpanContext& s, int32_t py, int32_t x0, int32_t x1) {
-    const TriangleSetup& t = *s.t;
-    const int32_t band_row = py - s.target->band_y;
-    uint16_t* cp = s.target->color.row(band_row) + x0;
-    uint16_t* zp = s.target->depth.row(band_row) + x0;
-    uint32_t z = static_cast<uint32_t>(t.at(0, x0, py));
-    uint32_t r = static_cast<uint32_t>(t.at(1, x0, py));
-    uint32_t g = static_cast<uint32_t>(t.at(2, x0, py));
-    uint32_t b = static_cast<uint32_t>(t.at(3, x0, py));
-    const uint32_t dz = static_cast<uint32_t>(t.gx[0]);
-    const uint32_t dw = t.dw;
+  // Everything the packed Gouraud span needs, copied out of the triangle so the span loop
+  // keeps it in registers: value(i, x, py) = base[i] + x·gx[i] + py·gy[i] (mod 2^32).
+  struct PackedSpan {
+    uint16_t* color;
+    uint16_t* depth;
+    intptr_t color_stride, depth_stride;
+    int32_t band_y;
+    uint32_t base[4], gx[4], gy[4];
+    uint32_t dw, dr_chunk, dg_chunk, db_chunk;
+    bool depth_test;
+  };
+
+  static PackedSpan make_packed_span(const SpanContext& s, const TriangleSetup& t) {
+    PackedSpan ps{};
+    ps.color = s.target->color.data;
+    ps.depth = s.target->depth.data;
+    ps.color_stride = s.target->color.stride;
+    ps.depth_stride = s.target->depth.stride;
+    ps.band_y = s.target->band_y;
+    for (int i = 0; i < 4; ++i) {
+      ps.gx[i] = static_cast<uint32_t>(t.gx[i]);
+      ps.gy[i] = static_cast<uint32_t>(t.gy[i]);
+      ps.base[i] = static_cast<uint32_t>(t.a_ref[i]) - static_cast<uint32_t>(t.px_ref) * ps.gx[i] -
+                   static_cast<uint32_t>(t.py_ref) * ps.gy[i];
+    }
+    ps.dw = t.dw;
+    ps.dr_chunk = t.dr_chunk;
+    ps.dg_chunk = t.dg_chunk;
+    ps.db_chunk = t.db_chunk;
+    ps.depth_test = E::general ? s.depth_test : E::depth_test;
+    return ps;
+  }
+
+  static void span_packed(const PackedSpan& ps, int32_t py, int32_t x0, int32_t x1) {
+    const intptr_t row = py - ps.band_y;
+    uint16_t* cp = ps.color + row * ps.color_stride + x0;
+    uint16_t* zp = ps.depth + row * ps.depth_stride + x0;
+    const uint32_t ux = static_cast<uint32_t>(x0), uy = static_cast<uint32_t>(py);
+    uint32_t z = ps.base[0] + ux * ps.gx[0] + uy * ps.gy[0];
+    uint32_t r = ps.base[1] + ux * ps.gx[1] + uy * ps.gy[1];
+    uint32_t g = ps.base[2] + ux * ps.gx[2] + uy * ps.gy[2];
+    uint32_t b = ps.base[3] + ux * ps.gx[3] + uy * ps.gy[3];
+    const uint32_t dz = ps.gx[0];
+    const uint32_t dw = ps.dw;
     constexpr uint32_t kMask = 0xFC1F03E0u;
-    const bool depth = E::general ? s.depth_test : E::depth_test;
     int32_t n = x1 - x0;
     for (;;) {
       const int32_t c = n < kChunk ? n : kChunk;
@@ -367,7 +399,7 @@ struct Pipeline {
       // Index from −c up to 0 against end pointers: the loop counter doubles as the index.
       uint16_t* const ze = zp + c;
       uint16_t* const ce = cp + c;
-      if (depth) {
+      if (ps.depth_test) {
         for (intptr_t k = -c; k != 0; ++k) {
           const uint16_t zv = static_cast<uint16_t>(z >> kDepthFrac);
           if (zv < ze[k]) {
@@ -389,9 +421,9 @@ struct Pipeline {
       if (n <= 0) break;
       zp = ze;
       cp = ce;
-      r += t.dr_chunk;
-      g += t.dg_chunk;
-      b += t.db_chunk;
+      r += ps.dr_chunk;
+      g += ps.dg_chunk;
+      b += ps.db_chunk;
     }
   }
 
@@ -484,24 +516,41 @@ struct Pipeline {
     if constexpr (E::gouraud) {
       if (packed && !constant) t.setup_packed();
     }
+    // Coverage diagnostics walk the triangle separately, so the drawing loop below has no
+    // byte stores that could alias its state.
+    if (s.counts != nullptr)
+      scanline::for_each_span(t.x, t.y, tg.frame_width, row_begin, row_end,
+                              [&](int32_t py, int32_t x0, int32_t x1) { count(s, py, x0, x1); });
     uint32_t covered = 0;
+    if constexpr (E::gouraud) {
+      if (packed && !constant) {
+        const PackedSpan ps = make_packed_span(s, t);
+        scanline::for_each_span(t.x, t.y, tg.frame_width, row_begin, row_end,
+                                [&covered, ps](int32_t py, int32_t x0, int32_t x1) {
+                                  covered += static_cast<uint32_t>(x1 - x0);
+                                  span_packed(ps, py, x0, x1);
+                                });
+        if (stats != nullptr) {
+          stats->pixels_covered += covered;
+          ++stats->triangles_drawn;
+        }
+        return;
+      }
+    }
     scanline::for_each_span(t.x, t.y, tg.frame_width, row_begin, row_end,
-                          [&](int32_t py, int32_t x0, int32_t x1) {
-                            covered += static_cast<uint32_t>(x1 - x0);
-                            if (s.counts != nullptr) count(s, py, x0, x1);
-                            if constexpr (E::flat) {
-                              span_flat(s, py, x0, x1);
-                            } else if constexpr (E::gouraud) {
-                              if (constant)
+                            [&](int32_t py, int32_t x0, int32_t x1) {
+                              covered += static_cast<uint32_t>(x1 - x0);
+                              if constexpr (E::flat) {
                                 span_flat(s, py, x0, x1);
-                              else if (packed)
-                                span_gouraud(s, py, x0, x1);
-                              else
-                                span_wide(s, py, x0, x1);
-                            } else {
-                              span_phong(s, py, x0, x1);
-                            }
-                          });
+                              } else if constexpr (E::gouraud) {
+                                if (constant)
+                                  span_flat(s, py, x0, x1);
+                                else
+                                  span_wide(s, py, x0, x1);
+                              } else {
+                                span_phong(s, py, x0, x1);
+                              }
+                            });
     if (stats != nullptr) {
       stats->pixels_covered += covered;
       ++stats->triangles_drawn;
