@@ -41,6 +41,19 @@ constexpr auto kTable = make_table<
     // Phong
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kVaryingColor,
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kVaryingColor,
+    // The other bundled scenes' own sets (scenes/*.json; docs/effects.md), so that each
+    // renders through its derived set: phong_highlight (Phong r·v, local viewer), spot_plane
+    // (spot, Blinn, local viewer), eight_lights (everything but Phong r·v), obj_vase
+    // (attenuated point + directional), obj_mushroom (spot, local viewer), point_lights
+    // (flat, dithered, attenuated points, Phong r·v).
+    kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kLocalViewer | kVaryingColor,
+    kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kSpot | kLocalViewer | kVaryingColor,
+    kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kAttenuation | kSpot |
+        kLocalViewer | kVaryingColor,
+    kShadeGouraud | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kAttenuation | kVaryingColor,
+    kShadeGouraud | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kSpot | kLocalViewer |
+        kVaryingColor,
+    kShadeFlat | kDC | kDither | kAmbient | kDiffuse | kSpecular | kPositional | kAttenuation,
     // General paths
     kShadeFlat | kGeneral, kShadeGouraud | kGeneral, kShadePhong | kGeneral>();
 #endif
