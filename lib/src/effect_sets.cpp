@@ -38,7 +38,8 @@ constexpr auto kTable = make_table<
     // Flat
     kShadeFlat | kDC | kAmbient, kShadeFlat | kDC | kAmbient | kDiffuse,
     kShadeFlat | kDC | kAmbient | kDiffuse | kSpecular | kBlinn,
-    // Phong
+    // Phong: the same four as Gouraud
+    kShadePhong | kDC | kAmbient, kShadePhong | kDC | kAmbient | kDiffuse | kVaryingColor,
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kVaryingColor,
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kVaryingColor,
     // The other bundled scenes' own sets (scenes/*.json; docs/effects.md), so that each
