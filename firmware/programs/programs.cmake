@@ -13,3 +13,5 @@ fw_program(band SOURCES band.cpp OUTPUTS frame.rgb565 REFERENCE frame RAM_SIZE 0
            FIRMWARE_ONLY)
 # Marginal instructions per pixel of the Gouraud + depth span loop (two quads, same rows).
 fw_program(span SOURCES span.cpp OUTPUTS span.rgb565)
+# The bundled scenes (scenes/*.json) from tools/scene2header headers, in three shading modes.
+include(${CMAKE_CURRENT_LIST_DIR}/scenes.cmake)
