@@ -299,3 +299,20 @@ TEST_CASE("mat: the normal matrix of entries at the Q16.16 limits keeps its dire
   // A mirroring transform flips the cofactors so normals still point outwards.
   CHECK(normal_matrix_error(fixshade::scale(Q16_16::from_int(-1), Q16_16::one(), Q16_16::one())) < 1e-6);
 }
+
+TEST_CASE("out of range: orthographic rejects extents whose scale does not fit Q16.16, never mirrors") {
+  Mat4 m;
+  // 1/half_w for half_w = 2^-15 is 2^15: just past Q16.16 (it wrapped to −32768: a mirror).
+  CHECK(orthographic(Q16_16::from_raw(2), q16(1), q16(0.1), q16(10), &m) == Status::kBadProjection);
+  CHECK(orthographic(q16(1), Q16_16::from_raw(2), q16(0.1), q16(10), &m) == Status::kBadProjection);
+  CHECK(orthographic(Q16_16::from_raw(1), q16(1), q16(0.1), q16(10), &m) == Status::kBadProjection);
+  // −2/(far − near) for far − near = 2^-15 is −2^16: past the range too.
+  CHECK(orthographic(q16(1), q16(1), Q16_16::from_raw(0), Q16_16::from_raw(2), &m) == Status::kBadProjection);
+  // −(far + near)/(far − near) too large.
+  CHECK(orthographic(q16(1), q16(1), q16(30000), q16(30000.01), &m) == Status::kBadProjection);
+  // The smallest extents that fit are accepted, with positive scales.
+  REQUIRE(orthographic(Q16_16::from_raw(3), Q16_16::from_raw(3), q16(1), q16(2), &m) == Status::kOk);
+  CHECK(m.m[0][0].raw() > 0);
+  CHECK(m.m[1][1].raw() > 0);
+  CHECK(m.m[2][2].raw() < 0);
+}

@@ -107,11 +107,18 @@ Status perspective(Angle fov_x, int32_t width, int32_t height, Q16_16 near, Q16_
 Status orthographic(Q16_16 half_w, Q16_16 half_h, Q16_16 near, Q16_16 far, Mat4* out) {
   if (half_w.raw() <= 0 || half_h.raw() <= 0 || far <= near) return Status::kBadProjection;
   const int64_t n = near.raw(), f = far.raw();
+  // Every entry must fit Q16.16 (tiny extents or depth ranges give scales ≥ 32768).
+  const int64_t e[4] = {internal::div_round(int64_t{65536} * 65536, half_w.raw()),
+                        internal::div_round(int64_t{65536} * 65536, half_h.raw()),
+                        internal::div_round(int64_t{-2} * 65536 * 65536, f - n),
+                        internal::div_round(-(f + n) * 65536, f - n)};
+  for (const int64_t v : e)
+    if (v > INT32_MAX || v < INT32_MIN) return Status::kBadProjection;
   Mat4 m = Mat4::identity();
-  m.m[0][0] = Q16_16::from_raw(static_cast<int32_t>(internal::div_round(int64_t{65536} * 65536, half_w.raw())));
-  m.m[1][1] = Q16_16::from_raw(static_cast<int32_t>(internal::div_round(int64_t{65536} * 65536, half_h.raw())));
-  m.m[2][2] = Q16_16::from_raw(static_cast<int32_t>(internal::div_round(int64_t{-2} * 65536 * 65536, f - n)));
-  m.m[2][3] = Q16_16::from_raw(static_cast<int32_t>(internal::div_round(-(f + n) * 65536, f - n)));
+  m.m[0][0] = Q16_16::from_raw(static_cast<int32_t>(e[0]));
+  m.m[1][1] = Q16_16::from_raw(static_cast<int32_t>(e[1]));
+  m.m[2][2] = Q16_16::from_raw(static_cast<int32_t>(e[2]));
+  m.m[2][3] = Q16_16::from_raw(static_cast<int32_t>(e[3]));
   if (m.m[0][0].raw() == 0 || m.m[1][1].raw() == 0) return Status::kBadProjection;
   *out = m;
   return Status::kOk;

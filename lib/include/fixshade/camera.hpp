@@ -32,7 +32,8 @@ struct Camera {
                                  Q16_16 far, Mat4* out);
 
 // GL orthographic projection of the box [−half_w, half_w] × [−half_h, half_h] × [−far, −near]
-// in eye space. half_w, half_h > 0, far > near. kBadProjection otherwise.
+// in eye space. half_w, half_h > 0, far > near. kBadProjection otherwise, also when a matrix
+// entry (1/half_w, 1/half_h, 2/(far − near), (far + near)/(far − near)) does not fit Q16.16.
 [[nodiscard]] Status orthographic(Q16_16 half_w, Q16_16 half_h, Q16_16 near, Q16_16 far, Mat4* out);
 
 }  // namespace fixshade
