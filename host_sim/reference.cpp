@@ -229,8 +229,8 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         col_k[k] = c;
         depth_k[k] = (c4[2] / c4[3] + 1.0) * 0.5 * 65535.0;
         inv_w[k] = 1.0 / c4[3];
-        const double sx = (c4[0] / c4[3] + 1.0) * 0.5 * w * 16.0;
-        const double sy = (1.0 - c4[1] / c4[3]) * 0.5 * h * 16.0;
+        const double sx = (c4[0] / c4[3] + 1.0) * 0.5 * w * fixshade::scanline::kSubpixel;
+        const double sy = (1.0 - c4[1] / c4[3]) * 0.5 * h * fixshade::scanline::kSubpixel;
         const double ge = std::hypot(sx - t.x[k], sy - t.y[k]);
         f.max_geometry_error_subpx = std::max(f.max_geometry_error_subpx, ge);
         geom_sum += ge;

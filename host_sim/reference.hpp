@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "fixshade/raster.hpp"
 #include "fixshade/render.hpp"
 #include "scene.hpp"
 
@@ -31,8 +32,8 @@ namespace fixshade::host {
 using TraceLog = std::vector<std::vector<fixshade::TracedTriangle>>;
 
 // Exact top-left coverage of the pixel centre (cx, cy) (subpixels; a centre is
-// (16·px + 8, 16·py + 8)) by the triangle with snapped vertices (x[i], y[i]) (subpixels),
-// in either winding. Zero-area triangles cover nothing.
+// (S·px + S/2, S·py + S/2), S = scanline::kSubpixel, 16 by default) by the triangle with
+// snapped vertices (x[i], y[i]) (subpixels), in either winding. Zero-area triangles cover nothing.
 bool covers_exact(const int64_t x[3], const int64_t y[3], int64_t cx, int64_t cy);
 
 // Twice the signed area in subpixels², (x1−x0)(y2−y0) − (y1−y0)(x2−x0) on the y-down screen:
@@ -125,10 +126,12 @@ void rasterize_exact(const int64_t xin[3], const int64_t yin[3], int w, int h, V
     miny = y[i] < miny ? y[i] : miny;
     maxy = y[i] > maxy ? y[i] : maxy;
   }
-  // Pixels whose centre 16·p + 8 lies in [min, max]; floor division for negatives.
-  auto floor_div16 = [](int64_t v) { return v >= 0 ? v / 16 : -((-v + 15) / 16); };
-  int64_t px0 = floor_div16(minx - 8), px1 = floor_div16(maxx - 8) + 1;
-  int64_t py0 = floor_div16(miny - 8), py1 = floor_div16(maxy - 8) + 1;
+  // Pixels whose centre S·p + S/2 lies in [min, max] (S = scanline::kSubpixel, the build's
+  // subpixels per pixel); floor division for negatives.
+  constexpr int64_t kS = fixshade::scanline::kSubpixel, kH = fixshade::scanline::kHalf;
+  auto floor_div16 = [](int64_t v) { return v >= 0 ? v / kS : -((-v + kS - 1) / kS); };
+  int64_t px0 = floor_div16(minx - kH), px1 = floor_div16(maxx - kH) + 1;
+  int64_t py0 = floor_div16(miny - kH), py1 = floor_div16(maxy - kH) + 1;
   px0 = px0 < 0 ? 0 : px0;
   py0 = py0 < 0 ? 0 : py0;
   px1 = px1 > w - 1 ? w - 1 : px1;
@@ -143,9 +146,9 @@ void rasterize_exact(const int64_t xin[3], const int64_t yin[3], int w, int h, V
   }
   const double inv = 1.0 / static_cast<double>(a2);
   for (int64_t py = py0; py <= py1; ++py) {
-    const int64_t cy = 16 * py + 8;
+    const int64_t cy = kS * py + kH;
     for (int64_t px = px0; px <= px1; ++px) {
-      const int64_t cx = 16 * px + 8;
+      const int64_t cx = kS * px + kH;
       int64_t e[3];
       bool in = true;
       for (int i = 0; i < 3 && in; ++i) {
