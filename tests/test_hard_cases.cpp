@@ -5,13 +5,16 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdint>
+#include <random>
 #include <utility>
 #include <vector>
 
 #include "fixshade/camera.hpp"
 #include "fixshade/internal/pipeline.hpp"
 #include "fixshade/mat.hpp"
+#include "fixshade/raster.hpp"
 #include "fixshade/render.hpp"
+#include "raster_reference.hpp"
 #include "test_meshes.hpp"
 
 using namespace fixshade;
@@ -315,4 +318,459 @@ TEST_CASE("out of range: orthographic rejects extents whose scale does not fit Q
   CHECK(m.m[0][0].raw() > 0);
   CHECK(m.m[1][1].raw() > 0);
   CHECK(m.m[2][2].raw() < 0);
+}
+
+namespace {
+
+struct V3 {
+  double x, y, z;
+};
+
+// Exact reference for the pipeline's coverage of one eye-space triangle (view = identity):
+// a pixel centre is covered when its ray through the eye hits the triangle between the
+// near and far planes. Perspective projection decoded from the camera.
+struct RayCast {
+  double p00, p11, near, far;
+  explicit RayCast(const Camera& cam, double n, double f)
+      : p00(cam.projection.m[0][0].raw() / 65536.0), p11(cam.projection.m[1][1].raw() / 65536.0), near(n), far(f) {}
+  bool hit(const V3 v[3], int32_t w, int32_t h, int32_t px, int32_t py) const {
+    const double xn = 2.0 * (px + 0.5) / w - 1, yn = 1 - 2.0 * (py + 0.5) / h;
+    const V3 d{xn / p00, yn / p11, -1};
+    const V3 e1{v[1].x - v[0].x, v[1].y - v[0].y, v[1].z - v[0].z}, e2{v[2].x - v[0].x, v[2].y - v[0].y, v[2].z - v[0].z};
+    const V3 pv{d.y * e2.z - d.z * e2.y, d.z * e2.x - d.x * e2.z, d.x * e2.y - d.y * e2.x};
+    const double det = e1.x * pv.x + e1.y * pv.y + e1.z * pv.z;
+    if (std::fabs(det) < 1e-300) return false;
+    const V3 tv{-v[0].x, -v[0].y, -v[0].z};
+    const double u = (tv.x * pv.x + tv.y * pv.y + tv.z * pv.z) / det;
+    const V3 qv{tv.y * e1.z - tv.z * e1.y, tv.z * e1.x - tv.x * e1.z, tv.x * e1.y - tv.y * e1.x};
+    const double vv = (d.x * qv.x + d.y * qv.y + d.z * qv.z) / det;
+    const double t = (e2.x * qv.x + e2.y * qv.y + e2.z * qv.z) / det;  // z_eye = −t
+    return u >= 0 && vv >= 0 && u + vv <= 1 && t >= near && t <= far;
+  }
+};
+
+struct Mismatch {
+  int total = 0, interior = 0;  // interior: not next to a reference edge
+};
+Mismatch against_raycast(const Draw& d, int32_t w, int32_t h, const V3 v[3], double near, double far) {
+  const RayCast rc(d.cam, near, far);
+  std::vector<uint8_t> ref(static_cast<size_t>(w * h));
+  for (int32_t y = 0; y < h; ++y)
+    for (int32_t x = 0; x < w; ++x) ref[static_cast<size_t>(y * w + x)] = rc.hit(v, w, h, x, y) ? 1 : 0;
+  Mismatch m;
+  for (int32_t y = 0; y < h; ++y)
+    for (int32_t x = 0; x < w; ++x) {
+      const size_t p = static_cast<size_t>(y * w + x);
+      if ((d.counts[p] != 0) == (ref[p] != 0)) continue;
+      ++m.total;
+      bool edge = false;
+      for (int k = 0; k < 4; ++k) {
+        const int32_t nx = x + (k == 0) - (k == 1), ny = y + (k == 2) - (k == 3);
+        if (nx >= 0 && ny >= 0 && nx < w && ny < h && ref[static_cast<size_t>(ny * w + nx)] != ref[p]) edge = true;
+      }
+      m.interior += edge ? 0 : 1;
+    }
+  return m;
+}
+
+Vec3q q3(V3 v) { return {q16(v.x), q16(v.y), q16(v.z)}; }
+
+}  // namespace
+
+TEST_CASE("clip: triangles with one or two vertices behind the eye, or at w = 0, keep exactly their visible part") {
+  const double near = 0.25, far = 200;
+  const V3 cases[][3] = {
+      {{-2, -1, -4}, {2, -1, -4}, {0, -1, 3}},         // one vertex behind the eye (floor under the camera)
+      {{-2, -1, 3}, {2, -1, 3}, {0, 1, -6}},           // two behind
+      {{-1, -1, -3}, {1, -1, -3}, {0, 0.5, 0}},        // one vertex exactly in the eye plane: w = 0
+      {{-1, -1, 0}, {1, -1, 0}, {0, 0.5, -3}},         // two at w = 0
+      {{-1, -1, -near}, {1, -1, -3}, {0, 1, -3}},      // a vertex exactly on the near plane
+      {{-1, -1, -near + 1.0 / 65536}, {1, -1, -3}, {0, 1, -3}},  // just in front of it
+      {{-1, -1, 1.0 / 65536}, {1, 0, -3}, {0, 1, -3}},  // just behind the eye
+      {{0, 0, 0}, {1, 0, -3}, {0, 1, -3}},             // a vertex at the eye itself
+      {{-30, -2, 1}, {30, -2, 1}, {0, 30, -0.3}},      // wide, crossing near at a grazing angle
+  };
+  for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); ++i) {
+    for (int wind = 0; wind < 2; ++wind) {
+      V3 v[3] = {cases[i][0], cases[i][wind == 0 ? 1 : 2], cases[i][wind == 0 ? 2 : 1]};
+      Draw d;
+      d.look(0, 0, 0, 0, 0, -1);
+      d.project(90, 64, 48, near, far);
+      d.set_mesh(triangle(q3(v[0]), q3(v[1]), q3(v[2])));
+      d.call.options.cull_back = false;
+      Frame f(64, 48);
+      REQUIRE(d.draw(f) == Status::kOk);
+      const Mismatch m = against_raycast(d, 64, 48, v, near, far);
+      INFO("case " << i << " winding " << wind << ": " << m.total << " mismatches, " << m.interior << " interior");
+      CHECK(m.interior == 0);
+      CHECK(m.total <= 8);
+      CHECK(f.guards_intact());
+      for (uint8_t c : d.counts) CHECK(c <= 1);
+    }
+  }
+}
+
+TEST_CASE("clip: triangles far larger than the screen and beyond the guard band keep exactly their visible part") {
+  const double near = 0.1, far = 30000;
+  const V3 cases[][3] = {
+      {{-30000, -30000, -5}, {30000, -30000, -5}, {0, 30000, -5}},       // covers the whole screen
+      {{-30000, -20, -1}, {30000, -20, -1}, {0, 30000, -20000}},          // huge and oblique
+      {{-20000, 0, -1}, {2000, -3000, -20000}, {2000, 6000, -20000}},     // beyond the left guard plane
+      {{-32767, -24575, -0.5}, {32767, -24575, -0.5}, {32767, 24575, -29999}},  // clip x, y at the limits
+      {{0.5, 0.5, -1}, {32767, 0.5, -1}, {0.5, 32767, -1}},               // a corner on screen, the rest far off
+  };
+  for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); ++i) {
+    const V3* v = cases[i];
+    for (int32_t w : {64, 320}) {
+      const int32_t h = w * 3 / 4;
+      Draw d;
+      d.look(0, 0, 0, 0, 0, -1);
+      d.project(90, w, h, near, far);
+      d.set_mesh(triangle(q3(v[0]), q3(v[1]), q3(v[2])));
+      d.call.options.cull_back = false;
+      Frame f(w, h);
+      DrawStats st;
+      REQUIRE(d.draw(f, &st) == Status::kOk);
+      const Mismatch m = against_raycast(d, w, h, v, near, far);
+      INFO("case " << i << " frame " << w << ": " << m.total << " mismatches, " << m.interior << " interior");
+      CHECK(m.interior == 0);
+      CHECK(m.total <= w / 8);
+      CHECK(f.guards_intact());
+      for (uint8_t c : d.counts) CHECK(c <= 1);
+    }
+  }
+}
+
+TEST_CASE("degenerate: zero-area and collinear triangles, in 3D or only on screen, draw nothing and count as culled") {
+  Draw d;
+  d.call.options.cull_back = false;
+  testing::OwnedMesh m;
+  m.positions = {{q16(0), q16(0), q16(0)},   {q16(1), q16(1), q16(0)},  {q16(2), q16(2), q16(0)},  // collinear
+                 {q16(0.5), q16(0), q16(0)}, {q16(0.5), q16(0), q16(0)}, {q16(0.5), q16(0), q16(0)},  // a point
+                 {q16(0), q16(-1), q16(0)},  {q16(0), q16(1), q16(0)},  {q16(0), q16(0), q16(-2)}};  // edge-on
+  m.indices = {0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 0, 1};
+  d.set_mesh(m);
+  d.look(0, 0, 3, 0, 0, 0);  // the third triangle lies in the plane x = 0, through the eye
+  for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong}) {
+    d.call.options.shading = mode;
+    Frame f(32, 24);
+    DrawStats st;
+    REQUIRE(d.draw(f, &st) == Status::kOk);
+    CHECK(f.written() == 0);
+    CHECK(st.pixels_covered == 0);
+    CHECK(st.triangles_culled == 4);
+    CHECK(f.guards_intact());
+  }
+}
+
+TEST_CASE("sliver: 1 px wide and 300 px tall covers exactly one pixel per row; thin slivers at 720 angles match the reference") {
+  {
+    const int32_t x[3] = {100 * 16 + 8, 101 * 16 + 8, 100 * 16 + 8}, y[3] = {0, 0, 300 * 16};
+    // Its left edge runs through the centres of column 100: left edge, so included; the
+    // right edge tapers to the bottom vertex, so each row covers exactly one centre.
+    std::vector<int> per_row(300, 0);
+    scanline::for_each_span(x, y, 200, 0, 300, [&](int32_t py, int32_t x0, int32_t x1) {
+      CHECK(x0 == 100);
+      per_row[static_cast<size_t>(py)] += x1 - x0;
+    });
+    for (int r : per_row) CHECK(r == 1);
+  }
+  int bad = 0;
+  for (int k = 0; k < 720; ++k) {
+    const double a = k * 3.14159265358979323846 / 360, c = std::cos(a), s = std::sin(a);
+    for (double width : {0.05, 0.5, 1.0}) {
+      // Long axis 60 px through the window centre, perpendicular width `width` px.
+      const double cx = 32 * 16 + 3, cy = 32 * 16 + 5, L = 30 * 16, W = width * 16;
+      const int32_t x[3] = {static_cast<int32_t>(std::lround(cx - L * c)), static_cast<int32_t>(std::lround(cx + L * c - W * s)),
+                            static_cast<int32_t>(std::lround(cx + L * c + W * s))};
+      const int32_t y[3] = {static_cast<int32_t>(std::lround(cy - L * s)), static_cast<int32_t>(std::lround(cy + L * s + W * c)),
+                            static_cast<int32_t>(std::lround(cy + L * s - W * c))};
+      std::vector<uint8_t> hit(64 * 64, 0);
+      scanline::for_each_span(x, y, 64, 0, 64, [&](int32_t py, int32_t x0, int32_t x1) {
+        for (int32_t px = x0; px < x1; ++px) ++hit[static_cast<size_t>(py * 64 + px)];
+      });
+      for (int32_t py = 0; py < 64; ++py)
+        for (int32_t px = 0; px < 64; ++px)
+          bad += hit[static_cast<size_t>(py * 64 + px)] != (testing::covers(x, y, px, py) ? 1 : 0) ? 1 : 0;
+    }
+  }
+  CHECK(bad == 0);
+}
+
+TEST_CASE("sub-pixel: every triangle on a 7×7 lattice of quarter-pixel points covers exactly the centres it contains") {
+  // 49³ = 117,649 triangles inside a 2×2-pixel area, vertices on centres, edges and between.
+  int32_t pts[49][2];
+  for (int i = 0; i < 49; ++i) pts[i][0] = 4 * (i % 7) + 2, pts[i][1] = 4 * (i / 7) + 2;
+  int bad = 0;
+  for (int a = 0; a < 49; ++a)
+    for (int b = 0; b < 49; ++b)
+      for (int c = 0; c < 49; ++c) {
+        const int32_t x[3] = {pts[a][0], pts[b][0], pts[c][0]}, y[3] = {pts[a][1], pts[b][1], pts[c][1]};
+        uint8_t hit[4] = {0, 0, 0, 0};
+        scanline::for_each_span(x, y, 2, 0, 2, [&](int32_t py, int32_t x0, int32_t x1) {
+          for (int32_t px = x0; px < x1; ++px) ++hit[py * 2 + px];
+        });
+        for (int p = 0; p < 4; ++p) bad += hit[p] != (testing::covers(x, y, p % 2, p / 2) ? 1 : 0) ? 1 : 0;
+      }
+  CHECK(bad == 0);
+}
+
+namespace {
+// Exact depth of a vertex from its clip coordinates (the convention's real number).
+double depth_of(const PreparedVertex& v) {
+  return (static_cast<double>(v.clip[2]) / v.clip[3] + 1) / 2 * 65535;
+}
+int channel(uint16_t c, int k) { return k == 0 ? c >> 11 : k == 1 ? (c >> 5) & 63 : c & 31; }
+int channel_of(Rgb c, int k) {
+  const double v = (k == 0 ? c.r : k == 1 ? c.g : c.b).raw() / 65536.0;
+  return static_cast<int>(std::floor(v * (k == 1 ? 63 : 31) + 0.5));
+}
+}  // namespace
+
+TEST_CASE("interpolants: Gouraud colours stay within the vertex colours and depth within the vertex depths, slivers included") {
+  // Random single triangles (tiny to huge, slivers, partly off screen) with random vertex
+  // normals under a white light: every pixel's channels within [min, max] of the three lit
+  // vertex colours in 565 units, and depth within the vertex depths (±1 for rounding).
+  std::mt19937 rng(31337u);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int colour_bad = 0, depth_bad = 0, drawn = 0;
+  for (int i = 0; i < 1500; ++i) {
+    Draw d;
+    d.mesh.material.ambient = rgb_ratio(0, 0, 0, 1);
+    d.mesh.material.diffuse = rgb_ratio(1, 1, 1, 1);
+    d.mesh.material.specular = rgb_ratio(i % 3 == 0 ? 1 : 0, 1, 1, 2);
+    d.mesh.material.shininess = static_cast<uint16_t>(rng() % 200);
+    d.call.lighting.global_ambient = rgb_ratio(0, 0, 0, 1);
+    Light l;
+    l.direction = {q14(0), q14(0), q14(1)};
+    l.diffuse = rgb_ratio(1, 1, 1, 1);
+    l.specular = rgb_ratio(1, 1, 1, 1);
+    d.lights = {l};
+    const double scale = std::pow(10.0, u(rng) * 2.5);  // 0.003 .. 300 units
+    testing::OwnedMesh m;
+    V3 c{u(rng), u(rng), -4 + u(rng)};
+    for (int k = 0; k < 3; ++k) {
+      m.positions.push_back({q16(c.x + u(rng) * scale), q16(c.y + u(rng) * scale * (i % 4 == 0 ? 0.001 : 1)),
+                             q16(std::max(-5000.0, c.z + u(rng) * scale))});
+      const double nx = u(rng), ny = u(rng), nz = std::fabs(u(rng)) + 0.05, nl = std::sqrt(nx * nx + ny * ny + nz * nz);
+      m.normals.push_back({q14(nx / nl), q14(ny / nl), q14(nz / nl)});
+    }
+    m.indices = {0, 1, 2};
+    d.set_mesh(m);
+    d.call.options.cull_back = false;
+    d.call.options.dither = false;
+    d.project(60, 48, 36, 0.5, 6000);
+    Frame f(48, 36);
+    REQUIRE(d.draw(f) == Status::kOk);
+    if ((d.scratch[0].state & kLit) == 0) continue;  // entirely clipped or off screen
+    const bool unclipped = (d.scratch[0].outcode | d.scratch[1].outcode | d.scratch[2].outcode) == 0;
+    int lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = 99, hi[k] = -1;
+      for (int v = 0; v < 3; ++v) {
+        const int ch = channel_of(d.scratch[static_cast<size_t>(v)].color, k);
+        lo[k] = std::min(lo[k], ch), hi[k] = std::max(hi[k], ch);
+      }
+    }
+    double zlo = 1e9, zhi = -1e9;
+    for (int v = 0; v < 3; ++v) {
+      zlo = std::min(zlo, depth_of(d.scratch[static_cast<size_t>(v)]));
+      zhi = std::max(zhi, depth_of(d.scratch[static_cast<size_t>(v)]));
+    }
+    for (int32_t y = 0; y < f.h; ++y)
+      for (int32_t x = 0; x < f.w; ++x) {
+        if (d.counts[static_cast<size_t>(y * f.w + x)] == 0) continue;
+        ++drawn;
+        for (int k = 0; k < 3; ++k) {
+          const int ch = channel(f.c(x, y), k);
+          colour_bad += ch < lo[k] || ch > hi[k] ? 1 : 0;
+        }
+        if (unclipped) depth_bad += f.z(x, y) < zlo - 1 || f.z(x, y) > zhi + 1 ? 1 : 0;
+      }
+    CHECK(f.guards_intact());
+  }
+  CHECK(drawn > 50000);
+  CHECK(colour_bad == 0);
+  CHECK(depth_bad == 0);
+}
+
+TEST_CASE("interpolants: a black-to-white sliver one subpixel thick never wraps a colour or the depth") {
+  // Extreme gradients: full intensity change across a sliver ~1/16 px wide and 40 px long,
+  // from the near plane to the far plane, in both orientations.
+  for (int flip = 0; flip < 2; ++flip) {
+    Draw d;
+    d.mesh.material.ambient = rgb_ratio(0, 0, 0, 1);
+    d.call.lighting.global_ambient = rgb_ratio(0, 0, 0, 1);
+    Light l;
+    l.direction = {q14(0), q14(0), q14(1)};
+    l.diffuse = rgb_ratio(1, 1, 1, 1);
+    d.lights = {l};
+    d.look(0, 0, 0, 0, 0, -1);
+    d.project(90, 64, 48, 0.5, 50);
+    testing::OwnedMesh m;
+    const double s = flip ? -1 : 1;
+    m.positions = {{q16(-0.5), q16(0.01 * s), q16(-0.5)}, {q16(20), q16(0), q16(-49.9)}, {q16(-0.5), q16(0.0101 * s), q16(-0.5)}};
+    m.normals = {{q14(0), q14(0), q14(1)}, {q14(1), q14(0), q14(0)}, {q14(0), q14(0), q14(1)}};  // white, black, white
+    m.indices = {0, 1, 2};
+    d.set_mesh(m);
+    d.call.options.cull_back = false;
+    for (ShadingMode mode : {ShadingMode::kGouraud, ShadingMode::kPhong}) {
+      d.call.options.shading = mode;
+      Frame f(64, 48);
+      REQUIRE(d.draw(f) == Status::kOk);
+      CHECK(f.guards_intact());
+      // Along the sliver the colour falls from white towards black: no pixel may be brighter
+      // than its left neighbour by more than 1 LSB (a wrap would jump to white or black).
+      for (int32_t y = 0; y < f.h; ++y) {
+        int prev = -1;
+        for (int32_t x = 0; x < f.w; ++x) {
+          if (d.counts[static_cast<size_t>(y * f.w + x)] == 0) continue;
+          const int g = channel(f.c(x, y), 1);
+          if (prev >= 0) CHECK(g <= prev + 1);
+          prev = g;
+          CHECK(f.z(x, y) < kDepthClear);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("depth: far from the camera 16-bit depth stays monotonic towards the horizon and never wraps") {
+  // A floor from the near plane to the far plane: in each column depth must not decrease
+  // going up the screen (further away), and the farthest rows stay below the clear value.
+  Draw d;
+  d.mesh.material.ambient = rgb_ratio(1, 1, 1, 1);
+  testing::OwnedMesh m;
+  m.positions = {{q16(-500), q16(-1), q16(0.05)}, {q16(500), q16(-1), q16(0.05)}, {q16(500), q16(-1), q16(-9999)},
+                 {q16(-500), q16(-1), q16(-9999)}};
+  m.indices = {0, 1, 2, 0, 2, 3};
+  d.set_mesh(m);
+  d.look(0, 0, 0, 0, -0.2, -1);
+  d.project(90, 64, 48, 0.1, 10000);
+  d.call.options.cull_back = false;
+  Frame f(64, 48);
+  REQUIRE(d.draw(f) == Status::kOk);
+  int rows = 0;
+  for (int32_t x = 0; x < f.w; ++x) {
+    uint32_t prev = 0;
+    for (int32_t y = f.h - 1; y >= 0; --y) {
+      if (d.counts[static_cast<size_t>(y * f.w + x)] == 0) continue;
+      CHECK(f.z(x, y) >= prev);
+      CHECK(f.z(x, y) < kDepthClear);
+      prev = f.z(x, y);
+      ++rows;
+    }
+  }
+  CHECK(rows > 64 * 20);
+  // Resolution: two planes 1% apart at z = −10 (Δ = 0.1 > z²/(near·2^16) = 0.015) resolve.
+  Draw two;
+  two.mesh.material.ambient = rgb_ratio(1, 1, 1, 1);
+  testing::OwnedMesh pm;
+  pm.positions = {{q16(-50), q16(-50), q16(-10.1)}, {q16(50), q16(-50), q16(-10.1)}, {q16(0), q16(50), q16(-10.1)},
+                  {q16(-50), q16(-50), q16(-10)},   {q16(50), q16(-50), q16(-10)},   {q16(0), q16(50), q16(-10)}};
+  pm.indices = {0, 1, 2, 3, 4, 5};
+  two.set_mesh(pm);
+  two.look(0, 0, 0, 0, 0, -1);
+  two.project(90, 32, 24, 0.1, 100);
+  two.call.options.cull_back = false;
+  Frame g(32, 24);
+  REQUIRE(two.draw(g) == Status::kOk);
+  Draw near_only = two;
+  testing::OwnedMesh nm = pm;
+  nm.indices = {3, 4, 5};
+  near_only.set_mesh(nm);
+  Frame h(32, 24);
+  REQUIRE(near_only.draw(h) == Status::kOk);
+  CHECK(g.color == h.color);  // the nearer plane wins everywhere
+}
+
+TEST_CASE("Phong: zero-length and opposite vertex normals fall back to the face normal, never garbage") {
+  // Light along the face normal: the face-normal colour is ambient + diffuse = full white.
+  for (int kind = 0; kind < 2; ++kind) {
+    Draw d;
+    d.mesh.material.ambient = rgb_ratio(1, 1, 1, 5);
+    d.mesh.material.diffuse = rgb_ratio(4, 4, 4, 5);
+    d.call.lighting.global_ambient = rgb_ratio(1, 1, 1, 1);
+    Light l;
+    l.direction = {q14(0), q14(0), q14(1)};
+    l.diffuse = rgb_ratio(1, 1, 1, 1);
+    d.lights = {l};
+    d.look(0, 0, 0, 0, 0, -1);
+    d.project(90, 32, 24, 0.1, 10);
+    testing::OwnedMesh m;
+    m.positions = {{q16(-1), q16(-1), q16(-1)}, {q16(1), q16(-1), q16(-1)}, {q16(0), q16(1), q16(-1)}};
+    if (kind == 0)
+      m.normals = {{q14(0), q14(0), q14(0)}, {q14(0), q14(0), q14(0)}, {q14(0), q14(0), q14(0)}};  // zero length
+    else
+      m.normals = {{q14(1), q14(0), q14(0)}, {q14(-1), q14(0), q14(0)}, {q14(1), q14(0), q14(0)}};  // opposite
+    m.indices = {0, 1, 2};
+    d.set_mesh(m);
+    d.call.options.shading = ShadingMode::kPhong;
+    Frame f(32, 24);
+    REQUIRE(d.draw(f) == Status::kOk);
+    CHECK(f.guards_intact());
+    int lit = 0, white = 0;
+    for (int32_t y = 0; y < f.h; ++y)
+      for (int32_t x = 0; x < f.w; ++x) {
+        if (d.counts[static_cast<size_t>(y * f.w + x)] == 0) continue;
+        ++lit;
+        // Ambient alone is 0.2: nothing darker; the face-normal colour is 1.0.
+        CHECK(channel(f.c(x, y), 1) >= 12);
+        white += f.c(x, y) == 0xFFFF ? 1 : 0;
+      }
+    CHECK(lit > 50);
+    if (kind == 0) CHECK(white == lit);  // every pixel falls back to the face normal
+    // kind 1: the interpolated normal passes through zero along a line; near it the
+    // renormalised direction (±x, unlit: 0.2) or the face normal (1.0) is used — the range
+    // check above is the promise (no wrap, no division by a zero length).
+  }
+}
+
+TEST_CASE("lighting: a point light inside a closed mesh lights no outward face — only the ambient terms remain") {
+  Draw d;
+  d.set_mesh(testing::uv_sphere(1.0, 24, 12));
+  d.mesh.material.ambient = rgb_ratio(1, 1, 1, 4);
+  d.mesh.material.diffuse = rgb_ratio(1, 1, 1, 1);
+  d.mesh.material.specular = rgb_ratio(1, 1, 1, 1);
+  d.mesh.material.shininess = 1;
+  d.call.lighting.global_ambient = rgb_ratio(0, 0, 0, 1);
+  d.look(0, 0, 4, 0, 0, 0);
+  Light l;
+  l.type = LightType::kPoint;
+  l.ambient = rgb_ratio(1, 1, 1, 1);
+  l.diffuse = rgb_ratio(1, 1, 1, 1);
+  l.specular = rgb_ratio(1, 1, 1, 1);
+  l.kc = Q16_16::zero();  // kc = 0 too
+  l.kq = q16(1);
+  for (double lz : {0.0, 0.999}) {  // at the centre, and just inside the surface
+    l.position = {q16(0), q16(0), q16(lz - 4)};  // eye space: the sphere centre is at z = −4
+    d.lights = {l};
+    for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong}) {
+      d.call.options.shading = mode;
+      Frame f(32, 24);
+      REQUIRE(d.draw(f) == Status::kOk);
+      int lit = 0;
+      const uint16_t amb_max = f.c(16, 12);
+      for (int32_t y = 0; y < f.h; ++y)
+        for (int32_t x = 0; x < f.w; ++x) {
+          if (d.counts[static_cast<size_t>(y * f.w + x)] == 0) continue;
+          ++lit;
+          // No diffuse or specular: the colour is the attenuated ambient, grey, ≤ the centre's
+          // when the light sits at the centre (attenuation equal everywhere).
+          const uint16_t c = f.c(x, y);
+          CHECK(std::fabs(channel(c, 0) * 63.0 / 31.0 - channel(c, 1)) <= 1.6);
+          if (lz == 0.0) CHECK(channel(c, 1) <= channel(amb_max, 1) + 1);
+        }
+      CHECK(lit > 100);
+    }
+  }
+}
+
+TEST_CASE("camera: up exactly or nearly parallel to the view is rejected; slightly off is accepted") {
+  Mat4 m;
+  CHECK(look_at({q16(0), q16(0), q16(3)}, {}, {q16(0), q16(0), q16(-5)}, &m) == Status::kDegenerateCamera);
+  CHECK(look_at({q16(0), q16(0), q16(3)}, {}, {Q16_16::from_raw(4), q16(0), q16(1)}, &m) == Status::kDegenerateCamera);
+  CHECK(look_at({q16(0), q16(0), q16(3)}, {}, {q16(0.01), q16(0), q16(1)}, &m) == Status::kOk);
+  CHECK(look_at({q16(5), q16(5), q16(5)}, {q16(5), q16(5), q16(5)}, {q16(0), q16(1), q16(0)}, &m) == Status::kDegenerateCamera);
+  CHECK(look_at({Q16_16::from_raw(1), q16(0), q16(0)}, {}, {q16(0), q16(1), q16(0)}, &m) == Status::kOk);  // 2^-16 apart
 }
