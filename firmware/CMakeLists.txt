@@ -159,3 +159,13 @@ if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
   set_tests_properties(${FIXSHADE_FW_TARGET}.consumer ${FIXSHADE_FW_TARGET}.manifests
                        ${FIXSHADE_FW_TARGET}.arduino_layout PROPERTIES LABELS "firmware;consumer")
 endif()
+
+# Effect sets limited at compile time (issue 4 §3), once, on the M0+ build: firmware/effects
+# built with the diffuse-only set alone refuses other draws and carries no specular code.
+if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/effects/effects_test.cmake)
+  add_test(NAME ${FIXSHADE_FW_TARGET}.effects
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/.. -DWORK=${CMAKE_BINARY_DIR}/effects
+                   -DTOOLCHAIN=${CMAKE_CURRENT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCPU=${FIXSHADE_FW_CPU}
+                   -DDEFAULT_ARCHIVE=$<TARGET_FILE:fixshade> -P ${CMAKE_CURRENT_SOURCE_DIR}/effects/effects_test.cmake)
+  set_tests_properties(${FIXSHADE_FW_TARGET}.effects PROPERTIES LABELS "firmware;effects")
+endif()

@@ -4,7 +4,7 @@
 // compiled, and otherwise the general path of the draw's shading mode; the derived set is
 // minimal (no bit a draw cannot use). The restricted-build half (a draw whose set is not
 // compiled gets kEffectNotCompiled; no specular code in a diffuse-only firmware) is the
-// firmware ctest m0plus.effects.* (firmware/effects/).
+// firmware ctest m0plus.effects (firmware/effects/).
 #include <doctest/doctest.h>
 
 #include <algorithm>

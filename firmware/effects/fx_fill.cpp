@@ -1,0 +1,192 @@
+// Issue 4's fill target: the spans of an ambient-only (constant-colour) scene against a plain
+// depth-tested fill of the same pixels.
+//
+// The reference fill walks the very screen triangles the library rasterised (captured with a
+// TriangleSink in an unmeasured pass) with the library's edge walker (scanline::for_each_span)
+// and, per pixel, does what any depth-tested fill must: step z, compare with the depth
+// buffer, store depth and one constant colour. Both are measured on
+//   - two quads over the same 160 rows, 80 and 240 px wide (as programs/span.cpp): the
+//     difference divided by the pixel difference is the marginal instructions per pixel, i.e.
+//     the span loop alone (per-triangle and per-row work cancels);
+//   - the ambient-only benchmark sphere (fx_variants.hpp kAmbient): the whole draw call
+//     (prepare + raster) against edge walk + fill of its triangles.
+// per shading mode. Prints "<what> x100" figures; fails if the library and the reference
+// fill cover different pixel counts.
+#include <cstdint>
+
+#include "fixshade/raster.hpp"
+#include "fixshade/render.hpp"
+#include "fw.hpp"
+#include "fx_variants.hpp"
+
+namespace fs = fixshade;
+
+namespace {
+
+constexpr int16_t kT = 4915, kZ = 14830;
+constexpr fs::Vec3u kNormals[4] = {fs::raw3u(-kT, -kT, kZ), fs::raw3u(kT, -kT, kZ), fs::raw3u(kT, kT, kZ),
+                                   fs::raw3u(-kT, kT, kZ)};
+constexpr uint16_t kIndices[6] = {0, 1, 2, 0, 2, 3};
+constexpr fs::Vec3q kNarrow[4] = {fs::raw3(-32768, -65536, 0), fs::raw3(32768, -65536, 0),
+                                  fs::raw3(32768, 65536, 0), fs::raw3(-32768, 65536, 0)};
+constexpr fs::Vec3q kWide[4] = {fs::raw3(-98304, -65536, 0), fs::raw3(98304, -65536, 0),
+                                fs::raw3(98304, 65536, 0), fs::raw3(-98304, 65536, 0)};
+
+constexpr int kMaxTraced = 1024;
+constexpr int kW = bench::kWidth, kH = bench::kHeight;
+
+fs::ColorBuffer<kW, kH> g_color;
+fs::DepthBuffer<kW, kH> g_depth;
+fs::PreparedVertex g_scratch[bench::kVertices];
+fs::Prepared g_prepared;
+fs::TracedTriangle g_traced[kMaxTraced];
+int g_traced_n = 0;
+uint32_t g_dz = 0;  // the reference's depth step, unknown to the compiler (set at run time)
+
+class Capture final : public fs::TriangleSink {
+ public:
+  void triangle(const fs::TracedTriangle& t) override {
+    if (g_traced_n < kMaxTraced) g_traced[g_traced_n++] = t;
+  }
+};
+
+struct Cost {
+  uint32_t instructions = 0;
+  uint32_t pixels = 0;
+};
+
+fs::Target target() {
+  fs::Target t;
+  t.color = g_color.view();
+  t.depth = g_depth.view();
+  t.frame_width = kW;
+  t.frame_height = kH;
+  t.color.fill(0);
+  t.depth.fill(fs::kDepthClear);
+  return t;
+}
+
+// The library: prepare + raster of call, after an unmeasured traced pass.
+bool library(const fs::DrawCall& call, uint32_t overhead, Cost* cost) {
+  {
+    Capture cap;
+    fs::DrawCall traced = call;
+    traced.options.trace = &cap;
+    g_traced_n = 0;
+    const fs::Target t = target();
+    if (fs::draw(traced, t, g_scratch, bench::kVertices, nullptr) != fs::Status::kOk) return false;
+    if (g_traced_n >= kMaxTraced) return false;
+  }
+  const fs::Target t = target();
+  fs::DrawStats stats;
+  uint32_t t0 = fw_icount();
+  FW_PIN(t0);
+  fs::Status s = fs::prepare(call, kW, kH, g_scratch, bench::kVertices, &g_prepared);
+  FW_PIN(s);
+  if (s == fs::Status::kOk) s = fs::raster(g_prepared, t, &stats);
+  FW_PIN(s);
+  cost->instructions = fw_icount() - t0 - overhead;
+  cost->pixels = stats.pixels_covered;
+  return s == fs::Status::kOk;
+}
+
+// The plain fill of the traced triangles: edge walk, then z step, depth test, constant store.
+__attribute__((noinline)) uint32_t reference_fill(uint16_t colour) {
+  uint32_t pixels = 0;
+  const uint32_t dz = g_dz;
+  for (int i = 0; i < g_traced_n; ++i) {
+    const fs::TracedTriangle& tt = g_traced[i];
+    fs::scanline::for_each_span(tt.x, tt.y, kW, 0, kH, [&](int32_t py, int32_t x0, int32_t x1) {
+      uint16_t* cp = g_color.pixels + py * kW + x0;
+      uint16_t* zp = g_depth.depth + py * kW + x0;
+      uint32_t z = (1u << 20) + static_cast<uint32_t>(x0) * dz;
+      pixels += static_cast<uint32_t>(x1 - x0);
+      for (int32_t n = x1 - x0; n > 0; --n, ++cp, ++zp, z += dz) {
+        const uint16_t zv = static_cast<uint16_t>(z >> 16);
+        if (zv < *zp) {
+          *zp = zv;
+          *cp = colour;
+        }
+      }
+    });
+  }
+  return pixels;
+}
+
+bool reference(uint32_t overhead, Cost* cost) {
+  target();
+  uint32_t t0 = fw_icount();
+  FW_PIN(t0);
+  uint32_t px = reference_fill(0x7bef);
+  FW_PIN(px);
+  cost->instructions = fw_icount() - t0 - overhead;
+  cost->pixels = px;
+  return true;
+}
+
+uint32_t x100(uint32_t a, uint32_t b) { return b == 0 ? 0 : static_cast<uint32_t>(uint64_t{a} * 100 / b); }
+
+const char* mode_name(fs::ShadingMode m) {
+  return m == fs::ShadingMode::kFlat ? "flat" : m == fs::ShadingMode::kGouraud ? "gouraud" : "phong";
+}
+
+void label(const char* mode, const char* what) {
+  fw::print(mode);
+  fw::print(" ");
+  fw::print(what);
+}
+
+}  // namespace
+
+int fw_main() {
+  uint32_t t0 = fw_icount();
+  FW_PIN(t0);
+  uint32_t t1 = fw_icount();
+  FW_PIN(t1);
+  const uint32_t overhead = t1 - t0;
+  g_dz = (t1 - t0) & 1u;  // 0 or 1 at run time; the compiler must keep the step
+  FW_PIN(g_dz);
+
+  fs::Camera camera;
+  fs::DrawCall sphere;
+  if (fx::make_call(fx::Variant::kAmbient, &camera, &sphere) != fs::Status::kOk) return 1;
+  const fs::Mesh narrow_mesh = {kNarrow, kNormals, kIndices, 4, 2, fx::kMatteMesh.material};
+  const fs::Mesh wide_mesh = {kWide, kNormals, kIndices, 4, 2, fx::kMatteMesh.material};
+
+  const fs::ShadingMode modes[3] = {fs::ShadingMode::kGouraud, fs::ShadingMode::kFlat, fs::ShadingMode::kPhong};
+  for (fs::ShadingMode mode : modes) {
+    const char* m = mode_name(mode);
+    fs::DrawCall call = sphere;
+    call.options.shading = mode;
+    Cost lib_n, lib_w, ref_n, ref_w, lib_s, ref_s;
+    call.mesh = &narrow_mesh;
+    if (!library(call, overhead, &lib_n) || !reference(overhead, &ref_n)) return 1;
+    call.mesh = &wide_mesh;
+    if (!library(call, overhead, &lib_w) || !reference(overhead, &ref_w)) return 1;
+    call.mesh = sphere.mesh;
+    if (!library(call, overhead, &lib_s) || !reference(overhead, &ref_s)) return 1;
+    if (lib_n.pixels != ref_n.pixels || lib_w.pixels != ref_w.pixels || lib_s.pixels != ref_s.pixels ||
+        lib_w.pixels <= lib_n.pixels) {
+      fw::print("fx_fill: the library and the reference fill cover different pixels\n");
+      return 1;
+    }
+    fw::print_value("derived mask", g_prepared.derived_mask);
+    fw::print_value("dispatched mask", g_prepared.mask);
+    const uint32_t dpx = lib_w.pixels - lib_n.pixels;
+    const uint32_t lib_pp = x100(lib_w.instructions - lib_n.instructions, dpx);
+    const uint32_t ref_pp = x100(ref_w.instructions - ref_n.instructions, dpx);
+    label(m, "span library per pixel x100");
+    fw::print_value("", lib_pp);
+    label(m, "span fill per pixel x100");
+    fw::print_value("", ref_pp);
+    label(m, "span ratio x100");
+    fw::print_value("", x100(lib_pp, ref_pp));
+    label(m, "sphere library");
+    fw::print_value("", lib_s.instructions);
+    label(m, "sphere fill");
+    fw::print_value("", ref_s.instructions);
+    label(m, "sphere pixels");
+    fw::print_value("", lib_s.pixels);
+  }
+  return 0;
+}
