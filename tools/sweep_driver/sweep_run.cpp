@@ -23,7 +23,6 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -40,7 +39,6 @@ namespace {
 
 using namespace fixshade::host;
 namespace fsys = std::filesystem;
-using nlohmann::json;
 
 int bench(const std::string& path) {
   SceneD scene;
@@ -114,7 +112,9 @@ bool load_ideal(const std::string& path, Ideal* im) {
   return static_cast<bool>(f);
 }
 
-json error_summary(const ImageError& e) {
+// One error summary as a JSON object (written by hand: the driver avoids nlohmann/json to
+// compile fast, since the sweep builds it once per configuration).
+std::string error_summary(const ImageError& e, const std::string& extra = "") {
   double mean = 0, nmse = 0;
   const double maxv[3] = {31, 63, 31};
   for (int c = 0; c < 3; ++c) {
@@ -122,9 +122,12 @@ json error_summary(const ImageError& e) {
     const double r = e.channel[static_cast<size_t>(c)].rmse / maxv[c];
     nmse += r * r / 3;  // MSE / MAX², averaged over channels (the PSNR's argument)
   }
-  return {{"pixels", e.pixels_compared}, {"max_abs", e.max_abs},       {"mean_abs", mean},
-          {"share_over1", e.share_over1}, {"share_eq1", e.share_eq1}, {"nmse", nmse},
-          {"psnr_db", std::isfinite(e.psnr_native_db) ? json(e.psnr_native_db) : json(nullptr)}};
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "{\"pixels\": %lld, \"max_abs\": %d, \"mean_abs\": %.9g, \"share_over1\": %.9g, "
+                "\"share_eq1\": %.9g, \"nmse\": %.9g",
+                static_cast<long long>(e.pixels_compared), e.max_abs, mean, e.share_over1, e.share_eq1, nmse);
+  return std::string(b) + extra + "}";
 }
 
 Image8 half(const Image8& src) {
@@ -222,9 +225,8 @@ int run(const Args& a) {
   std::error_code ec;
   fsys::create_directories(a.out, ec);
   if (!a.ideal_dir.empty()) fsys::create_directories(a.ideal_dir, ec);
-  json result;
-  result["label"] = a.label;
-  result["scenes"] = json::array();
+  std::string result = "{\"label\": \"" + a.label + "\", \"scenes\": [";
+  bool first = true;
   std::vector<Image8> rows;
   std::vector<std::string> names;
   for (const std::string& path : a.scenes) {
@@ -269,16 +271,17 @@ int run(const Args& a) {
         return 2;
       }
     }
-    json s;
-    s["scene"] = stem;
-    s["shading"] = shading_name(run.shading);
-    s["dither"] = run.dither;
-    s["pixels_covered"] = run.fixed.total.pixels_covered;
-    s["same"] = error_summary(run.error);
-    s["same"]["max_abs_all"] = run.error_all.max_abs;
-    s["same"]["ill_conditioned"] = run.ill_conditioned_pixels;
-    s["same"]["coverage_mismatches"] = run.coverage_mismatches;
-    s["same"]["written_mismatches"] = run.written_mismatches;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  ", \"max_abs_all\": %d, \"ill_conditioned\": %lld, \"coverage_mismatches\": %lld, "
+                  "\"written_mismatches\": %lld",
+                  run.error_all.max_abs, static_cast<long long>(run.ill_conditioned_pixels),
+                  static_cast<long long>(run.coverage_mismatches), static_cast<long long>(run.written_mismatches));
+    std::string s = "{\"scene\": \"" + stem + "\", \"shading\": \"" + shading_name(run.shading) +
+                    "\", \"dither\": " + (run.dither ? "true" : "false") +
+                    ", \"pixels_covered\": " + std::to_string(run.fixed.total.pixels_covered) +
+                    ", \"same\": " + error_summary(run.error, buf);
+    int ideal_max = 0;
     Image8 row;
     const Image8 fixed_img = image_from_rgb565(run.fixed.color, w, h);
     const Image8 ref_img = image_from_rgb565(run.ref.color, w, h);
@@ -289,7 +292,9 @@ int run(const Args& a) {
       std::vector<uint8_t> mask(npix, 0);
       for (size_t p = 0; p < npix; ++p)
         mask[p] = (run.fixed.depth[p] != fixshade::kDepthClear || ideal.written[p] != 0) ? 1 : 0;
-      s["ideal"] = error_summary(compare_rgb565(run.fixed.color.data(), ideal.color.data(), mask.data(), w, h));
+      const ImageError ie = compare_rgb565(run.fixed.color.data(), ideal.color.data(), mask.data(), w, h);
+      ideal_max = ie.max_abs;
+      s += ", \"ideal\": " + error_summary(ie);
       const Image8 idiff = diff_heatmap(run.fixed.color.data(), ideal.color.data(), nullptr, w, h);
       cells.push_back(half(image_from_rgb565(ideal.color, w, h)));
       cells.push_back(half_max(idiff, worst_channel(run.fixed.color.data(), ideal.color.data(), npix), w, h));
@@ -299,13 +304,13 @@ int run(const Args& a) {
     for (size_t i = 0; i < cells.size(); ++i) blit(row, cells[i], pad + static_cast<int>(i) * (cw + pad), pad);
     const std::string lab = stem + " (" + shading_name(run.shading) + ")  same: max " +
                             std::to_string(run.error.max_abs) + " LSB" +
-                            (have_ideal ? "  ideal: max " + std::to_string(s["ideal"]["max_abs"].get<int>()) + " LSB" : "");
+                            (have_ideal ? "  ideal: max " + std::to_string(ideal_max) + " LSB" : "");
     draw_text(row, pad + 2, ch + pad + 3, lab, {220, 220, 220});
     rows.push_back(std::move(row));
-    result["scenes"].push_back(s);
-    std::fprintf(stderr, "  %-16s same max %d mean %.4f%s\n", stem.c_str(), run.error.max_abs,
-                 s["same"]["mean_abs"].get<double>(),
-                 have_ideal ? (" | ideal max " + std::to_string(s["ideal"]["max_abs"].get<int>())).c_str() : "");
+    result += (first ? "\n  " : ",\n  ") + s + "}";
+    first = false;
+    std::fprintf(stderr, "  %-16s same max %d%s\n", stem.c_str(), run.error.max_abs,
+                 have_ideal ? (" | ideal max " + std::to_string(ideal_max)).c_str() : "");
   }
   int sw = 0, sh = 0;
   for (const Image8& r : rows) sw = std::max(sw, r.width), sh += r.height;
@@ -318,7 +323,7 @@ int run(const Args& a) {
     return 2;
   }
   std::ofstream f(fsys::path(a.out) / "result.json");
-  f << result.dump(1) << "\n";
+  f << result << "\n]}\n";
   if (!f) {
     std::fprintf(stderr, "fixshade_sweep_run: cannot write %s/result.json\n", a.out.c_str());
     return 2;
