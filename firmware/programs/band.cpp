@@ -36,6 +36,8 @@ int fw_main() {
   }
   uint32_t raster_i = 0;
   uint32_t covered = 0;
+  uint32_t passes = 0;
+  uint32_t triangles_walked = 0;  // the mesh's triangle list, once per raster() pass
   const fw::File out = fw::open_write("frame.rgb565");
   if (!out.ok()) return 1;
   const uint32_t prepare_i = fw_icount() - t0;
@@ -61,11 +63,15 @@ int fw_main() {
       return 1;
     }
     covered += stats.pixels_covered;
+    triangles_walked += stats.triangles_in;
+    ++passes;
     if (!fw::write(out, g_color.pixels, sizeof g_color.pixels)) return 1;
   }
   fw::close(out);
   fw::print_value("band rows", kBandRows);
   fw::print_value("icount prepare", prepare_i);
+  fw::print_value("raster passes", passes);
+  fw::print_value("triangles walked", triangles_walked);
   fw::print_value("icount raster all bands", raster_i);
   fw::print_value("icount frame", prepare_i + raster_i);
   fw::print_value("pixels_covered", covered);
