@@ -8,6 +8,7 @@
 # here, which halves the sweep's build time per configuration.
 set(FIXSHADE_SWEEP_COMMON "" CACHE FILEPATH "libfixshade_host.a whose precision-independent objects the sweep driver reuses")
 if(FIXSHADE_SWEEP_COMMON)
+  find_package(nlohmann_json REQUIRED)
   set(hs ${PROJECT_SOURCE_DIR}/host_sim)
   add_executable(fixshade_sweep_run sweep_run.cpp ${hs}/render_host.cpp ${hs}/reference.cpp ${hs}/fixed_scene.cpp)
   target_include_directories(fixshade_sweep_run PRIVATE ${hs})
