@@ -41,11 +41,25 @@ constexpr Vec3u raw3u(int16_t x, int16_t y, int16_t z) {
 
 // Dot product of two fixed vectors, exact in 64 bits, rounded half up to Out's
 // fraction and saturated to Out's range.
+// (Three products of two int32 reach 3·2^62, past int64: for a right shift each product is
+// split at the shift and the parts summed apart; a left shift saturates on overflow.)
 template <typename Out, typename A, typename B>
 constexpr Out dot(Vec3<A> a, Vec3<B> b) {
-  const int64_t s = int64_t{a.x.raw()} * b.x.raw() + int64_t{a.y.raw()} * b.y.raw() +
-                    int64_t{a.z.raw()} * b.z.raw();
-  return Out::from_raw(Out::clamp_rep(detail::shift_round(s, A::frac_bits + B::frac_bits - Out::frac_bits)));
+  constexpr int sh = A::frac_bits + B::frac_bits - Out::frac_bits;
+  const int64_t p[3] = {int64_t{a.x.raw()} * b.x.raw(), int64_t{a.y.raw()} * b.y.raw(), int64_t{a.z.raw()} * b.z.raw()};
+  if constexpr (sh > 0) {
+    int64_t hi = 0, lo = 0;
+    for (const int64_t v : p) {
+      hi += v >> sh;
+      lo += v & ((int64_t{1} << sh) - 1);
+    }
+    return Out::from_raw(Out::clamp_rep(hi + detail::shift_round(lo, sh)));
+  } else {
+    int64_t s = 0;
+    for (const int64_t v : p)
+      if (__builtin_add_overflow(s, v, &s)) return v > 0 ? Out::max() : Out::min();
+    return Out::from_raw(Out::clamp_rep(detail::shift_round(s, sh)));
+  }
 }
 
 // Cross product, exact in 64 bits, rounded half up and saturated to Out's format.
