@@ -23,6 +23,11 @@ V64 cross16(V64 a, V64 b) {
 // Unit vector in Q16.16 along v (v in Q16.16 units, |v| < 2^23): each component within
 // 2^-16 of exact (isqrt is exact; one rounding per division). False for v == 0.
 bool unit16(V64 v, Q16_16 out[3]) {
+  // Differences of two Q16.16 points reach 2^32 raw, whose square passes int64: halve all
+  // three (the direction is unchanged up to 2^-30) until each is below 2^30.
+  while (internal::abs64(v.x) >= (int64_t{1} << 30) || internal::abs64(v.y) >= (int64_t{1} << 30) ||
+         internal::abs64(v.z) >= (int64_t{1} << 30))
+    v = {v.x / 2, v.y / 2, v.z / 2};
   const uint64_t len2 = static_cast<uint64_t>(v.x * v.x + v.y * v.y + v.z * v.z);  // Q32
   if (len2 == 0) return false;
   const int64_t len = internal::isqrt64_round(len2);  // Q16
