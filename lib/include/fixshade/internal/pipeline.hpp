@@ -401,9 +401,10 @@ struct Pipeline {
       uint16_t* const ce = cp + c;
       if (ps.depth_test) {
         for (intptr_t k = -c; k != 0; ++k) {
-          const uint16_t zv = static_cast<uint16_t>(z >> kDepthFrac);
+          // z < 2^30 (pipeline.hpp header), so zv < 2^16 without a mask.
+          const uint32_t zv = z >> kDepthFrac;
           if (zv < ze[k]) {
-            ze[k] = zv;
+            ze[k] = static_cast<uint16_t>(zv);
             const uint32_t y = w & kMask;
             ce[k] = static_cast<uint16_t>((y >> 5) | (y >> 21));
           }
