@@ -6,12 +6,16 @@
 #include <algorithm>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "fixshade/camera.hpp"
 #include "fixshade/internal/pipeline.hpp"
 #include "fixshade/mat.hpp"
+#include "fixshade/math.hpp"
+#include "fixshade/mesh.hpp"
+#include "fixshade/pow.hpp"
 #include "fixshade/raster.hpp"
 #include "fixshade/render.hpp"
 #include "raster_reference.hpp"
@@ -773,4 +777,205 @@ TEST_CASE("camera: up exactly or nearly parallel to the view is rejected; slight
   CHECK(look_at({q16(0), q16(0), q16(3)}, {}, {q16(0.01), q16(0), q16(1)}, &m) == Status::kOk);
   CHECK(look_at({q16(5), q16(5), q16(5)}, {q16(5), q16(5), q16(5)}, {q16(0), q16(1), q16(0)}, &m) == Status::kDegenerateCamera);
   CHECK(look_at({Q16_16::from_raw(1), q16(0), q16(0)}, {}, {q16(0), q16(1), q16(0)}, &m) == Status::kOk);  // 2^-16 apart
+}
+
+// ---- Out-of-range input, one case per public function (docs/hard-cases.md §3) ----------
+
+TEST_CASE("out of range: Fixed from_int wraps, from_ratio saturates, scale_wrap wraps, add_sat clamps") {
+  CHECK(Q16_16::from_int(32768).raw() == INT32_MIN);  // wraps like the integer shift
+  CHECK(Q16_16::from_ratio(1, 0x100000).raw() == 0);  // rounds below ½ LSB to 0
+  CHECK(Q16_16::from_ratio(int64_t{1} << 40, 1) == Q16_16::max());
+  CHECK(Q16_16::from_ratio(-(int64_t{1} << 40), 1) == Q16_16::min());
+  CHECK(scale_wrap(Q16_16::from_int(20000), 2).raw() == static_cast<int32_t>(40000u << 16));
+  CHECK(add_sat(Q16_16::max(), Q16_16::one()) == Q16_16::max());
+  CHECK(sub_sat(Q16_16::min(), Q16_16::one()) == Q16_16::min());
+  CHECK(saturate<Q2_14>(Q16_16::from_int(5)) == Q2_14::max());
+  CHECK(wrap<Q2_14>(Q16_16::from_int(2)).raw() == INT16_MIN);
+  CHECK(mul<Q2_14>(Q16_16::from_int(100), Q16_16::from_int(100)) == Q2_14::max());
+}
+
+TEST_CASE("out of range: dot and cross saturate to the output format") {
+  const Vec3q big{Q16_16::max(), Q16_16::max(), Q16_16::max()};
+  CHECK(dot<Q16_16>(big, big) == Q16_16::max());
+  const Vec3q a{Q16_16::max(), Q16_16::zero(), Q16_16::zero()}, b{Q16_16::zero(), Q16_16::max(), Q16_16::zero()};
+  CHECK(cross<Q16_16>(a, b).z == Q16_16::max());
+  CHECK(cross<Q16_16>(b, a).z == Q16_16::min());
+}
+
+TEST_CASE("out of range: Angle::degrees wraps any angle into one turn") {
+  CHECK(Angle::degrees(360).units == 0);
+  CHECK(Angle::degrees(-90).units == 49152);
+  CHECK(Angle::degrees(90 + 360 * 1000).units == 16384);
+}
+
+TEST_CASE("out of range: perspective rejects near/far whose depth terms do not fit, and sizes above the limit") {
+  Mat4 m;
+  CHECK(perspective(Angle::degrees(60), 0, 10, q16(0.1), q16(1), &m) == Status::kBadProjection);
+  CHECK(perspective(Angle::degrees(60), kMaxBufferDim + 1, 10, q16(0.1), q16(1), &m) == Status::kBadProjection);
+  CHECK(perspective(Angle::degrees(60), 10, 10, q16(0.1), q16(0.1), &m) == Status::kBadProjection);
+  // −2·f·n/(f − n) for f, n near 32767: the product passes int64 unless guarded.
+  CHECK(perspective(Angle::degrees(60), 10, 10, Q16_16::from_raw(INT32_MAX - 1), Q16_16::max(), &m) ==
+        Status::kBadProjection);
+  CHECK(perspective(Angle::degrees(60), 10, 10, q16(32000), q16(32767), &m) == Status::kBadProjection);
+  // A tiny field of view makes cot(fov/2) too large for Q16.16.
+  CHECK(perspective(Angle{1}, 10, 10, q16(0.1), q16(1), &m) == Status::kBadProjection);
+}
+
+TEST_CASE("out of range: look_at reports kOutOfRange when the translation does not fit Q16.16") {
+  Mat4 m;
+  // Looking along the diagonal from (30000, 30000, 0): the eye's distance along the view
+  // axis is 30000·√2 = 42426, past Q16.16.
+  CHECK(look_at({q16(30000), q16(30000), q16(0)}, {q16(29999), q16(29999), q16(0)}, {q16(0), q16(0), q16(1)}, &m) ==
+        Status::kOutOfRange);
+  // A huge eye-to-target distance is fine: only the direction is used.
+  CHECK(look_at({q16(-32767), q16(0), q16(0)}, {q16(32767), q16(0), q16(0)}, {q16(0), q16(1), q16(0)}, &m) ==
+        Status::kOk);
+}
+
+TEST_CASE("out of range: views and targets reject bad sizes, strides and bands with a status") {
+  uint16_t px[4] = {};
+  CHECK((ColorView{nullptr, 1, 1, 1}).validate() == Status::kBadBuffer);
+  CHECK((ColorView{px, 0, 1, 1}).validate() == Status::kBadBuffer);
+  CHECK((ColorView{px, 2, 2, 1}).validate() == Status::kBadBuffer);
+  CHECK((ColorView{px, kMaxBufferDim + 1, 1, kMaxBufferDim + 1}).validate() == Status::kBadBuffer);
+  CHECK((ColorView{px, 2, 2, 2}).validate() == Status::kOk);
+  Target t{{px, 2, 1, 2}, {px + 2, 2, 1, 2}, 2, 3, 2};
+  CHECK(t.validate() == Status::kOk);
+  t.band_y = 3;  // band past the frame
+  CHECK(t.validate() == Status::kBufferMismatch);
+  t.band_y = -1;
+  CHECK(t.validate() == Status::kBufferMismatch);
+  t.band_y = 0;
+  t.depth.width = 1;
+  CHECK(t.validate() == Status::kBufferMismatch);
+}
+
+TEST_CASE("out of range: lights and materials outside their ranges are rejected; to_eye_space reports saturation") {
+  Material m;
+  CHECK(validate(m) == Status::kOk);
+  m.shininess = kMaxShininess + 1;
+  CHECK(validate(m) == Status::kBadMaterial);
+  m.shininess = 0;
+  m.diffuse.g = Q16_16::from_raw(-1);
+  CHECK(validate(m) == Status::kBadMaterial);
+  Light l;
+  l.direction = {q14(0), q14(0), q14(1)};
+  Light e;
+  CHECK(to_eye_space(l, Mat4::identity(), &e) == Status::kOk);
+  l.direction = {q14(0), q14(0), q14(0.9)};  // not unit
+  CHECK(to_eye_space(l, Mat4::identity(), &e) == Status::kBadLight);
+  l.type = LightType::kPoint;
+  l.position = {q16(30000), q16(0), q16(0)};
+  CHECK(to_eye_space(l, translate({q16(30000), q16(0), q16(0)}), &e) == Status::kOutOfRange);
+  l.kc = Q16_16::zero();  // kc = kl = kq = 0: no attenuation defined
+  l.position = {};
+  CHECK(to_eye_space(l, Mat4::identity(), &e) == Status::kBadLight);
+  LightingParams p;
+  Light many[kMaxLights + 1];
+  p.lights = many;
+  p.light_count = kMaxLights + 1;
+  CHECK(validate(p) == Status::kTooManyLights);
+  p.light_count = 1;
+  many[0].type = LightType::kSpot;
+  many[0].direction = {q14(0), q14(0), q14(1)};
+  many[0].spot_direction = {q14(0), q14(0), q14(-1)};
+  many[0].cos_cutoff = Q2_14::from_raw(-1);  // cutoff beyond 90°
+  CHECK(validate(p) == Status::kBadLight);
+  many[0].cos_cutoff = Q2_14::zero();
+  many[0].spot_exponent = kMaxSpotExponent + 1;
+  CHECK(validate(p) == Status::kBadLight);
+  LightingSetup s;
+  CHECK(prepare_lighting(p, Material{}, &s) == Status::kBadLight);
+}
+
+TEST_CASE("out of range: rsqrt, recip and mant_to_fixed saturate; normalize rejects the zero vector") {
+  CHECK(rsqrt(0).mant == UINT32_MAX);
+  CHECK(recip(0).mant == UINT32_MAX);
+  CHECK(mant_to_fixed(Mant{1u << 30, 0}, 16) == UINT32_MAX);
+  CHECK(mant_to_fixed(Mant{1u << 30, 100}, 16) == 0);
+  Vec3u n = raw3u(1, 2, 3);
+  CHECK(!normalize(0, 0, 0, &n));
+  CHECK(n == raw3u(1, 2, 3));  // untouched
+  CHECK(normalize(INT32_MIN, INT32_MIN, INT32_MIN, &n));  // the most negative vector is fine
+  CHECK(n.x.raw() < -9000);
+  CHECK(!normalize64(0, 0, 0, &n));
+  CHECK(mul_q16_sat(UINT32_MAX, UINT32_MAX) == UINT32_MAX);
+  CHECK(add_sat_u32(UINT32_MAX, 1) == UINT32_MAX);
+  CHECK(make_pow(5000).n == 2048);  // exponents above 2048 clamp
+  CHECK(pow_t(make_pow(32), 1u << 29) == 0);   // t ≥ 1 (cos ≤ 0) gives 0
+  CHECK(pow_t(make_pow(0), 1u << 30) == 65536);  // 0^0 = 1
+}
+
+TEST_CASE("out of range: meshes with null arrays, zero counts or indices past the vertices are rejected") {
+  const Vec3q p[3] = {};
+  const uint16_t idx[3] = {0, 1, 3};
+  Mesh m;
+  CHECK(m.validate() == Status::kBadMesh);
+  m.positions = p;
+  m.indices = idx;
+  m.vertex_count = 3;
+  m.triangle_count = 1;
+  CHECK(m.validate() == Status::kBadMesh);  // index 3 ≥ vertex_count
+  const uint16_t ok[3] = {0, 1, 2};
+  m.indices = ok;
+  CHECK(m.validate() == Status::kOk);
+  m.material.shininess = 4000;
+  CHECK(m.validate() == Status::kBadMaterial);
+}
+
+TEST_CASE("out of range: estimate_normals rejects edges past 256 units and survives 3000 faces at one vertex") {
+  Vec3<int32_t> scratch[4];
+  Vec3u out[4];
+  const Vec3q far_apart[3] = {{q16(0), q16(0), q16(0)}, {q16(300), q16(0), q16(0)}, {q16(0), q16(1), q16(0)}};
+  const uint16_t tri[3] = {0, 1, 2};
+  CHECK(estimate_normals(far_apart, 3, tri, 1, scratch, out) == Status::kOutOfRange);
+  const uint16_t bad[3] = {0, 1, 7};
+  CHECK(estimate_normals(far_apart, 3, bad, 1, scratch, out) == Status::kBadMesh);
+  // 3000 equal faces of the largest allowed size around vertex 0 (all facing +z): the
+  // per-vertex sum of 3000 scaled cross products must not overflow int32.
+  const int faces = 3000;
+  std::vector<Vec3q> pos = {{q16(0), q16(0), q16(0)}, {q16(255), q16(0), q16(0)}, {q16(0), q16(255), q16(0)}};
+  std::vector<uint16_t> idx;
+  for (int f = 0; f < faces; ++f) idx.insert(idx.end(), {0, 1, 2});
+  std::vector<Vec3<int32_t>> sc(3);
+  std::vector<Vec3u> nn(3);
+  REQUIRE(estimate_normals(pos.data(), 3, idx.data(), static_cast<uint16_t>(faces), sc.data(), nn.data()) == Status::kOk);
+  for (const Vec3u& v : nn) {
+    CHECK(v.x.raw() == 0);
+    CHECK(v.y.raw() == 0);
+    CHECK(v.z.raw() == 16384);
+  }
+}
+
+TEST_CASE("out of range: for_each_span with an empty width or row range reports nothing") {
+  const int32_t x[3] = {0, 1600, 0}, y[3] = {0, 0, 1600};
+  int spans = 0;
+  scanline::for_each_span(x, y, 0, 0, 100, [&](int32_t, int32_t, int32_t) { ++spans; });
+  scanline::for_each_span(x, y, -5, 0, 100, [&](int32_t, int32_t, int32_t) { ++spans; });
+  scanline::for_each_span(x, y, 100, 50, 50, [&](int32_t, int32_t, int32_t) { ++spans; });
+  scanline::for_each_span(x, y, 100, 80, 10, [&](int32_t, int32_t, int32_t) { ++spans; });
+  CHECK(spans == 0);
+}
+
+TEST_CASE("out of range: draw, prepare and raster return a status for every bad argument") {
+  Draw d;
+  d.set_mesh(triangle({q16(-1), q16(-1), q16(0)}, {q16(1), q16(-1), q16(0)}, {q16(0), q16(1), q16(0)}));
+  Frame f(16, 12);
+  REQUIRE(d.draw(f) == Status::kOk);
+  Prepared p;
+  CHECK(prepare(d.call, 0, 12, d.scratch.data(), 3, &p) == Status::kBadBuffer);
+  CHECK(prepare(d.call, 16, 12, nullptr, 3, &p) == Status::kScratchTooSmall);
+  CHECK(prepare(d.call, 16, 12, d.scratch.data(), 2, &p) == Status::kScratchTooSmall);
+  DrawCall no_cam = d.call;
+  no_cam.camera = nullptr;
+  CHECK(prepare(no_cam, 16, 12, d.scratch.data(), 3, &p) == Status::kBadMesh);
+  REQUIRE(prepare(d.call, 16, 12, d.scratch.data(), 3, &p) == Status::kOk);
+  Frame other(17, 12);
+  CHECK(raster(p, other.target()) == Status::kBufferMismatch);
+  CHECK(raster(Prepared{}, f.target()) == Status::kBufferMismatch);
+  Light lights[kMaxLights + 1];
+  d.call.lighting.lights = lights;
+  d.call.lighting.light_count = kMaxLights + 1;
+  CHECK(fixshade::draw(d.call, f.target(), d.scratch.data(), 3) == Status::kTooManyLights);
+  CHECK(std::string(to_string(static_cast<Status>(200))) == "unknown status");
 }

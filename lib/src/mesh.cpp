@@ -44,10 +44,19 @@ Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uin
     mx = m > mx ? m : mx;
     mx = internal::abs64(c.z) > mx ? internal::abs64(c.z) : mx;
   }
-  int shift = 0;
-  while ((mx >> shift) > (int64_t{1} << 20)) ++shift;
+  // The busiest vertex bounds the per-vertex sum: with v faces each term must stay below
+  // 2^31/v (a vertex may have up to 65535 faces), so no int32 sum can overflow.
   for (uint32_t i = 0; i < vertex_count; ++i) scratch[i] = {0, 0, 0};
-  // Pass 2: sum the scaled face vectors per vertex (≤ 2^20 each; 2^10 faces per vertex fit).
+  int32_t valence = 1;
+  for (uint32_t i = 0; i < uint32_t{triangle_count} * 3; ++i) {
+    const int32_t n = ++scratch[indices[i]].x;
+    valence = n > valence ? n : valence;
+  }
+  const int64_t term_max = INT32_MAX / valence;
+  int shift = 0;
+  while ((mx >> shift) > (int64_t{1} << 20) || (mx >> shift) > term_max) ++shift;
+  for (uint32_t i = 0; i < vertex_count; ++i) scratch[i] = {0, 0, 0};
+  // Pass 2: sum the scaled face vectors per vertex (each ≤ min(2^20, 2^31/valence)).
   for (uint32_t t = 0; t < triangle_count; ++t) {
     Cross c;
     (void)face_cross(positions, indices + 3 * t, &c);
