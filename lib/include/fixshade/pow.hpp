@@ -11,17 +11,21 @@
 //   n < 16  square-and-multiply on x = 1 − t rounded to UQ0.16 (≤ 4 squarings, ≤ 3 products,
 //           each rounded half up; monotonic because every step is).
 //   n ≥ 16  xⁿ = 2^(−w), w = n·G(t), G(t) = −log2(1 − t) = t·g(t). g is smooth on [0, ½)
-//           (1/ln2 … 2): 65-entry table, linear interpolation. 2^(−w) = 2^(−⌊w⌋)·2^(−frac):
+//           (1/ln2 … 2): 65-entry table (pow_entries + 1, precision.hpp), linear
+//           interpolation (or the nearest entry: pow_lerp). 2^(−w) = 2^(−⌊w⌋)·2^(−frac):
 //           33-entry table of 2^(−j/32), linear interpolation, then a rounded shift.
 //           Beyond w ≥ 16 (t ≥ 16·ln2/n at the latest) the result is below 2^-16 and 0 is
 //           returned. Because n·t is formed exactly, the error does not grow with n.
 // Error against the exact (1 − t)ⁿ for the exact input t: ≤ 1/512 required for every
-// n in 1..2048; stated bound 4e-4, measured max in tests/test_pow.cpp (see docs/numerics.md).
-// Tables: 65 + 33 uint16 = 196 bytes, generated here by integer constexpr code.
+// n in 1..2048; stated bound 4e-4 for the default 64-bin interpolated table, measured max in
+// tests/test_pow.cpp (see docs/numerics.md); other pow_entries/pow_lerp: docs/accuracy.md.
+// Tables: 65 + 33 uint16 = 196 bytes by default, generated here by integer constexpr code.
 // Cost (n ≥ 16): two table lerps, three 32-bit multiplies, ~25 x86 instructions.
 #pragma once
 
 #include <cstdint>
+
+#include "fixshade/precision.hpp"
 
 namespace fixshade {
 
@@ -37,22 +41,40 @@ inline constexpr int64_t kLn2Q56 = ln2_q56();
 static_assert(kLn2Q56 > (int64_t{49946518145322873} - 64) && kLn2Q56 < (int64_t{49946518145322873} + 64),
               "ln2 series");  // round(ln 2 · 2^56) = 49946518145322873
 
+// The g table's size is the precision knob pow_entries (precision.hpp): N = 2^kGBits bins
+// over t in [0, ½), N + 1 entries; 64 by default. pow_lerp chooses linear interpolation
+// (default) or the nearest entry.
+constexpr int log2_exact(int n) {
+  int b = 0;
+  while ((1 << b) < n) ++b;
+  return (1 << b) == n ? b : -1;
+}
+inline constexpr int kGEntries = BuildPrecision::pow_entries;
+inline constexpr int kGBits = log2_exact(kGEntries);
+static_assert(kGBits >= 4 && kGBits <= 10, "pow_entries must be a power of two in [16, 1024]");
+static_assert(BuildPrecision::pow_method == precision::PowMethod::kTIndexed,
+              "pow_method kUniform is not implemented: only the t-indexed table exists");
+inline constexpr bool kGLerp = BuildPrecision::pow_lerp;
+inline constexpr int kGShift = 28 - kGBits;  // t (< 2^28 where the table is read) >> kGShift = bin
+
 struct GTable {
-  uint16_t g[65];  // g(j/128) = −log2(1 − t)/t in Q2.14, j = 0..64 (t = 0 … ½)
+  uint16_t g[kGEntries + 1];  // g(j/(2N)) = −log2(1 − t)/t in Q2.14, j = 0..N (t = 0 … ½)
 };
 constexpr GTable make_g_table() {
   GTable tab{};
+  // The series runs in Q.Q with tk·j < 2^63: Q = 56 up to N = 64, 62 − log2 N above.
+  constexpr int q = kGBits <= 6 ? 56 : 62 - kGBits;
   const int64_t ln2_36 = kLn2Q56 >> 20;
   tab.g[0] = static_cast<uint16_t>(((int64_t{1} << 51) / ln2_36 + 1) / 2);  // 1/ln 2
-  for (int64_t j = 1; j <= 64; ++j) {
-    // −ln(1 − t) = Σ t^k/k with t = j/128 ≤ ½, in Q.56.
-    int64_t tk = int64_t{1} << 56, s = 0;
+  for (int64_t j = 1; j <= kGEntries; ++j) {
+    // −ln(1 − t) = Σ t^k/k with t = j/(2N) ≤ ½, in Q.q.
+    int64_t tk = int64_t{1} << q, s = 0;
     for (int k = 1; k < 64 && tk != 0; ++k) {
-      tk = (tk * j) >> 7;
+      tk = (tk * j) >> (kGBits + 1);
       s += tk / k;
     }
-    // g = s / (t·ln 2) = s·128 / (j·ln 2), in Q2.14, rounded.
-    const int64_t num = (s >> 20) << 22;  // s in Q.36, ·2^21·2 (rounding below)
+    // g = s / (t·ln 2) = s·2N / (j·ln 2), in Q2.14, rounded.
+    const int64_t num = (s >> (q - 36)) << (kGBits + 16);  // s in Q.36, ·2N·2^14·2 (rounding below)
     const int64_t den = j * ln2_36;
     tab.g[j] = static_cast<uint16_t>((num / den + 1) / 2);
   }
@@ -80,8 +102,8 @@ constexpr ETable make_e_table() {
 inline constexpr ETable kE = make_e_table();
 
 constexpr bool tables_ok() {
-  if (kG.g[0] != 23637 || kG.g[64] != 32768) return false;  // 1/ln2·2^14, and g(½) = 2
-  for (int j = 0; j < 64; ++j)
+  if (kG.g[0] != 23637 || kG.g[kGEntries] != 32768) return false;  // 1/ln2·2^14, and g(½) = 2
+  for (int j = 0; j < kGEntries; ++j)
     if (kG.g[j + 1] <= kG.g[j]) return false;  // g strictly increasing
   if (kE.e[0] != 32768 || kE.e[32] != 0) return false;  // 2^0 = 1, 2^-1 = ½ exactly
   for (int j = 0; j < 32; ++j)
@@ -138,10 +160,15 @@ constexpr uint32_t pow_t(PowN p, uint32_t t) {
     return acc;
   }
   if (t > p.t_lim) return 0;
-  const uint32_t j = t >> 22;                    // g bin, t < 2^28
-  const uint32_t f = (t >> 6) & 0xFFFFu;
-  const uint32_t g0 = kG.g[j];
-  const uint32_t g = g0 + (((kG.g[j + 1] - g0) * f) >> 16);  // Q2.14, ≤ 32768
+  uint32_t g = 0;  // G(t)/t in Q2.14, ≤ 32768
+  if constexpr (kGLerp) {
+    const uint32_t j = t >> kGShift;  // g bin, t < 2^28
+    const uint32_t f = (t >> (kGShift - 16)) & 0xFFFFu;
+    const uint32_t g0 = kG.g[j];
+    g = g0 + (((kG.g[j + 1] - g0) * f) >> 16);
+  } else {
+    g = kG.g[(t + (1u << (kGShift - 1))) >> kGShift];  // nearest entry, index ≤ N
+  }
   const uint32_t nt = p.n * (t >> 1);                         // n·t in Q4.28, ≤ kTLimitNum
   const uint32_t w = ((nt + (1u << 14)) >> 15) * g;          // n·G(t) in Q5.27, < 2^31.5
   const uint32_t wi = w >> 27;
