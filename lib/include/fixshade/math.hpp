@@ -15,9 +15,16 @@
 
 #include <cstdint>
 
+#include "fixshade/precision.hpp"
 #include "fixshade/vec.hpp"
 
 namespace fixshade {
+
+// Knobs of precision.hpp that are declared but not implemented yet: a configuration that
+// sets them is refused rather than silently measured as the default (docs/accuracy.md).
+static_assert(BuildPrecision::rsqrt_entries == 64 && BuildPrecision::rsqrt_newton == 1,
+              "rsqrt_entries / rsqrt_newton are not wired: only the built-in table and series step exist");
+static_assert(BuildPrecision::unit_frac_bits == 14, "unit_frac_bits is not wired: unit vectors are Q2.14");
 
 // A positive number in floating form: value = mant · 2^-shift, mant ≈ [2^30, 2^31].
 struct Mant {
