@@ -19,6 +19,11 @@ if(NOT CMAKE_CROSSCOMPILING)
   if(NOT TARGET scene2header)
     add_subdirectory(${fw_root}/host_sim ${CMAKE_BINARY_DIR}/host_sim EXCLUDE_FROM_ALL)
     add_subdirectory(${fw_root}/tools/scene2header ${CMAKE_BINARY_DIR}/scene2header EXCLUDE_FROM_ALL)
+    # Only the loader runs here, on small files: compiled unoptimised and without debug
+    # information it builds in about a third of the time (the library, which renders the
+    # reference frames, keeps the build's flags; the loader's double arithmetic is IEEE either way).
+    target_compile_options(fixshade_host PRIVATE -O0 -g0)
+    target_compile_options(scene2header PRIVATE -O0 -g0)
   endif()
   set(fw_scene_dir ${CMAKE_BINARY_DIR}/scenes)
   file(MAKE_DIRECTORY ${fw_scene_dir})
