@@ -42,11 +42,14 @@ constexpr auto kTable = make_table<
     kShadePhong | kDC | kAmbient, kShadePhong | kDC | kAmbient | kDiffuse | kVaryingColor,
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kVaryingColor,
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kVaryingColor,
+#if !defined(__arm__)
     // The other bundled scenes' own sets (scenes/*.json; docs/effects.md), so that each
-    // renders through its derived set: phong_highlight (Phong r·v, local viewer), spot_plane
-    // (spot, Blinn, local viewer), eight_lights (everything but Phong r·v), obj_vase
-    // (attenuated point + directional), obj_mushroom (spot, local viewer), point_lights
-    // (flat, dithered, attenuated points, Phong r·v).
+    // renders through its derived set on the host: phong_highlight (Phong r·v, local viewer),
+    // spot_plane (spot, Blinn, local viewer), eight_lights (everything but Phong r·v),
+    // obj_vase (attenuated point + directional), obj_mushroom (spot, local viewer),
+    // point_lights (flat, dithered, attenuated points, Phong r·v). Left out of Arm builds by
+    // default: each instantiation costs several KiB of flash on M0+ (docs/effects.md), and a
+    // product names the sets it renders in FIXSHADE_EFFECT_SETS instead.
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kLocalViewer | kVaryingColor,
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kSpot | kLocalViewer | kVaryingColor,
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kAttenuation | kSpot |
@@ -55,6 +58,7 @@ constexpr auto kTable = make_table<
     kShadeGouraud | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kSpot | kLocalViewer |
         kVaryingColor,
     kShadeFlat | kDC | kDither | kAmbient | kDiffuse | kSpecular | kPositional | kAttenuation,
+#endif
     // General paths
     kShadeFlat | kGeneral, kShadeGouraud | kGeneral, kShadePhong | kGeneral>();
 #endif
