@@ -126,20 +126,16 @@ void for_each_span(const int32_t x[3], const int32_t y[3], int32_t width, int32_
     }
   };
   detail::Edge short_edge;
+  detail::Edge& left = long_left ? long_edge : short_edge;
+  detail::Edge& right = long_left ? short_edge : long_edge;
   const int32_t mid = r1 < lo ? lo : (r1 > hi ? hi : r1);
   if (lo < mid) {
     short_edge.init(x0, y0, x1, y1, lo);
-    if (long_left)
-      walk(long_edge, short_edge, lo, mid);
-    else
-      walk(short_edge, long_edge, lo, mid);
+    walk(left, right, lo, mid);
   }
   if (mid < hi) {
     short_edge.init(x1, y1, x2, y2, mid);
-    if (long_left)
-      walk(long_edge, short_edge, mid, hi);
-    else
-      walk(short_edge, long_edge, mid, hi);
+    walk(left, right, mid, hi);
   }
 }
 
