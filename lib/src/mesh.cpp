@@ -62,7 +62,7 @@ Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uin
     (void)face_cross(positions, indices + 3 * t, &c);
     const int32_t cx = static_cast<int32_t>(c.x >> shift), cy = static_cast<int32_t>(c.y >> shift),
                   cz = static_cast<int32_t>(c.z >> shift);
-    for (int k = 0; k < 3; ++k) {
+    for (uint32_t k = 0; k < 3; ++k) {
       Vec3<int32_t>& s = scratch[indices[3 * t + k]];
       s.x += cx;
       s.y += cy;
