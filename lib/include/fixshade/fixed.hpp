@@ -9,8 +9,8 @@
 //
 // Rules (the format lives in the type):
 // - Construction from raw bits is explicit: Fixed::from_raw(r). From an integer:
-//   Fixed::from_int(n) (wraps like the integer shift if n is out of range; debug
-//   builds reach the assert hook).
+//   Fixed::from_int(n) (wraps modulo 2^bits, like the integer shift, if n is out of
+//   range: use from_ratio(n, 1) for a saturating conversion).
 // - + and − take operands of one format and wrap modulo 2^bits (computed in unsigned,
 //   so never undefined behaviour). add_sat/sub_sat saturate instead.
 // - Changing format is always named:

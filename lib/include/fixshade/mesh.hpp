@@ -32,7 +32,8 @@ struct Mesh {
 // weighted by face area. Written to out[vertex_count]; scratch[vertex_count] is caller
 // memory for the int32 sums. A vertex no face uses, or whose sum cancels, gets (0, 0, 1).
 // Degenerate faces contribute nothing. Precision: cross products are exact in 64 bits, then
-// all scaled by one power of two so the largest fits 2^20 — faces below 2^-20 of the largest
+// all scaled by one power of two so the largest fits both 2^20 and 2^31/v, v = the face count
+// of the busiest vertex (no int32 sum can overflow) — faces below that scale of the largest
 // face's area lose their weight (documented limit). kBadMesh as Mesh::validate; kOutOfRange
 // when an edge exceeds ±2^24 raw (256 units) so the cross product could overflow.
 [[nodiscard]] Status estimate_normals(const Vec3q* positions, uint16_t vertex_count,
