@@ -512,6 +512,15 @@ struct Pipeline {
         s.flat565 = pack565_units(range[0][1], range[0][2], range[0][3]);
       }
     }
+    if constexpr (E::phong && !E::has_varying_color) {
+      // Nothing the lighting reads varies over the triangle (no diffuse, specular or
+      // positional light): one evaluation gives every pixel's colour, exactly what per-pixel
+      // shading would compute. Dithered spans still shade per pixel (they need the units).
+      if (!s.dither) {
+        constant = true;
+        s.flat565 = pack565(light(*s.p, {}, s.face_normal));
+      }
+    }
     // One span kind per triangle, chosen here rather than per span.
     const bool packed = kPacked && !t.clamped && !s.dither;
     if constexpr (E::gouraud) {
@@ -549,7 +558,10 @@ struct Pipeline {
                                 else
                                   span_wide(s, py, x0, x1);
                               } else {
-                                span_phong(s, py, x0, x1);
+                                if (constant)
+                                  span_flat(s, py, x0, x1);
+                                else
+                                  span_phong(s, py, x0, x1);
                               }
                             });
     if (stats != nullptr) {
