@@ -313,6 +313,17 @@ bool load_obj_impl(const std::string& path, std::vector<MeshD>* out, std::string
         return false;
       }
       if (ix.normal_index < 0) all_normals = false;
+      // The line check rejects zero normals, but tinyobjloader splits lines differently (a lone
+      // carriage return ends a line for it): check again what it actually parsed.
+      if (ix.normal_index >= 0) {
+        const V3 n = v3_at(at.normals, ix.normal_index);
+        const double l2 = n.x * n.x + n.y * n.y + n.z * n.z;
+        if (!(l2 > 1e-24) || !std::isfinite(l2)) {
+          *error = path + ": normal " + std::to_string(ix.normal_index + 1) +
+                   " is zero-length or not finite as parsed (check for stray carriage returns)";
+          return false;
+        }
+      }
     }
 
   struct Group {

@@ -189,3 +189,13 @@ TEST_CASE("bad input: random byte changes to a scene and an OBJ never crash the 
   fs::remove(p);
   fs::remove(fs::temp_directory_path() / "mushroom.mtl");
 }
+
+TEST_CASE("bad input: an OBJ normal that carriage returns split into a zero vector is refused") {
+  // Found by fuzz_obj: the line check read "vn 0 \r…\r0 1" as (0, 0, 1) while tinyobjloader
+  // ends the line at the carriage return and parses (0, 0, 0).
+  std::vector<fixshade::host::MeshD> meshes;
+  std::string error;
+  CHECK_FALSE(fixshade::host::load_obj((kBad / "cr_normal.obj").string(), &meshes, &error));
+  CHECK(error.find("cr_normal.obj") != std::string::npos);
+  CHECK(error.find("zero-length") != std::string::npos);
+}
