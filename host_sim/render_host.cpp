@@ -138,6 +138,7 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
   for (EffectMask m : r.fixed.effects) r.effects |= m;
   if (!options.reference) return true;
   ReferenceOptions ro;
+  ro.perspective_correct = options.perspective_correct;
   if (options.library_matrices) {
     ro.view = &fs.view_d;
     ro.projection = &fs.projection_d;

@@ -11,6 +11,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "fixed_scene.hpp"
+#include "fixshade/precision.hpp"
 #include "fixshade/render.hpp"
 #include "metrics.hpp"
 #include "reference.hpp"
@@ -57,6 +58,9 @@ struct RunOptions {
   // with its own double matrices; library_matrices uses the library's rounded view and
   // projection matrices (decoded exactly) instead.
   bool library_matrices = false;
+  // The reference interpolates perspective-correctly exactly when this build of the library
+  // does (precision.hpp); every-N correction is then counted as arithmetic error.
+  bool perspective_correct = fixshade::BuildPrecision::perspective != fixshade::precision::Perspective::kAffine;
 };
 
 struct SceneRun {

@@ -174,47 +174,6 @@ std::vector<int> worst_channel(const uint16_t* a, const uint16_t* b, size_t n) {
   return e;
 }
 
-// run_scene (render_host.hpp) with the same-algorithm reference interpolating
-// perspective-correctly when this build does (exactly, or every N pixels: the reference is
-// exact, so the every-N approximation counts as arithmetic error).
-bool run_same(const SceneD& scene, SceneRun* out, std::string* error) {
-  SceneRun& r = *out;
-  r = SceneRun{};
-  r.scene_name = scene.name;
-  r.shading = scene.shading;
-  r.dither = scene.dither;
-  FixedScene fs;
-  if (!make_fixed_scene(scene, &fs, error)) return false;
-  HostRenderOptions ho;
-  if (!render_fixed(fs, ho, &r.fixed, error)) return false;
-  ReferenceOptions ro;
-  ro.perspective_correct = fixshade::BuildPrecision::perspective != fixshade::precision::Perspective::kAffine;
-  if (!render_reference(fs.snapped, r.fixed.traces, &r.ref, error, ro)) return false;
-  r.has_reference = true;
-  const size_t npix = r.fixed.color.size();
-  r.mismatch.assign(npix, 0);
-  r.compared.assign(npix, 0);
-  std::vector<uint8_t> well(npix, 0);
-  for (size_t p = 0; p < npix; ++p) {
-    const bool fw = r.fixed.depth[p] != fixshade::kDepthClear;
-    const bool rw = r.ref.written[p] != 0;
-    const bool ill = r.ref.ill_conditioned[p] != 0;
-    bool cov_diff = false;
-    for (size_t m = 0; m < r.fixed.coverage.size(); ++m) cov_diff = cov_diff || r.fixed.coverage[m][p] != r.ref.coverage[m][p];
-    r.coverage_mismatches += cov_diff ? 1 : 0;
-    r.written_mismatches += (fw != rw && !ill) ? 1 : 0;
-    r.mismatch[p] = (cov_diff || (fw != rw && !ill)) ? 1 : 0;
-    r.compared[p] = (fw || rw) ? 1 : 0;
-    well[p] = (r.compared[p] && !ill) ? 1 : 0;
-    r.ill_conditioned_pixels += (r.compared[p] && ill) ? 1 : 0;
-  }
-  r.error = compare_rgb565(r.fixed.color.data(), r.ref.color.data(), well.data(), r.fixed.width, r.fixed.height,
-                           r.ref.exact.data());
-  r.error_all = compare_rgb565(r.fixed.color.data(), r.ref.color.data(), r.compared.data(), r.fixed.width,
-                               r.fixed.height, r.ref.exact.data());
-  return true;
-}
-
 struct Args {
   std::vector<std::string> scenes;
   std::string out = "sweep-run", ideal_dir, label;
@@ -238,7 +197,7 @@ int run(const Args& a) {
     }
     const std::string stem = fsys::path(path).stem().string();
     SceneRun run;
-    if (!run_same(scene, &run, &err)) {
+    if (!run_scene(scene, RunOptions{}, &run, &err)) {
       std::fprintf(stderr, "fixshade_sweep_run: %s: %s\n", stem.c_str(), err.c_str());
       return 2;
     }
