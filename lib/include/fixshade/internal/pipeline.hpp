@@ -14,7 +14,7 @@
 //   colour (31·r + ½)·2^C for r and b, (63·g + ½)·2^C for g (C = kColorFrac): LSB units
 //   normal Q2.14 components ·2^16 (Phong)
 //   eye    Q16.16 raw (Phong)
-// Gouraud spans use a packed colour word (see span_gouraud): one add per pixel for all three
+// Gouraud spans use a packed colour word (see span_packed): one add per pixel for all three
 // channels, restarted exactly from the wide values every kChunk pixels.
 #pragma once
 
@@ -61,8 +61,6 @@ struct ClipVertex {
   int32_t bary[3];     // Q2.30 weights of the source triangle's vertices, sum 2^30
 };
 
-// Rounded quotient n/d for the gradient setup (d ≠ 0).
-inline int64_t rdiv(int64_t n, int64_t d) { return div_round(n, d); }
 
 // v modulo 2^32 as int32, telling whether it did not fit. Interpolants are evaluated with
 // wrapping arithmetic, so A_ref + Δx·Gx + Δy·Gy is exact modulo 2^32 even when a sliver's
@@ -111,7 +109,7 @@ struct TriangleSetup {
   // which also clamps every value to the vertices' range.
   bool clamped = false;
 
-  // Packed Gouraud constants (span_gouraud), set by setup_packed().
+  // Packed Gouraud constants (span_packed), set by setup_packed().
   uint32_t dw = 0, dr_chunk = 0, dg_chunk = 0, db_chunk = 0;
 
   int32_t at(int i, int32_t px, int32_t py) const {
@@ -120,7 +118,7 @@ struct TriangleSetup {
                                 static_cast<uint32_t>(py - py_ref) * static_cast<uint32_t>(gy[i]));
   }
   // The packed step: each channel's gradient rounded to its field's fraction (see
-  // span_gouraud), and the wide steps over one chunk.
+  // span_packed), and the wide steps over one chunk.
   void setup_packed() {
     dw = (static_cast<uint32_t>((gx[2] + (1 << 10)) >> 11) << 21) +
          (static_cast<uint32_t>((gx[1] + (1 << 9)) >> 10) << 10) + static_cast<uint32_t>((gx[3] + (1 << 10)) >> 11);
@@ -150,9 +148,9 @@ inline void setup_gradients(TriangleSetup& t, const int32_t attr[3][kMaxAttr], c
     // dA/dx and dA/dy per subpixel are (da1·dy2 − da2·dy1)/area2 and (da2·dx1 − da1·dx2)/area2.
     const int64_t nx = da1 * dy2 - da2 * dy1;
     const int64_t ny = da2 * dx1 - da1 * dx2;
-    t.gx[i] = wrap32(rdiv(nx * scanline::kSubpixel, area2), &t.clamped);
-    t.gy[i] = wrap32(rdiv(ny * scanline::kSubpixel, area2), &t.clamped);
-    t.a_ref[i] = wrap32(a0 + rdiv(nx * ox + ny * oy, area2), &t.clamped);
+    t.gx[i] = wrap32(div_round(nx * scanline::kSubpixel, area2), &t.clamped);
+    t.gy[i] = wrap32(div_round(ny * scanline::kSubpixel, area2), &t.clamped);
+    t.a_ref[i] = wrap32(a0 + div_round(nx * ox + ny * oy, area2), &t.clamped);
     int32_t mn = range[0][i], mx = range[0][i];
     for (int k = 1; k < 3; ++k) {
       mn = range[k][i] < mn ? range[k][i] : mn;
