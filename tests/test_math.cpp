@@ -206,3 +206,64 @@ TEST_CASE("math: the 32-bit split product equals the 64-bit product for b ≤ 2^
   CHECK(add_sat_u32(UINT32_MAX - 1, 5) == UINT32_MAX);
   CHECK(add_sat_u32(7, 5) == 12);
 }
+
+// The rsqrt knobs (precision.hpp rsqrt_entries / rsqrt_newton): every table size × step
+// count, over all 65,535 16-bit inputs normalised as rsqrt() does, against the bound
+// math.hpp states for it (e0/2 without a step, 5e0³/16 + 2^-29 with one, 2^-28 beyond).
+namespace {
+template <int B, int S>
+double rsqrt_b_worst() {
+  double worst = 0;
+  for (uint32_t x = 1; x <= 65535; ++x) {
+    const int z = __builtin_clz(x) & ~1;
+    const double y = math_detail::rsqrt_core_b<B, S>(x << z) / 1073741824.0;  // ·2^-30
+    const double X = static_cast<double>(x << z) / 4294967296.0;
+    worst = std::max(worst, std::fabs(y * std::sqrt(X) - 1.0));
+  }
+  return worst;
+}
+template <int B, int S>
+void check_rsqrt_b() {
+  const double e0 = static_cast<double>(math_detail::rsqrt_b_max_residual<B>()) / std::exp2(3 * B);
+  const double bound = S == 0 ? e0 / 2 * 1.02 + 1e-9 : S == 1 ? 5 * e0 * e0 * e0 / 16 * 1.05 + std::exp2(-28) : std::exp2(-27);
+  const double w = rsqrt_b_worst<B, S>();
+  MESSAGE("rsqrt " << (3 << (B - 2)) << " entries, " << S << " step(s): max relative error " << w << " (bound " << bound
+                   << ", e0 " << e0 << ")");
+  CHECK(w <= bound);
+}
+}  // namespace
+
+TEST_CASE("math: rsqrt with 24 .. 768 table entries and 0 .. 2 steps → relative error within its stated bound") {
+  check_rsqrt_b<5, 0>();
+  check_rsqrt_b<5, 1>();
+  check_rsqrt_b<5, 2>();
+  check_rsqrt_b<6, 0>();
+  check_rsqrt_b<6, 1>();
+  check_rsqrt_b<7, 1>();
+  check_rsqrt_b<8, 0>();
+  check_rsqrt_b<8, 2>();
+  check_rsqrt_b<9, 0>();
+  check_rsqrt_b<10, 0>();
+  check_rsqrt_b<10, 1>();
+}
+
+TEST_CASE("math: the default rsqrt (192 entries, 1 step) is the generic table's B = 8 bit for bit where it exists") {
+  // The generic generator must produce the default's table, so a configuration that only
+  // changes the step count starts from the same first guesses.
+  for (int j = 0; j < 192; ++j) CHECK(math_detail::kRsqrtB<8>.k[j] == math_detail::kRsqrt.k[j]);
+}
+
+TEST_CASE("math: quantize_unit rounds to 2^(14−F), half away from zero, symmetric in sign") {
+  CHECK(math_detail::quantize_unit<14>(12345) == 12345);
+  CHECK(math_detail::quantize_unit<7>(16384) == 16384);
+  CHECK(math_detail::quantize_unit<7>(63) == 0);    // below ½ of the 2^7 step
+  CHECK(math_detail::quantize_unit<7>(64) == 128);  // exactly ½: away from zero
+  CHECK(math_detail::quantize_unit<7>(-64) == -128);
+  CHECK(math_detail::quantize_unit<7>(16383) == 16384);
+  for (int32_t v = -17000; v <= 17000; ++v) {
+    const int32_t q = math_detail::quantize_unit<10>(v);
+    if (q % 16 != 0 || std::abs(q - v) > 8 || q != -math_detail::quantize_unit<10>(-v)) {
+      FAIL("quantize_unit<10>(" << v << ") = " << q);
+    }
+  }
+}

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
 
 #include "fixshade/config.hpp"
 #include "fixshade/pow.hpp"
@@ -136,4 +137,82 @@ TEST_CASE("pow: spot exponents 0..128 share the machinery and the bound") {
     }
   }
   CHECK(worst <= kStatedBound);
+}
+
+// The uniform method (precision knob pow_method = kUniform): per-exponent tables of xⁿ.
+namespace {
+template <int N, bool Lerp>
+double uniform_worst(int n, uint32_t* worst_t) {
+  static UniformPow<N, Lerp> p;  // 2 KiB at N = 1024: not on the test's stack
+  make_uniform_pow(static_cast<uint32_t>(n), &p);
+  double worst = 0;
+  const auto probe = [&](uint32_t t) {
+    const double e = std::fabs(pow_t(p, t) / 65536.0 - exact(t, n));
+    if (e > worst) worst = e, *worst_t = t;
+  };
+  const double t_hi = std::min(1.0, 1.0 - std::exp2(-17.0 / n));
+  for (int i = 0; i <= 4000; ++i) probe(static_cast<uint32_t>(t_hi * kT * i / 4000.0));
+  for (int i = 0; i <= 400; ++i) probe(static_cast<uint32_t>(kT * i / 400.0));
+  return worst;
+}
+// numerics.md §2: interpolated n(n−1)/(8N²), nearest n/(2N); plus entry and output rounding.
+double uniform_bound(int n, int N, bool lerp) {
+  const double b = lerp ? n * (n - 1.0) / (8.0 * N * N) : n / (2.0 * N);
+  return std::min(1.0, b + 1.0 / 65536);
+}
+template <int N, bool Lerp>
+void check_uniform() {
+  double worst_ratio = 0;
+  for (int n : {1, 2, 3, 5, 8, 16, 32, 64, 128, 200, 512, 1000, 2048}) {
+    uint32_t t = 0;
+    const double w = uniform_worst<N, Lerp>(n, &t);
+    CAPTURE(n);
+    CAPTURE(t);
+    CHECK(w <= uniform_bound(n, N, Lerp));
+    worst_ratio = std::max(worst_ratio, w / uniform_bound(n, N, Lerp));
+    if (n == 32 || n == 128 || n == 1000) MESSAGE("uniform N=" << N << std::string(Lerp ? " lerp" : " nearest") << " n=" << n << " max |error| " << w);
+  }
+  MESSAGE("uniform N=" << N << " worst error / bound " << worst_ratio);
+}
+}  // namespace
+
+TEST_CASE("pow, uniform table: 16 .. 1024 entries, interpolated or nearest → error within n(n−1)/(8N²) resp. n/(2N)") {
+  check_uniform<16, true>();
+  check_uniform<64, true>();
+  check_uniform<256, true>();
+  check_uniform<1024, true>();
+  check_uniform<64, false>();
+  check_uniform<1024, false>();
+}
+
+TEST_CASE("pow, uniform table: numerics.md §2's figures — 256 entries lerp ≈ .0245 at n = 128, 1024 entries .0018") {
+  uint32_t t = 0;
+  const double e256 = uniform_worst<256, true>(128, &t), e1024 = uniform_worst<1024, true>(128, &t);
+  MESSAGE("n = 128: 256 entries " << e256 << ", 1024 entries " << e1024);
+  CHECK(e256 == doctest::Approx(0.0245).epsilon(0.15));
+  CHECK(e1024 == doctest::Approx(0.0018).epsilon(0.25));
+}
+
+TEST_CASE("pow, uniform table: t = 0 → 65536, t ≥ 1 → 0, n = 0 → 1, non-increasing in t") {
+  static UniformPow<256, true> p;
+  static UniformPow<256, false> q;
+  for (uint32_t n : {0u, 1u, 7u, 40u, 900u, 2048u, 5000u}) {
+    make_uniform_pow(n, &p);
+    make_uniform_pow(n, &q);
+    CAPTURE(n);
+    CHECK(pow_t(p, 0) == 65536u);
+    CHECK(pow_t(q, 0) == 65536u);
+    CHECK(pow_t(p, 1u << 29) == (n == 0 ? 65536u : 0u));
+    CHECK(pow_t(q, UINT32_MAX) == (n == 0 ? 65536u : 0u));
+    uint32_t prev_p = 65536, prev_q = 65536;
+    bool mono = true;
+    for (uint32_t t = 0; t < (1u << 29); t += 4099) {
+      const uint32_t a = pow_t(p, t), b = pow_t(q, t);
+      mono = mono && a <= prev_p && b <= prev_q;
+      prev_p = a, prev_q = b;
+    }
+    CHECK(mono);
+  }
+  make_uniform_pow(5000, &p);
+  CHECK(p.n == 2048);
 }

@@ -30,7 +30,7 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
   st.material = material;
   st.blinn = params.specular == SpecularModel::kBlinnPhong;
   st.local_viewer = params.viewer == Viewer::kLocal;
-  st.shiny = make_pow(material.shininess);
+  make_specular_pow(material.shininess, &st.shiny);
 
   uint32_t ag[3];
   products(material.ambient, params.global_ambient, ag);

@@ -58,7 +58,7 @@ struct LightingSetup {
   uint8_t count = 0;             // lights with a non-zero product (others are dropped)
   bool blinn = true;
   bool local_viewer = false;
-  PowN shiny{};
+  SpecularPow shiny{};  // n_shiny: PowN, or the uniform table (precision::pow_method)
   EffectMask effects = 0;        // lighting_effects()
 };
 
@@ -121,11 +121,19 @@ struct Vec3i28 {
   int32_t x, y, z;
 };
 // u/|u| in Q.28 for a near-unit Q2.14 u: u·(1 − δ/2) with δ = |u|² − 1 (error O(δ²) ≈ 2^-28).
+// Components below 1.07·2^14 (math.hpp): the squares sum below 2^30.
 constexpr Vec3i28 unit_q28(Vec3u u) {
   const int32_t x = u.x.raw(), y = u.y.raw(), z = u.z.raw();
-  const int32_t e = (1 << 28) - (x * x + y * y + z * z);  // −δ·2^28, |e| ≤ 2^17 for |u| within 2^-12
-  const auto c = [e](int32_t a) { return a * (1 << 14) + ((a * e) >> 15); };  // a·e ≤ 2^14·2^17
-  return {c(x), c(y), c(z)};
+  const int32_t e = (1 << 28) - (x * x + y * y + z * z);  // −δ·2^28
+  if constexpr (math_detail::kUnitVectorsTight) {
+    // |u| within 2^-12: |e| ≤ 2^17, a·e ≤ 2^14·2^17.
+    const auto c = [e](int32_t a) { return a * (1 << 14) + ((a * e) >> 15); };
+    return {c(x), c(y), c(z)};
+  } else {
+    // Coarse unit vectors (|δ| up to ~0.15): the product needs 64 bits.
+    const auto c = [e](int32_t a) { return a * (1 << 14) + static_cast<int32_t>((int64_t{a} * e) >> 15); };
+    return {c(x), c(y), c(z)};
+  }
 }
 
 }  // namespace lighting_detail

@@ -20,11 +20,6 @@
 
 namespace fixshade {
 
-// Knobs of precision.hpp that are declared but not implemented yet: a configuration that
-// sets them is refused rather than silently measured as the default (docs/accuracy.md).
-static_assert(BuildPrecision::rsqrt_entries == 64 && BuildPrecision::rsqrt_newton == 1,
-              "rsqrt_entries / rsqrt_newton are not wired: only the built-in table and series step exist");
-static_assert(BuildPrecision::unit_frac_bits == 14, "unit_frac_bits is not wired: unit vectors are Q2.14");
 
 // A positive number in floating form: value = mant · 2^-shift, mant ≈ [2^30, 2^31].
 struct Mant {
@@ -117,6 +112,106 @@ constexpr uint32_t rsqrt_core(uint32_t u) {
   return (k << 22) + static_cast<uint32_t>((static_cast<int32_t>(k) * p) >> 7);
 }
 
+// The precision knobs rsqrt_entries and rsqrt_newton (precision.hpp) select another table
+// and step count; the default (192 entries, one step) is rsqrt_core above, bit for bit.
+// Table of B index bits: bins j in [2^(B−2), 2^B) over X in [1/4, 1), 3·2^(B−2) entries,
+// k = y0·2^B minimising max |1 − X·y0²| over the bin as above (k² ≈ 2^(3B+1)/(2j+1)).
+template <int B>
+struct RsqrtTableB {
+  uint16_t k[3 << (B - 2)];
+};
+template <int B>
+constexpr RsqrtTableB<B> make_rsqrt_table_b() {
+  RsqrtTableB<B> t{};
+  const int64_t lo = int64_t{1} << (B - 2), hi = int64_t{1} << B, one = int64_t{1} << (3 * B);
+  for (int64_t j = lo; j < hi; ++j) {
+    int64_t k0 = 1, top = int64_t{1} << (B + 2);  // largest k0 with k0²·(2j+1) ≤ 2^(3B+1)
+    while (top - k0 > 1) {
+      const int64_t mid = (k0 + top) / 2;
+      (mid * mid * (2 * j + 1) <= 2 * one ? k0 : top) = mid;
+    }
+    int64_t best = k0, best_err = int64_t{1} << 62;
+    for (int64_t k = k0 - 1; k <= k0 + 2; ++k) {
+      const int64_t a = one - j * k * k, b = one - (j + 1) * k * k;
+      const int64_t err = (a < 0 ? -a : a) > (b < 0 ? -b : b) ? (a < 0 ? -a : a) : (b < 0 ? -b : b);
+      if (err < best_err) best_err = err, best = k;
+    }
+    t.k[j - lo] = static_cast<uint16_t>(best);
+  }
+  return t;
+}
+template <int B>
+inline constexpr RsqrtTableB<B> kRsqrtB = make_rsqrt_table_b<B>();
+// max |1 − X·y0²| over all bins, in units of 2^-(3B): the first guess's residual e0.
+template <int B>
+constexpr int64_t rsqrt_b_max_residual() {
+  int64_t m = 0;
+  const int64_t lo = int64_t{1} << (B - 2), one = int64_t{1} << (3 * B);
+  for (int64_t j = lo; j < (int64_t{1} << B); ++j) {
+    const int64_t k = kRsqrtB<B>.k[j - lo];
+    const int64_t a = one - j * k * k, b = one - (j + 1) * k * k;
+    m = a > m ? a : m, m = -a > m ? -a : m, m = b > m ? b : m, m = -b > m ? -b : m;
+  }
+  return m;
+}
+
+// rsqrt_core for B index bits and S correction steps, each step y ← y·(1 + e/2 + 3e²/8)
+// with e = 1 − X·y² formed in 64 bits (setup-grade arithmetic: on ARMv6-M these are
+// library multiplies). Relative error ≈ e0/2 for S = 0 (e0 = rsqrt_b_max_residual:
+// 0.062 at B = 5, 0.0099 at B = 8, 0.0025 at B = 10), ≈ 5e0³/16 + 2^-29 for S = 1 and
+// 2^-28 beyond; tests/test_math.cpp measures each. Output y·2^30 < 2^31·1.04 (uint32).
+template <int B, int S>
+constexpr uint32_t rsqrt_core_b(uint32_t u) {
+  static_assert(B >= 5 && B <= 10, "rsqrt table index bits in [5, 10]");
+  static_assert(S >= 0 && S <= 3, "rsqrt steps in [0, 3]");
+  if constexpr (B == 8 && S == 1) {
+    return rsqrt_core(u);
+  } else {
+    const uint32_t k = kRsqrtB<B>.k[(u >> (32 - B)) - (1u << (B - 2))];  // y0·2^B
+    int64_t y = int64_t{k} << (30 - B);                                    // Q2.30
+    for (int i = 0; i < S; ++i) {
+      const uint64_t y2 = (static_cast<uint64_t>(y) * static_cast<uint64_t>(y)) >> 30;  // y² in Q.30, < 2^33
+      const int64_t xy2 = static_cast<int64_t>((uint64_t{u} * (y2 >> 1)) >> 31);     // X·y² in Q.30
+      const int64_t e = (int64_t{1} << 30) - xy2;                                     // |e| < 2^26.1
+      const int64_t p = e / 2 + ((3 * e * e) >> 33);                                  // e/2 + 3e²/8
+      y += (y * p) >> 30;                                                             // |y·p| < 2^57
+    }
+    return static_cast<uint32_t>(y);
+  }
+}
+
+// The build's configuration (precision.hpp): rsqrt_entries = 3·2^(B−2) entries.
+constexpr int rsqrt_bits_for(int entries) {
+  for (int b = 5; b <= 10; ++b)
+    if ((3 << (b - 2)) == entries) return b;
+  return -1;
+}
+inline constexpr int kRsqrtBits = rsqrt_bits_for(BuildPrecision::rsqrt_entries);
+static_assert(kRsqrtBits > 0, "rsqrt_entries must be one of 24, 48, 96, 192, 384, 768");
+inline constexpr int kRsqrtSteps = BuildPrecision::rsqrt_newton;
+constexpr uint32_t rsqrt_core_build(uint32_t u) { return rsqrt_core_b<kRsqrtBits, kRsqrtSteps>(u); }
+
+// Unit-vector components are kept to unit_frac_bits fraction bits (precision.hpp): the
+// Q2.14 container stays, the value is rounded (half away from zero) to a multiple of
+// 2^(14−F), i.e. exactly the values of a format with F fraction bits (F = 7: Q1.7).
+template <int F>
+constexpr int32_t quantize_unit(int32_t v) {
+  static_assert(F >= 6 && F <= 14, "unit_frac_bits in [6, 14]");
+  if constexpr (F == 14) {
+    return v;
+  } else {
+    const int32_t a = v < 0 ? -v : v;
+    const int32_t q = ((a + (1 << (13 - F))) >> (14 - F)) << (14 - F);
+    return v < 0 ? -q : q;
+  }
+}
+inline constexpr int kUnitFracBits = BuildPrecision::unit_frac_bits;
+// Whether every unit vector this build makes is within 2^-12 of unit length (the default
+// and every configuration with a correction step and ≥ 13 unit fraction bits); otherwise
+// code that relies on it (lighting.hpp unit_q28) takes a wider path. Components stay
+// below 1.07·2^14 in magnitude in every configuration.
+inline constexpr bool kUnitVectorsTight = kRsqrtSteps >= 1 && kUnitFracBits >= 13;
+
 // y·2^30 ≈ 1/(u/2^32) for u in [2^31, 2^32); y in (1, 2]. Relative error ≤ 1.5e-6
 // (u rounded to 20 bits: 2^-20; dropped e³ ≤ 6.4e-8; truncations ≤ 2^-23).
 constexpr uint32_t recip_core(uint32_t u) {
@@ -133,13 +228,13 @@ constexpr uint32_t recip_core(uint32_t u) {
 constexpr void unit_from_mags(uint32_t cx, uint32_t cy, uint32_t cz, bool nx, bool ny, bool nz, Vec3u* out) {
   const uint32_t s = cx * cx + cy * cy + cz * cz;
   const int z2 = clz32(s) & ~1;                                  // 0 or 2
-  const uint32_t y = rsqrt_core(s << z2);                        // 2^(16−z2/2)/sqrt(s) · 2^30
+  const uint32_t y = rsqrt_core_build(s << z2);                  // 2^(16−z2/2)/sqrt(s) · 2^30
   const uint32_t y16 = (y + (1u << 14)) >> 15;                   // ≤ 2^16 + 1
   const int r = 17 - z2 / 2;                                     // out = c·y16 / 2^r
   const uint32_t half = 1u << (r - 1);
   const auto comp = [&](uint32_t c, bool neg) {
-    const int32_t v = static_cast<int32_t>((c * y16 + half) >> r);  // c·y16 ≤ 2^31 + 2^15
-    return Q2_14::from_raw(static_cast<int16_t>(neg ? -v : v));
+    const int32_t v = quantize_unit<kUnitFracBits>(static_cast<int32_t>((c * y16 + half) >> r));
+    return Q2_14::from_raw(static_cast<int16_t>(neg ? -v : v));  // c·y16 ≤ (2^31 + 2^15)·1.04
   };
   *out = {comp(cx, nx), comp(cy, ny), comp(cz, nz)};
 }
@@ -153,7 +248,7 @@ constexpr void unit_from_mags(uint32_t cx, uint32_t cy, uint32_t cz, bool nx, bo
 constexpr Mant rsqrt(uint32_t x) {
   if (x == 0) return {UINT32_MAX, 0};
   const int z = math_detail::clz32(x) & ~1;
-  return {math_detail::rsqrt_core(x << z), 46 - z / 2};
+  return {math_detail::rsqrt_core_build(x << z), 46 - z / 2};
 }
 // The 16-bit entry point: the same core, so its error is swept over all 65,535 inputs.
 constexpr Mant rsqrt16(uint16_t x) { return rsqrt(x); }

@@ -21,9 +21,14 @@
 // tests/test_pow.cpp (see docs/numerics.md); other pow_entries/pow_lerp: docs/accuracy.md.
 // Tables: 65 + 33 uint16 = 196 bytes by default, generated here by integer constexpr code.
 // Cost (n ≥ 16): two table lerps, three 32-bit multiplies, ~25 x86 instructions.
+//
+// The other method (precision knob pow_method = kUniform, for comparison in the accuracy
+// sweep): UniformPow, a table of xⁿ per exponent indexed uniformly by x = cos, built when a
+// draw's lighting is prepared. See UniformPow below.
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "fixshade/precision.hpp"
 
@@ -52,8 +57,6 @@ constexpr int log2_exact(int n) {
 inline constexpr int kGEntries = BuildPrecision::pow_entries;
 inline constexpr int kGBits = log2_exact(kGEntries);
 static_assert(kGBits >= 4 && kGBits <= 10, "pow_entries must be a power of two in [16, 1024]");
-static_assert(BuildPrecision::pow_method == precision::PowMethod::kTIndexed,
-              "pow_method kUniform is not implemented: only the t-indexed table exists");
 inline constexpr bool kGLerp = BuildPrecision::pow_lerp;
 inline constexpr int kGShift = 28 - kGBits;  // t (< 2^28 where the table is read) >> kGShift = bin
 
@@ -179,6 +182,87 @@ constexpr uint32_t pow_t(PowN p, uint32_t t) {
   const uint32_t de = kE.e[jj] - kE.e[jj + 1];
   const uint32_t v = e0 - ((de * fr + 0x8000u) >> 16);       // 2^(−frac) in Q0.16
   return (v + ((1u << wi) >> 1)) >> wi;
+}
+
+// The uniform method (pow_method = kUniform). A table of xⁿ for one exponent n, sampled uniformly in x = cos = 1 − t: entry j holds
+// round((j/N)ⁿ · 2^16) for j = 0 .. N − 1 (x = 1 gives 65536 and is not stored), read by
+// linear interpolation (Lerp) or as the nearest entry. This is the classic fixed-function
+// table (numerics.md §2): error ≤ n(n−1)/(8N²) + 2^-17 with interpolation, ≤ n/(2N) +
+// 2^-17 without, so it is good while the highlight spans several bins (n ≪ N) and poor
+// beyond; tests/test_pow.cpp sweeps it against those bounds. It is built by prepare
+// (make_uniform_pow: for each entry from the top down, square-and-multiply in UQ1.31 with
+// 64-bit products, stopping once entries round to 0), so a draw pays for it once:
+// at most N·2·⌈log2 n⌉ 64-bit multiplies, about min(N, 12·N/n) entries computed.
+// Memory: N·2 bytes inside the LightingSetup (the caller's stack).
+template <int N, bool Lerp>
+struct UniformPow {
+  static_assert(N >= 16 && N <= 1024 && (N & (N - 1)) == 0, "uniform pow entries: a power of two in [16, 1024]");
+  static constexpr int kBits = pow_detail::log2_exact(N);
+  uint16_t n = 0;
+  uint16_t x[N] = {};  // (j/N)ⁿ in Q0.16, j = 0 .. N − 1; non-decreasing in j
+};
+
+namespace pow_detail {
+// (x/2^31)ⁿ · 2^31 for x ≤ 2^31, n ≥ 1: each product rounded half up (relative error of
+// the result ≤ 2·⌈log2 n⌉·2^-31 + what the input carries).
+constexpr uint64_t pow_q31(uint64_t x, uint32_t n) {
+  uint64_t acc = uint64_t{1} << 31;
+  for (;;) {
+    if (n & 1u) acc = (acc * x + (uint64_t{1} << 30)) >> 31;
+    n >>= 1;
+    if (n == 0) return acc;
+    x = (x * x + (uint64_t{1} << 30)) >> 31;
+  }
+}
+}  // namespace pow_detail
+
+// n above 2048 is clamped to 2048, as make_pow.
+template <int N, bool Lerp>
+constexpr void make_uniform_pow(uint32_t n, UniformPow<N, Lerp>* out) {
+  out->n = static_cast<uint16_t>(n > 2048 ? 2048 : n);
+  int j = N - 1;
+  if (out->n != 0) {
+    for (; j >= 0; --j) {
+      const uint64_t v = pow_detail::pow_q31(uint64_t(j) << (31 - UniformPow<N, Lerp>::kBits), out->n);
+      const uint64_t q16 = (v + (uint64_t{1} << 14)) >> 15;  // ≤ 65535 for j < N, n ≥ 1
+      out->x[j] = static_cast<uint16_t>(q16);
+      if (q16 == 0) break;  // monotonic: every lower entry is 0 too
+    }
+  }
+  for (; j >= 0; --j) out->x[j] = 0;  // (n = 0 never reads the table)
+}
+
+// (1 − t)ⁿ for t in Q3.29 as pow_t above, from the uniform table: Q16.16 in [0, 65536],
+// exactly 65536 at t = 0, 0 for t ≥ 1; non-increasing in t.
+template <int N, bool Lerp>
+constexpr uint32_t pow_t(const UniformPow<N, Lerp>& p, uint32_t t) {
+  constexpr int kB = UniformPow<N, Lerp>::kBits;
+  if (p.n == 0) return 65536u;
+  if (t >= (1u << 29)) return 0;
+  const uint32_t c = (1u << 29) - t;  // cos in Q.29, (0, 2^29]
+  if constexpr (Lerp) {
+    const uint32_t j = c >> (29 - kB);
+    if (j >= static_cast<uint32_t>(N)) return 65536u;  // c = 1
+    const uint32_t f = (c >> (13 - kB)) & 0xFFFFu;     // position inside bin j, UQ0.16
+    const uint32_t lo = p.x[j];
+    const uint32_t hi = j + 1 < static_cast<uint32_t>(N) ? p.x[j + 1] : 65536u;
+    return lo + (((hi - lo) * f + 0x8000u) >> 16);  // (hi − lo)·f < 2^32
+  } else {
+    const uint32_t j = (c + (1u << (28 - kB))) >> (29 - kB);  // nearest entry
+    return j >= static_cast<uint32_t>(N) ? 65536u : p.x[j];
+  }
+}
+
+// The specular exponent's prepared form in this build: the t-indexed PowN by default, the
+// uniform table when precision::pow_method is kUniform (spot exponents always use PowN;
+// a uniform table per spot light would cost N·2 bytes of stack per light).
+using SpecularPow = std::conditional_t<BuildPrecision::pow_method == precision::PowMethod::kUniform,
+                                       UniformPow<BuildPrecision::pow_entries, BuildPrecision::pow_lerp>, PowN>;
+
+constexpr void make_specular_pow(uint32_t n, PowN* out) { *out = make_pow(n); }
+template <int N, bool Lerp>
+constexpr void make_specular_pow(uint32_t n, UniformPow<N, Lerp>* out) {
+  make_uniform_pow(n, out);
 }
 
 }  // namespace fixshade

@@ -5,17 +5,24 @@
 // is a constant read with `if constexpr`, so the cost the accuracy sweep measures
 // (tools/sweep) is the real cost of that configuration, not a branch. Knobs:
 //
-//   pow_method, pow_entries, pow_lerp   specular/spot pow: table indexed uniformly by cos,
-//                                       or by t = 1 − cos over [0, T_n] (pow.hpp); 16..1024
-//                                       entries; linear interpolation or nearest entry
+//   pow_method, pow_entries, pow_lerp   specular pow: a table of cosⁿ per exponent indexed
+//                                       uniformly by cos (kUniform, built per draw), or the
+//                                       shared tables indexed by t = 1 − cos (kTIndexed,
+//                                       also used for spot exponents) (pow.hpp); 16..1024
+//                                       entries, a power of two; linear interpolation or
+//                                       the nearest entry
 //   color_packed, color_chunk           Gouraud colour stepping: the packed 32-bit word
 //                                       restarted every color_chunk pixels, or three wide
 //                                       accumulators with color_frac_bits fraction bits
 //   color_frac_bits                     fraction bits of the wide colour interpolants (4..16)
 //   depth_frac_bits                     fraction bits of the depth interpolant (4..14)
 //   unit_frac_bits                      fraction bits kept in unit vectors (normals, light
-//                                       and half vectors): 14 = Q2.14, 7 = Q1.7-equivalent
-//   rsqrt_entries, rsqrt_newton         rsqrt table size and Newton steps (math.hpp)
+//                                       and half vectors): 14 = Q2.14, 7 = the values of
+//                                       Q1.7 (math.hpp quantize_unit; the container and so
+//                                       the multiply cost stay Q2.14)
+//   rsqrt_entries, rsqrt_newton         rsqrt first-guess table (24, 48, 96, 192, 384 or 768
+//                                       entries) and correction steps 0..3 (math.hpp); used
+//                                       by every normalisation, so Phong shading feels it most
 //   subpixel_bits                       vertex snapping precision (0..6)
 //   perspective, perspective_span       attribute interpolation: affine (screen-linear, as
 //                                       GL allows), exact perspective-correct per pixel, or
@@ -31,7 +38,7 @@ enum class Perspective : uint8_t { kAffine, kExact, kEveryN };
 
 template <PowMethod PowM = PowMethod::kTIndexed, int PowEntries = 64, bool PowLerp = true, bool ColorPacked = true,
           int ColorChunk = 8, int ColorFracBits = 16, int DepthFracBits = 14, int UnitFracBits = 14,
-          int RsqrtEntries = 64, int RsqrtNewton = 1, int SubpixelBits = 4,
+          int RsqrtEntries = 192, int RsqrtNewton = 1, int SubpixelBits = 4,
           Perspective Persp = Perspective::kAffine, int PerspSpan = 16>
 struct Config {
   static constexpr PowMethod pow_method = PowM;
@@ -53,6 +60,10 @@ struct Config {
   static_assert(ColorFracBits >= 4 && ColorFracBits <= 16, "color_frac_bits in [4, 16]");
   static_assert(DepthFracBits >= 4 && DepthFracBits <= 14, "depth_frac_bits in [4, 14]");
   static_assert(UnitFracBits >= 6 && UnitFracBits <= 14, "unit_frac_bits in [6, 14]");
+  static_assert(RsqrtEntries == 24 || RsqrtEntries == 48 || RsqrtEntries == 96 || RsqrtEntries == 192 ||
+                    RsqrtEntries == 384 || RsqrtEntries == 768,
+                "rsqrt_entries: 3·2^k for k in 3..8 (24 .. 768)");
+  static_assert(RsqrtNewton >= 0 && RsqrtNewton <= 3, "rsqrt_newton in [0, 3]");
   static_assert(SubpixelBits >= 0 && SubpixelBits <= 6, "subpixel_bits in [0, 6]");
   static_assert(PerspSpan >= 2 && PerspSpan <= 64, "perspective_span in [2, 64]");
 };
