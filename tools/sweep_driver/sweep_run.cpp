@@ -16,6 +16,8 @@
 //   fixshade_sweep_run --bench SCENE.json
 //       renders the scene's draw calls once into a full frame (for callgrind: tools/sweep
 //       counts the instructions of fixshade::draw) and prints the covered pixels.
+//   --shading flat|gouraud|phong, --dither on|off (either form) override every scene's
+//       setting: the sweep's run-time configurations.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -40,13 +42,27 @@ namespace {
 using namespace fixshade::host;
 namespace fsys = std::filesystem;
 
-int bench(const std::string& path) {
+// Run-time settings the sweep varies besides the precision configuration: every scene's
+// shading mode and dithering, overriding the scene file (--shading, --dither).
+struct Overrides {
+  bool shading_set = false;
+  Shading shading = Shading::kGouraud;
+  int dither = -1;  // −1: the scene's own
+};
+
+void apply(const Overrides& o, SceneD* scene) {
+  if (o.shading_set) scene->shading = o.shading;
+  if (o.dither >= 0) scene->dither = o.dither != 0;
+}
+
+int bench(const std::string& path, const Overrides& o) {
   SceneD scene;
   std::string error;
   if (!load_scene(path, &scene, &error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
+  apply(o, &scene);
   FixedScene fs;
   if (!make_fixed_scene(scene, &fs, &error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
@@ -178,6 +194,7 @@ struct Args {
   std::vector<std::string> scenes;
   std::string out = "sweep-run", ideal_dir, label;
   bool write_ideal = false;
+  Overrides overrides;
 };
 
 int run(const Args& a) {
@@ -195,6 +212,7 @@ int run(const Args& a) {
       std::fprintf(stderr, "fixshade_sweep_run: %s\n", err.c_str());
       return 2;
     }
+    apply(a.overrides, &scene);
     const std::string stem = fsys::path(path).stem().string();
     SceneRun run;
     if (!run_scene(scene, RunOptions{}, &run, &err)) {
@@ -294,22 +312,45 @@ int run(const Args& a) {
 
 int main(int argc, char** argv) {
   try {
-    if (argc == 3 && std::strcmp(argv[1], "--bench") == 0) return bench(argv[2]);
+    const char* usage =
+        "usage: fixshade_sweep_run [--shading flat|gouraud|phong] [--dither on|off] [--write-ideal] [--ideal DIR]\n"
+        "                          [--out DIR] [--label L] SCENE...\n"
+        "       fixshade_sweep_run [--shading M] [--dither on|off] --bench SCENE\n";
     Args a;
+    std::string bench_scene;
     for (int i = 1; i < argc; ++i) {
       const std::string s = argv[i];
+      const bool has_value = i + 1 < argc;
       if (s == "--write-ideal") a.write_ideal = true;
-      else if (s == "--ideal" && i + 1 < argc) a.ideal_dir = argv[++i];
-      else if (s == "--out" && i + 1 < argc) a.out = argv[++i];
-      else if (s == "--label" && i + 1 < argc) a.label = argv[++i];
-      else if (!s.empty() && s[0] == '-') {
-        std::fprintf(stderr, "usage: fixshade_sweep_run [--write-ideal] [--ideal DIR] [--out DIR] [--label L] SCENE...\n"
-                             "       fixshade_sweep_run --bench SCENE\n");
+      else if (s == "--ideal" && has_value) a.ideal_dir = argv[++i];
+      else if (s == "--out" && has_value) a.out = argv[++i];
+      else if (s == "--label" && has_value) a.label = argv[++i];
+      else if (s == "--bench" && has_value) bench_scene = argv[++i];
+      else if (s == "--shading" && has_value) {
+        const std::string v = argv[++i];
+        a.overrides.shading_set = true;
+        if (v == "flat") a.overrides.shading = Shading::kFlat;
+        else if (v == "gouraud") a.overrides.shading = Shading::kGouraud;
+        else if (v == "phong") a.overrides.shading = Shading::kPhong;
+        else {
+          std::fprintf(stderr, "fixshade_sweep_run: --shading %s: expected flat, gouraud or phong\n%s", v.c_str(), usage);
+          return 1;
+        }
+      } else if (s == "--dither" && has_value) {
+        const std::string v = argv[++i];
+        if (v != "on" && v != "off") {
+          std::fprintf(stderr, "fixshade_sweep_run: --dither %s: expected on or off\n%s", v.c_str(), usage);
+          return 1;
+        }
+        a.overrides.dither = v == "on" ? 1 : 0;
+      } else if (!s.empty() && s[0] == '-') {
+        std::fprintf(stderr, "fixshade_sweep_run: unknown or incomplete option %s\n%s", s.c_str(), usage);
         return 1;
       } else a.scenes.push_back(s);
     }
+    if (!bench_scene.empty()) return bench(bench_scene, a.overrides);
     if (a.scenes.empty()) {
-      std::fprintf(stderr, "fixshade_sweep_run: no scene given\n");
+      std::fprintf(stderr, "fixshade_sweep_run: no scene given\n%s", usage);
       return 1;
     }
     return run(a);
