@@ -69,55 +69,28 @@ LightD light_to_eye(const LightD& l, const M4& view) {
   return e;
 }
 
-Rgbd shade(const SceneD& scene, const std::vector<LightD>& eye_lights, const MaterialD& m, V3 p, V3 n) {
-  const V3 c = ref_shade(scene, eye_lights, m, p, n);
-  return {c.x, c.y, c.z};
-}
-
-// True when (p, n) lies within tol of a discontinuity of the lighting model, for some light,
-// whose jump there exceeds ½ LSB of the 6-bit channel: n·l = 0 (the specular switch f_i),
-// or −l·s = cos(cutoff) at a spot cone's edge.
-double pow_gl(double x, double e) { return e == 0 ? 1.0 : std::pow(std::max(x, 0.0), e); }
-double max3(V3 a) { return std::max({a.x, a.y, a.z}); }
-
-bool near_lighting_edge(const SceneD& scene, const std::vector<LightD>& eye_lights, const MaterialD& m, V3 p, V3 n,
-                        double tol) {
-  const double kHalfLsb = 0.5 / 63;
-  const V3 v = scene.local_viewer ? normalize(-p) : V3{0, 0, 1};
-  for (const LightD& li : eye_lights) {
-    V3 l;
-    double att = 1, spot = 1;
-    bool spot_edge = false;
-    if (li.kind == LightKind::kDirectional) {
-      l = normalize(li.direction);
-    } else {
-      const V3 d = li.position - p;
-      const double dist = length(d);
-      l = normalize(d);
-      const double den = li.kc + li.kl * dist + li.kq * dist * dist;
-      att = den > 0 ? 1.0 / den : 1e30;
-      if (li.kind == LightKind::kSpot && li.spot_cutoff_deg < 180) {
-        const double ca = dot(-l, li.spot_direction), cc = std::cos(li.spot_cutoff_deg * kPi / 180.0);
-        spot_edge = std::fabs(ca - cc) < tol;
-        spot = pow_gl(ca, li.spot_exponent);
-        if (!spot_edge && ca < cc) continue;  // well outside the cone: contributes nothing
-      }
-    }
-    const double nl = dot(n, l);
-    const double sp = scene.blinn ? pow_gl(dot(n, normalize(l + v)), m.shininess)
-                                  : pow_gl(dot((2 * nl) * n - l, v), m.shininess);
-    const double spec = sp * max3(mul(m.specular, li.specular));
-    if (std::fabs(nl) < tol && att * spot * spec > kHalfLsb) return true;
-    if (spot_edge) {
-      const double term = max3(mul(m.ambient, li.ambient) + std::max(nl, 0.0) * mul(m.diffuse, li.diffuse)) +
-                          (nl > 0 ? spec : 0.0);
-      if (att * spot * term > kHalfLsb) return true;
-    }
-  }
-  return false;
-}
+Rgbd to_rgbd(V3 c) { return {c.x, c.y, c.z}; }
 
 }  // namespace
+
+EffectMask reference_effects(EffectMask lighting, const SceneD& scene, bool general) {
+  using namespace effect;
+  EffectMask m = general ? kGeneral : (lighting & kLightingBits);
+  const bool varies = general || (lighting & (kDiffuse | kSpecular | kPositional)) != 0;
+  if (scene.shading != Shading::kFlat && varies) m |= kVaryingColor;
+  m |= scene.shading == Shading::kFlat ? kShadeFlat : scene.shading == Shading::kGouraud ? kShadeGouraud : kShadePhong;
+  m |= kDepthTest;
+  if (scene.dither) m |= kDither;
+  return m;
+}
+
+EffectMask reference_skipped(EffectMask used) {
+  using namespace effect;
+  if (used & kGeneral) return 0;
+  constexpr EffectMask kSkippable =
+      kAmbient | kDiffuse | kSpecular | kPositional | kAttenuation | kSpot | kLocalViewer | kVaryingColor;
+  return kSkippable & ~used;
+}
 
 bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFrame* out, std::string* error,
                       const ReferenceOptions& options) {
@@ -162,21 +135,37 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
   f.coverage.resize(scene.meshes.size());
 
   double geom_sum = 0;
+  f.effects.assign(scene.meshes.size(), 0);
   for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
     const MeshD& mesh = scene.meshes[mi];
     std::vector<uint8_t>& cov = f.coverage[mi];
     cov.assign(npix, 0);
+    // What this draw's lighting needs (ref_lighting.hpp); the general form needs everything.
+    const RefShader shader(ref_lighting(scene, eye_lights, mesh.material), options.specialise);
+    const bool general = !options.specialise;
+    const bool want_normals = general || shader.needs_normals();
+    const bool want_position = general || shader.needs_position();
+    const bool constant = !general && shader.constant();  // one colour for the whole mesh
+    const bool want_edges = general || shader.has_edges();
+    const Shading mode = scene.shading;
+    f.effects[mi] = reference_effects(shader.effects(), scene, general);
+    const Rgbd constant_colour = constant ? to_rgbd(shader.shade({}, {})) : Rgbd{};
     const M4 mv = view * mesh.model;
-    const M4 nm = normal_matrix(mv);
     const size_t nv = mesh.positions.size();
     const bool has_normals = mesh.normals.size() == nv && nv > 0;
-    std::vector<V3> pe(nv), ne(has_normals ? nv : 0);
+    const bool vertex_normals = has_normals && want_normals;
+    const M4 nm = vertex_normals ? normal_matrix(mv) : M4{};
+    std::vector<V3> pe(nv), ne(vertex_normals ? nv : 0);
     std::vector<std::array<double, 4>> clip(nv);
     for (size_t v = 0; v < nv; ++v) {
       pe[v] = transform_point(mv, mesh.positions[v]);
       transform_point4(proj, pe[v], clip[v].data());
-      if (has_normals) ne[v] = normalize(transform_dir(nm, mesh.normals[v]));
+      if (vertex_normals) ne[v] = normalize(transform_dir(nm, mesh.normals[v]));
     }
+    // Which per-vertex attributes the pixels interpolate.
+    const bool lerp_colour = mode == Shading::kGouraud && !constant;
+    const bool lerp_normal = mode == Shading::kPhong && want_normals;
+    const bool lerp_position = mode == Shading::kPhong && want_position && !constant;
     const size_t ntri = mesh.indices.size() / 3;
     for (const TracedTriangle& t : traces[mi]) {
       if (t.source_triangle >= ntri) return fail("traced triangle index out of range in mesh " + mesh.name);
@@ -193,19 +182,24 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         if (s[j] != o[0] && s[j] != o[1] && s[j] != o[2])
           return fail("traced vertices are not those of the source triangle in mesh " + mesh.name);
       ++f.triangles;
-      const V3 fn = normalize(cross(pe[o[1]] - pe[o[0]], pe[o[2]] - pe[o[0]]));
+      const V3 fn = want_normals ? normalize(cross(pe[o[1]] - pe[o[0]], pe[o[2]] - pe[o[0]])) : V3{};
       V3 nsrc[3];
-      for (int j = 0; j < 3; ++j) nsrc[j] = has_normals ? ne[s[j]] : fn;
+      if (want_normals)
+        for (int j = 0; j < 3; ++j) nsrc[j] = has_normals ? ne[s[j]] : fn;
       Rgbd flat{}, col_src[3]{};
       bool tri_edge = false;  // a per-face or per-vertex evaluation near a lighting discontinuity
-      if (scene.shading == Shading::kFlat) {
-        const V3 centre = (1.0 / 3.0) * (pe[s[0]] + pe[s[1]] + pe[s[2]]);
-        flat = shade(scene, eye_lights, mesh.material, centre, fn);
-        tri_edge = near_lighting_edge(scene, eye_lights, mesh.material, centre, fn, edge_tol);
-      } else if (scene.shading == Shading::kGouraud) {
+      if (mode == Shading::kFlat) {
+        if (constant) {
+          flat = constant_colour;
+        } else {
+          const V3 centre = (1.0 / 3.0) * (pe[s[0]] + pe[s[1]] + pe[s[2]]);
+          flat = to_rgbd(shader.shade(centre, fn));
+          tri_edge = want_edges && shader.near_lighting_edge(centre, fn, edge_tol);
+        }
+      } else if (mode == Shading::kGouraud && !constant) {
         for (int j = 0; j < 3; ++j) {
-          col_src[j] = shade(scene, eye_lights, mesh.material, pe[s[j]], nsrc[j]);
-          tri_edge = tri_edge || near_lighting_edge(scene, eye_lights, mesh.material, pe[s[j]], nsrc[j], edge_tol);
+          col_src[j] = to_rgbd(shader.shade(pe[s[j]], nsrc[j]));
+          tri_edge = tri_edge || (want_edges && shader.near_lighting_edge(pe[s[j]], nsrc[j], edge_tol));
         }
       }
       // The traced vertices, rebuilt in double from the source vertices and the Q2.30 weights.
@@ -220,9 +214,9 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         for (int j = 0; j < 3; ++j) {
           const double wgt = t.bary_q30[k][j] / 1073741824.0;
           for (size_t q = 0; q < 4; ++q) c4[q] += wgt * clip[s[j]][q];
-          p = p + wgt * pe[s[j]];
-          n = n + wgt * nsrc[j];
-          c = c + wgt * col_src[j];
+          if (lerp_position) p = p + wgt * pe[s[j]];
+          if (lerp_normal) n = n + wgt * nsrc[j];
+          if (lerp_colour) c = c + wgt * col_src[j];
         }
         pos_k[k] = p;
         nrm_k[k] = n;
@@ -238,6 +232,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         xs[k] = t.x[k];
         ys[k] = t.y[k];
       }
+      const bool per_pixel_weights = lerp_colour || lerp_normal || lerp_position;
       rasterize_exact(xs, ys, w, h, [&](int px, int py, const double* ls) {
         const size_t i = static_cast<size_t>(py) * static_cast<size_t>(w) + static_cast<size_t>(px);
         if (cov[i] < 255) ++cov[i];
@@ -253,21 +248,26 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         f.written[i] = 1;
         f.ill_conditioned[i] = static_cast<uint8_t>((tie ? kDepthTie : 0) | (tri_edge ? kLightingEdge : 0));
         double l[3] = {ls[0], ls[1], ls[2]};
-        if (options.perspective_correct) {
+        if (options.perspective_correct && per_pixel_weights) {
           const double q = ls[0] * inv_w[0] + ls[1] * inv_w[1] + ls[2] * inv_w[2];
           for (int k = 0; k < 3; ++k) l[k] = ls[k] * inv_w[k] / q;
         }
         Rgbd c;
-        if (scene.shading == Shading::kFlat) {
+        if (mode == Shading::kFlat) {
           c = flat;
-        } else if (scene.shading == Shading::kGouraud) {
+        } else if (constant) {
+          c = constant_colour;
+        } else if (mode == Shading::kGouraud) {
           c = l[0] * col_k[0] + l[1] * col_k[1] + l[2] * col_k[2];
         } else {
-          const V3 n = l[0] * nrm_k[0] + l[1] * nrm_k[1] + l[2] * nrm_k[2];
-          const V3 p = l[0] * pos_k[0] + l[1] * pos_k[1] + l[2] * pos_k[2];
-          const V3 nn = dot(n, n) < 1e-4 ? fn : normalize(n);
-          c = shade(scene, eye_lights, mesh.material, p, nn);
-          if (near_lighting_edge(scene, eye_lights, mesh.material, p, nn, edge_tol)) f.ill_conditioned[i] |= kLightingEdge;
+          V3 nn{}, p{};
+          if (lerp_normal) {
+            const V3 n = l[0] * nrm_k[0] + l[1] * nrm_k[1] + l[2] * nrm_k[2];
+            nn = dot(n, n) < 1e-4 ? fn : normalize(n);
+          }
+          if (lerp_position) p = l[0] * pos_k[0] + l[1] * pos_k[1] + l[2] * pos_k[2];
+          c = to_rgbd(shader.shade(p, nn));
+          if (want_edges && shader.near_lighting_edge(p, nn, edge_tol)) f.ill_conditioned[i] |= kLightingEdge;
         }
         f.exact[3 * i] = c.r;
         f.exact[3 * i + 1] = c.g;

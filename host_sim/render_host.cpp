@@ -226,6 +226,25 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
     j["reference"] = nullptr;
     return j;
   }
+  // What the reference computed: the effect sets it rendered the draws with, and the work
+  // it skipped for every draw (reference.hpp).
+  EffectMask ref_used = 0, ref_skipped = ~EffectMask{0};
+  bool ref_normals = false;
+  for (size_t i = 0; i < run.ref.effects.size(); ++i) {
+    const EffectMask m = run.ref.effects[i];
+    ref_used |= m;
+    ref_skipped &= reference_skipped(m);
+    ref_normals = ref_normals || (m & effect::kGeneral) || (m & (effect::kDiffuse | effect::kSpecular));
+    if (i < j["meshes"].size())
+      j["meshes"][i]["reference_effects"] = {{"mask", m}, {"names", effect_names(m)},
+                                             {"skipped", effect_names(reference_skipped(m))}};
+  }
+  if (run.ref.effects.empty()) ref_skipped = 0;
+  j["reference_effects"] = {{"mask", ref_used},
+                            {"names", effect_names(ref_used)},
+                            {"skipped_mask", ref_skipped},
+                            {"skipped", effect_names(ref_skipped)},
+                            {"normals", ref_normals}};
   j["error"] = error_json(run.error);
   j["error_all_pixels"] = error_json(run.error_all);
   j["ill_conditioned"] = {{"pixels", run.ill_conditioned_pixels},
