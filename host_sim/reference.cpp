@@ -71,6 +71,11 @@ LightD light_to_eye(const LightD& l, const M4& view) {
 
 Rgbd to_rgbd(V3 c) { return {c.x, c.y, c.z}; }
 
+uint16_t rgb565(Rgbd c) {
+  return static_cast<uint16_t>(quantize_channel(c.r, 31) << 11 | quantize_channel(c.g, 63) << 5 |
+                               quantize_channel(c.b, 31));
+}
+
 }  // namespace
 
 EffectMask reference_effects(EffectMask lighting, const SceneD& scene, bool general) {
@@ -233,6 +238,10 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         ys[k] = t.y[k];
       }
       const bool per_pixel_weights = lerp_colour || lerp_normal || lerp_position;
+      // One colour for the whole triangle (flat, or nothing varies): quantised once.
+      const bool one_colour = !general && (mode == Shading::kFlat || constant);
+      const Rgbd tri_colour = mode == Shading::kFlat ? flat : constant_colour;
+      const uint16_t tri_565 = one_colour ? rgb565(tri_colour) : uint16_t{0};
       rasterize_exact(xs, ys, w, h, [&](int px, int py, const double* ls) {
         const size_t i = static_cast<size_t>(py) * static_cast<size_t>(w) + static_cast<size_t>(px);
         if (cov[i] < 255) ++cov[i];
@@ -253,10 +262,10 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
           for (int k = 0; k < 3; ++k) l[k] = ls[k] * inv_w[k] / q;
         }
         Rgbd c;
-        if (mode == Shading::kFlat) {
+        if (one_colour) {
+          c = tri_colour;
+        } else if (mode == Shading::kFlat) {
           c = flat;
-        } else if (constant) {
-          c = constant_colour;
         } else if (mode == Shading::kGouraud) {
           c = l[0] * col_k[0] + l[1] * col_k[1] + l[2] * col_k[2];
         } else {
@@ -272,8 +281,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         f.exact[3 * i] = c.r;
         f.exact[3 * i + 1] = c.g;
         f.exact[3 * i + 2] = c.b;
-        f.color_undithered[i] = static_cast<uint16_t>(quantize_channel(c.r, 31) << 11 |
-                                                      quantize_channel(c.g, 63) << 5 | quantize_channel(c.b, 31));
+        f.color_undithered[i] = one_colour ? tri_565 : rgb565(c);
         if (scene.dither) {
           const int b = bayer4(px, py);
           f.color[i] = static_cast<uint16_t>(quantize_channel_dither(c.r, 31, b) << 11 |

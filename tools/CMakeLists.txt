@@ -3,3 +3,6 @@ add_executable(fixshade_bench bench_frame.cpp)
 target_link_libraries(fixshade_bench PRIVATE fixshade_host fixshade_warnings)
 add_subdirectory(scene2header)
 add_subdirectory(sweep_driver)
+# The double reference alone, for callgrind (docs/effects.md "Host side").
+add_executable(fixshade_ref_bench ref_bench.cpp)
+target_link_libraries(fixshade_ref_bench PRIVATE fixshade_host fixshade_warnings)
