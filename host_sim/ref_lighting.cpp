@@ -26,6 +26,7 @@ double pow0(double x, double e) { return e == 0 ? 1.0 : std::pow(std::max(x, 0.0
 bool nonzero(V3 a) { return a.x != 0 || a.y != 0 || a.z != 0; }
 
 constexpr double kPiRef = 3.14159265358979323846;
+static_assert(kPiRef == kPi, "the shading and the near-edge test use the same pi");
 
 V3 clamp01(V3 c) { return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)}; }
 
@@ -282,7 +283,8 @@ bool RefShader::near_lighting_edge(V3 p, V3 n, double tol) const {
       }
       l = normalize(d);
       if (L.cone) {
-        const double ca = dot(-l, li.spot_direction), cc = std::cos(li.spot_cutoff_deg * kPi / 180.0);
+        // L.cos_cutoff is the general form's cc: kPiRef and kPi are the same double.
+        const double ca = dot(-l, li.spot_direction), cc = L.cos_cutoff;
         spot_edge = std::fabs(ca - cc) < tol;
         spot = pow_gl(ca, li.spot_exponent);
         if (!spot_edge && ca < cc) continue;
