@@ -251,3 +251,25 @@ TEST_CASE("reference: an ambient-only draw skips every light term and its normal
   }
   CHECK(reference_skipped(kGeneral | kShadePhong) == 0);
 }
+
+TEST_CASE("reference: the sweep's ideal (unquantised scene, Phong, perspective-correct) is the same bit for bit specialised or not") {
+  for (const fsys::path& path : all_scenes()) {
+    Drawn d;
+    draw(path, Shading::kGouraud, &d);
+    SceneD phong = d.scene;  // as loaded: world-space lights, unquantised values
+    phong.shading = Shading::kPhong;
+    ReferenceFrame spec, gen;
+    std::string err;
+    ReferenceOptions o;
+    o.perspective_correct = true;
+    REQUIRE_MESSAGE(render_reference(phong, d.frame.traces, &spec, &err, o), err);
+    o.specialise = false;
+    REQUIRE_MESSAGE(render_reference(phong, d.frame.traces, &gen, &err, o), err);
+    INFO(path.filename().string());
+    CHECK(spec.color == gen.color);
+    CHECK(spec.ill_conditioned == gen.ill_conditioned);
+    size_t differ = 0;
+    for (size_t i = 0; i < spec.exact.size(); ++i) differ += same_bits(spec.exact[i], gen.exact[i]) ? 0 : 1;
+    CHECK(differ == 0);
+  }
+}
