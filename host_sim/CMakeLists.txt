@@ -18,3 +18,19 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   add_executable(fixshade_sim main.cpp)
   target_link_libraries(fixshade_sim PRIVATE fixshade_host fixshade_warnings)
 endif()
+
+if(TARGET fixshade_sim)
+  # The CLI as a user runs it: every bundled scene in every mode within the bounds (--check
+  # exits 3 otherwise), the effect lines name what the reference skipped, bad usage exits 1.
+  file(GLOB fixshade_sim_scenes ${PROJECT_SOURCE_DIR}/scenes/*.json)
+  add_test(NAME sim.check_all_scenes_all_modes
+           COMMAND fixshade_sim --check --no-images --shading all --out ${CMAKE_CURRENT_BINARY_DIR}/sim-check
+                   ${fixshade_sim_scenes})
+  add_test(NAME sim.effects_names_what_the_reference_skipped
+           COMMAND fixshade_sim --effects --no-images --out ${CMAKE_CURRENT_BINARY_DIR}/sim-effects
+                   ${PROJECT_SOURCE_DIR}/scenes/fx/ambient.json)
+  set_tests_properties(sim.effects_names_what_the_reference_skipped PROPERTIES PASS_REGULAR_EXPRESSION
+                       "library: ambient\\+depth_test\\+gouraud\\+cull_back\n  reference skipped: diffuse\\+specular")
+  add_test(NAME sim.unknown_option_is_a_usage_error COMMAND fixshade_sim --no-such-option x.json)
+  set_tests_properties(sim.unknown_option_is_a_usage_error PROPERTIES WILL_FAIL TRUE)
+endif()

@@ -60,6 +60,9 @@ Options:
   --check                exit with status 3 if any run exceeds the error bounds: max error
                          > 1 LSB (flat, Gouraud) or > 2 LSB (Phong) in any channel, any
                          coverage mismatch, or any pixel written by only one renderer
+  --effects              under each row, the effect set the library dispatched to and the
+                         effects the double reference skipped (the report's "effects" and
+                         "reference_effects")
   --html FILE            write an HTML page: per run fixed | reference | diff and metrics
                          (image paths relative to FILE's directory)
   --contact-sheet FILE   write one PNG of all runs' fixed frames, one row per scene and
@@ -83,6 +86,7 @@ struct Args {
   int sheet_downscale = 1;
   int sheet_columns = 0;  // 0: the number of modes
   bool overdraw = false, reference = true, images = true, library_matrices = false, check = false, quiet = false;
+  bool effects = false;
 };
 
 bool parse_mode(const std::string& s, std::vector<Shading>* m) {
@@ -147,6 +151,8 @@ int parse_args(int argc, char** argv, Args* a) {
       a->library_matrices = true;
     } else if (s == "--check") {
       a->check = true;
+    } else if (s == "--effects") {
+      a->effects = true;
     } else if (s == "--quiet" || s == "-q") {
       a->quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -374,6 +380,16 @@ int run(int argc, char** argv) {
         return kExitInput;
       }
       if (!a.quiet) print_row(rec, a);
+      if (!a.quiet && a.effects) {
+        // What the run dispatched to and what the reference left out (report keys
+        // "effects" and "reference_effects", docs/report-format.md).
+        std::printf("  library: %s\n", effect_names(rec.run.effects).c_str());
+        if (rec.run.has_reference) {
+          const nlohmann::json& re = rec.report["reference_effects"];
+          const std::string skipped = re["skipped"].get<std::string>();
+          std::printf("  reference skipped: %s\n", skipped.empty() ? "nothing" : skipped.c_str());
+        }
+      }
       std::fflush(stdout);
       // Keep only what the page and the sheet need.
       rec.run.ref = ReferenceFrame{};
