@@ -142,15 +142,16 @@ inline void setup_gradients(TriangleSetup& t, const int32_t attr[3][kMaxAttr], c
   const int64_t dx1 = t.x[1] - t.x[0], dy1 = t.y[1] - t.y[0];
   const int64_t dx2 = t.x[2] - t.x[0], dy2 = t.y[2] - t.y[0];
   t.clamped = false;
+  const Divisor by_area(area2);  // one reciprocal for all 3n divisions (same results as div_round)
   for (int i = 0; i < n; ++i) {
     const int64_t a0 = attr[0][i];
     const int64_t da1 = int64_t{attr[1][i]} - a0, da2 = int64_t{attr[2][i]} - a0;
     // dA/dx and dA/dy per subpixel are (da1·dy2 − da2·dy1)/area2 and (da2·dx1 − da1·dx2)/area2.
     const int64_t nx = da1 * dy2 - da2 * dy1;
     const int64_t ny = da2 * dx1 - da1 * dx2;
-    t.gx[i] = wrap32(div_round(nx * scanline::kSubpixel, area2), &t.clamped);
-    t.gy[i] = wrap32(div_round(ny * scanline::kSubpixel, area2), &t.clamped);
-    t.a_ref[i] = wrap32(a0 + div_round(nx * ox + ny * oy, area2), &t.clamped);
+    t.gx[i] = wrap32(by_area.div_round(nx * scanline::kSubpixel), &t.clamped);
+    t.gy[i] = wrap32(by_area.div_round(ny * scanline::kSubpixel), &t.clamped);
+    t.a_ref[i] = wrap32(a0 + by_area.div_round(nx * ox + ny * oy), &t.clamped);
     int32_t mn = range[0][i], mx = range[0][i];
     for (int k = 1; k < 3; ++k) {
       mn = range[k][i] < mn ? range[k][i] : mn;
