@@ -1,6 +1,6 @@
 // internal/imath.hpp: the exact division by reciprocal (umul32x32, make_recip32, udiv_floor,
-// Divisor) against plain 64-bit division and div_round, bit for bit; and umul32x32_split (the ARMv6-M
-// product) against the plain 64-bit product.
+// Divisor) against plain 64-bit division and div_round, bit for bit; umul32x32_split (the ARMv6-M
+// product) against the plain 64-bit product; transform_point's int64 fast path against SumQ16.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fixshade/internal/imath.hpp"
+#include "fixshade/mat.hpp"
 
 using namespace fixshade::internal;
 
@@ -187,3 +188,34 @@ TEST_CASE("imath: Divisor::div_round equals div_round for |n| ≤ 2048 × 0 < |d
   CHECK(bad == 0);
 }
 
+
+TEST_CASE("mat: transform_point equals the SumQ16 sums for 10^6 random and extreme matrices and points") {
+  std::mt19937_64 rng(6);
+  const int32_t extremes[] = {INT32_MIN, INT32_MIN + 1, -(1 << 29) - 1, -(1 << 29), -(1 << 29) + 1, -65536, -1, 0,
+                              1, 0xFFFF, 0x8000, (1 << 29) - 1, 1 << 29, INT32_MAX - 1, INT32_MAX};
+  auto pick = [&](int mode) -> int32_t {
+    if (mode == 0) return extremes[rng() % 15];
+    if (mode == 1) return static_cast<int32_t>(rng());
+    const int32_t v = static_cast<int32_t>(random_bits(rng, 30));  // across the 2^29 limit
+    return (rng() & 1) ? -v : v;
+  };
+  uint64_t bad = 0;
+  for (int n = 0; n < 1'000'000; ++n) {
+    const int mode = n % 3;
+    fixshade::Mat4 m{};
+    for (auto& row : m.m)
+      for (auto& e : row) e = fixshade::Q16_16::from_raw(pick(mode));
+    const int32_t pv[3] = {pick(mode), pick(mode), pick(mode)};
+    const fixshade::Vec3q p{fixshade::Q16_16::from_raw(pv[0]), fixshade::Q16_16::from_raw(pv[1]),
+                            fixshade::Q16_16::from_raw(pv[2])};
+    const fixshade::Vec4q got = fixshade::transform_point(m, p);
+    const int32_t g[4] = {got.x.raw(), got.y.raw(), got.z.raw(), got.w.raw()};
+    for (int i = 0; i < 4; ++i) {
+      fixshade::detail::SumQ16 s;
+      for (int k = 0; k < 3; ++k) s.add(int64_t{m.m[i][k].raw()} * pv[k]);
+      s.hi += m.m[i][3].raw();
+      bad += g[i] != fixshade::Q16_16::clamp_rep(s.rounded());
+    }
+  }
+  CHECK(bad == 0);
+}

@@ -749,6 +749,12 @@ struct Pipeline {
       }
       if constexpr (E::gouraud) {
         n_attr = 4;
+        if (unclipped) {  // weights (2^30, 0, 0) up to order: the sums below reduce to the vertex's
+          attr[k][1] = to_lsb_units(st.vcolor[k].r.raw(), 31);
+          attr[k][2] = to_lsb_units(st.vcolor[k].g.raw(), 63);
+          attr[k][3] = to_lsb_units(st.vcolor[k].b.raw(), 31);
+          continue;
+        }
         int64_t r = 0, g = 0, b = 0;
         for (int j = 0; j < 3; ++j) {
           r += int64_t{cv.bary[j]} * to_lsb_units(st.vcolor[j].r.raw(), 31);
