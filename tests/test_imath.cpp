@@ -1,5 +1,5 @@
 // internal/imath.hpp: the exact division by reciprocal (umul32x32, make_recip32, udiv_floor,
-// Divisor) against plain 64-bit division and div_round, bit for bit; umul32x32_split (the ARMv6-M
+// RecipDivisor) against plain 64-bit division and div_round, bit for bit; umul32x32_split (the ARMv6-M
 // product) against the plain 64-bit product; transform_point's int64 fast path against SumQ16.
 #include <doctest/doctest.h>
 
@@ -67,6 +67,7 @@ bool recip_exact(uint32_t d) {
 static_assert(umul32x32_split(UINT32_MAX, UINT32_MAX) == uint64_t{UINT32_MAX} * UINT32_MAX);
 static_assert(udiv_floor(UINT64_MAX, make_recip32(3)) == UINT64_MAX / 3);
 static_assert(make_recip32(1).v == UINT32_MAX && make_recip32(0xFFFFFFFFu).v == 1);
+static_assert(RecipDivisor(-7).div_round(-10) == 1 && RecipDivisor(7).div_round(-11) == -2);
 static_assert(Divisor(-7).div_round(-10) == 1 && Divisor(7).div_round(-11) == -2);
 
 TEST_CASE("imath: umul32x32_split equals the 64-bit product for edge × edge and 10^7 random pairs") {
@@ -141,11 +142,11 @@ TEST_CASE("imath: udiv_floor equals m / d for all m < 2^12 and d ≤ 512, the ed
   CHECK(bad == 0);
 }
 
-TEST_CASE("imath: Divisor::div_round equals div_round for |n| ≤ 2048 × 0 < |d| ≤ 300, the edges, ties and 2·10^7 random pairs") {
+TEST_CASE("imath: RecipDivisor::div_round equals div_round for |n| ≤ 2048 × 0 < |d| ≤ 300, the edges, ties and 2·10^7 random pairs") {
   uint64_t bad = 0;
   for (int64_t d = -300; d <= 300; ++d) {
     if (d == 0) continue;
-    const Divisor dv(d);
+    const RecipDivisor dv(d);
     for (int64_t n = -2048; n <= 2048; ++n) bad += dv.div_round(n) != div_round(n, d);
   }
   // Edge divisors of both signs, and the wide ones (|d| ≥ 2^32, the fallback).
@@ -160,7 +161,7 @@ TEST_CASE("imath: Divisor::div_round equals div_round for |n| ≤ 2048 × 0 < |d
     ds.push_back(-d);
   }
   for (int64_t d : ds) {
-    const Divisor dv(d);
+    const RecipDivisor dv(d);
     const uint64_t ad = static_cast<uint64_t>(d < 0 ? -d : d);
     std::vector<int64_t> ns = {0, 1, -1, INT64_MAX, -INT64_MAX, INT64_MAX - 1, -INT64_MAX + 1};
     for (uint64_t k : {uint64_t{0}, uint64_t{1}, uint64_t{5}, uint64_t{1} << 31, (uint64_t{1} << 32) - 1,
@@ -183,7 +184,7 @@ TEST_CASE("imath: Divisor::div_round equals div_round for |n| ≤ 2048 × 0 < |d
     if (rng() & 1) d = -d;
     int64_t n = static_cast<int64_t>(random_bits(rng, 63));
     if (rng() & 1) n = -n;
-    bad += Divisor(d).div_round(n) != div_round(n, d);
+    bad += RecipDivisor(d).div_round(n) != div_round(n, d);
   }
   CHECK(bad == 0);
 }

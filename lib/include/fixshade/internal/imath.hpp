@@ -130,19 +130,26 @@ constexpr uint64_t udiv_floor(uint64_t m, const Recip32& r) {
   return q1;
 }
 
-// A nonzero int64 divisor prepared for repeated div_round / floor division by reciprocal
-// (|d| < 2^32; larger divisors fall back to the 64-bit division, with the same results).
-class Divisor {
+// A nonzero int64 divisor prepared for repeated div_round by reciprocal (|d| < 2^32; larger
+// divisors fall back to the 64-bit division, with the same results).
+class RecipDivisor {
  public:
-  explicit constexpr Divisor(int64_t d)
+  explicit constexpr RecipDivisor(int64_t d)
       : d_(d),
         r_(make_recip32(d < 0 ? (d > -(int64_t{1} << 32) ? static_cast<uint32_t>(-d) : 1u)
                               : (d < (int64_t{1} << 32) ? static_cast<uint32_t>(d) : 1u))),
         neg_(d < 0),
         wide_(d <= -(int64_t{1} << 32) || d >= (int64_t{1} << 32)) {}
-  constexpr int64_t value() const { return d_; }
-  // Exactly div_round(n, d) (below) for every n with |n| ≤ 2^63 − 1.
-  constexpr int64_t div_round(int64_t n) const;
+  // Exactly div_round(n, d) for every n with |n| ≤ 2^63 − 1: the same expression, sign ·
+  // floor((|n| + floor(|d|/2)) / |d|), with the floor division by udiv_floor (exact), and
+  // |n| + floor(|d|/2) < 2^64.
+  constexpr int64_t div_round(int64_t n) const {
+    if (wide_) return internal::div_round(n, d_);
+    const bool neg = (n < 0) != neg_;
+    const uint64_t an = n < 0 ? 0 - static_cast<uint64_t>(n) : static_cast<uint64_t>(n);
+    const uint64_t q = udiv_floor(an + (r_.d >> 1), r_);
+    return neg ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+  }
 
  private:
   int64_t d_;
@@ -151,15 +158,25 @@ class Divisor {
   bool wide_;
 };
 
-// The same expression as div_round with the floor division by reciprocal: identical results
-// (udiv_floor is exact and |n| + floor(|d|/2) < 2^64).
-constexpr int64_t Divisor::div_round(int64_t n) const {
-  if (wide_) return internal::div_round(n, d_);
-  const bool neg = (n < 0) != neg_;
-  const uint64_t an = n < 0 ? 0 - static_cast<uint64_t>(n) : static_cast<uint64_t>(n);
-  const uint64_t q = udiv_floor(an + (r_.d >> 1), r_);
-  return neg ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
-}
+// The same interface dividing directly, for targets with a 64-bit hardware divide, where one
+// division is fewer instructions than the reciprocal's multiplies and corrections.
+class PlainDivisor {
+ public:
+  explicit constexpr PlainDivisor(int64_t d) : d_(d) {}
+  constexpr int64_t div_round(int64_t n) const { return internal::div_round(n, d_); }
+
+ private:
+  int64_t d_;
+};
+
+// Divisor: what project_vertex and setup_gradients divide by — RecipDivisor on 32-bit targets
+// (no 64-bit divide: Cortex-M, where `/` is __aeabi_uldivmod), PlainDivisor on 64-bit hosts.
+// Both give div_round's results bit for bit (tests/test_imath.cpp; firmware frames = host).
+#if UINTPTR_MAX > 0xFFFFFFFFu
+using Divisor = PlainDivisor;
+#else
+using Divisor = RecipDivisor;
+#endif
 
 // Floor division (rounds towards −∞); d > 0.
 constexpr int64_t div_floor(int64_t n, int64_t d) {
