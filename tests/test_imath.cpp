@@ -220,3 +220,30 @@ TEST_CASE("mat: transform_point equals the SumQ16 sums for 10^6 random and extre
   }
   CHECK(bad == 0);
 }
+
+TEST_CASE("imath: cross2_small equals a·b − c·d in int64 for 10^7 random and edge quadruples around ±2^15") {
+  std::mt19937_64 rng(7);
+  const int32_t edges[] = {INT32_MIN, -(1 << 17), -(1 << 15) - 1, -(1 << 15), -(1 << 15) + 1, -1, 0, 1,
+                           (1 << 15) - 1, 1 << 15, (1 << 17), INT32_MAX};
+  auto pick = [&]() -> int32_t {
+    switch (rng() % 3) {
+      case 0: return edges[rng() % 12];
+      case 1: return static_cast<int32_t>(rng());
+      default: {
+        const int32_t v = static_cast<int32_t>(random_bits(rng, 17));
+        return (rng() & 1) ? -v : v;
+      }
+    }
+  };
+  uint64_t bad = 0;
+  for (int i = 0; i < 10'000'000; ++i) {
+    const int32_t a = pick(), b = pick(), c = pick(), d = pick();
+    bad += cross2_small(a, b, c, d) != int64_t{a} * b - int64_t{c} * d;
+    bad += cross2(a, b, c, d) != int64_t{a} * b - int64_t{c} * d;
+  }
+  for (int32_t a : edges)
+    for (int32_t b : edges)
+      for (int32_t c : edges)
+        for (int32_t d : edges) bad += cross2_small(a, b, c, d) != int64_t{a} * b - int64_t{c} * d;
+  CHECK(bad == 0);
+}

@@ -627,8 +627,8 @@ struct Pipeline {
       }
       if (oc_or == 0) {
         // Whole triangle inside: cull and band-reject before any lighting.
-        const int64_t area2 = int64_t{v[1]->sx - v[0]->sx} * (v[2]->sy - v[0]->sy) -
-                              int64_t{v[2]->sx - v[0]->sx} * (v[1]->sy - v[0]->sy);
+        const int64_t area2 = cross2(v[1]->sx - v[0]->sx, v[2]->sy - v[0]->sy, v[2]->sx - v[0]->sx,
+                                     v[1]->sy - v[0]->sy);
         // y down: a counter-clockwise (front) triangle in GL's y-up NDC has area2 < 0 here.
         if (area2 == 0 || (cull && area2 > 0)) {
           if (stats != nullptr) ++stats->triangles_culled;
@@ -820,7 +820,7 @@ struct Pipeline {
         for (int j = 0; j < 3; ++j)
           for (int i = 0; i < 3; ++i) a3[j][1 + i] = r3[j][1 + i] = st.flat_units[i];
       }
-      const int64_t area2 = int64_t{t.x[1] - t.x[0]} * (t.y[2] - t.y[0]) - int64_t{t.x[2] - t.x[0]} * (t.y[1] - t.y[0]);
+      const int64_t area2 = cross2(t.x[1] - t.x[0], t.y[2] - t.y[0], t.x[2] - t.x[0], t.y[1] - t.y[0]);
       if (area2 == 0 || (cull && area2 > 0)) continue;
       if (sink != nullptr) {
         TracedTriangle tt{};
