@@ -182,17 +182,18 @@ using Divisor = RecipDivisor;
 // four lie in [−2^15, 2^15) the products are within (−2^30, 2^30] and the difference within
 // (−2^31, 2^31), so 32-bit multiplies give the same value (cross2_small; the triangle areas
 // of snapped screen vertices, whose edges are below 2^15 subpixels on frames up to 2048 px).
-// cross2 takes that path on 32-bit targets, where an int64 product is a __aeabi_lmul call.
+// cross2 takes that path on ARMv6-M, where an int64 product is a __aeabi_lmul call (cores
+// with SMULL gain nothing from it: measured +1% on the M4F frame).
 constexpr int64_t cross2_small(int32_t a, int32_t b, int32_t c, int32_t d) {
   auto small = [](int32_t v) { return static_cast<uint32_t>(v) + (1u << 15) < (1u << 16); };
   if (small(a) && small(b) && small(c) && small(d)) return a * b - c * d;
   return int64_t{a} * b - int64_t{c} * d;
 }
 constexpr int64_t cross2(int32_t a, int32_t b, int32_t c, int32_t d) {
-#if UINTPTR_MAX > 0xFFFFFFFFu
-  return int64_t{a} * b - int64_t{c} * d;
-#else
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
   return cross2_small(a, b, c, d);
+#else
+  return int64_t{a} * b - int64_t{c} * d;
 #endif
 }
 
