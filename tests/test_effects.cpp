@@ -16,6 +16,7 @@
 #include "fixed_scene.hpp"
 #include "fixshade/effects.hpp"
 #include "render_host.hpp"
+#include "scene_files.hpp"
 #include "scene_load.hpp"
 
 namespace fsys = std::filesystem;
@@ -24,27 +25,8 @@ using namespace fixshade::host;
 
 namespace {
 
-fsys::path scenes_dir() {
-  if (const char* env = std::getenv("FIXSHADE_SCENES")) return env;
-  return fsys::path(__FILE__).parent_path().parent_path() / "scenes";
-}
-
-std::vector<fsys::path> json_files(const fsys::path& dir) {
-  std::vector<fsys::path> v;
-  std::error_code ec;
-  for (const auto& e : fsys::directory_iterator(dir, ec))
-    if (e.path().extension() == ".json") v.push_back(e.path());
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
-// Bundled scenes (scenes/*.json) and the effect-measurement scenes (scenes/fx/*.json).
-std::vector<fsys::path> all_scenes() {
-  std::vector<fsys::path> v = json_files(scenes_dir());
-  const std::vector<fsys::path> fx = json_files(scenes_dir() / "fx");
-  v.insert(v.end(), fx.begin(), fx.end());
-  return v;
-}
+using fixshade::test::all_scenes;
+using fixshade::test::scenes_dir;
 
 // The general path's table entry a fallback or force_general lands on.
 EffectMask general_entry(EffectMask derived) { return general_mask(derived) & (effect::kShadingBits | effect::kGeneral); }

@@ -18,6 +18,7 @@
 #include "ref_lighting.hpp"
 #include "reference.hpp"
 #include "render_host.hpp"
+#include "scene_files.hpp"
 #include "scene_load.hpp"
 
 namespace fsys = std::filesystem;
@@ -26,23 +27,8 @@ using namespace fixshade::host;
 
 namespace {
 
-fsys::path scenes_dir() {
-  if (const char* env = std::getenv("FIXSHADE_SCENES")) return env;
-  return fsys::path(__FILE__).parent_path().parent_path() / "scenes";
-}
-
-std::vector<fsys::path> all_scenes() {
-  std::vector<fsys::path> v;
-  for (const fsys::path& dir : {scenes_dir(), scenes_dir() / "fx"}) {
-    std::vector<fsys::path> d;
-    std::error_code ec;
-    for (const auto& e : fsys::directory_iterator(dir, ec))
-      if (e.path().extension() == ".json") d.push_back(e.path());
-    std::sort(d.begin(), d.end());
-    v.insert(v.end(), d.begin(), d.end());
-  }
-  return v;
-}
+using fixshade::test::all_scenes;
+using fixshade::test::scenes_dir;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool same_bits(V3 a, V3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }

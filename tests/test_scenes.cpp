@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "render_host.hpp"
+#include "scene_files.hpp"
 #include "scene_load.hpp"
 
 namespace fs = std::filesystem;
@@ -20,19 +21,8 @@ using namespace fixshade::host;
 
 namespace {
 
-fs::path scenes_dir() {
-  if (const char* env = std::getenv("FIXSHADE_SCENES")) return env;
-  return fs::path(__FILE__).parent_path().parent_path() / "scenes";
-}
-
-std::vector<fs::path> bundled_scenes() {
-  std::vector<fs::path> v;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(scenes_dir(), ec))
-    if (e.path().extension() == ".json") v.push_back(e.path());
-  std::sort(v.begin(), v.end());
-  return v;
-}
+using fixshade::test::bundled_scenes;
+using fixshade::test::scenes_dir;
 
 }  // namespace
 
