@@ -247,12 +247,6 @@ TEST_CASE("math: rsqrt with 24 .. 768 table entries and 0 .. 2 steps → relativ
   check_rsqrt_b<10, 1>();
 }
 
-TEST_CASE("math: the default rsqrt (192 entries, 1 step) is the generic table's B = 8 bit for bit where it exists") {
-  // The generic generator must produce the default's table, so a configuration that only
-  // changes the step count starts from the same first guesses.
-  for (int j = 0; j < 192; ++j) CHECK(math_detail::kRsqrtB<8>.k[j] == math_detail::kRsqrt.k[j]);
-}
-
 TEST_CASE("math: quantize_unit rounds to 2^(14−F), half away from zero, symmetric in sign") {
   CHECK(math_detail::quantize_unit<14>(12345) == 12345);
   CHECK(math_detail::quantize_unit<7>(16384) == 16384);

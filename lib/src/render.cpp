@@ -50,13 +50,13 @@ void project_vertex(const Prepared& p, PreparedVertex& v) {
   // y is flipped.
   constexpr int64_t kHalfS = int64_t{1} << (scanline::kSubpixelBits + 16) >> 17;  // S/2 (0 when S = 1)
   constexpr bool kOdd = scanline::kSubpixelBits == 0;
-  // One reciprocal of w serves the three divisions (bit for bit div_round's results).
+  // One reciprocal of w serves the three divisions (bit for bit div_round's results); with
+  // S = 1 the halving moves into the divisor, 2w.
   const Divisor by_w(w);
   const Divisor by_xy = kOdd ? Divisor(2 * w) : by_w;
-  const int64_t sx = kOdd ? by_xy.div_round(int64_t{p.frame_width} * (int64_t{v.clip[0]} + w))
-                          : by_xy.div_round(kHalfS * p.frame_width * (int64_t{v.clip[0]} + w));
-  const int64_t sy = kOdd ? by_xy.div_round(int64_t{p.frame_height} * (w - int64_t{v.clip[1]}))
-                          : by_xy.div_round(kHalfS * p.frame_height * (w - int64_t{v.clip[1]}));
+  constexpr int64_t kScale = kOdd ? 1 : kHalfS;
+  const int64_t sx = by_xy.div_round(kScale * p.frame_width * (int64_t{v.clip[0]} + w));
+  const int64_t sy = by_xy.div_round(kScale * p.frame_height * (w - int64_t{v.clip[1]}));
   // depth·2^F = (z/w + 1)/2 · 65535 · 2^F, plus ½ LSB so that >> F rounds.
   constexpr int kF = kDepthFrac;
   int64_t d = by_w.div_round(int64_t{65535} * (int64_t{1} << (kF - 1)) * (int64_t{v.clip[2]} + w));

@@ -36,42 +36,53 @@ constexpr int32_t as_signed(uint32_t v) { return static_cast<int32_t>(v); }
 constexpr uint32_t abs_u32(int32_t v) { return v < 0 ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v); }
 constexpr uint64_t abs_u64(int64_t v) { return v < 0 ? 0u - static_cast<uint64_t>(v) : static_cast<uint64_t>(v); }
 
-// rsqrt first guesses: bin j in [64, 256) covers X = u/2^32 in [j/256, (j+1)/256);
-// k = y0·2^8 is chosen to minimise max |1 − X·y0²| over the bin (≤ 0.0099, see below).
-struct RsqrtTable {
-  uint16_t k[192];
+// rsqrt first guesses for a table of B index bits: bin j in [2^(B−2), 2^B) covers X = u/2^32
+// in [j/2^B, (j+1)/2^B), 3·2^(B−2) entries; k = y0·2^B is chosen to minimise max |1 − X·y0²|
+// over the bin (k² ≈ 2^(3B+1)/(2j+1) balances the residual at both ends). The default,
+// B = 8, is 192 entries with residual ≤ 0.0099 (below); the precision knob rsqrt_entries
+// selects another B (rsqrt_core_b).
+template <int B>
+struct RsqrtTableB {
+  uint16_t k[3 << (B - 2)];
 };
-constexpr RsqrtTable make_rsqrt_table() {
-  RsqrtTable t{};
-  for (int64_t j = 64; j < 256; ++j) {
-    // k² ≈ 2^25/(2j+1) balances the residual at both ends of the bin.
-    int64_t k0 = 1;
-    while ((k0 + 1) * (k0 + 1) * (2 * j + 1) <= (int64_t{1} << 25)) ++k0;
+template <int B>
+constexpr RsqrtTableB<B> make_rsqrt_table_b() {
+  RsqrtTableB<B> t{};
+  const int64_t lo = int64_t{1} << (B - 2), hi = int64_t{1} << B, one = int64_t{1} << (3 * B);
+  for (int64_t j = lo; j < hi; ++j) {
+    int64_t k0 = 1, top = int64_t{1} << (B + 2);  // largest k0 with k0²·(2j+1) ≤ 2^(3B+1)
+    while (top - k0 > 1) {
+      const int64_t mid = (k0 + top) / 2;
+      (mid * mid * (2 * j + 1) <= 2 * one ? k0 : top) = mid;
+    }
     int64_t best = k0, best_err = int64_t{1} << 62;
     for (int64_t k = k0 - 1; k <= k0 + 2; ++k) {
-      const int64_t a = (int64_t{1} << 24) - j * k * k;
-      const int64_t b = (int64_t{1} << 24) - (j + 1) * k * k;
+      const int64_t a = one - j * k * k, b = one - (j + 1) * k * k;
       const int64_t err = (a < 0 ? -a : a) > (b < 0 ? -b : b) ? (a < 0 ? -a : a) : (b < 0 ? -b : b);
       if (err < best_err) best_err = err, best = k;
     }
-    t.k[j - 64] = static_cast<uint16_t>(best);
+    t.k[j - lo] = static_cast<uint16_t>(best);
   }
   return t;
 }
-inline constexpr RsqrtTable kRsqrt = make_rsqrt_table();
-
-constexpr int64_t rsqrt_table_max_residual() {  // max |1 − X·y0²| · 2^24 over all bins
+template <int B>
+inline constexpr RsqrtTableB<B> kRsqrtB = make_rsqrt_table_b<B>();
+// max |1 − X·y0²| over all bins, in units of 2^-(3B): the first guess's residual e0.
+template <int B>
+constexpr int64_t rsqrt_b_max_residual() {
   int64_t m = 0;
-  for (int64_t j = 64; j < 256; ++j) {
-    const int64_t k = kRsqrt.k[j - 64];
-    const int64_t a = (int64_t{1} << 24) - j * k * k, b = (int64_t{1} << 24) - (j + 1) * k * k;
+  const int64_t lo = int64_t{1} << (B - 2), one = int64_t{1} << (3 * B);
+  for (int64_t j = lo; j < (int64_t{1} << B); ++j) {
+    const int64_t k = kRsqrtB<B>.k[j - lo];
+    const int64_t a = one - j * k * k, b = one - (j + 1) * k * k;
     m = a > m ? a : m, m = -a > m ? -a : m, m = b > m ? b : m, m = -b > m ? -b : m;
   }
   return m;
 }
+inline constexpr const RsqrtTableB<8>& kRsqrt = kRsqrtB<8>;  // the default table
 // |e| < 2^-6.6: keeps the wrapped residual 2^36·e far inside int32 and the dropped series
 // term 5e³/16 below 3.1e-7.
-static_assert(rsqrt_table_max_residual() < 166000, "rsqrt table residual too large");
+static_assert(rsqrt_b_max_residual<8>() < 166000, "rsqrt table residual too large");
 static_assert(kRsqrt.k[0] <= 511, "k<<22 must fit in 31 bits");
 
 // Reciprocal first guesses: bin j in [128, 256) covers X in [j/256, (j+1)/256); k = y0·2^12.
@@ -113,48 +124,7 @@ constexpr uint32_t rsqrt_core(uint32_t u) {
 }
 
 // The precision knobs rsqrt_entries and rsqrt_newton (precision.hpp) select another table
-// and step count; the default (192 entries, one step) is rsqrt_core above, bit for bit.
-// Table of B index bits: bins j in [2^(B−2), 2^B) over X in [1/4, 1), 3·2^(B−2) entries,
-// k = y0·2^B minimising max |1 − X·y0²| over the bin as above (k² ≈ 2^(3B+1)/(2j+1)).
-template <int B>
-struct RsqrtTableB {
-  uint16_t k[3 << (B - 2)];
-};
-template <int B>
-constexpr RsqrtTableB<B> make_rsqrt_table_b() {
-  RsqrtTableB<B> t{};
-  const int64_t lo = int64_t{1} << (B - 2), hi = int64_t{1} << B, one = int64_t{1} << (3 * B);
-  for (int64_t j = lo; j < hi; ++j) {
-    int64_t k0 = 1, top = int64_t{1} << (B + 2);  // largest k0 with k0²·(2j+1) ≤ 2^(3B+1)
-    while (top - k0 > 1) {
-      const int64_t mid = (k0 + top) / 2;
-      (mid * mid * (2 * j + 1) <= 2 * one ? k0 : top) = mid;
-    }
-    int64_t best = k0, best_err = int64_t{1} << 62;
-    for (int64_t k = k0 - 1; k <= k0 + 2; ++k) {
-      const int64_t a = one - j * k * k, b = one - (j + 1) * k * k;
-      const int64_t err = (a < 0 ? -a : a) > (b < 0 ? -b : b) ? (a < 0 ? -a : a) : (b < 0 ? -b : b);
-      if (err < best_err) best_err = err, best = k;
-    }
-    t.k[j - lo] = static_cast<uint16_t>(best);
-  }
-  return t;
-}
-template <int B>
-inline constexpr RsqrtTableB<B> kRsqrtB = make_rsqrt_table_b<B>();
-// max |1 − X·y0²| over all bins, in units of 2^-(3B): the first guess's residual e0.
-template <int B>
-constexpr int64_t rsqrt_b_max_residual() {
-  int64_t m = 0;
-  const int64_t lo = int64_t{1} << (B - 2), one = int64_t{1} << (3 * B);
-  for (int64_t j = lo; j < (int64_t{1} << B); ++j) {
-    const int64_t k = kRsqrtB<B>.k[j - lo];
-    const int64_t a = one - j * k * k, b = one - (j + 1) * k * k;
-    m = a > m ? a : m, m = -a > m ? -a : m, m = b > m ? b : m, m = -b > m ? -b : m;
-  }
-  return m;
-}
-
+// and step count; the default (192 entries, one step) is rsqrt_core above.
 // rsqrt_core for B index bits and S correction steps, each step y ← y·(1 + e/2 + 3e²/8)
 // with e = 1 − X·y² formed in 64 bits (setup-grade arithmetic: on ARMv6-M these are
 // library multiplies). Relative error ≈ e0/2 for S = 0 (e0 = rsqrt_b_max_residual:
