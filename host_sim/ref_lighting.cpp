@@ -30,6 +30,12 @@ static_assert(kPiRef == kPi, "the shading and the near-edge test use the same pi
 
 V3 clamp01(V3 c) { return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)}; }
 
+// att = 1/(kc + kl·d + kq·d²); a zero (or negative) denominator gives 1e30 (ref_lighting.hpp).
+double attenuation(const LightD& li, double dist) {
+  const double den = li.kc + li.kl * dist + li.kq * dist * dist;
+  return den > 0 ? 1.0 / den : 1e30;
+}
+
 // c + k·term, channels with term ≤ 0 left alone (k may be 1e30: 0·1e30 stays 0).
 V3 accumulate(V3 c, double k, V3 term) {
   return add(c, {term.x > 0 ? k * term.x : 0, term.y > 0 ? k * term.y : 0, term.z > 0 ? k * term.z : 0});
@@ -49,8 +55,7 @@ V3 shade_core(const MaterialD& m, const std::vector<LightD>& lights, V3 global_a
       const V3 d = sub(li.position, p);
       const double dist = len3(d);
       l = unit3(d);  // zero when the light is at the point
-      const double den = li.kc + li.kl * dist + li.kq * dist * dist;
-      att = den > 0 ? 1.0 / den : 1e30;
+      att = attenuation(li, dist);
       if (li.kind == LightKind::kSpot && li.spot_cutoff_deg < 180) {
         const double ca = -dot3(l, unit3(li.spot_direction));
         spot = ca >= std::cos(li.spot_cutoff_deg * kPiRef / 180.0) ? pow0(ca, li.spot_exponent) : 0.0;
@@ -144,8 +149,7 @@ bool ref_near_lighting_edge(const RefLighting& lit, V3 p, V3 n, double tol) {
       const V3 d = li.position - p;
       const double dist = length(d);
       l = normalize(d);
-      const double den = li.kc + li.kl * dist + li.kq * dist * dist;
-      att = den > 0 ? 1.0 / den : 1e30;
+      att = attenuation(li, dist);
       if (li.kind == LightKind::kSpot && li.spot_cutoff_deg < 180) {
         const double ca = dot(-l, li.spot_direction), cc = std::cos(li.spot_cutoff_deg * kPi / 180.0);
         spot_edge = std::fabs(ca - cc) < tol;
@@ -220,9 +224,7 @@ V3 RefShader::shade_unclamped(V3 p, V3 n) const {
       const LightD& li = *L.src;
       const V3 d = sub(li.position, p);
       if (L.attenuated) {
-        const double dist = len3(d);
-        const double den = li.kc + li.kl * dist + li.kq * dist * dist;
-        att = den > 0 ? 1.0 / den : 1e30;
+        att = attenuation(li, len3(d));
       }
       l = unit3(d);
       if (L.cone) {
@@ -277,9 +279,7 @@ bool RefShader::near_lighting_edge(V3 p, V3 n, double tol) const {
     } else {
       const V3 d = li.position - p;
       if (L.attenuated) {
-        const double dist = length(d);
-        const double den = li.kc + li.kl * dist + li.kq * dist * dist;
-        att = den > 0 ? 1.0 / den : 1e30;
+        att = attenuation(li, length(d));
       }
       l = normalize(d);
       if (L.cone) {
