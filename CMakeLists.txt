@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.20)
 project(fixshade VERSION 0.1.0 DESCRIPTION "No-heap fixed-point renderer for RGB565" LANGUAGES CXX)
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The README's example, built with the strict warnings and run as a test; a second test
 # checks that the README quotes this file verbatim.
 add_executable(hello_sphere hello_sphere.cpp)

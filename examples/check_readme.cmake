@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fails unless README contains SNIPPET's text verbatim (so the README's code compiles).
 file(READ ${README} readme)
 file(READ ${SNIPPET} snippet)

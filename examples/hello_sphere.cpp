@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // examples/hello_sphere.cpp — the README's example: a lit octahedron into caller memory.
 // Built and run by ctest (examples/CMakeLists.txt); the README quotes this file verbatim.
 #include <cstdio>

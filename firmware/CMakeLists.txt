@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # fixshade on Cortex-M under QEMU: the real library built for one core, test programs linked
 # with firmware/runtime (vector table, semihosting, no heap), and ctest tests that run them
 # under qemu-system-arm and fail by exit code.

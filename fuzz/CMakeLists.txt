@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # libFuzzer harnesses (clang only; top-level option FIXSHADE_FUZZ). Configure the build with
 # -DFIXSHADE_SANITIZE=address,undefined so the library, host_sim and the harnesses share one
 # sanitizer runtime; here the library and host_sim additionally get libFuzzer's coverage

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz/fuzz_input.hpp — reads typed values from a libFuzzer input; past the end every read
 // gives zero, so any byte string is a valid input.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz/fuzz_obj.cpp — arbitrary bytes as a Wavefront OBJ (and its MTL) through load_obj.
 //
 // The loader reads files, so the input is written to a private temporary directory: the

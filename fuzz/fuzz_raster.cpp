@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz/fuzz_raster.cpp — arbitrary triangle bytes through the rasteriser and a full draw.
 //
 // Part 1: three vertices anywhere in the documented range (|x|, |y| ≤ kMaxCoord) through

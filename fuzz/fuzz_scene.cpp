@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz/fuzz_scene.cpp — arbitrary bytes as a JSON scene through load_scene_text, and every
 // scene it accepts quantised (make_fixed_scene) and rendered by the library and the double
 // reference at a small frame size.

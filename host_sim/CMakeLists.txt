@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Host simulator: scene loading (JSON, OBJ/MTL, primitives), quantisation into the
 # library's types, the double reference and the reports. Everything but main.cpp goes
 # into fixshade_host, which the tests and tools link; main.cpp is the fixshade_sim CLI.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/fixed_scene.cpp — see fixed_scene.hpp.
 #include "fixed_scene.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/fixed_scene.hpp — a SceneD quantised into exactly what the library draws.
 //
 // Quantisation (each value rounded to nearest, ties away from zero):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/host_math.hpp — small double-precision vector and matrix helpers for host code.
 //
 // Same conventions as the library (mat.hpp, camera.hpp): column vectors, p' = M·p, m[row][col],

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/image.cpp — see image.hpp.
 #include "image.hpp"
 

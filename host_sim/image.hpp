@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/image.hpp — 8-bit RGB images, RGB565 expansion and PNG output (stb_image_write).
 //
 // RGB565 → 8 bits per channel is by bit replication: r8 = r5·8 + r5/4, g8 = g6·4 + g6/16,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/main.cpp — fixshade_sim: render scenes with the fixed-point library and the
 // double reference, write PNGs and JSON reports, print the error table.
 #include <algorithm>

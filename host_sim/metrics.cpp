@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/metrics.cpp — see metrics.hpp.
 #include "metrics.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/metrics.hpp — error metrics between the fixed pipeline's frame and the reference's.
 //
 // Errors are in native RGB565 LSBs per channel (R and B: 1/31, G: 1/63 of full scale) and,

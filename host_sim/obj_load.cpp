@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/obj_load.cpp — see obj_load.hpp.
 #define TINYOBJLOADER_IMPLEMENTATION
 #define TINYOBJLOADER_USE_DOUBLE

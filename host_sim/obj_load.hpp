@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/obj_load.hpp — Wavefront OBJ + MTL into MeshD, via tinyobjloader.
 //
 // Before tinyobjloader parses the file, a line-by-line check rejects what it would

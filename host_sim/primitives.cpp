@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/primitives.cpp — see primitives.hpp.
 #include "primitives.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/primitives.hpp — built-in meshes, generated in double precision.
 //
 // Every primitive is centred on the origin, has counter-clockwise front faces seen from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/ref_lighting.cpp — see ref_lighting.hpp.
 #include "ref_lighting.hpp"
 

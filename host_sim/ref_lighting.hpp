@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/ref_lighting.hpp — the lighting model of light.hpp in double precision.
 //
 // The same equation as the library (GL 1.x fixed function, numerics.md §1) with exact

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/reference.cpp — see reference.hpp.
 #include "reference.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/reference.hpp — the double-precision reference renderer (same algorithm).
 //
 // The reference redraws exactly the triangles the fixed pipeline rasterised (the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/render_host.cpp — see render_host.hpp.
 #include "render_host.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/scene.hpp — the host-side scene model, in double precision.
 //
 // This is what a scene file (docs/scene-format.md) describes, after loading: the single

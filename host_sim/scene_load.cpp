@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/scene_load.cpp — see scene_load.hpp and docs/scene-format.md.
 #include "scene_load.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // host_sim/scene_load.hpp — the JSON scene file (docs/scene-format.md) into a SceneD.
 //
 // Strict: unknown keys, wrong types, non-finite numbers, values outside their documented

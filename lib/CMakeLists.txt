@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The library: C++17, no heap, no float, no exceptions or RTTI. Consumers link
 # fixshade::fixshade (add_subdirectory or find_package after cmake --install).
 file(GLOB fixshade_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

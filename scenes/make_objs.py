@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Regenerates the bundled OBJ/MTL files (run from scenes/). Kept so the meshes are
 reproducible; the generated files are committed.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # One doctest executable per module: tests/test_<module>.cpp. Each is a ctest test.
 find_package(doctest REQUIRED)
 

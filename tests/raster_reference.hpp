@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/raster_reference.hpp — the top-left rule written as exact 64-bit edge functions,
 // independently of the scanline code, for tests to compare against pixel for pixel.
 #pragma once

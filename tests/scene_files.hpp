@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/scene_files.hpp — where the tests find the scene files: scenes/ next to tests/, or
 // the directory FIXSHADE_SCENES names. Sorted, so test order and messages are stable.
 #pragma once

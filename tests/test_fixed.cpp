@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixed.hpp: conversions, saturation, wrapping and multiplication rounding.
 #include <doctest/doctest.h>
 

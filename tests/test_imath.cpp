@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // internal/imath.hpp: the exact division by reciprocal (umul32x32, make_recip32, udiv_floor,
 // RecipDivisor) against plain 64-bit division and div_round, bit for bit; umul32x32_split (the ARMv6-M
 // product) against the plain 64-bit product; transform_point's int64 fast path against SumQ16.

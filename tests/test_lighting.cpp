@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // lighting.hpp: each term of the GL 1.x model against the double formula (ref_lighting),
 // the hard cases, and bit identity of every specialised path with the general path.
 #include <doctest/doctest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // math.hpp: rsqrt, recip, normalize and the saturating helpers against their stated bounds.
 #include <doctest/doctest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/test_meshes.hpp — small meshes for pipeline tests, generated in double and
 // quantised to the library's formats (host-side test code).
 #pragma once

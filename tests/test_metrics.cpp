@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Error metrics: arithmetic on hand-made frames.
 #include <doctest/doctest.h>
 

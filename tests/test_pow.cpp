@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pow.hpp: (1 − t)ⁿ by table lookup against exact pow, and the GL-conformance-style ramp.
 #include <doctest/doctest.h>
 

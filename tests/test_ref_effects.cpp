@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The double reference specialised by effect set (issue 4 §4): its host-derived lighting
 // bits equal the library's for every bundled scene and mode; the specialised shading and
 // discontinuity test equal the general form's bit for bit on random setups and every

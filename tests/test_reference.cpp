@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The double reference's own rasteriser: the top-left rule on hand-made cases, exact
 // barycentrics, and the 565 quantisation with and without dither.
 #include <doctest/doctest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scene loading: bundled scenes, primitives, OBJ/MTL, transforms and the benchmark scene.
 #include <doctest/doctest.h>
 

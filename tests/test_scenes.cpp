@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every bundled scene, in all three shading modes, against the double reference of the
 // same algorithm: max error ≤ 1 LSB per channel (flat, Gouraud) or ≤ 2 LSB (Phong) on every
 // well-conditioned pixel, no coverage mismatch, no pixel written by only one renderer.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Host tools: the instruction-count benchmark driver.
 add_executable(fixshade_bench bench_frame.cpp)
 target_link_libraries(fixshade_bench PRIVATE fixshade_host fixshade_warnings)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade_bench — renders one frame of a scene with the library, so that callgrind can
 // count the instructions of the draw calls alone (tools/bench toggles collection on
 // fixshade::draw). Prints the covered-pixel count, which the per-pixel figures divide by.

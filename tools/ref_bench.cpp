@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade_ref_bench — renders one frame of a scene with the library (for its traced
 // triangles), then the double reference once, so that callgrind can count the reference's
 // instructions alone (tools/effects-report toggles collection on

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The Arduino layout compiles as the Arduino IDE would build it: cmake -DSOURCE_DIR=<fixshade>
 #   -DWORK=<dir> -DCXX=<arm-none-eabi-g++> "-DFLAGS=<cpu flags>" -P arduino_layout_test.cmake
 # Runs firmware/tools/arduino-layout, then compiles every src/*.cpp and a sketch that includes

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # CMake toolchain file for bare-metal Cortex-M with Debian's gcc-arm-none-eabi and newlib.
 #
 #   cmake -S firmware -B build/fw-m4f -G Ninja \

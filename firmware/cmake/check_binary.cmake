@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Static checks on the library archive and the firmware ELFs (issue 6 §5):
 #   cmake -DCHECK=no_heap|no_soft_float|no_vfp -DNM=… -DOBJDUMP=… -DARCHIVE=libfixshade.a
 #         [-DELVES=a.elf;b.elf] -P check_binary.cmake

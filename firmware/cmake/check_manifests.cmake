@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Validates the package manifests (issue 6 §6): cmake -DSOURCE_DIR=<fixshade>
 #   -DVERSION=<fixshade_VERSION> -P check_manifests.cmake
 # library.json (PlatformIO): parses as JSON; name, version, description, keywords, authors,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The consumer test (issue 6 §6): cmake -DSOURCE_DIR=<fixshade> -DWORK=<scratch dir>
 #   -DTOOLCHAIN=<toolchain file> -DCPU=<core> -DQEMU=… -DMACHINE=… -P consumer_test.cmake
 # 1. builds fixshade on its own for the core and `cmake --install`s it into WORK/prefix;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Runs one firmware ELF under QEMU and checks it: cmake -DQEMU=… -DMACHINE=… -DELF=…
 #   -DWORKDIR=… [-DEXPECTED_DIR=… -DOUTPUTS=a;b] [-DEXPECT_EXIT=n] [-DTIMEOUT=s] -P run_qemu.cmake
 # Fails (non-zero exit) when QEMU's exit code — the program's, via SYS_EXIT_EXTENDED — is not

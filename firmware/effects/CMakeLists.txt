@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Effect sets on Cortex-M under QEMU (issue 4): the library as a firmware project configures
 # it (FIXSHADE_EFFECT_SETS from the cache), the programs of this directory, and ctest tests.
 #

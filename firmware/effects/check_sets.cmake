@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # "Pay only for what you ship": cmake -DNM=… -DSIZE=… -DELF=restricted.elf
 #   -DDEFAULT_ELF=default.elf -P check_sets.cmake
 # ELF was linked against a library built with the diffuse-only Gouraud set alone. Fails if

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The compile-time limit of issue 4 §3, as one ctest (m0plus.effects, firmware/CMakeLists.txt):
 #   cmake -DSOURCE_DIR=<fixshade> -DWORK=<dir> -DTOOLCHAIN=… -DCPU=… -DDEFAULT_ARCHIVE=<libfixshade.a>
 #         -P effects_test.cmake

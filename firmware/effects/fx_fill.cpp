@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Issue 4's fill target: the spans of an ambient-only (constant-colour) scene against a plain
 // depth-tested fill of the same pixels.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One scene rendered twice, full frame: through the effect sets its draws dispatch to and
 // through the general path (DrawOptions::force_general). The two frames (colour and depth)
 // must be bit-identical, else the program fails. Prints per draw the derived and the

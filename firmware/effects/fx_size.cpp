@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The smallest program that draws: links what a product using the library's draw call
 // pulls in for the effect sets it was built with (tools/effects-report measures the library
 // sections in its map, one build per effect set).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Draws whose effect set is or is not compiled in. Built against the library as configured
 // (FIXSHADE_EFFECT_SETS); with FX_RESTRICTED the library holds the diffuse-only Gouraud set
 // alone (no general path), so only the diffuse draw may render and every other one must be

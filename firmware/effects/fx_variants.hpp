@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The benchmark scene (../programs/bench_scene.hpp) and two variants of it, as the effect-set
 // programs use them when no generated scene header is given:
 //   kBench    ambient + Lambert + Blinn specular, one directional light (the benchmark)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Host reference for the firmware tests: the same programs (firmware/programs) and the same
 # library sources, built for the host and run at build time. Their output files, in
 # <build>/out/<program>/, are what each firmware build's files must equal byte for byte.

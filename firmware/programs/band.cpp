@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The benchmark frame rendered in bands inside a linker-enforced 64 KiB of RAM (RAM_SIZE in
 // programs.cmake): one prepare(), then raster() into a 320×16 colour + depth band per step,
 // each finished band streamed out (here to frame.rgb565 through semihosting, on a device to

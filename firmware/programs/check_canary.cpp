@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Deliberately breaks every rule the binary checks enforce, so that tests can show each
 // check fails on it (the <target>.check.catches_* tests, WILL_FAIL): a heap allocation, a
 // float multiply (a soft-float helper call on M0+/M3, a VFP instruction on M4F/M7).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must fault: FAULT_KIND 1 traps (udf, what FIXSHADE_ASSERT's default hook does); FAULT_KIND 2
 // loads a word from an odd address, which faults on ARMv6-M (the M0+ build sets
 // CCR.UNALIGN_TRP) and, on ARMv7-M where unaligned loads are legal, falls back to a trap.

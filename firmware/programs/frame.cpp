@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The benchmark frame, full-frame: renders bench_scene.hpp into a 320×240 RGB565 colour
 // buffer and 16-bit depth buffer, writes the frame (little-endian RGB565, rows top to bottom)
 // to frame.rgb565, which ctest compares with the host build's. Prints the instruction counts

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A bundled scene from a tools/scene2header header (FW_SCENE names it: the header
 // FW_SCENE.hpp and its namespace; programs/scenes.cmake generates one per scenes/*.json),
 // rendered full-frame in each of the three shading modes, the scene's own first: clear,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The bundled scenes (scenes/*.json) as firmware programs, included by programs.cmake in both
 # the host reference build (firmware/host) and each firmware build (firmware/).
 #

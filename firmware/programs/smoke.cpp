@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Smoke test: the library's fixed-point, vector, matrix and camera code gives the same bits on
 // the target as on the host. Writes every result as little-endian int32 to smoke.bin, which
 // ctest compares with the host build's file; also prints instruction counts of a few calls.

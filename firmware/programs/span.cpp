@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The span inner loop's cost per pixel for Gouraud shading with the depth test: two quads
 // facing the camera over the same 160 rows, one 80 and one 240 pixels wide, with per-vertex
 // normals tilted apart so the colour varies across them. Per-row and per-triangle work is the

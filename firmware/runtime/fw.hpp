@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // firmware/runtime/fw.hpp — what a fixshade test program may use besides the library.
 //
 // The same program source builds for a Cortex-M target under QEMU (runtime/startup.cpp,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Host implementation of fw.hpp: the same test programs, with stdio, so their output files
 // are the reference for the firmware builds.
 #include <cstdio>

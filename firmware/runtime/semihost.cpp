@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Arm semihosting (bkpt 0xAB): text, files and the exit code, for QEMU with
 // -semihosting-config enable=on,target=native. Paths are relative to QEMU's working directory.
 #include <cstdint>

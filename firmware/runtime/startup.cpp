@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Vector table, reset handler and fault handlers for the MPS2 boards under QEMU
 // (mps2-an385: Cortex-M3, also running the Cortex-M0+ build; mps2-an386: M4F; mps2-an500: M7).
 //

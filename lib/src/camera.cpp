@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fixshade/camera.hpp"
 
 #include "fixshade/internal/imath.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Which effect sets are compiled in, and the dispatch from a draw's minimal set to one.
 //
 // FIXSHADE_EFFECT_SETS (config.hpp) may name a list of masks (comma-separated EffectMask

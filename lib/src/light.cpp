@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Lights: validation and the move to eye space.
 #include "fixshade/light.hpp"
 

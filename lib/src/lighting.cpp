@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Lighting setup: validation, the per-draw products, the effect bits; and the general
 // instantiation of shade().
 #include "fixshade/lighting.hpp"

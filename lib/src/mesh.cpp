@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fixshade/mesh.hpp"
 
 #include "fixshade/internal/imath.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The draw pipeline: vertex stage (prepare), then per triangle: trivial reject, clipping in
 // homogeneous space, culling, setup of exact edges and attribute gradients, and span
 // shading specialised per effect set.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A tiny firmware project that uses fixshade the two ways a user would:
 #   -DFIXSHADE_CONSUMER_MODE=package       find_package(fixshade) after `cmake --install`
 #                                          (-DCMAKE_PREFIX_PATH=<install prefix>)

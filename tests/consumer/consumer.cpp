@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A firmware application using fixshade through its public headers and fixshade::fixshade.
 // Sets up a camera and checks the statuses; exit code 0 on success (QEMU semihosting on bare
 // metal, the process exit code on the host).

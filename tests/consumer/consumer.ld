@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A minimal Cortex-M memory map (the MPS2 boards' under QEMU): code at 0, RAM at 0x20000000,
  * 8 KiB of stack at the top of a 64 KiB RAM, no heap. */
 MEMORY

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Shared by tools/test, tools/demo and the other entry points. Source it; do not run it.
 set -euo pipefail
 FIXSHADE_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"

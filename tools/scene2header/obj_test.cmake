@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DTOOL=scene2header -DRENDER=scene2header_obj_render -DINPUT=x.obj -DWORK=dir -P obj_test.cmake
 # RENDER (firmware/programs/scene.cpp with the header of INPUT) writes flat/gouraud/phong.rgb565;
 # each must equal `scene2header --shading MODE --frame` of INPUT (host_sim's render_fixed).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tools/scene2header — a host_sim scene (JSON) or a plain OBJ file into a C++ header of
 // const data that a firmware build keeps in flash: per mesh the Q16.16 positions, Q2.14
 // normals (estimated by the host loader where the OBJ had none), uint16 indices and the

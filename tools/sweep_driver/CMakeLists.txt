@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The accuracy sweep's per-configuration driver (tools/sweep builds it once per
 # FIXSHADE_PRECISION and runs it over the bundled scenes).
 #

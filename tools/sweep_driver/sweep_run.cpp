@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade_sweep_run — one configuration of the accuracy sweep (tools/sweep): built once per
 // precision configuration (FIXSHADE_PRECISION), it renders the bundled scenes with the
 // library and measures the error against two double references:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/buffer.hpp — non-owning views over caller memory, and owning wrappers.
 //
 // A view borrows a pointer, a width, a height and a stride (in pixels, ≥ width). Rows are

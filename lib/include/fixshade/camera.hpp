@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/camera.hpp — look-at view, perspective and orthographic projection.
 //
 // Eye space is right-handed, the camera at the origin looking down −z, +y up (GL).

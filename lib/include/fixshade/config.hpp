@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/config.hpp — the whole-build choices, in one place.
 //
 // Everything else is a template parameter or an argument. Define these before including

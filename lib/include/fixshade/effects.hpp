@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/effects.hpp — the effect set of a draw: what a scene calls for, as a type.
 //
 // A draw's effect set is a bit mask. The pipeline is compiled per effect set (templates

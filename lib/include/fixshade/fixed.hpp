@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/fixed.hpp — fixed-point value types that carry their format.
 //
 // Fixed<I, F, Rep> stores a real number v as the integer raw = v·2^F in Rep.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/light.hpp — lights, materials and the lighting parameters of a draw.
 //
 // The model is GL 1.x fixed function (ES 1.1 §2.12.1), as in the lecture:

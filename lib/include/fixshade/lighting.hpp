@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/lighting.hpp — evaluation of the lighting model of light.hpp.
 //
 // prepare_lighting() validates and precomputes a draw's lighting once (material × light

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/mat.hpp — 4×4 matrices in Q16.16 and the model transforms.
 //
 // Convention: column vectors, p' = M·p; m[row][col]; right-handed; angles are binary

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/math.hpp — hot-path integer math: reciprocal square root, reciprocal, vector
 // normalisation, and the saturating helpers the lighting code needs.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/mesh.hpp — meshes readable from flash, and per-vertex normal estimation.
 //
 // A Mesh only points at const arrays (which a firmware build keeps in flash): positions

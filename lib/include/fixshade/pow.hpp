@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/pow.hpp — cosⁿ by table lookup for the specular and spot exponents.
 //
 // Input: t = 1 − cos, as an unsigned Q3.29 (t = raw / 2^29, range [0, 8)). Callers compute

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/precision.hpp — the precision knobs, as a compile-time configuration type.
 //
 // A build of the library uses one configuration: fixshade::BuildPrecision, which is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/raster.hpp — integer scanline rasterisation with the top-left fill rule.
 //
 // Coordinate system: frame pixels, origin at the top-left corner, x to the right, y down.

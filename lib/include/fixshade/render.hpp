@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/render.hpp — the draw call: transform, light, clip, rasterise, shade.
 //
 // Two phases, so a frame can be rendered in bands that fit small RAM:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/status.hpp — errors without exceptions.
 //
 // Setup functions return a [[nodiscard]] Status; hot paths never fail (they clip).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/vec.hpp — 3- and 4-component vectors over a fixed-point component type.
 //
 // Vec3<T> and Vec4<T> are aggregates (brace-initialisable, usable in const arrays in

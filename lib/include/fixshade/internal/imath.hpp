@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/internal/imath.hpp — integer helpers for setup code (not for per-pixel use).
 #pragma once
 

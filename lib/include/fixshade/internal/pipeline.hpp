@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/internal/pipeline.hpp — the per-triangle pipeline, templated on the effect set.
 //
 // raster_impl<M> is instantiated once per compiled effect set (effect_sets.cpp). Per

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fixshade/internal/prepared.hpp — the state prepare() leaves for raster().
 // Included by render.hpp; the layout is not part of the API, only sizeof(PreparedVertex)
 // (the scratch a draw needs per vertex) is.
