@@ -8,10 +8,10 @@
 using namespace fixshade;
 
 // Mesh data as const arrays: in firmware they stay in flash.
-constexpr Vec3q kPositions[] = {raw3(65536, 0, 0), raw3(-65536, 0, 0), raw3(0, 65536, 0),
-                                raw3(0, -65536, 0), raw3(0, 0, 65536), raw3(0, 0, -65536)};
-constexpr Vec3u kNormals[] = {raw3u(16384, 0, 0), raw3u(-16384, 0, 0), raw3u(0, 16384, 0),
-                              raw3u(0, -16384, 0), raw3u(0, 0, 16384), raw3u(0, 0, -16384)};
+constexpr Vec3q kPositions[] = {raw3(65536, 0, 0),  raw3(-65536, 0, 0), raw3(0, 65536, 0),
+                                raw3(0, -65536, 0), raw3(0, 0, 65536),  raw3(0, 0, -65536)};
+constexpr Vec3u kNormals[] = {raw3u(16384, 0, 0),  raw3u(-16384, 0, 0), raw3u(0, 16384, 0),
+                              raw3u(0, -16384, 0), raw3u(0, 0, 16384),  raw3u(0, 0, -16384)};
 constexpr uint16_t kIndices[] = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
 
 int main() {
@@ -26,15 +26,15 @@ int main() {
   mesh.indices = kIndices;
   mesh.vertex_count = 6;
   mesh.triangle_count = 8;
-  mesh.material.ambient = rgb_ratio(85, 55, 25, 100);   // (0.85, 0.55, 0.25)
+  mesh.material.ambient = rgb_ratio(85, 55, 25, 100);  // (0.85, 0.55, 0.25)
   mesh.material.diffuse = rgb_ratio(60, 39, 18, 100);
   mesh.material.specular = rgb_ratio(1, 1, 1, 2);
   mesh.material.shininess = 32;
 
   Camera camera;
   if (look_at(raw3(0, 0, 3 << 16), raw3(0, 0, 0), raw3(0, 65536, 0), &camera.view) != Status::kOk ||
-      perspective(Angle::degrees(60), 64, 48, Q16_16::from_ratio(1, 10), Q16_16::from_int(10),
-                  &camera.projection) != Status::kOk)
+      perspective(Angle::degrees(60), 64, 48, Q16_16::from_ratio(1, 10), Q16_16::from_int(10), &camera.projection) !=
+          Status::kOk)
     return 1;
 
   Light sun;  // directional, towards (−1, 1, 1)/√3 in eye space

@@ -33,12 +33,23 @@ int32_t coord(Input& in, int32_t centre) {
   const uint8_t mode = in.byte() % 6;
   int64_t v = 0;
   switch (mode) {
-    case 0: v = in.range(-kMax, kMax); break;                             // anywhere
-    case 1: v = centre + in.range(-2048, 2048); break;                    // near the window
-    case 2: v = centre + in.range(-64, 64) * 16 + (in.flag() ? 8 : 0);    // centre or edge
-    case 3: v = centre + in.range(-40, 40); break;                        // sub-pixel
-    case 4: v = in.flag() ? kMax : -kMax; break;                          // the limits
-    default: v = centre + in.range(-20000, 20000); break;
+    case 0:
+      v = in.range(-kMax, kMax);
+      break;  // anywhere
+    case 1:
+      v = centre + in.range(-2048, 2048);
+      break;  // near the window
+    case 2:
+      v = centre + in.range(-64, 64) * 16 + (in.flag() ? 8 : 0);  // centre or edge
+    case 3:
+      v = centre + in.range(-40, 40);
+      break;  // sub-pixel
+    case 4:
+      v = in.flag() ? kMax : -kMax;
+      break;  // the limits
+    default:
+      v = centre + in.range(-20000, 20000);
+      break;
   }
   return static_cast<int32_t>(v < -kMax ? -kMax : (v > kMax ? kMax : v));
 }
@@ -71,10 +82,14 @@ void fuzz_scanline(Input& in) {
 
 Q16_16 q(Input& in, int scale_mode) {
   switch (scale_mode % 4) {
-    case 0: return Q16_16::from_raw(in.get<int32_t>());                          // any value
-    case 1: return Q16_16::from_raw(static_cast<int32_t>(in.range(-(4 << 16), 4 << 16)));  // ±4
-    case 2: return Q16_16::from_raw(static_cast<int32_t>(in.range(-(1 << 16), 1 << 16)));  // ±1
-    default: return Q16_16::from_raw(static_cast<int32_t>(in.range(-(64 << 16), 64 << 16)));
+    case 0:
+      return Q16_16::from_raw(in.get<int32_t>());  // any value
+    case 1:
+      return Q16_16::from_raw(static_cast<int32_t>(in.range(-(4 << 16), 4 << 16)));  // ±4
+    case 2:
+      return Q16_16::from_raw(static_cast<int32_t>(in.range(-(1 << 16), 1 << 16)));  // ±1
+    default:
+      return Q16_16::from_raw(static_cast<int32_t>(in.range(-(64 << 16), 64 << 16)));
   }
 }
 Vec3q vq(Input& in, int m) {
@@ -111,7 +126,9 @@ struct GuardedFrame {
   int32_t w, h, stride;
   std::vector<uint16_t> color, depth;
   GuardedFrame(int32_t w_, int32_t h_)
-      : w(w_), h(h_), stride(w_ + 3),
+      : w(w_),
+        h(h_),
+        stride(w_ + 3),
         color(static_cast<size_t>(stride * h + 2 * kPad), kGuard),
         depth(color.size(), kGuard) {
     view_d().fill(kDepthClear);
@@ -176,14 +193,15 @@ void fuzz_draw(Input& in) {
   if (!cam_ok) {  // rejected cameras were tested by their status; draw with a sane one
     cam = Camera{};
     if (look_at(raw3(0, 0, 3 << 16), {}, raw3(0, 1 << 16, 0), &cam.view) != Status::kOk ||
-        perspective(Angle::degrees(60), fw, fh, Q16_16::from_ratio(1, 10), Q16_16::from_int(100),
-                    &cam.projection) != Status::kOk)
+        perspective(Angle::degrees(60), fw, fh, Q16_16::from_ratio(1, 10), Q16_16::from_int(100), &cam.projection) !=
+            Status::kOk)
       fail("the default camera was rejected");
   }
 
   Mat4 model = Mat4::identity();
   switch (in.byte() % 4) {
-    case 0: break;
+    case 0:
+      break;
     case 1:
       model = translate(vq(in, 1)) * rotate(static_cast<Axis>(in.byte() % 3), Angle{in.get<uint16_t>()}) *
               fixshade::scale(q(in, 2), q(in, 2), q(in, 2));
@@ -192,7 +210,9 @@ void fuzz_draw(Input& in) {
       for (auto& row : model.m)
         for (auto& e : row) e = q(in, 0);
       break;
-    default: model = rotate(static_cast<Axis>(in.byte() % 3), Angle{in.get<uint16_t>()}); break;
+    default:
+      model = rotate(static_cast<Axis>(in.byte() % 3), Angle{in.get<uint16_t>()});
+      break;
   }
 
   Light lights[kMaxLights + 1];

@@ -13,14 +13,28 @@ namespace {
 using fixshade::Q16_16;
 using fixshade::Q2_14;
 
-std::string nm(const std::string& what) { return "fixed scene: " + what; }
+std::string nm(const std::string& what) {
+  return "fixed scene: " + what;
+}
 
-bool q3(V3 v, fixshade::Vec3q* out) { return to_q16(v.x, &out->x) && to_q16(v.y, &out->y) && to_q16(v.z, &out->z); }
-bool u3(V3 v, fixshade::Vec3u* out) { return to_q14(v.x, &out->x) && to_q14(v.y, &out->y) && to_q14(v.z, &out->z); }
-V3 d3(fixshade::Vec3q v) { return {to_double(v.x), to_double(v.y), to_double(v.z)}; }
-V3 d3(fixshade::Vec3u v) { return {to_double(v.x), to_double(v.y), to_double(v.z)}; }
-bool rgb(V3 v, fixshade::Rgb* out) { return to_q16(v.x, &out->r) && to_q16(v.y, &out->g) && to_q16(v.z, &out->b); }
-V3 d3(fixshade::Rgb c) { return {to_double(c.r), to_double(c.g), to_double(c.b)}; }
+bool q3(V3 v, fixshade::Vec3q* out) {
+  return to_q16(v.x, &out->x) && to_q16(v.y, &out->y) && to_q16(v.z, &out->z);
+}
+bool u3(V3 v, fixshade::Vec3u* out) {
+  return to_q14(v.x, &out->x) && to_q14(v.y, &out->y) && to_q14(v.z, &out->z);
+}
+V3 d3(fixshade::Vec3q v) {
+  return {to_double(v.x), to_double(v.y), to_double(v.z)};
+}
+V3 d3(fixshade::Vec3u v) {
+  return {to_double(v.x), to_double(v.y), to_double(v.z)};
+}
+bool rgb(V3 v, fixshade::Rgb* out) {
+  return to_q16(v.x, &out->r) && to_q16(v.y, &out->g) && to_q16(v.z, &out->b);
+}
+V3 d3(fixshade::Rgb c) {
+  return {to_double(c.r), to_double(c.g), to_double(c.b)};
+}
 
 // A unit vector: renormalised in double, then quantised.
 bool unit(V3 v, fixshade::Vec3u* out) {
@@ -87,8 +101,7 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) 
   f.camera.orthographic = cam.orthographic;
   if (cam.orthographic) {
     Q16_16 hw, hh;
-    if (!to_q16(cam.ortho_half_width, &hw) ||
-        !to_q16(cam.ortho_half_width * scene.height / scene.width, &hh)) {
+    if (!to_q16(cam.ortho_half_width, &hw) || !to_q16(cam.ortho_half_width * scene.height / scene.width, &hh)) {
       *error = nm("orthographic half width outside Q16.16");
       return false;
     }

@@ -37,7 +37,7 @@ struct FixedMesh {
   std::vector<fixshade::Vec3q> positions;  // model space
   std::vector<fixshade::Vec3u> normals;    // one per vertex (estimated ones included)
   std::vector<uint16_t> indices;
-  fixshade::Mesh mesh;                     // points into the three vectors above
+  fixshade::Mesh mesh;  // points into the three vectors above
 };
 
 // Holds pointers into itself (Mesh → vectors, DrawCall → meshes, camera, lights), so it
@@ -49,7 +49,7 @@ struct FixedScene {
 
   int width = 0, height = 0;
   uint16_t clear_color = 0;
-  fixshade::Angle fov_x{0};            // perspective: the binary angle passed to perspective()
+  fixshade::Angle fov_x{0};  // perspective: the binary angle passed to perspective()
   fixshade::Camera camera{};
   fixshade::Rgb global_ambient{};
   std::vector<fixshade::Light> lights;  // eye space; draws[i].lighting.lights points here
@@ -65,8 +65,12 @@ struct FixedScene {
 bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error);
 
 // Exact decodings of fixed values.
-inline double to_double(fixshade::Q16_16 v) { return v.raw() / 65536.0; }
-inline double to_double(fixshade::Q2_14 v) { return v.raw() / 16384.0; }
+inline double to_double(fixshade::Q16_16 v) {
+  return v.raw() / 65536.0;
+}
+inline double to_double(fixshade::Q2_14 v) {
+  return v.raw() / 16384.0;
+}
 M4 to_m4(const fixshade::Mat4& m);
 
 // Nearest fixed values (ties away from zero); false when |v| does not fit.

@@ -15,15 +15,16 @@
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #endif
 #define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb/stb_image_write.h>
 #include <stb/stb_easy_font.h>
+#include <stb/stb_image_write.h>
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
 
 namespace fixshade::host {
 
-Image8::Image8(int w, int h, Rgb8 fill) : width(w), height(h), rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3) {
+Image8::Image8(int w, int h, Rgb8 fill)
+    : width(w), height(h), rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3) {
   for (size_t i = 0; i < rgb.size(); i += 3) {
     rgb[i] = fill.r;
     rgb[i + 1] = fill.g;
@@ -54,7 +55,8 @@ void Image8::fill_rect(int x, int y, int w, int h, Rgb8 c) {
 Image8 image_from_rgb565(const uint16_t* pixels, int w, int h) {
   Image8 img(w, h);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) img.set(x, y, rgb565_to_rgb8(pixels[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)]));
+    for (int x = 0; x < w; ++x)
+      img.set(x, y, rgb565_to_rgb8(pixels[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)]));
   return img;
 }
 
@@ -93,7 +95,8 @@ bool write_png(const std::string& path, const Image8& img, std::string* error) {
   errno = 0;
   const int ok = stbi_write_png(path.c_str(), img.width, img.height, 3, img.rgb.data(), img.width * 3);
   if (!ok) {
-    if (error) *error = path + ": cannot write PNG" + (errno ? std::string(": ") + std::strerror(errno) : std::string());
+    if (error)
+      *error = path + ": cannot write PNG" + (errno ? std::string(": ") + std::strerror(errno) : std::string());
     return false;
   }
   return true;

@@ -16,15 +16,27 @@ struct Rgb8 {
   uint8_t r = 0, g = 0, b = 0;
 };
 
-constexpr uint8_t expand5(unsigned v) { return static_cast<uint8_t>(((v & 31u) << 3) | ((v & 31u) >> 2)); }
-constexpr uint8_t expand6(unsigned v) { return static_cast<uint8_t>(((v & 63u) << 2) | ((v & 63u) >> 4)); }
-constexpr unsigned r5_of(uint16_t c) { return (c >> 11) & 31u; }
-constexpr unsigned g6_of(uint16_t c) { return (c >> 5) & 63u; }
-constexpr unsigned b5_of(uint16_t c) { return c & 31u; }
+constexpr uint8_t expand5(unsigned v) {
+  return static_cast<uint8_t>(((v & 31u) << 3) | ((v & 31u) >> 2));
+}
+constexpr uint8_t expand6(unsigned v) {
+  return static_cast<uint8_t>(((v & 63u) << 2) | ((v & 63u) >> 4));
+}
+constexpr unsigned r5_of(uint16_t c) {
+  return (c >> 11) & 31u;
+}
+constexpr unsigned g6_of(uint16_t c) {
+  return (c >> 5) & 63u;
+}
+constexpr unsigned b5_of(uint16_t c) {
+  return c & 31u;
+}
 constexpr uint16_t pack565(unsigned r5, unsigned g6, unsigned b5) {
   return static_cast<uint16_t>(((r5 & 31u) << 11) | ((g6 & 63u) << 5) | (b5 & 31u));
 }
-constexpr Rgb8 rgb565_to_rgb8(uint16_t c) { return {expand5(r5_of(c)), expand6(g6_of(c)), expand5(b5_of(c))}; }
+constexpr Rgb8 rgb565_to_rgb8(uint16_t c) {
+  return {expand5(r5_of(c)), expand6(g6_of(c)), expand5(b5_of(c))};
+}
 
 // Row-major, 3 bytes per pixel, no padding.
 struct Image8 {

@@ -91,11 +91,16 @@ struct Args {
 };
 
 bool parse_mode(const std::string& s, std::vector<Shading>* m) {
-  if (s == "flat") *m = {Shading::kFlat};
-  else if (s == "gouraud") *m = {Shading::kGouraud};
-  else if (s == "phong") *m = {Shading::kPhong};
-  else if (s == "all") *m = {Shading::kFlat, Shading::kGouraud, Shading::kPhong};
-  else return false;
+  if (s == "flat")
+    *m = {Shading::kFlat};
+  else if (s == "gouraud")
+    *m = {Shading::kGouraud};
+  else if (s == "phong")
+    *m = {Shading::kPhong};
+  else if (s == "all")
+    *m = {Shading::kFlat, Shading::kGouraud, Shading::kPhong};
+  else
+    return false;
   return true;
 }
 
@@ -182,7 +187,9 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-std::string db(double v) { return std::isfinite(v) ? fmt("%.1f", v) : std::string("inf"); }
+std::string db(double v) {
+  return std::isfinite(v) ? fmt("%.1f", v) : std::string("inf");
+}
 
 void print_header() {
   std::printf("%-18s %-7s %-8s %-17s %7s %7s %7s %6s %5s %8s %6s %-7s %s\n", "scene", "mode", "max rgb", "mean rgb",
@@ -192,8 +199,9 @@ void print_header() {
 void print_row(const RunRecord& r, const Args& a) {
   const SceneRun& run = r.run;
   if (!run.has_reference) {
-    std::printf("%-18s %-7s %-8s %-17s %7s %7s %7s %6s %5s %8lld %6s %-7s %s\n", r.stem.c_str(), shading_name(run.shading),
-                "-", "-", "-", "-", "-", "-", "-", static_cast<long long>(run.fixed.overdraw_total), "-", "-", "-");
+    std::printf("%-18s %-7s %-8s %-17s %7s %7s %7s %6s %5s %8lld %6s %-7s %s\n", r.stem.c_str(),
+                shading_name(run.shading), "-", "-", "-", "-", "-", "-", "-",
+                static_cast<long long>(run.fixed.overdraw_total), "-", "-", "-");
     return;
   }
   const ImageError& e = run.error;
@@ -235,8 +243,9 @@ Image8 downscale(const Image8& src, int n) {
           s[2] += c.b;
         }
       const int nn = n * n;
-      d.set(x, y, {static_cast<uint8_t>((s[0] + nn / 2) / nn), static_cast<uint8_t>((s[1] + nn / 2) / nn),
-                   static_cast<uint8_t>((s[2] + nn / 2) / nn)});
+      d.set(x, y,
+            {static_cast<uint8_t>((s[0] + nn / 2) / nn), static_cast<uint8_t>((s[1] + nn / 2) / nn),
+             static_cast<uint8_t>((s[2] + nn / 2) / nn)});
     }
   return d;
 }
@@ -249,7 +258,8 @@ bool write_contact_sheet(const Args& a, const std::vector<RunRecord>& runs, size
   int cw = 1, ch = 1;
   std::vector<Image8> cells;
   for (const RunRecord& r : runs) {
-    cells.push_back(downscale(image_from_rgb565(r.run.fixed.color, r.run.fixed.width, r.run.fixed.height), a.sheet_downscale));
+    cells.push_back(
+        downscale(image_from_rgb565(r.run.fixed.color, r.run.fixed.width, r.run.fixed.height), a.sheet_downscale));
     cw = std::max(cw, cells.back().width);
     ch = std::max(ch, cells.back().height);
   }
@@ -272,10 +282,14 @@ bool write_contact_sheet(const Args& a, const std::vector<RunRecord>& runs, size
 std::string html_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
   }
   return o;
 }
@@ -307,8 +321,9 @@ bool write_html(const Args& a, const std::vector<RunRecord>& runs, std::string* 
            db(e.psnr_8bit_db) + " dB (8-bit)<br>coverage mismatches " + std::to_string(r.run.coverage_mismatches) +
            "<br>overdraw " + std::to_string(r.run.fixed.overdraw_total) + "<br>ill-conditioned " +
            std::to_string(r.run.ill_conditioned_pixels) + " (max incl. them " +
-           std::to_string(r.run.error_all.channel[0].max_abs) + "/" + std::to_string(r.run.error_all.channel[1].max_abs) +
-           "/" + std::to_string(r.run.error_all.channel[2].max_abs) + ")<br><span class=\"" +
+           std::to_string(r.run.error_all.channel[0].max_abs) + "/" +
+           std::to_string(r.run.error_all.channel[1].max_abs) + "/" +
+           std::to_string(r.run.error_all.channel[2].max_abs) + ")<br><span class=\"" +
            (r.ok ? "ok\">within bounds" : "bad\">" + html_escape(r.why)) + "</span>";
     }
     h += "</td><td><img src=\"" + base + "_fixed.png\"></td>";
@@ -370,11 +385,13 @@ int run(int argc, char** argv) {
         ok = write_png(base + "_fixed.png", image_from_rgb565(f.color, f.width, f.height), &err);
         if (ok && rec.run.has_reference) {
           ok = write_png(base + "_ref.png", image_from_rgb565(rec.run.ref.color, f.width, f.height), &err) &&
-               write_png(base + "_diff.png",
-                         diff_heatmap(f.color.data(), rec.run.ref.color.data(), rec.run.mismatch.data(), f.width, f.height),
-                         &err);
+               write_png(
+                   base + "_diff.png",
+                   diff_heatmap(f.color.data(), rec.run.ref.color.data(), rec.run.mismatch.data(), f.width, f.height),
+                   &err);
         }
-        if (ok && a.overdraw) ok = write_png(base + "_overdraw.png", overdraw_image(f.max_coverage.data(), f.width, f.height), &err);
+        if (ok && a.overdraw)
+          ok = write_png(base + "_overdraw.png", overdraw_image(f.max_coverage.data(), f.width, f.height), &err);
       }
       if (!ok) {
         std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
@@ -415,10 +432,10 @@ int run(int argc, char** argv) {
     return kExitInput;
   }
   if (!a.sheet.empty() && !write_contact_sheet(a, runs,
-                                                 a.sheet_columns > 0 ? static_cast<size_t>(a.sheet_columns)
-                                                 : a.modes.empty()   ? 1
-                                                                     : a.modes.size(),
-                                                 &err)) {
+                                               a.sheet_columns > 0 ? static_cast<size_t>(a.sheet_columns)
+                                               : a.modes.empty()   ? 1
+                                                                   : a.modes.size(),
+                                               &err)) {
     std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
     return kExitInput;
   }

@@ -17,11 +17,11 @@
 namespace fixshade::host {
 
 struct ChannelError {
-  int max_abs = 0;          // max |fixed − ref| in native LSBs
-  double mean_abs = 0;      // mean |fixed − ref|, native LSBs
-  double share_over1 = 0;   // share of compared pixels with |fixed − ref| > 1 LSB
-  double share_eq1 = 0;     // share with exactly 1 LSB
-  double rmse = 0;          // native LSBs
+  int max_abs = 0;         // max |fixed − ref| in native LSBs
+  double mean_abs = 0;     // mean |fixed − ref|, native LSBs
+  double share_over1 = 0;  // share of compared pixels with |fixed − ref| > 1 LSB
+  double share_eq1 = 0;    // share with exactly 1 LSB
+  double rmse = 0;         // native LSBs
   double psnr_native_db = std::numeric_limits<double>::infinity();  // MAX = 31 or 63
   double psnr_8bit_db = std::numeric_limits<double>::infinity();    // MAX = 255, bit replication
   // Against the exact (unrounded, undithered) reference value v·MAX: max and mean of
@@ -31,12 +31,12 @@ struct ChannelError {
 };
 
 struct ImageError {
-  int64_t pixels = 0;           // frame pixels
-  int64_t pixels_compared = 0;  // written by either renderer
+  int64_t pixels = 0;                     // frame pixels
+  int64_t pixels_compared = 0;            // written by either renderer
   std::array<ChannelError, 3> channel{};  // r, g, b
-  int max_abs = 0;              // max over channels, native LSBs
-  double share_over1 = 0;       // share of compared pixels with any channel > 1 LSB off
-  double share_eq1 = 0;         // share whose worst channel is exactly 1 LSB off
+  int max_abs = 0;                        // max over channels, native LSBs
+  double share_over1 = 0;                 // share of compared pixels with any channel > 1 LSB off
+  double share_eq1 = 0;                   // share whose worst channel is exactly 1 LSB off
   double psnr_native_db = std::numeric_limits<double>::infinity();  // mean of MSE/MAX² over channels
   double psnr_8bit_db = std::numeric_limits<double>::infinity();
 };

@@ -2,9 +2,9 @@
 // host_sim/obj_load.cpp — see obj_load.hpp.
 #define TINYOBJLOADER_IMPLEMENTATION
 #define TINYOBJLOADER_USE_DOUBLE
-#include <tiny_obj_loader.h>
-
 #include "obj_load.hpp"
+
+#include <tiny_obj_loader.h>
 
 #include <cerrno>
 #include <cmath>
@@ -44,8 +44,7 @@ bool read_text_file(const std::string& path, size_t max_bytes, std::string* text
     return false;
   }
   if (size > max_bytes) {
-    *error = path + ": file too large (" + std::to_string(size) + " bytes, at most " +
-             std::to_string(max_bytes) + ")";
+    *error = path + ": file too large (" + std::to_string(size) + " bytes, at most " + std::to_string(max_bytes) + ")";
     return false;
   }
   std::ifstream in(path, std::ios::binary);
@@ -172,8 +171,7 @@ bool check_obj(const std::string& path, const std::string& text, std::string* er
     if (t.empty()) continue;
     const std::string& k = t[0];
     if (k == "v") {
-      if (t.size() != 4 && t.size() != 5 && t.size() != 7)
-        return w.fail("v needs x y z (optionally w, or r g b)");
+      if (t.size() != 4 && t.size() != 5 && t.size() != 7) return w.fail("v needs x y z (optionally w, or r g b)");
       for (size_t i = 1; i < t.size(); ++i) {
         double v = 0;
         if (!number(w, t[i], "vertex coordinate", &v)) return false;
@@ -224,8 +222,8 @@ bool check_obj(const std::string& path, const std::string& text, std::string* er
           if (!parse_long(parts[p], &idx)) return w.fail("bad index '" + parts[p] + "' in '" + t[i] + "'");
           if (idx == 0) return w.fail(std::string(what[p]) + " index 0 (OBJ indices start at 1)");
           if (idx > have[p] || -idx > have[p])
-            return w.fail(std::string(what[p]) + " index " + parts[p] + " out of range (" +
-                          std::to_string(have[p]) + " defined so far)");
+            return w.fail(std::string(what[p]) + " index " + parts[p] + " out of range (" + std::to_string(have[p]) +
+                          " defined so far)");
         }
       }
       triangles += refs - 2;
@@ -262,7 +260,9 @@ V3 v3_at(const std::vector<double>& a, int i) {
   return {a[k], a[k + 1], a[k + 2]};
 }
 
-V3 rgb(const double c[3]) { return {c[0], c[1], c[2]}; }
+V3 rgb(const double c[3]) {
+  return {c[0], c[1], c[2]};
+}
 
 }  // namespace
 

@@ -10,7 +10,9 @@ namespace fixshade::host {
 
 namespace {
 
-uint32_t u32(int v) { return static_cast<uint32_t>(v); }
+uint32_t u32(int v) {
+  return static_cast<uint32_t>(v);
+}
 
 void add_tri(MeshD* m, uint32_t a, uint32_t b, uint32_t c) {
   m->indices.push_back(a);
@@ -22,8 +24,7 @@ void add_tri(MeshD* m, uint32_t a, uint32_t b, uint32_t c) {
 // the generators below emit a consistent order, this only guards the convention.
 void orient_to_normals(MeshD* m) {
   for (size_t t = 0; t + 2 < m->indices.size(); t += 3) {
-    const V3 a = m->positions[m->indices[t]], b = m->positions[m->indices[t + 1]],
-             c = m->positions[m->indices[t + 2]];
+    const V3 a = m->positions[m->indices[t]], b = m->positions[m->indices[t + 1]], c = m->positions[m->indices[t + 2]];
     const V3 n = m->normals[m->indices[t]] + m->normals[m->indices[t + 1]] + m->normals[m->indices[t + 2]];
     if (dot(cross(b - a, c - a), n) < 0) std::swap(m->indices[t + 1], m->indices[t + 2]);
   }

@@ -12,24 +12,42 @@ namespace fixshade::host {
 
 namespace {
 
-V3 add(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 sub(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 scale(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-V3 hadamard(V3 a, V3 b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-double dot3(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-double len3(V3 a) { return std::sqrt(dot3(a, a)); }
+V3 add(V3 a, V3 b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+V3 sub(V3 a, V3 b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+V3 scale(double s, V3 a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+V3 hadamard(V3 a, V3 b) {
+  return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+double dot3(V3 a, V3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+double len3(V3 a) {
+  return std::sqrt(dot3(a, a));
+}
 V3 unit3(V3 a) {
   const double l = len3(a);
   return l > 0 ? scale(1.0 / l, a) : V3{};
 }
 // max(x, 0)^e with 0^0 = 1.
-double pow0(double x, double e) { return e == 0 ? 1.0 : std::pow(std::max(x, 0.0), e); }
-bool nonzero(V3 a) { return a.x != 0 || a.y != 0 || a.z != 0; }
+double pow0(double x, double e) {
+  return e == 0 ? 1.0 : std::pow(std::max(x, 0.0), e);
+}
+bool nonzero(V3 a) {
+  return a.x != 0 || a.y != 0 || a.z != 0;
+}
 
 constexpr double kPiRef = 3.14159265358979323846;
 static_assert(kPiRef == kPi, "the shading and the near-edge test use the same pi");
 
-V3 clamp01(V3 c) { return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)}; }
+V3 clamp01(V3 c) {
+  return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)};
+}
 
 // att = 1/(kc + kl·d + kq·d²); a zero (or negative) denominator gives 1e30 (ref_lighting.hpp).
 double attenuation(const LightD& li, double dist) {
@@ -42,8 +60,8 @@ V3 accumulate(V3 c, double k, V3 term) {
   return add(c, {term.x > 0 ? k * term.x : 0, term.y > 0 ? k * term.y : 0, term.z > 0 ? k * term.z : 0});
 }
 
-V3 shade_core(const MaterialD& m, const std::vector<LightD>& lights, V3 global_ambient, bool blinn,
-              bool local_viewer, V3 p, V3 n) {
+V3 shade_core(const MaterialD& m, const std::vector<LightD>& lights, V3 global_ambient, bool blinn, bool local_viewer,
+              V3 p, V3 n) {
   V3 c = add(m.emission, hadamard(m.ambient, global_ambient));
   V3 v{0, 0, 1};
   if (local_viewer && len3(p) > 0) v = unit3(scale(-1, p));
@@ -84,8 +102,12 @@ V3 shade_core(const MaterialD& m, const std::vector<LightD>& lights, V3 global_a
 
 // The near-edge test's own helpers (host_math's normalize/dot; kept apart from the
 // shading's so that each form is evaluated by exactly the expressions it always was).
-double pow_gl(double x, double e) { return e == 0 ? 1.0 : std::pow(std::max(x, 0.0), e); }
-double max3(V3 a) { return std::max({a.x, a.y, a.z}); }
+double pow_gl(double x, double e) {
+  return e == 0 ? 1.0 : std::pow(std::max(x, 0.0), e);
+}
+double max3(V3 a) {
+  return std::max({a.x, a.y, a.z});
+}
 constexpr double kHalfLsb = 0.5 / 63;
 
 }  // namespace
@@ -94,7 +116,9 @@ V3 ref_shade_unclamped(const RefLighting& lit, V3 p, V3 n) {
   return shade_core(lit.material, lit.lights, lit.global_ambient, lit.blinn, lit.local_viewer, p, n);
 }
 
-V3 ref_shade(const RefLighting& lit, V3 p, V3 n) { return clamp01(ref_shade_unclamped(lit, p, n)); }
+V3 ref_shade(const RefLighting& lit, V3 p, V3 n) {
+  return clamp01(ref_shade_unclamped(lit, p, n));
+}
 
 V3 ref_shade(const SceneD& scene, const std::vector<LightD>& eye_lights, const MaterialD& m, V3 p, V3 n) {
   return clamp01(shade_core(m, eye_lights, scene.global_ambient, scene.blinn, scene.local_viewer, p, n));
@@ -159,13 +183,13 @@ bool ref_near_lighting_edge(const RefLighting& lit, V3 p, V3 n, double tol) {
       }
     }
     const double nl = dot(n, l);
-    const double sp = lit.blinn ? pow_gl(dot(n, normalize(l + v)), m.shininess)
-                                : pow_gl(dot((2 * nl) * n - l, v), m.shininess);
+    const double sp =
+        lit.blinn ? pow_gl(dot(n, normalize(l + v)), m.shininess) : pow_gl(dot((2 * nl) * n - l, v), m.shininess);
     const double spec = sp * max3(mul(m.specular, li.specular));
     if (std::fabs(nl) < tol && att * spot * spec > kHalfLsb) return true;
     if (spot_edge) {
-      const double term = max3(mul(m.ambient, li.ambient) + std::max(nl, 0.0) * mul(m.diffuse, li.diffuse)) +
-                          (nl > 0 ? spec : 0.0);
+      const double term =
+          max3(mul(m.ambient, li.ambient) + std::max(nl, 0.0) * mul(m.diffuse, li.diffuse)) + (nl > 0 ? spec : 0.0);
       if (att * spot * term > kHalfLsb) return true;
     }
   }
@@ -206,7 +230,9 @@ RefShader::RefShader(RefLighting lighting, bool specialise)
   for (const Light& L : lights_) constant_ = accumulate(constant_, 1.0 * 1.0, L.amb);
 }
 
-V3 RefShader::shade(V3 p, V3 n) const { return clamp01(shade_unclamped(p, n)); }
+V3 RefShader::shade(V3 p, V3 n) const {
+  return clamp01(shade_unclamped(p, n));
+}
 
 V3 RefShader::shade_unclamped(V3 p, V3 n) const {
   if (!specialise_) return ref_shade_unclamped(lighting_, p, n);

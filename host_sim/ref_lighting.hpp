@@ -89,18 +89,18 @@ class RefShader {
     const LightD* src = nullptr;
     bool directional = true, attenuated = false, cone = false;
     bool diffuse = false, specular = false;  // some channel of d_m·d_i, resp. s_m·s_i ≠ 0
-    V3 l{};              // directional: unit3(direction)
+    V3 l{};                                  // directional: unit3(direction)
     bool h_valid = false;
-    V3 h{};              // directional, infinite viewer: unit3(l + (0, 0, 1))
-    V3 spot_dir{};       // cone: unit3(spot_direction)
+    V3 h{};         // directional, infinite viewer: unit3(l + (0, 0, 1))
+    V3 spot_dir{};  // cone: unit3(spot_direction)
     double cos_cutoff = -1;
     V3 amb{}, dif{}, spe{};  // m·l products
   };
   RefLighting lighting_;
   bool specialise_ = true;
   EffectMask effects_ = 0;
-  V3 base_{};       // e + a_m·a_global
-  V3 constant_{};   // constant(): the unclamped colour
+  V3 base_{};                  // e + a_m·a_global
+  V3 constant_{};              // constant(): the unclamped colour
   std::vector<Light> lights_;  // the lights with some non-zero product, in order
 };
 

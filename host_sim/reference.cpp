@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "host_math.hpp"
-
 #include "ref_lighting.hpp"
 
 namespace fixshade::host {
@@ -56,8 +55,12 @@ struct Rgbd {
   double r = 0, g = 0, b = 0;
 };
 
-Rgbd operator*(double s, Rgbd c) { return {s * c.r, s * c.g, s * c.b}; }
-Rgbd operator+(Rgbd a, Rgbd c) { return {a.r + c.r, a.g + c.g, a.b + c.b}; }
+Rgbd operator*(double s, Rgbd c) {
+  return {s * c.r, s * c.g, s * c.b};
+}
+Rgbd operator+(Rgbd a, Rgbd c) {
+  return {a.r + c.r, a.g + c.g, a.b + c.b};
+}
 
 // A light moved to eye space by the double view matrix.
 LightD light_to_eye(const LightD& l, const M4& view) {
@@ -70,7 +73,9 @@ LightD light_to_eye(const LightD& l, const M4& view) {
   return e;
 }
 
-Rgbd to_rgbd(V3 c) { return {c.x, c.y, c.z}; }
+Rgbd to_rgbd(V3 c) {
+  return {c.x, c.y, c.z};
+}
 
 uint16_t rgb565(Rgbd c) {
   return static_cast<uint16_t>(quantize_channel(c.r, 31) << 11 | quantize_channel(c.g, 63) << 5 |
@@ -285,9 +290,9 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         f.color_undithered[i] = one_colour ? tri_565 : rgb565(c);
         if (scene.dither) {
           const int b = bayer4(px, py);
-          f.color[i] = static_cast<uint16_t>(quantize_channel_dither(c.r, 31, b) << 11 |
-                                             quantize_channel_dither(c.g, 63, b) << 5 |
-                                             quantize_channel_dither(c.b, 31, b));
+          f.color[i] =
+              static_cast<uint16_t>(quantize_channel_dither(c.r, 31, b) << 11 |
+                                    quantize_channel_dither(c.g, 63, b) << 5 | quantize_channel_dither(c.b, 31, b));
         } else {
           f.color[i] = f.color_undithered[i];
         }
@@ -295,8 +300,10 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
     }
   }
   for (size_t i = 0; i < npix; ++i) {
-    if (f.ill_conditioned[i] & kDepthTie) ++f.depth_tie_pixels;
-    else if (f.ill_conditioned[i] & kLightingEdge) ++f.lighting_edge_pixels;
+    if (f.ill_conditioned[i] & kDepthTie)
+      ++f.depth_tie_pixels;
+    else if (f.ill_conditioned[i] & kLightingEdge)
+      ++f.lighting_edge_pixels;
   }
   if (f.traced_vertices > 0) f.mean_geometry_error_subpx = geom_sum / static_cast<double>(f.traced_vertices);
   return true;

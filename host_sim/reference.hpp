@@ -57,13 +57,13 @@ void rasterize_exact(const int64_t x[3], const int64_t y[3], int w, int h, Visit
 
 struct ReferenceFrame {
   int width = 0, height = 0;
-  std::vector<uint16_t> color;             // RGB565, dithered iff the scene dithers
-  std::vector<uint16_t> color_undithered;  // RGB565, always round-to-nearest
-  std::vector<double> exact;               // 3 per pixel: the linear colour in [0, 1]
-  std::vector<uint16_t> depth;             // cleared to 65535
-  std::vector<uint8_t> written;            // 1 where some triangle passed the depth test
+  std::vector<uint16_t> color;                 // RGB565, dithered iff the scene dithers
+  std::vector<uint16_t> color_undithered;      // RGB565, always round-to-nearest
+  std::vector<double> exact;                   // 3 per pixel: the linear colour in [0, 1]
+  std::vector<uint16_t> depth;                 // cleared to 65535
+  std::vector<uint8_t> written;                // 1 where some triangle passed the depth test
   std::vector<std::vector<uint8_t>> coverage;  // per mesh: covered-centre counts (≤ 255)
-  std::vector<double> depth_exact;         // the unrounded depth of the visible surface (65535 clear)
+  std::vector<double> depth_exact;             // the unrounded depth of the visible surface (65535 clear)
   // Per pixel, why its final colour is ill-conditioned (0: well-conditioned), bits:
   //   kDepthTie: some depth test at this pixel compared values within depth_tie_tolerance
   //     of each other, so a depth error that small could pick the other surface;
@@ -73,12 +73,12 @@ struct ReferenceFrame {
   //     light with specular (the f_i switch), or −l·s = cos(cutoff) at a spot's cone edge.
   //   There the exact result jumps, and any arithmetic error may land on the other side.
   std::vector<uint8_t> ill_conditioned;
-  int64_t depth_tie_pixels = 0;            // final pixels with kDepthTie
-  int64_t lighting_edge_pixels = 0;        // final pixels with kLightingEdge (and not kDepthTie)
-  double max_geometry_error_subpx = 0;     // max |traced − double-projected| over vertices
+  int64_t depth_tie_pixels = 0;         // final pixels with kDepthTie
+  int64_t lighting_edge_pixels = 0;     // final pixels with kLightingEdge (and not kDepthTie)
+  double max_geometry_error_subpx = 0;  // max |traced − double-projected| over vertices
   double mean_geometry_error_subpx = 0;
   int64_t traced_vertices = 0;
-  int64_t triangles = 0;                   // traced triangles drawn
+  int64_t triangles = 0;  // traced triangles drawn
   // Per mesh, the effect set the reference rendered it with (reference_effects): the host-
   // derived lighting bits, kVaryingColor, the shading mode, kDepthTest, kDither; kGeneral
   // (and no lighting bits) when options.specialise was false.

@@ -35,14 +35,22 @@ std::string effect_names(EffectMask m) {
   static const struct {
     EffectMask bit;
     const char* name;
-  } kNames[] = {{effect::kAmbient, "ambient"},       {effect::kDiffuse, "diffuse"},
-                {effect::kSpecular, "specular"},     {effect::kBlinn, "blinn"},
-                {effect::kPositional, "positional"}, {effect::kAttenuation, "attenuation"},
-                {effect::kSpot, "spot"},             {effect::kLocalViewer, "local_viewer"},
-                {effect::kDepthTest, "depth_test"},  {effect::kDither, "dither"},
-                {effect::kVaryingColor, "varying_color"}, {effect::kShadeFlat, "flat"},
-                {effect::kShadeGouraud, "gouraud"},  {effect::kShadePhong, "phong"},
-                {effect::kCullBack, "cull_back"},    {effect::kGeneral, "general"}};
+  } kNames[] = {{effect::kAmbient, "ambient"},
+                {effect::kDiffuse, "diffuse"},
+                {effect::kSpecular, "specular"},
+                {effect::kBlinn, "blinn"},
+                {effect::kPositional, "positional"},
+                {effect::kAttenuation, "attenuation"},
+                {effect::kSpot, "spot"},
+                {effect::kLocalViewer, "local_viewer"},
+                {effect::kDepthTest, "depth_test"},
+                {effect::kDither, "dither"},
+                {effect::kVaryingColor, "varying_color"},
+                {effect::kShadeFlat, "flat"},
+                {effect::kShadeGouraud, "gouraud"},
+                {effect::kShadePhong, "phong"},
+                {effect::kCullBack, "cull_back"},
+                {effect::kGeneral, "general"}};
   std::string s;
   for (const auto& n : kNames)
     if (m & n.bit) {
@@ -62,8 +70,8 @@ bool render_fixed(const std::vector<fixshade::DrawCall>& calls, int width, int h
   f.color.assign(npix, clear_color);
   f.depth.assign(npix, fixshade::kDepthClear);
   f.max_coverage.assign(npix, 0);
-  const fixshade::Target target{{f.color.data(), width, height, width}, {f.depth.data(), width, height, width},
-                                width, height, 0};
+  const fixshade::Target target{
+      {f.color.data(), width, height, width}, {f.depth.data(), width, height, width}, width, height, 0};
   if (target.validate() != Status::kOk) {
     if (error) *error = "bad frame size " + std::to_string(width) + "x" + std::to_string(height);
     return false;
@@ -112,14 +120,19 @@ bool render_fixed(const FixedScene& scene, const HostRenderOptions& options, Fix
 
 const char* shading_name(Shading s) {
   switch (s) {
-    case Shading::kFlat: return "flat";
-    case Shading::kGouraud: return "gouraud";
-    case Shading::kPhong: return "phong";
+    case Shading::kFlat:
+      return "flat";
+    case Shading::kGouraud:
+      return "gouraud";
+    case Shading::kPhong:
+      return "phong";
   }
   return "?";
 }
 
-int error_bound_lsb(Shading s) { return s == Shading::kPhong ? 2 : 1; }
+int error_bound_lsb(Shading s) {
+  return s == Shading::kPhong ? 2 : 1;
+}
 
 bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, std::string* error) {
   SceneRun& r = *out;
@@ -156,7 +169,8 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
     const bool ill = r.ref.ill_conditioned[p] != 0;
     bool cov_diff = false;
     if (options.coverage)
-      for (size_t m = 0; m < r.fixed.coverage.size(); ++m) cov_diff = cov_diff || r.fixed.coverage[m][p] != r.ref.coverage[m][p];
+      for (size_t m = 0; m < r.fixed.coverage.size(); ++m)
+        cov_diff = cov_diff || r.fixed.coverage[m][p] != r.ref.coverage[m][p];
     r.coverage_mismatches += cov_diff ? 1 : 0;
     r.written_mismatches += (fw != rw && !ill) ? 1 : 0;
     r.mismatch[p] = (cov_diff || (fw != rw && !ill)) ? 1 : 0;
@@ -177,7 +191,8 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
 
 bool within_bounds(const SceneRun& run, std::string* why) {
   std::string w;
-  if (!run.has_reference) w = "no reference rendered";
+  if (!run.has_reference)
+    w = "no reference rendered";
   else if (run.error.max_abs > error_bound_lsb(run.shading))
     w = "max error " + std::to_string(run.error.max_abs) + " LSB > " + std::to_string(error_bound_lsb(run.shading));
   else if (run.coverage_mismatches != 0)
@@ -190,11 +205,15 @@ bool within_bounds(const SceneRun& run, std::string* why) {
 
 namespace {
 
-nlohmann::json num_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json num_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 nlohmann::json stats_json(const DrawStats& s) {
-  return {{"triangles_in", s.triangles_in},         {"triangles_culled", s.triangles_culled},
-          {"triangles_clipped", s.triangles_clipped}, {"triangles_drawn", s.triangles_drawn},
+  return {{"triangles_in", s.triangles_in},
+          {"triangles_culled", s.triangles_culled},
+          {"triangles_clipped", s.triangles_clipped},
+          {"triangles_drawn", s.triangles_drawn},
           {"pixels_covered", s.pixels_covered}};
 }
 
@@ -213,7 +232,8 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
   for (size_t i = 0; i < run.fixed.stats.size(); ++i) {
     json m;
     m["name"] = i < scene.meshes.size() ? scene.meshes[i].name : std::string();
-    m["effects"] = {{"mask", run.fixed.effects[i]}, {"names", effect_names(run.fixed.effects[i])},
+    m["effects"] = {{"mask", run.fixed.effects[i]},
+                    {"names", effect_names(run.fixed.effects[i])},
                     {"derived_mask", run.fixed.derived_effects[i]},
                     {"derived_names", effect_names(run.fixed.derived_effects[i])}};
     m["stats"] = stats_json(run.fixed.stats[i]);
@@ -237,8 +257,8 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
     ref_skipped &= reference_skipped(m);
     ref_normals = ref_normals || (m & effect::kGeneral) || (m & (effect::kDiffuse | effect::kSpecular));
     if (i < j["meshes"].size())
-      j["meshes"][i]["reference_effects"] = {{"mask", m}, {"names", effect_names(m)},
-                                             {"skipped", effect_names(reference_skipped(m))}};
+      j["meshes"][i]["reference_effects"] = {
+          {"mask", m}, {"names", effect_names(m)}, {"skipped", effect_names(reference_skipped(m))}};
   }
   if (run.ref.effects.empty()) ref_skipped = 0;
   j["reference_effects"] = {{"mask", ref_used},
@@ -252,7 +272,8 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
                           {"depth_tie_pixels", run.ref.depth_tie_pixels},
                           {"lighting_edge_pixels", run.ref.lighting_edge_pixels}};
   j["depth"] = {{"max_diff", run.max_depth_diff}, {"max_vs_exact", run.max_depth_vs_exact}};
-  j["coverage"] = {{"mismatched_pixels", run.coverage_mismatches}, {"written_mismatched_pixels", run.written_mismatches}};
+  j["coverage"] = {{"mismatched_pixels", run.coverage_mismatches},
+                   {"written_mismatched_pixels", run.written_mismatches}};
   j["geometry"] = {{"traced_vertices", run.ref.traced_vertices},
                    {"max_snap_error_subpx", run.ref.max_geometry_error_subpx},
                    {"mean_snap_error_subpx", run.ref.mean_geometry_error_subpx}};

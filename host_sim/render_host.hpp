@@ -6,10 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "fixed_scene.hpp"
 #include "fixshade/precision.hpp"
@@ -21,9 +20,9 @@ namespace fixshade::host {
 
 struct FixedFrame {
   int width = 0, height = 0;
-  std::vector<uint16_t> color;  // RGB565, row-major, stride = width
-  std::vector<uint16_t> depth;  // cleared to 65535
-  TraceLog traces;              // per draw call, the triangles rasterised
+  std::vector<uint16_t> color;                 // RGB565, row-major, stride = width
+  std::vector<uint16_t> depth;                 // cleared to 65535
+  TraceLog traces;                             // per draw call, the triangles rasterised
   std::vector<std::vector<uint8_t>> coverage;  // per draw call: covered-centre counts (before the depth test)
   std::vector<uint8_t> max_coverage;           // per pixel: the largest count of any one draw
   std::vector<int64_t> overdraw_pixels;        // per draw call: pixels covered more than once
@@ -53,8 +52,8 @@ std::string effect_names(EffectMask mask);
 // --- one scene through both renderers, compared ---
 
 struct RunOptions {
-  bool reference = true;   // also render the double reference and compare
-  bool coverage = true;    // per-draw coverage counts (overdraw, coverage mismatches)
+  bool reference = true;  // also render the double reference and compare
+  bool coverage = true;   // per-draw coverage counts (overdraw, coverage mismatches)
   // The reference renders FixedScene::snapped (the inputs as quantised for the library)
   // with its own double matrices; library_matrices uses the library's rounded view and
   // projection matrices (decoded exactly) instead.
@@ -74,7 +73,7 @@ struct SceneRun {
   // Fixed vs reference, both at the scene's dither setting, over the compared pixels that
   // are well-conditioned (ReferenceFrame::ill_conditioned == 0): the bounds apply to these.
   ImageError error;
-  ImageError error_all;         // the same over every compared pixel
+  ImageError error_all;                // the same over every compared pixel
   int64_t ill_conditioned_pixels = 0;  // compared pixels left out of `error`
   // Depth: max |fixed − reference| stored value and max |fixed − exact| (uint16 units) over
   // well-conditioned pixels both wrote.

@@ -39,13 +39,13 @@ struct LightD {
 using M4 = std::array<std::array<double, 4>, 4>;  // row-major, column vectors
 
 struct MeshD {
-  std::string name;              // for messages
-  std::vector<V3> positions;     // model space
-  std::vector<V3> normals;       // per vertex, unit; empty until estimated when the file had none
+  std::string name;           // for messages
+  std::vector<V3> positions;  // model space
+  std::vector<V3> normals;    // per vertex, unit; empty until estimated when the file had none
   bool normals_estimated = false;
   std::vector<uint32_t> indices;  // 3 per triangle, counter-clockwise = front
   MaterialD material{};
-  M4 model{};                     // model → world
+  M4 model{};  // model → world
 };
 
 enum class Shading : uint8_t { kFlat, kGouraud, kPhong };
@@ -53,8 +53,8 @@ enum class Shading : uint8_t { kFlat, kGouraud, kPhong };
 struct CameraD {
   V3 eye{0, 0, 3}, target{}, up{0, 1, 0};
   bool orthographic = false;
-  double fov_x_deg = 60;          // perspective: horizontal field of view
-  double ortho_half_width = 1;    // orthographic: half extent in x (y follows the aspect)
+  double fov_x_deg = 60;        // perspective: horizontal field of view
+  double ortho_half_width = 1;  // orthographic: half extent in x (y follows the aspect)
   double near = 0.1, far = 100;
 };
 
@@ -64,10 +64,10 @@ struct SceneD {
   int width = 320, height = 240;
   CameraD camera{};
   V3 global_ambient{0.2, 0.2, 0.2};
-  std::vector<LightD> lights;     // at most 8
+  std::vector<LightD> lights;  // at most 8
   std::vector<MeshD> meshes;
   Shading shading = Shading::kGouraud;
-  bool blinn = true;              // false: Phong r·v
+  bool blinn = true;  // false: Phong r·v
   bool local_viewer = false;
   bool cull_back = true;
   bool dither = false;

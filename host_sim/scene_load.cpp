@@ -35,8 +35,12 @@ std::string fmt(double v) {
   return b;
 }
 
-std::string child(const std::string& p, const std::string& k) { return p.empty() ? k : p + "." + k; }
-std::string elem(const std::string& p, size_t i) { return p + "[" + std::to_string(i) + "]"; }
+std::string child(const std::string& p, const std::string& k) {
+  return p.empty() ? k : p + "." + k;
+}
+std::string elem(const std::string& p, size_t i) {
+  return p + "[" + std::to_string(i) + "]";
+}
 
 // The line on which each JSON path's key (or, for array elements, value) starts. Runs on
 // text nlohmann has accepted and whose nesting depth was checked, so recursion is bounded;
@@ -135,8 +139,8 @@ class LineIndex {
     } else if (c == '"') {
       str();
     } else {
-      while (more() && cur() != ',' && cur() != ']' && cur() != '}' && cur() != ' ' && cur() != '\t' &&
-             cur() != '\r' && cur() != '\n')
+      while (more() && cur() != ',' && cur() != ']' && cur() != '}' && cur() != ' ' && cur() != '\t' && cur() != '\r' &&
+             cur() != '\n')
         ++pos_;
     }
   }
@@ -157,9 +161,7 @@ class LineIndex {
 struct Range {
   double lo, hi;
   bool lo_open = false, hi_open = false;
-  bool has(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
+  bool has(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
   std::string text() const {
     return std::string(lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + (hi_open ? ")" : "]");
   }
@@ -233,8 +235,7 @@ class Ctx {
     return true;
   }
 
-  bool vec3(const json& o, const std::string& p, const char* k, const Range& r, V3* out,
-            bool required = false) const {
+  bool vec3(const json& o, const std::string& p, const char* k, const Range& r, V3* out, bool required = false) const {
     if (!o.contains(k)) return required ? fail(p, std::string("missing key '") + k + "'") : true;
     return vec3_value(o[k], child(p, k), r, out);
   }
@@ -278,8 +279,8 @@ class Ctx {
   }
 
   // One of the given words; *out is its position in the list.
-  bool choice(const json& o, const std::string& p, const char* k, std::initializer_list<const char*> words,
-              int* out, bool required = false) const {
+  bool choice(const json& o, const std::string& p, const char* k, std::initializer_list<const char*> words, int* out,
+              bool required = false) const {
     std::string s;
     if (!o.contains(k)) return required ? fail(p, std::string("missing key '") + k + "'") : true;
     if (!string(o, p, k, &s)) return false;
@@ -304,14 +305,16 @@ bool check_depth(const std::string& s, const std::string& file, std::string* err
     const char c = s[i];
     if (c == '\n') ++line;
     if (in_str) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_str = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_str = false;
     } else if (c == '"') {
       in_str = true;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxDepth) {
-        *error = file + ", line " + std::to_string(line) + ": nested deeper than " + std::to_string(kMaxDepth) +
-                 " levels";
+        *error =
+            file + ", line " + std::to_string(line) + ": nested deeper than " + std::to_string(kMaxDepth) + " levels";
         return false;
       }
     } else if (c == ']' || c == '}') {
@@ -359,8 +362,9 @@ bool parse_light(const Ctx& c, const json& o, const std::string& p, LightD* L) {
       ok = c.keys(o, p, {"type", "space", "position", "ambient", "diffuse", "specular", "kc", "kl", "kq"});
       break;
     case LightKind::kSpot:
-      ok = c.keys(o, p, {"type", "space", "position", "spot_direction", "cutoff_deg", "exponent", "ambient",
-                         "diffuse", "specular", "kc", "kl", "kq"});
+      ok = c.keys(o, p,
+                  {"type", "space", "position", "spot_direction", "cutoff_deg", "exponent", "ambient", "diffuse",
+                   "specular", "kc", "kl", "kq"});
       break;
   }
   if (!ok) return false;
@@ -381,8 +385,8 @@ bool parse_light(const Ctx& c, const json& o, const std::string& p, LightD* L) {
     if (!o.contains("cutoff_deg")) return c.fail(p, "missing key 'cutoff_deg'");
     if (!c.number(o, p, "cutoff_deg", Range{0, 180}, &L->spot_cutoff_deg)) return false;
     if (L->spot_cutoff_deg > 90 && L->spot_cutoff_deg != 180)
-      return c.fail(child(p, "cutoff_deg"), "must be in [0, 90] or exactly 180 (no cone; got " +
-                                                fmt(L->spot_cutoff_deg) + ")");
+      return c.fail(child(p, "cutoff_deg"),
+                    "must be in [0, 90] or exactly 180 (no cone; got " + fmt(L->spot_cutoff_deg) + ")");
     if (!c.number(o, p, "exponent", Range{0, 128}, &L->spot_exponent)) return false;
     L->spot_exponent = std::round(L->spot_exponent);
   }
@@ -465,8 +469,8 @@ bool parse_primitive(const Ctx& c, const json& o, const std::string& p, MeshD* m
       return true;
     }
     case 1: {
-      if (!c.keys(o, p, {"name", "primitive", "material", "transform", "major_radius", "minor_radius", "segments",
-                         "sides"}))
+      if (!c.keys(o, p,
+                  {"name", "primitive", "material", "transform", "major_radius", "minor_radius", "segments", "sides"}))
         return false;
       double R = 1, r = 0.25;
       int seg = 32, sides = 16;
@@ -531,7 +535,9 @@ bool parse_mesh(const Ctx& c, const json& o, const std::string& p, const fs::pat
 bool inside_q16(V3 v) {
   return std::fabs(v.x) < kQ16Limit && std::fabs(v.y) < kQ16Limit && std::fabs(v.z) < kQ16Limit;
 }
-std::string v3s(V3 v) { return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ")"; }
+std::string v3s(V3 v) {
+  return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ")";
+}
 
 // Every coordinate the library will hold in Q16.16: model, world and eye space.
 bool check_ranges(const Ctx& c, const SceneD& s, const std::vector<size_t>& mesh_src) {
@@ -546,10 +552,13 @@ bool check_ranges(const Ctx& c, const SceneD& s, const std::vector<size_t>& mesh
     for (size_t v = 0; v < m.positions.size(); ++v) {
       const V3 w = transform_point(m.model, m.positions[v]);
       const V3 e = transform_point(view, w);
-      const char* sp = !inside_q16(m.positions[v]) ? "model" : !inside_q16(w) ? "world" : !inside_q16(e) ? "eye" : nullptr;
+      const char* sp = !inside_q16(m.positions[v]) ? "model"
+                       : !inside_q16(w)            ? "world"
+                       : !inside_q16(e)            ? "eye"
+                                                   : nullptr;
       if (sp != nullptr)
-        return c.fail(p, "mesh '" + m.name + "' vertex " + std::to_string(v) + " at world " + v3s(w) + " is outside the Q16.16 range in " +
-                             sp + " space (|coordinate| must be < 32768)");
+        return c.fail(p, "mesh '" + m.name + "' vertex " + std::to_string(v) + " at world " + v3s(w) +
+                             " is outside the Q16.16 range in " + sp + " space (|coordinate| must be < 32768)");
     }
   }
   for (size_t i = 0; i < s.lights.size(); ++i) {
@@ -604,8 +613,9 @@ bool load_impl(const std::string& text, const std::string& path, SceneD* out, st
     return false;
   }
   if (!root.is_object()) return c.fail("", "the scene must be a JSON object { ... }");
-  if (!c.keys(root, "", {"name", "size", "camera", "ambient", "background", "shading", "specular", "viewer", "cull",
-                         "dither", "lights", "meshes"}))
+  if (!c.keys(root, "",
+              {"name", "size", "camera", "ambient", "background", "shading", "specular", "viewer", "cull", "dither",
+               "lights", "meshes"}))
     return false;
   SceneD s;
   s.source_path = path;

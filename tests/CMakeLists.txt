@@ -15,3 +15,11 @@ foreach(src ${fixshade_test_sources})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
+
+# Every C++ source follows the root .clang-format (clang-format 14, Debian's clang-format).
+find_program(FIXSHADE_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(FIXSHADE_CLANG_FORMAT)
+  add_test(NAME format.clang_format
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${FIXSHADE_CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+endif()

@@ -16,8 +16,12 @@ inline bool covers(const int32_t x[3], const int32_t y[3], int32_t px, int32_t p
   const int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
   if (area == 0) return false;
   if (area < 0) {  // orient so that the interior has E ≥ 0 (see docs/conventions)
-    int64_t t = X[1]; X[1] = X[2]; X[2] = t;
-    t = Y[1]; Y[1] = Y[2]; Y[2] = t;
+    int64_t t = X[1];
+    X[1] = X[2];
+    X[2] = t;
+    t = Y[1];
+    Y[1] = Y[2];
+    Y[2] = t;
   }
   const int64_t cx = int64_t{px} * scanline::kSubpixel + scanline::kHalf;
   const int64_t cy = int64_t{py} * scanline::kSubpixel + scanline::kHalf;

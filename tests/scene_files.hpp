@@ -27,7 +27,9 @@ inline std::vector<std::filesystem::path> json_files(const std::filesystem::path
 }
 
 // The bundled scenes (scenes/*.json).
-inline std::vector<std::filesystem::path> bundled_scenes() { return json_files(scenes_dir()); }
+inline std::vector<std::filesystem::path> bundled_scenes() {
+  return json_files(scenes_dir());
+}
 
 // The bundled scenes, then the effect-measurement scenes (scenes/fx/*.json).
 inline std::vector<std::filesystem::path> all_scenes() {

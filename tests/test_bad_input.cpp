@@ -88,7 +88,8 @@ TEST_CASE("bad input: every sample is rejected with its file, line and what is w
     CAPTURE(err);
     CHECK_FALSE(ok);
     CHECK(err.find(c.file) != std::string::npos);
-    if (c.line > 0) CHECK(err.find(std::string(c.file) + ", line " + std::to_string(c.line) + ":") != std::string::npos);
+    if (c.line > 0)
+      CHECK(err.find(std::string(c.file) + ", line " + std::to_string(c.line) + ":") != std::string::npos);
     CHECK(err.find(c.detail) != std::string::npos);
   }
 }
@@ -105,7 +106,8 @@ TEST_CASE("bad input: a missing scene file and a directory are named as such") {
 TEST_CASE("bad input: an OBJ with more than 65535 distinct vertices is refused (uint16 indices)") {
   std::string obj;
   const int tris = 21846;  // 65538 vertices
-  for (int i = 0; i < tris * 3; ++i) obj += "v " + std::to_string(i % 100) + " " + std::to_string(i / 100 % 100) + " " + std::to_string(i % 7) + "\n";
+  for (int i = 0; i < tris * 3; ++i)
+    obj += "v " + std::to_string(i % 100) + " " + std::to_string(i / 100 % 100) + " " + std::to_string(i % 7) + "\n";
   for (int t = 0; t < tris; ++t)
     obj += "f " + std::to_string(3 * t + 1) + " " + std::to_string(3 * t + 2) + " " + std::to_string(3 * t + 3) + "\n";
   const std::string p = write_temp("many_vertices.obj", obj);

@@ -30,7 +30,9 @@ using fixshade::test::all_scenes;
 using fixshade::test::scenes_dir;
 
 // The general path's table entry a fallback or force_general lands on.
-EffectMask general_entry(EffectMask derived) { return general_mask(derived) & (effect::kShadingBits | effect::kGeneral); }
+EffectMask general_entry(EffectMask derived) {
+  return general_mask(derived) & (effect::kShadingBits | effect::kGeneral);
+}
 
 struct Rendered {
   FixedFrame frame;
@@ -84,7 +86,8 @@ EffectMask possible_bits(const SceneD& s, const MeshD& m) {
 
 }  // namespace
 
-TEST_CASE("effects: every bundled scene in every shading mode is bit-identical through its effect set and the general path") {
+TEST_CASE(
+    "effects: every bundled scene in every shading mode is bit-identical through its effect set and the general path") {
   const std::vector<fsys::path> scenes = all_scenes();
   REQUIRE_MESSAGE(scenes.size() >= 8, "scenes in " << scenes_dir().string());
   int specialised_draws = 0, fallback_draws = 0;
@@ -125,10 +128,12 @@ TEST_CASE("effects: every bundled scene in every shading mode is bit-identical t
       }
     }
   }
-  MESSAGE("draws dispatched to their derived set: " << specialised_draws << ", to the general path: " << fallback_draws);
+  MESSAGE("draws dispatched to their derived set: " << specialised_draws
+                                                    << ", to the general path: " << fallback_draws);
 }
 
-TEST_CASE("effects: each bundled scene in its own shading mode dispatches to its derived set (the default table covers it)") {
+TEST_CASE(
+    "effects: each bundled scene in its own shading mode dispatches to its derived set (the default table covers it)") {
   for (const fsys::path& path : all_scenes()) {
     SceneD scene;
     std::string err;
@@ -145,7 +150,9 @@ TEST_CASE("effects: each bundled scene in its own shading mode dispatches to its
   }
 }
 
-TEST_CASE("effects: the benchmark's derived set is exactly ambient, diffuse, Blinn specular, Gouraud, depth, cull, varying colour") {
+TEST_CASE(
+    "effects: the benchmark's derived set is exactly ambient, diffuse, Blinn specular, Gouraud, depth, cull, varying "
+    "colour") {
   SceneD scene;
   std::string err;
   REQUIRE_MESSAGE(load_scene((scenes_dir() / "benchmark.json").string(), &scene, &err), err);
@@ -175,7 +182,8 @@ TEST_CASE("effects: a black light, a black material channel or an unlit scene dr
   const char* dir_nospec = R"({ "type": "directional", "direction": [0, 1, 1], "diffuse": 1, "specular": 0 })";
   const char* pt = R"({ "type": "point", "position": [0, 1, 2], "diffuse": 1, "specular": 0 })";
   const char* pt_att = R"({ "type": "point", "position": [0, 1, 2], "diffuse": 1, "specular": 0, "kl": 0.2 })";
-  const char* spot = R"({ "type": "spot", "position": [0, 0, 3], "spot_direction": [0, 0, -1], "cutoff_deg": 30, "diffuse": 1, "specular": 0 })";
+  const char* spot =
+      R"({ "type": "spot", "position": [0, 0, 3], "spot_direction": [0, 0, -1], "cutoff_deg": 30, "diffuse": 1, "specular": 0 })";
   const Case cases[] = {
       {"0.2", "infinite", "blinn", "", "0.5", "0", "0", kAmbient},
       {"0", "infinite", "blinn", "", "0.5", "0", "0", 0},

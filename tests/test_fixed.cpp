@@ -82,12 +82,12 @@ TEST_CASE("fixed: from_ratio rounds to nearest with ties away from zero, and 1.0
   CHECK(Q16_16::from_ratio(1, 3).raw() == 21845);
   CHECK(Q16_16::from_ratio(2, 3).raw() == 43691);
   CHECK(Q16_16::from_ratio(-1, 3).raw() == -21845);
-  CHECK(Q16_16::from_ratio(1, 131072).raw() == 1);    // ½ LSB → away from zero
+  CHECK(Q16_16::from_ratio(1, 131072).raw() == 1);  // ½ LSB → away from zero
   CHECK(Q16_16::from_ratio(-1, 131072).raw() == -1);
   CHECK(Q16_16::from_ratio(1, 1) == Q16_16::one());
   CHECK(Q2_14::one().raw() == 16384);
   CHECK(Q2_14::from_ratio(3, 1) == Q2_14::max());  // saturated
-  CHECK(UQ0_16::one().raw() == 65535);              // 1.0 not representable: the largest value
+  CHECK(UQ0_16::one().raw() == 65535);             // 1.0 not representable: the largest value
   CHECK_FALSE(UQ0_16::one_exact);
 }
 
@@ -95,8 +95,8 @@ TEST_CASE("fixed: convert Q8.24 → Q16.16 rounds half up, also at the top of th
   static_assert(!detail::lossless_range<Q8_24, Q16_16>(), "range check");
   static_assert(detail::lossless_range<Q16_16, Q2_14>(), "range check");
   CHECK(convert<Q16_16>(Q8_24::from_raw(INT32_MAX)).raw() == 8388608);  // 127.99999994 → 128.0
-  CHECK(convert<Q16_16>(Q8_24::from_raw(128)).raw() == 1);   // ½ LSB rounds up
-  CHECK(convert<Q16_16>(Q8_24::from_raw(-128)).raw() == 0);  // −½ LSB rounds up to 0
+  CHECK(convert<Q16_16>(Q8_24::from_raw(128)).raw() == 1);              // ½ LSB rounds up
+  CHECK(convert<Q16_16>(Q8_24::from_raw(-128)).raw() == 0);             // −½ LSB rounds up to 0
   CHECK(convert<Q16_16>(Q8_24::from_raw(-129)).raw() == -1);
 }
 

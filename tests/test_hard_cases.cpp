@@ -3,8 +3,8 @@
 // docs/hard-cases.md. Host-side test code: double is allowed here, never in lib/.
 #include <doctest/doctest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -35,7 +35,11 @@ struct Frame {
   int32_t w, h, stride;
   std::vector<uint16_t> color, depth;
   Frame(int32_t w_, int32_t h_)
-      : w(w_), h(h_), stride(w_ + 5), color(static_cast<size_t>(stride * h + 2 * kPad), kGuard), depth(color.size(), kGuard) {
+      : w(w_),
+        h(h_),
+        stride(w_ + 5),
+        color(static_cast<size_t>(stride * h + 2 * kPad), kGuard),
+        depth(color.size(), kGuard) {
     clear();
   }
   void clear() {
@@ -239,8 +243,8 @@ TEST_CASE("clip: new vertices lie on the clip plane even when the clip distances
   for (int32_t guard : {1, 24, 127, 1023, 8191}) {
     for (int dir = 0; dir < 2; ++dir) {
       ClipVertex in[3];
-      const int32_t c[3][4] = {{-20000 * 65536, 0, 0, 1 << 16}, {2000 << 16, -(3000 << 16), 0, big_w},
-                               {2000 << 16, 6000 << 16, 0, big_w}};
+      const int32_t c[3][4] = {
+          {-20000 * 65536, 0, 0, 1 << 16}, {2000 << 16, -(3000 << 16), 0, big_w}, {2000 << 16, 6000 << 16, 0, big_w}};
       for (int k = 0; k < 3; ++k) {
         const int src = dir == 0 ? k : 2 - k;  // both windings: each edge clipped from both ends
         for (int j = 0; j < 4; ++j) in[k].c[j] = c[src][j];
@@ -341,7 +345,8 @@ struct RayCast {
   bool hit(const V3 v[3], int32_t w, int32_t h, int32_t px, int32_t py) const {
     const double xn = 2.0 * (px + 0.5) / w - 1, yn = 1 - 2.0 * (py + 0.5) / h;
     const V3 d{xn / p00, yn / p11, -1};
-    const V3 e1{v[1].x - v[0].x, v[1].y - v[0].y, v[1].z - v[0].z}, e2{v[2].x - v[0].x, v[2].y - v[0].y, v[2].z - v[0].z};
+    const V3 e1{v[1].x - v[0].x, v[1].y - v[0].y, v[1].z - v[0].z},
+        e2{v[2].x - v[0].x, v[2].y - v[0].y, v[2].z - v[0].z};
     const V3 pv{d.y * e2.z - d.z * e2.y, d.z * e2.x - d.x * e2.z, d.x * e2.y - d.y * e2.x};
     const double det = e1.x * pv.x + e1.y * pv.y + e1.z * pv.z;
     if (std::fabs(det) < 1e-300) return false;
@@ -378,22 +383,24 @@ Mismatch against_raycast(const Draw& d, int32_t w, int32_t h, const V3 v[3], dou
   return m;
 }
 
-Vec3q q3(V3 v) { return {q16(v.x), q16(v.y), q16(v.z)}; }
+Vec3q q3(V3 v) {
+  return {q16(v.x), q16(v.y), q16(v.z)};
+}
 
 }  // namespace
 
 TEST_CASE("clip: triangles with one or two vertices behind the eye, or at w = 0, keep exactly their visible part") {
   const double near = 0.25, far = 200;
   const V3 cases[][3] = {
-      {{-2, -1, -4}, {2, -1, -4}, {0, -1, 3}},         // one vertex behind the eye (floor under the camera)
-      {{-2, -1, 3}, {2, -1, 3}, {0, 1, -6}},           // two behind
-      {{-1, -1, -3}, {1, -1, -3}, {0, 0.5, 0}},        // one vertex exactly in the eye plane: w = 0
-      {{-1, -1, 0}, {1, -1, 0}, {0, 0.5, -3}},         // two at w = 0
-      {{-1, -1, -near}, {1, -1, -3}, {0, 1, -3}},      // a vertex exactly on the near plane
+      {{-2, -1, -4}, {2, -1, -4}, {0, -1, 3}},                   // one vertex behind the eye (floor under the camera)
+      {{-2, -1, 3}, {2, -1, 3}, {0, 1, -6}},                     // two behind
+      {{-1, -1, -3}, {1, -1, -3}, {0, 0.5, 0}},                  // one vertex exactly in the eye plane: w = 0
+      {{-1, -1, 0}, {1, -1, 0}, {0, 0.5, -3}},                   // two at w = 0
+      {{-1, -1, -near}, {1, -1, -3}, {0, 1, -3}},                // a vertex exactly on the near plane
       {{-1, -1, -near + 1.0 / 65536}, {1, -1, -3}, {0, 1, -3}},  // just in front of it
-      {{-1, -1, 1.0 / 65536}, {1, 0, -3}, {0, 1, -3}},  // just behind the eye
-      {{0, 0, 0}, {1, 0, -3}, {0, 1, -3}},             // a vertex at the eye itself
-      {{-30, -2, 1}, {30, -2, 1}, {0, 30, -0.3}},      // wide, crossing near at a grazing angle
+      {{-1, -1, 1.0 / 65536}, {1, 0, -3}, {0, 1, -3}},           // just behind the eye
+      {{0, 0, 0}, {1, 0, -3}, {0, 1, -3}},                       // a vertex at the eye itself
+      {{-30, -2, 1}, {30, -2, 1}, {0, 30, -0.3}},                // wide, crossing near at a grazing angle
   };
   for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); ++i) {
     for (int wind = 0; wind < 2; ++wind) {
@@ -418,11 +425,11 @@ TEST_CASE("clip: triangles with one or two vertices behind the eye, or at w = 0,
 TEST_CASE("clip: triangles far larger than the screen and beyond the guard band keep exactly their visible part") {
   const double near = 0.1, far = 30000;
   const V3 cases[][3] = {
-      {{-30000, -30000, -5}, {30000, -30000, -5}, {0, 30000, -5}},       // covers the whole screen
-      {{-30000, -20, -1}, {30000, -20, -1}, {0, 30000, -20000}},          // huge and oblique
-      {{-20000, 0, -1}, {2000, -3000, -20000}, {2000, 6000, -20000}},     // beyond the left guard plane
+      {{-30000, -30000, -5}, {30000, -30000, -5}, {0, 30000, -5}},              // covers the whole screen
+      {{-30000, -20, -1}, {30000, -20, -1}, {0, 30000, -20000}},                // huge and oblique
+      {{-20000, 0, -1}, {2000, -3000, -20000}, {2000, 6000, -20000}},           // beyond the left guard plane
       {{-32767, -24575, -0.5}, {32767, -24575, -0.5}, {32767, 24575, -29999}},  // clip x, y at the limits
-      {{0.5, 0.5, -1}, {32767, 0.5, -1}, {0.5, 32767, -1}},               // a corner on screen, the rest far off
+      {{0.5, 0.5, -1}, {32767, 0.5, -1}, {0.5, 32767, -1}},                     // a corner on screen, the rest far off
   };
   for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); ++i) {
     const V3* v = cases[i];
@@ -450,9 +457,9 @@ TEST_CASE("degenerate: zero-area and collinear triangles, in 3D or only on scree
   Draw d;
   d.call.options.cull_back = false;
   testing::OwnedMesh m;
-  m.positions = {{q16(0), q16(0), q16(0)},   {q16(1), q16(1), q16(0)},  {q16(2), q16(2), q16(0)},  // collinear
+  m.positions = {{q16(0), q16(0), q16(0)},   {q16(1), q16(1), q16(0)},   {q16(2), q16(2), q16(0)},    // collinear
                  {q16(0.5), q16(0), q16(0)}, {q16(0.5), q16(0), q16(0)}, {q16(0.5), q16(0), q16(0)},  // a point
-                 {q16(0), q16(-1), q16(0)},  {q16(0), q16(1), q16(0)},  {q16(0), q16(0), q16(-2)}};  // edge-on
+                 {q16(0), q16(-1), q16(0)},  {q16(0), q16(1), q16(0)},   {q16(0), q16(0), q16(-2)}};  // edge-on
   m.indices = {0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 0, 1};
   d.set_mesh(m);
   d.look(0, 0, 3, 0, 0, 0);  // the third triangle lies in the plane x = 0, through the eye
@@ -468,7 +475,9 @@ TEST_CASE("degenerate: zero-area and collinear triangles, in 3D or only on scree
   }
 }
 
-TEST_CASE("sliver: 1 px wide and 300 px tall covers exactly one pixel per row; thin slivers at 720 angles match the reference") {
+TEST_CASE(
+    "sliver: 1 px wide and 300 px tall covers exactly one pixel per row; thin slivers at 720 angles match the "
+    "reference") {
   {
     const int32_t x[3] = {100 * 16 + 8, 101 * 16 + 8, 100 * 16 + 8}, y[3] = {0, 0, 300 * 16};
     // Its left edge runs through the centres of column 100: left edge, so included; the
@@ -486,9 +495,11 @@ TEST_CASE("sliver: 1 px wide and 300 px tall covers exactly one pixel per row; t
     for (double width : {0.05, 0.5, 1.0}) {
       // Long axis 60 px through the window centre, perpendicular width `width` px.
       const double cx = 32 * 16 + 3, cy = 32 * 16 + 5, L = 30 * 16, W = width * 16;
-      const int32_t x[3] = {static_cast<int32_t>(std::lround(cx - L * c)), static_cast<int32_t>(std::lround(cx + L * c - W * s)),
+      const int32_t x[3] = {static_cast<int32_t>(std::lround(cx - L * c)),
+                            static_cast<int32_t>(std::lround(cx + L * c - W * s)),
                             static_cast<int32_t>(std::lround(cx + L * c + W * s))};
-      const int32_t y[3] = {static_cast<int32_t>(std::lround(cy - L * s)), static_cast<int32_t>(std::lround(cy + L * s + W * c)),
+      const int32_t y[3] = {static_cast<int32_t>(std::lround(cy - L * s)),
+                            static_cast<int32_t>(std::lround(cy + L * s + W * c)),
                             static_cast<int32_t>(std::lround(cy + L * s - W * c))};
       std::vector<uint8_t> hit(64 * 64, 0);
       scanline::for_each_span(x, y, 64, 0, 64, [&](int32_t py, int32_t x0, int32_t x1) {
@@ -525,14 +536,18 @@ namespace {
 double depth_of(const PreparedVertex& v) {
   return (static_cast<double>(v.clip[2]) / v.clip[3] + 1) / 2 * 65535;
 }
-int channel(uint16_t c, int k) { return k == 0 ? c >> 11 : k == 1 ? (c >> 5) & 63 : c & 31; }
+int channel(uint16_t c, int k) {
+  return k == 0 ? c >> 11 : k == 1 ? (c >> 5) & 63 : c & 31;
+}
 int channel_of(Rgb c, int k) {
   const double v = (k == 0 ? c.r : k == 1 ? c.g : c.b).raw() / 65536.0;
   return static_cast<int>(std::floor(v * (k == 1 ? 63 : 31) + 0.5));
 }
 }  // namespace
 
-TEST_CASE("interpolants: Gouraud colours stay within the vertex colours and depth within the vertex depths, slivers included") {
+TEST_CASE(
+    "interpolants: Gouraud colours stay within the vertex colours and depth within the vertex depths, slivers "
+    "included") {
   // Random single triangles (tiny to huge, slivers, partly off screen) with random vertex
   // normals under a white light: every pixel's channels within [min, max] of the three lit
   // vertex colours in 565 units, and depth within the vertex depths (±1 for rounding).
@@ -614,7 +629,8 @@ TEST_CASE("interpolants: a black-to-white sliver one subpixel thick never wraps 
     d.project(90, 64, 48, 0.5, 50);
     testing::OwnedMesh m;
     const double s = flip ? -1 : 1;
-    m.positions = {{q16(-0.5), q16(0.01 * s), q16(-0.5)}, {q16(20), q16(0), q16(-49.9)}, {q16(-0.5), q16(0.0101 * s), q16(-0.5)}};
+    m.positions = {
+        {q16(-0.5), q16(0.01 * s), q16(-0.5)}, {q16(20), q16(0), q16(-49.9)}, {q16(-0.5), q16(0.0101 * s), q16(-0.5)}};
     m.normals = {{q14(0), q14(0), q14(1)}, {q14(1), q14(0), q14(0)}, {q14(0), q14(0), q14(1)}};  // white, black, white
     m.indices = {0, 1, 2};
     d.set_mesh(m);
@@ -646,7 +662,9 @@ TEST_CASE("depth: far from the camera 16-bit depth stays monotonic towards the h
   Draw d;
   d.mesh.material.ambient = rgb_ratio(1, 1, 1, 1);
   testing::OwnedMesh m;
-  m.positions = {{q16(-500), q16(-1), q16(0.05)}, {q16(500), q16(-1), q16(0.05)}, {q16(500), q16(-1), q16(-9999)},
+  m.positions = {{q16(-500), q16(-1), q16(0.05)},
+                 {q16(500), q16(-1), q16(0.05)},
+                 {q16(500), q16(-1), q16(-9999)},
                  {q16(-500), q16(-1), q16(-9999)}};
   m.indices = {0, 1, 2, 0, 2, 3};
   d.set_mesh(m);
@@ -747,7 +765,7 @@ TEST_CASE("lighting: a point light inside a closed mesh lights no outward face �
   l.specular = rgb_ratio(1, 1, 1, 1);
   l.kc = Q16_16::zero();  // kc = 0 too
   l.kq = q16(1);
-  for (double lz : {0.0, 0.999}) {  // at the centre, and just inside the surface
+  for (double lz : {0.0, 0.999}) {               // at the centre, and just inside the surface
     l.position = {q16(0), q16(0), q16(lz - 4)};  // eye space: the sphere centre is at z = −4
     d.lights = {l};
     for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong}) {
@@ -776,8 +794,10 @@ TEST_CASE("camera: up exactly or nearly parallel to the view is rejected; slight
   CHECK(look_at({q16(0), q16(0), q16(3)}, {}, {q16(0), q16(0), q16(-5)}, &m) == Status::kDegenerateCamera);
   CHECK(look_at({q16(0), q16(0), q16(3)}, {}, {Q16_16::from_raw(4), q16(0), q16(1)}, &m) == Status::kDegenerateCamera);
   CHECK(look_at({q16(0), q16(0), q16(3)}, {}, {q16(0.01), q16(0), q16(1)}, &m) == Status::kOk);
-  CHECK(look_at({q16(5), q16(5), q16(5)}, {q16(5), q16(5), q16(5)}, {q16(0), q16(1), q16(0)}, &m) == Status::kDegenerateCamera);
-  CHECK(look_at({Q16_16::from_raw(1), q16(0), q16(0)}, {}, {q16(0), q16(1), q16(0)}, &m) == Status::kOk);  // 2^-16 apart
+  CHECK(look_at({q16(5), q16(5), q16(5)}, {q16(5), q16(5), q16(5)}, {q16(0), q16(1), q16(0)}, &m) ==
+        Status::kDegenerateCamera);
+  CHECK(look_at({Q16_16::from_raw(1), q16(0), q16(0)}, {}, {q16(0), q16(1), q16(0)}, &m) ==
+        Status::kOk);  // 2^-16 apart
 }
 
 // ---- Out-of-range input, one case per public function (docs/hard-cases.md §3) ----------
@@ -896,14 +916,14 @@ TEST_CASE("out of range: rsqrt, recip and mant_to_fixed saturate; normalize reje
   CHECK(mant_to_fixed(Mant{1u << 30, 100}, 16) == 0);
   Vec3u n = raw3u(1, 2, 3);
   CHECK(!normalize(0, 0, 0, &n));
-  CHECK(n == raw3u(1, 2, 3));  // untouched
+  CHECK(n == raw3u(1, 2, 3));                             // untouched
   CHECK(normalize(INT32_MIN, INT32_MIN, INT32_MIN, &n));  // the most negative vector is fine
   CHECK(n.x.raw() < -9000);
   CHECK(!normalize64(0, 0, 0, &n));
   CHECK(mul_q16_sat(UINT32_MAX, UINT32_MAX) == UINT32_MAX);
   CHECK(add_sat_u32(UINT32_MAX, 1) == UINT32_MAX);
-  CHECK(make_pow(5000).n == 2048);  // exponents above 2048 clamp
-  CHECK(pow_t(make_pow(32), 1u << 29) == 0);   // t ≥ 1 (cos ≤ 0) gives 0
+  CHECK(make_pow(5000).n == 2048);               // exponents above 2048 clamp
+  CHECK(pow_t(make_pow(32), 1u << 29) == 0);     // t ≥ 1 (cos ≤ 0) gives 0
   CHECK(pow_t(make_pow(0), 1u << 30) == 65536);  // 0^0 = 1
 }
 
@@ -940,7 +960,8 @@ TEST_CASE("out of range: estimate_normals rejects edges past 256 units and survi
   for (int f = 0; f < faces; ++f) idx.insert(idx.end(), {0, 1, 2});
   std::vector<Vec3<int32_t>> sc(3);
   std::vector<Vec3u> nn(3);
-  REQUIRE(estimate_normals(pos.data(), 3, idx.data(), static_cast<uint16_t>(faces), sc.data(), nn.data()) == Status::kOk);
+  REQUIRE(estimate_normals(pos.data(), 3, idx.data(), static_cast<uint16_t>(faces), sc.data(), nn.data()) ==
+          Status::kOk);
   for (const Vec3u& v : nn) {
     CHECK(v.x.raw() == 0);
     CHECK(v.y.raw() == 0);

@@ -41,8 +41,16 @@ uint64_t random_bits(std::mt19937_64& rng, int max_bits) {
 // their neighbours, the last input of the 32-bit-quotient fast path and the first beyond it.
 std::vector<uint64_t> edge_numerators(uint32_t d) {
   std::vector<uint64_t> m = {0, 1, 2, UINT64_MAX, UINT64_MAX - 1, uint64_t{1} << 63, (uint64_t{1} << 63) - 1};
-  const uint64_t ks[] = {0, 1, 2, 3, 1000, uint64_t{1} << 31, (uint64_t{1} << 32) - 2, (uint64_t{1} << 32) - 1,
-                         uint64_t{1} << 32, (uint64_t{1} << 32) + 1};
+  const uint64_t ks[] = {0,
+                         1,
+                         2,
+                         3,
+                         1000,
+                         uint64_t{1} << 31,
+                         (uint64_t{1} << 32) - 2,
+                         (uint64_t{1} << 32) - 1,
+                         uint64_t{1} << 32,
+                         (uint64_t{1} << 32) + 1};
   for (uint64_t k : ks) {
     if (k > UINT64_MAX / d - 1) continue;
     const uint64_t base = k * d;
@@ -143,7 +151,9 @@ TEST_CASE("imath: udiv_floor equals m / d for all m < 2^12 and d ≤ 512, the ed
   CHECK(bad == 0);
 }
 
-TEST_CASE("imath: RecipDivisor::div_round equals div_round for |n| ≤ 2048 × 0 < |d| ≤ 300, the edges, ties and 2·10^7 random pairs") {
+TEST_CASE(
+    "imath: RecipDivisor::div_round equals div_round for |n| ≤ 2048 × 0 < |d| ≤ 300, the edges, ties and 2·10^7 random "
+    "pairs") {
   uint64_t bad = 0;
   for (int64_t d = -300; d <= 300; ++d) {
     if (d == 0) continue;
@@ -156,8 +166,8 @@ TEST_CASE("imath: RecipDivisor::div_round equals div_round for |n| ≤ 2048 × 0
     ds.push_back(d);
     ds.push_back(-int64_t{d});
   }
-  for (int64_t d : {int64_t{1} << 32, (int64_t{1} << 32) + 1, (int64_t{1} << 35) - 1, int64_t{1} << 40,
-                    INT64_MAX / 3}) {
+  for (int64_t d :
+       {int64_t{1} << 32, (int64_t{1} << 32) + 1, (int64_t{1} << 35) - 1, int64_t{1} << 40, INT64_MAX / 3}) {
     ds.push_back(d);
     ds.push_back(-d);
   }
@@ -165,8 +175,8 @@ TEST_CASE("imath: RecipDivisor::div_round equals div_round for |n| ≤ 2048 × 0
     const RecipDivisor dv(d);
     const uint64_t ad = static_cast<uint64_t>(d < 0 ? -d : d);
     std::vector<int64_t> ns = {0, 1, -1, INT64_MAX, -INT64_MAX, INT64_MAX - 1, -INT64_MAX + 1};
-    for (uint64_t k : {uint64_t{0}, uint64_t{1}, uint64_t{5}, uint64_t{1} << 31, (uint64_t{1} << 32) - 1,
-                       uint64_t{1} << 32}) {
+    for (uint64_t k :
+         {uint64_t{0}, uint64_t{1}, uint64_t{5}, uint64_t{1} << 31, (uint64_t{1} << 32) - 1, uint64_t{1} << 32}) {
       if (k > (uint64_t{1} << 62) / ad) continue;
       // Ties k·|d| + |d|/2 (exact halves when |d| is even) and their neighbours.
       const uint64_t t = k * ad + ad / 2;
@@ -190,11 +200,10 @@ TEST_CASE("imath: RecipDivisor::div_round equals div_round for |n| ≤ 2048 × 0
   CHECK(bad == 0);
 }
 
-
 TEST_CASE("mat: transform_point equals the SumQ16 sums for 10^6 random and extreme matrices and points") {
   std::mt19937_64 rng(6);
-  const int32_t extremes[] = {INT32_MIN, INT32_MIN + 1, -(1 << 29) - 1, -(1 << 29), -(1 << 29) + 1, -65536, -1, 0,
-                              1, 0xFFFF, 0x8000, (1 << 29) - 1, 1 << 29, INT32_MAX - 1, INT32_MAX};
+  const int32_t extremes[] = {INT32_MIN, INT32_MIN + 1, -(1 << 29) - 1, -(1 << 29), -(1 << 29) + 1, -65536,   -1, 0, 1,
+                              0xFFFF,    0x8000,        (1 << 29) - 1,  1 << 29,    INT32_MAX - 1,  INT32_MAX};
   auto pick = [&](int mode) -> int32_t {
     if (mode == 0) return extremes[rng() % 15];
     if (mode == 1) return static_cast<int32_t>(rng());
@@ -224,12 +233,14 @@ TEST_CASE("mat: transform_point equals the SumQ16 sums for 10^6 random and extre
 
 TEST_CASE("imath: cross2_small equals a·b − c·d in int64 for 10^7 random and edge quadruples around ±2^15") {
   std::mt19937_64 rng(7);
-  const int32_t edges[] = {INT32_MIN, -(1 << 17), -(1 << 15) - 1, -(1 << 15), -(1 << 15) + 1, -1, 0, 1,
-                           (1 << 15) - 1, 1 << 15, (1 << 17), INT32_MAX};
+  const int32_t edges[] = {INT32_MIN, -(1 << 17), -(1 << 15) - 1, -(1 << 15), -(1 << 15) + 1, -1,
+                           0,         1,          (1 << 15) - 1,  1 << 15,    (1 << 17),      INT32_MAX};
   auto pick = [&]() -> int32_t {
     switch (rng() % 3) {
-      case 0: return edges[rng() % 12];
-      case 1: return static_cast<int32_t>(rng());
+      case 0:
+        return edges[rng() % 12];
+      case 1:
+        return static_cast<int32_t>(rng());
       default: {
         const int32_t v = static_cast<int32_t>(random_bits(rng, 17));
         return (rng() & 1) ? -v : v;

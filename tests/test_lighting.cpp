@@ -26,23 +26,39 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // ---- conversions: the reference gets exactly the quantised values --------------------------
-Q16_16 q16(double v) { return Q16_16::from_raw(static_cast<int32_t>(std::lround(v * 65536.0))); }
-Rgb qrgb(double r, double g, double b) { return {q16(r), q16(g), q16(b)}; }
-Rgb qgray(double v) { return qrgb(v, v, v); }
-V3 d3(Vec3q p) { return {p.x.raw() / 65536.0, p.y.raw() / 65536.0, p.z.raw() / 65536.0}; }
-V3 drgb(Rgb c) { return {c.r.raw() / 65536.0, c.g.raw() / 65536.0, c.b.raw() / 65536.0}; }
-double dot3(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Q16_16 q16(double v) {
+  return Q16_16::from_raw(static_cast<int32_t>(std::lround(v * 65536.0)));
+}
+Rgb qrgb(double r, double g, double b) {
+  return {q16(r), q16(g), q16(b)};
+}
+Rgb qgray(double v) {
+  return qrgb(v, v, v);
+}
+V3 d3(Vec3q p) {
+  return {p.x.raw() / 65536.0, p.y.raw() / 65536.0, p.z.raw() / 65536.0};
+}
+V3 drgb(Rgb c) {
+  return {c.r.raw() / 65536.0, c.g.raw() / 65536.0, c.b.raw() / 65536.0};
+}
+double dot3(V3 a, V3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 V3 unit3(V3 a) {
   const double l = std::sqrt(dot3(a, a));
   return {a.x / l, a.y / l, a.z / l};
 }
-V3 du(Vec3u v) { return unit3({v.x.raw() / 16384.0, v.y.raw() / 16384.0, v.z.raw() / 16384.0}); }
+V3 du(Vec3u v) {
+  return unit3({v.x.raw() / 16384.0, v.y.raw() / 16384.0, v.z.raw() / 16384.0});
+}
 Vec3u qu(V3 a) {
   const V3 u = unit3(a);
   const auto c = [](double x) { return static_cast<int16_t>(std::lround(x * 16384.0)); };
   return raw3u(c(u.x), c(u.y), c(u.z));
 }
-Vec3q qp(V3 a) { return {q16(a.x), q16(a.y), q16(a.z)}; }
+Vec3q qp(V3 a) {
+  return {q16(a.x), q16(a.y), q16(a.z)};
+}
 
 struct Scene {
   Material mat{};
@@ -111,7 +127,9 @@ Light point(V3 pos, double diffuse, double specular, double ambient = 0) {
   return l;
 }
 
-V3 to_v3(Rgb c) { return drgb(c); }
+V3 to_v3(Rgb c) {
+  return drgb(c);
+}
 double max_diff(V3 a, V3 b) {
   return std::max({std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
 }
@@ -179,10 +197,10 @@ TEST_CASE("lighting: Lambert diffuse of a directional light matches to 1e-4") {
     sc.lights.push_back(directional(random_unit(rng), 1.0, 0.0));
     sc.lights.back().diffuse = qrgb(0.9, 1.0, 0.7);
     worst = std::max(worst, compare(sc, 400, [&](int, Vec3q* p, Vec3u* n) {
-      *p = qp({0, 0, -2});
-      *n = qu(random_unit(rng));
-      return true;
-    }));
+                       *p = qp({0, 0, -2});
+                       *n = qu(random_unit(rng));
+                       return true;
+                     }));
   }
   MESSAGE("diffuse max error " << worst);
   CHECK(worst <= 1e-4);
@@ -201,16 +219,17 @@ TEST_CASE("lighting: Blinn specular, infinite and local viewer, n_shiny 0..2048 
         const V3 lt = random_unit(rng);
         sc.lights.push_back(directional(lt, 0.0, 1.0));
         const V3 lq = du(sc.lights.back().direction);
-        worst = std::max(worst, compare(sc, 500, [&](int, Vec3q* p, Vec3u* n) {
-          const V3 pp{std::uniform_real_distribution<double>(-2, 2)(rng), 0.5, -3};
-          *p = qp(pp);
-          const V3 v = local ? unit3({-d3(*p).x, -d3(*p).y, -d3(*p).z}) : V3{0, 0, 1};
-          const V3 hv = unit3({lq.x + v.x, lq.y + v.y, lq.z + v.z});
-          *n = qu(near(rng, hv, std::min(2.0, 16.0 / std::max(ns, 1))));
-          // Lit and facing the viewer; away from the double grazing case l ≈ −v, where h is
-          // ill-conditioned (the local v carries the ~2^-15 error of normalize(p)).
-          return dot3(du(*n), lq) > 0 && (!local || (dot3(du(*n), lq) > 0.05 && dot3(du(*n), v) > 0.05));
-        }));
+        worst =
+            std::max(worst, compare(sc, 500, [&](int, Vec3q* p, Vec3u* n) {
+                       const V3 pp{std::uniform_real_distribution<double>(-2, 2)(rng), 0.5, -3};
+                       *p = qp(pp);
+                       const V3 v = local ? unit3({-d3(*p).x, -d3(*p).y, -d3(*p).z}) : V3{0, 0, 1};
+                       const V3 hv = unit3({lq.x + v.x, lq.y + v.y, lq.z + v.z});
+                       *n = qu(near(rng, hv, std::min(2.0, 16.0 / std::max(ns, 1))));
+                       // Lit and facing the viewer; away from the double grazing case l ≈ −v, where h is
+                       // ill-conditioned (the local v carries the ~2^-15 error of normalize(p)).
+                       return dot3(du(*n), lq) > 0 && (!local || (dot3(du(*n), lq) > 0.05 && dot3(du(*n), v) > 0.05));
+                     }));
       }
       MESSAGE(std::string(local ? "Blinn local" : "Blinn infinite") << " n=" << ns << " max error " << worst);
       // The local viewer's v = normalize(−p) is rounded to Q2.14 (±2^-15 per component);
@@ -238,10 +257,10 @@ TEST_CASE("lighting: Phong (r·v) specular, n_shiny 1..2048 → error < 0.003") 
       if (dot3(l, nq) <= 0.05) continue;
       sc.lights.push_back(directional(l, 0.0, 1.0));
       worst = std::max(worst, compare(sc, 300, [&](int, Vec3q* p, Vec3u* n) {
-        *p = qp({0, 0, -2});
-        *n = qu(near(rng, nn, 4.0 / std::max(ns, 4)));
-        return dot3(du(*n), du(sc.lights[0].direction)) > 0;
-      }));
+                         *p = qp({0, 0, -2});
+                         *n = qu(near(rng, nn, 4.0 / std::max(ns, 4)));
+                         return dot3(du(*n), du(sc.lights[0].direction)) > 0;
+                       }));
     }
     MESSAGE("Phong n=" << ns << " max error " << worst);
     CHECK(worst < kTol);
@@ -264,13 +283,17 @@ TEST_CASE("lighting: point lights with kc, kl, kq attenuation and their ambient 
     l.kq = q16(k % 5 == 0 ? 0.0 : u(rng) * 0.3);
     if (l.kc.raw() == 0 && l.kl.raw() == 0 && l.kq.raw() == 0) l.kc = q16(1);
     sc.lights.push_back(l);
-    worst = std::max(worst, compare(sc, 200, [&](int, Vec3q* p, Vec3u* n) {
-      *p = qp({u(rng) * 4 - 2, u(rng) * 4 - 2, u(rng) * 4 - 4});
-      *n = qu(random_unit(rng));
-      const V3 ld = unit3({lp.x - d3(*p).x, lp.y - d3(*p).y, lp.z - d3(*p).z});
-      const V3 dd{d3(l.position).x - d3(*p).x, d3(l.position).y - d3(*p).y, d3(l.position).z - d3(*p).z};
-      return std::fabs(dot3(du(*n), ld)) > 1e-3 && dot3(dd, dd) > 0.25;  // off the terminator; att < 4
-    }, false));
+    worst = std::max(
+        worst, compare(
+                   sc, 200,
+                   [&](int, Vec3q* p, Vec3u* n) {
+                     *p = qp({u(rng) * 4 - 2, u(rng) * 4 - 2, u(rng) * 4 - 4});
+                     *n = qu(random_unit(rng));
+                     const V3 ld = unit3({lp.x - d3(*p).x, lp.y - d3(*p).y, lp.z - d3(*p).z});
+                     const V3 dd{d3(l.position).x - d3(*p).x, d3(l.position).y - d3(*p).y, d3(l.position).z - d3(*p).z};
+                     return std::fabs(dot3(du(*n), ld)) > 1e-3 && dot3(dd, dd) > 0.25;  // off the terminator; att < 4
+                   },
+                   false));
   }
   MESSAGE("point light max error " << worst);
   CHECK(worst < kTol);
@@ -293,12 +316,12 @@ TEST_CASE("lighting: spot lights, cutoff 0°..90° and exponent 0..128 → error
     const double cosc = l.cos_cutoff.raw() / 16384.0;
     const V3 sdir = du(l.spot_direction);
     worst = std::max(worst, compare(sc, 200, [&](int, Vec3q* p, Vec3u* n) {
-      *p = qp({u(rng) * 6 - 3, u(rng) * 6 - 3, -u(rng)});
-      *n = qu(near(rng, {0, 0, 1}, 0.5));
-      const V3 pd = d3(*p), lpos = d3(sc.lights[0].position);
-      const V3 ld = unit3({lpos.x - pd.x, lpos.y - pd.y, lpos.z - pd.z});
-      return std::fabs(-dot3(ld, sdir) - cosc) > 2e-3 && std::fabs(dot3(du(*n), ld)) > 1e-3;
-    }));
+                       *p = qp({u(rng) * 6 - 3, u(rng) * 6 - 3, -u(rng)});
+                       *n = qu(near(rng, {0, 0, 1}, 0.5));
+                       const V3 pd = d3(*p), lpos = d3(sc.lights[0].position);
+                       const V3 ld = unit3({lpos.x - pd.x, lpos.y - pd.y, lpos.z - pd.z});
+                       return std::fabs(-dot3(ld, sdir) - cosc) > 2e-3 && std::fabs(dot3(du(*n), ld)) > 1e-3;
+                     }));
   }
   MESSAGE("spot max error " << worst);
   CHECK(worst < kTol);
@@ -333,12 +356,14 @@ TEST_CASE("lighting: a light exactly at the vertex (d = 0) with kc = 0 saturates
   LightingSetup st = sc.setup();
   // No ambient from the light: l is undefined at d = 0, so no diffuse or specular: black.
   CHECK(shade<effect::kGeneral>(st, l.position, n) == Rgb{});
-  CHECK(max_diff(to_v3(shade<effect::kGeneral>(st, l.position, n)), host::ref_shade(sc.ref(), d3(l.position), du(n))) == 0);
+  CHECK(max_diff(to_v3(shade<effect::kGeneral>(st, l.position, n)), host::ref_shade(sc.ref(), d3(l.position), du(n))) ==
+        0);
   // With light ambient: att saturates, the ambient term reaches the clamp.
   sc.lights[0].ambient = qgray(0.01);
   st = sc.setup();
   CHECK(shade<effect::kGeneral>(st, l.position, n) == qgray(1.0));
-  CHECK(max_diff(to_v3(shade<effect::kGeneral>(st, l.position, n)), host::ref_shade(sc.ref(), d3(l.position), du(n))) == 0);
+  CHECK(max_diff(to_v3(shade<effect::kGeneral>(st, l.position, n)), host::ref_shade(sc.ref(), d3(l.position), du(n))) ==
+        0);
   // Nearly at the vertex: huge but finite attenuation, clamped.
   const Vec3q p1 = raw3(l.position.x.raw() + 1, l.position.y.raw(), l.position.z.raw());
   CHECK(shade<effect::kGeneral>(st, p1, n) == qgray(1.0));
@@ -380,7 +405,7 @@ TEST_CASE("lighting: grazing light n·l → 0⁺ keeps diffuse tiny and specular
   const Rgb c = shade<effect::kGeneral>(st, qp({0, 0, -1}), n);
   const V3 want = host::ref_shade(sc.ref(), {0, 0, -1}, du(n));
   CHECK(max_diff(to_v3(c), want) < 2e-4);
-  CHECK(c.r.raw() > 40000);  // specular (n·h)^1 = cos 45° is on
+  CHECK(c.r.raw() > 40000);                      // specular (n·h)^1 = cos 45° is on
   sc.lights[0].direction = raw3u(16384, 0, -1);  // n·l < 0: everything off
   CHECK(shade<effect::kGeneral>(sc.setup(), qp({0, 0, -1}), n) == Rgb{});
 }
@@ -397,7 +422,8 @@ TEST_CASE("lighting: eight bright lights saturate at exactly 1.0; black and full
   sc.global_ambient = qgray(32767.0);
   const LightingSetup st = sc.setup();
   std::mt19937_64 rng(8);
-  for (int i = 0; i < 1000; ++i) REQUIRE(shade<effect::kGeneral>(st, qp({0, 0, -1}), qu(random_unit(rng))) == qgray(1.0));
+  for (int i = 0; i < 1000; ++i)
+    REQUIRE(shade<effect::kGeneral>(st, qp({0, 0, -1}), qu(random_unit(rng))) == qgray(1.0));
   sc.lights.push_back(sc.lights[0]);
   LightingSetup dummy{};
   CHECK(prepare_lighting(sc.params(), sc.mat, &dummy) == Status::kTooManyLights);
@@ -487,8 +513,8 @@ constexpr std::array<EffectMask, kMaskCount> make_masks() {
   std::array<EffectMask, kMaskCount> m{};
   size_t k = 0;
   for (int amb = 0; amb < 2; ++amb)
-    for (int spec = 0; spec < 5; ++spec)      // off, or on × {Phong, Blinn} × {infinite, local}
-      for (int pos = 0; pos < 3; ++pos) {     // off, plain, attenuation + spot
+    for (int spec = 0; spec < 5; ++spec)   // off, or on × {Phong, Blinn} × {infinite, local}
+      for (int pos = 0; pos < 3; ++pos) {  // off, plain, attenuation + spot
         EffectMask e = effect::kDiffuse;
         if (amb) e |= effect::kAmbient;
         if (spec) {
@@ -517,9 +543,12 @@ bool shade_masked(EffectMask mask, const LightingSetup& st, Vec3q p, Vec3u n, Rg
 Rgb random_rgb(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0, 1);
   switch (rng() % 4) {
-    case 0: return Rgb{};
-    case 1: return qgray(1.0);
-    default: return qrgb(u(rng), u(rng) * 2, u(rng));
+    case 0:
+      return Rgb{};
+    case 1:
+      return qgray(1.0);
+    default:
+      return qrgb(u(rng), u(rng) * 2, u(rng));
   }
 }
 
@@ -590,8 +619,8 @@ TEST_CASE("lighting: shade<derived mask> and shade<superset> are bit-identical t
   }
   int distinct = 0;
   for (int c : seen) distinct += c > 0;
-  MESSAGE("setups with an instantiated derived mask: " << tested << "; distinct masks exercised: " << distinct
-                                                       << " of " << kMaskCount);
+  MESSAGE("setups with an instantiated derived mask: " << tested << "; distinct masks exercised: " << distinct << " of "
+                                                       << kMaskCount);
   CHECK(distinct >= 25);
   CHECK(tested >= 1000);
 }

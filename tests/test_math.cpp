@@ -14,7 +14,9 @@ using namespace fixshade;
 
 namespace {
 
-double value(Mant m) { return std::ldexp(static_cast<double>(m.mant), -m.shift); }
+double value(Mant m) {
+  return std::ldexp(static_cast<double>(m.mant), -m.shift);
+}
 
 // Edge inputs of a 32-bit function: small values, powers of two and their neighbours, the top.
 std::vector<uint32_t> edge_inputs() {
@@ -43,8 +45,12 @@ std::vector<uint32_t> dense_inputs() {  // 10^6 random (log-uniform) + the edges
   return v;
 }
 
-double rsqrt_rel_err(uint32_t x) { return std::fabs(value(rsqrt(x)) * std::sqrt(static_cast<double>(x)) - 1.0); }
-double recip_rel_err(uint32_t x) { return std::fabs(value(recip(x)) * static_cast<double>(x) - 1.0); }
+double rsqrt_rel_err(uint32_t x) {
+  return std::fabs(value(rsqrt(x)) * std::sqrt(static_cast<double>(x)) - 1.0);
+}
+double recip_rel_err(uint32_t x) {
+  return std::fabs(value(recip(x)) * static_cast<double>(x) - 1.0);
+}
 
 constexpr double kRsqrtBound = 2.5e-6;
 constexpr double kRecipBound = 1.5e-6;
@@ -99,8 +105,8 @@ TEST_CASE("math: recip of powers of two rounds to the exact Q16.16 reciprocal") 
 }
 
 TEST_CASE("math: mant_to_fixed rounds half up and saturates") {
-  CHECK(mant_to_fixed({3u << 29, 30}, 0) == 2);   // 1.5 → 2
-  CHECK(mant_to_fixed({5u << 28, 30}, 0) == 1);   // 1.25 → 1
+  CHECK(mant_to_fixed({3u << 29, 30}, 0) == 2);  // 1.5 → 2
+  CHECK(mant_to_fixed({5u << 28, 30}, 0) == 1);  // 1.25 → 1
   CHECK(mant_to_fixed({1u << 30, 30}, 16) == 65536);
   CHECK(mant_to_fixed({1u << 30, 0}, 16) == UINT32_MAX);
   CHECK(mant_to_fixed({1u << 30, 70}, 0) == 0);
@@ -226,7 +232,9 @@ double rsqrt_b_worst() {
 template <int B, int S>
 void check_rsqrt_b() {
   const double e0 = static_cast<double>(math_detail::rsqrt_b_max_residual<B>()) / std::exp2(3 * B);
-  const double bound = S == 0 ? e0 / 2 * 1.02 + 1e-9 : S == 1 ? 5 * e0 * e0 * e0 / 16 * 1.05 + std::exp2(-28) : std::exp2(-27);
+  const double bound = S == 0   ? e0 / 2 * 1.02 + 1e-9
+                       : S == 1 ? 5 * e0 * e0 * e0 / 16 * 1.05 + std::exp2(-28)
+                                : std::exp2(-27);
   const double w = rsqrt_b_worst<B, S>();
   MESSAGE("rsqrt " << (3 << (B - 2)) << " entries, " << S << " step(s): max relative error " << w << " (bound " << bound
                    << ", e0 " << e0 << ")");

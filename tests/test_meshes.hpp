@@ -26,8 +26,12 @@ struct OwnedMesh {
   }
 };
 
-inline Q16_16 q16(double v) { return Q16_16::from_raw(static_cast<int32_t>(std::lround(v * 65536.0))); }
-inline Q2_14 q14(double v) { return Q2_14::from_raw(static_cast<int16_t>(std::lround(v * 16384.0))); }
+inline Q16_16 q16(double v) {
+  return Q16_16::from_raw(static_cast<int32_t>(std::lround(v * 65536.0)));
+}
+inline Q2_14 q14(double v) {
+  return Q2_14::from_raw(static_cast<int16_t>(std::lround(v * 16384.0)));
+}
 
 // UV sphere: single pole vertices, counter-clockwise seen from outside.
 inline OwnedMesh uv_sphere(double r, int slices, int stacks) {

@@ -15,8 +15,12 @@ using namespace fixshade;
 
 namespace {
 constexpr double kT = 536870912.0;  // 2^29: t raw units
-double exact(uint32_t t, int n) { return n == 0 ? 1.0 : std::pow(std::max(0.0, 1.0 - t / kT), n); }
-double got(PowN p, uint32_t t) { return pow_t(p, t) / 65536.0; }
+double exact(uint32_t t, int n) {
+  return n == 0 ? 1.0 : std::pow(std::max(0.0, 1.0 - t / kT), n);
+}
+double got(PowN p, uint32_t t) {
+  return pow_t(p, t) / 65536.0;
+}
 constexpr double kStatedBound = 2e-4;  // pow.hpp; the requirement is 1/512
 }  // namespace
 
@@ -171,7 +175,8 @@ void check_uniform() {
     CAPTURE(t);
     CHECK(w <= uniform_bound(n, N, Lerp));
     worst_ratio = std::max(worst_ratio, w / uniform_bound(n, N, Lerp));
-    if (n == 32 || n == 128 || n == 1000) MESSAGE("uniform N=" << N << std::string(Lerp ? " lerp" : " nearest") << " n=" << n << " max |error| " << w);
+    if (n == 32 || n == 128 || n == 1000)
+      MESSAGE("uniform N=" << N << std::string(Lerp ? " lerp" : " nearest") << " n=" << n << " max |error| " << w);
   }
   MESSAGE("uniform N=" << N << " worst error / bound " << worst_ratio);
 }

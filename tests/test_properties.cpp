@@ -32,9 +32,13 @@ int scale_factor() {
   const int n = s != nullptr ? std::atoi(s) : 1;
   return n < 1 ? 1 : n;
 }
-int cases(int base) { return base * scale_factor(); }
+int cases(int base) {
+  return base * scale_factor();
+}
 
-int32_t clamp_coord(int64_t v) { return static_cast<int32_t>(std::clamp<int64_t>(v, -kMaxCoord, kMaxCoord)); }
+int32_t clamp_coord(int64_t v) {
+  return static_cast<int32_t>(std::clamp<int64_t>(v, -kMaxCoord, kMaxCoord));
+}
 
 // A random coordinate around `centre`, at a random scale from sub-pixel to the whole
 // representable range, sometimes snapped to a pixel centre or a pixel edge, sometimes at
@@ -43,14 +47,22 @@ int32_t random_coord(std::mt19937& rng, int32_t centre) {
   const int mode = static_cast<int>(rng() % 8);
   auto uni = [&](int64_t lo, int64_t hi) { return std::uniform_int_distribution<int64_t>(lo, hi)(rng); };
   switch (mode) {
-    case 0: return clamp_coord(uni(-kMaxCoord, kMaxCoord));
-    case 1: return clamp_coord(centre + uni(-32, 32));
-    case 2: return clamp_coord(centre + uni(-512, 512));
-    case 3: return clamp_coord(centre + uni(-8192, 8192));
-    case 4: return clamp_coord(centre + uni(-64, 64) * 16 + 8);  // pixel centre
-    case 5: return clamp_coord(centre + uni(-64, 64) * 16);      // pixel edge
-    case 6: return (rng() & 1) != 0 ? kMaxCoord : -kMaxCoord;
-    default: return clamp_coord(centre + uni(-2048, 2048));
+    case 0:
+      return clamp_coord(uni(-kMaxCoord, kMaxCoord));
+    case 1:
+      return clamp_coord(centre + uni(-32, 32));
+    case 2:
+      return clamp_coord(centre + uni(-512, 512));
+    case 3:
+      return clamp_coord(centre + uni(-8192, 8192));
+    case 4:
+      return clamp_coord(centre + uni(-64, 64) * 16 + 8);  // pixel centre
+    case 5:
+      return clamp_coord(centre + uni(-64, 64) * 16);  // pixel edge
+    case 6:
+      return (rng() & 1) != 0 ? kMaxCoord : -kMaxCoord;
+    default:
+      return clamp_coord(centre + uni(-2048, 2048));
   }
 }
 
@@ -93,8 +105,8 @@ TEST_CASE("property: random triangles over the whole representable range match t
     const int32_t w = 48, h = 48;
     const int32_t rb = std::uniform_int_distribution<int32_t>(-4096, 4096 - h)(rng);
     const int32_t cx = (rng() % 4 == 0) ? std::uniform_int_distribution<int32_t>(-kMaxCoord, kMaxCoord)(rng) : w * 8;
-    const int32_t cy = (rng() % 4 == 0) ? std::uniform_int_distribution<int32_t>(-kMaxCoord, kMaxCoord)(rng)
-                                        : (rb + h / 2) * 16;
+    const int32_t cy =
+        (rng() % 4 == 0) ? std::uniform_int_distribution<int32_t>(-kMaxCoord, kMaxCoord)(rng) : (rb + h / 2) * 16;
     Tri t;
     for (int k = 0; k < 3; ++k) {
       t.x[k] = random_coord(rng, cx);
@@ -169,7 +181,8 @@ struct Pose {
 Pose random_pose(std::mt19937& rng, V3d t) {
   std::uniform_real_distribution<double> ang(0, 6.283185307179586);
   const double a = ang(rng), b = ang(rng), c = ang(rng);
-  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c),
+               sc = std::sin(c);
   // Rz(c)·Ry(b)·Rx(a)
   Pose p{{{cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa},
           {sc * cb, sc * sb * sa + cc * ca, sc * sb * ca - cc * sa},
@@ -204,8 +217,8 @@ testing::OwnedMesh torus(double R, double r, int seg, int sides) {
   for (int i = 0; i < seg; ++i)
     for (int j = 0; j < sides; ++j) {
       const double u = 2 * pi * i / seg, v = 2 * pi * j / sides;
-      m.positions.push_back({q16((R + r * std::cos(v)) * std::cos(u)), q16(r * std::sin(v)),
-                             q16(-(R + r * std::cos(v)) * std::sin(u))});
+      m.positions.push_back(
+          {q16((R + r * std::cos(v)) * std::cos(u)), q16(r * std::sin(v)), q16(-(R + r * std::cos(v)) * std::sin(u))});
       m.normals.push_back({q14(std::cos(v) * std::cos(u)), q14(std::sin(v)), q14(-std::cos(v) * std::sin(u))});
     }
   auto id = [&](int i, int j) { return static_cast<uint16_t>((i % seg) * sides + (j % sides)); };
@@ -281,7 +294,8 @@ TEST_CASE("property: fans of 64 to 400 slivers around a shared vertex, and jitte
       if (i % 6 == 0) cx = cx / 16 * 16 + 8, cy = cy / 16 * 16 + 8;
       if (i % 6 == 2) cx = cx / 16 * 16, cy = cy / 16 * 16;
       const int k = 64 + static_cast<int>(rng() % 337);
-      const double r = 16.0 * static_cast<double>(80 + rng() % 4000), phase = static_cast<double>(rng() % 1000) / 1000.0;
+      const double r = 16.0 * static_cast<double>(80 + rng() % 4000),
+                   phase = static_cast<double>(rng() % 1000) / 1000.0;
       std::vector<int32_t> rx(static_cast<size_t>(k)), ry(static_cast<size_t>(k));
       for (int j = 0; j < k; ++j) {
         const double a = 6.283185307179586 * (j + phase) / k;
@@ -302,9 +316,12 @@ TEST_CASE("property: fans of 64 to 400 slivers around a shared vertex, and jitte
       for (int a = 0; a <= N; ++a)
         for (int b = 0; b <= N; ++b) {
           const bool edge = a == 0 || b == 0 || a == N || b == N;
-          const double u = (b - N / 2.0 + (edge ? 0 : jit(rng))) * cell, v = (a - N / 2.0 + (edge ? 0 : jit(rng))) * cell;
-          gx[static_cast<size_t>(a * (N + 1) + b)] = clamp_coord(std::llround(w * 8 + u * std::cos(ang) - v * std::sin(ang)));
-          gy[static_cast<size_t>(a * (N + 1) + b)] = clamp_coord(std::llround(h * 8 + u * std::sin(ang) + v * std::cos(ang)));
+          const double u = (b - N / 2.0 + (edge ? 0 : jit(rng))) * cell,
+                       v = (a - N / 2.0 + (edge ? 0 : jit(rng))) * cell;
+          gx[static_cast<size_t>(a * (N + 1) + b)] =
+              clamp_coord(std::llround(w * 8 + u * std::cos(ang) - v * std::sin(ang)));
+          gy[static_cast<size_t>(a * (N + 1) + b)] =
+              clamp_coord(std::llround(h * 8 + u * std::sin(ang) + v * std::cos(ang)));
         }
       auto g = [&](int a, int b) { return static_cast<size_t>(a * (N + 1) + b); };
       for (int a = 0; a < N; ++a)
@@ -335,7 +352,11 @@ struct GuardedFrame {
   int32_t w, h, stride;
   std::vector<uint16_t> color, depth;
   GuardedFrame(int32_t w_, int32_t h_, int32_t extra)
-      : w(w_), h(h_), stride(w_ + extra), color(static_cast<size_t>(stride * h + 2 * kPad), kGuard), depth(color.size(), kGuard) {
+      : w(w_),
+        h(h_),
+        stride(w_ + extra),
+        color(static_cast<size_t>(stride * h + 2 * kPad), kGuard),
+        depth(color.size(), kGuard) {
     view_c().fill(0);
     view_d().fill(kDepthClear);
   }
@@ -413,7 +434,8 @@ testing::OwnedMesh floor_grid(int n, double half) {
   auto id = [&](int a, int b) { return static_cast<uint16_t>(a * (n + 1) + b); };
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b)
-      m.indices.insert(m.indices.end(), {id(a, b), id(a + 1, b), id(a + 1, b + 1), id(a, b), id(a + 1, b + 1), id(a, b + 1)});
+      m.indices.insert(m.indices.end(),
+                       {id(a, b), id(a + 1, b), id(a + 1, b + 1), id(a, b), id(a + 1, b + 1), id(a, b + 1)});
   return m;
 }
 
@@ -446,7 +468,9 @@ struct Winding {
 
 }  // namespace
 
-TEST_CASE("property: through the whole pipeline a sphere's coverage is the exact coverage of its traced triangles, with winding 0 outside and 1 inside") {
+TEST_CASE(
+    "property: through the whole pipeline a sphere's coverage is the exact coverage of its traced triangles, with "
+    "winding 0 outside and 1 inside") {
   std::mt19937 rng(8086u);
   const int n = cases(60);
   Scene s(testing::uv_sphere(1.0, 24, 12));
@@ -492,7 +516,8 @@ TEST_CASE("property: through the whole pipeline a sphere's coverage is the exact
   }
 }
 
-TEST_CASE("property: a floor the camera cuts through (near-plane and guard-band crossings) has winding 0 or 1 and no holes") {
+TEST_CASE(
+    "property: a floor the camera cuts through (near-plane and guard-band crossings) has winding 0 or 1 and no holes") {
   std::mt19937 rng(1999u);
   const int n = cases(60);
   Scene s(floor_grid(16, 40.0));
@@ -528,8 +553,8 @@ TEST_CASE("property: a floor the camera cuts through (near-plane and guard-band 
         covered_total += c(x, y) != 0 ? 1 : 0;
         // The visible floor is convex on screen: an uncovered centre between two covered
         // neighbours (in a row or a column) is a hole.
-        if (c(x, y) == 0 && ((x > 0 && x + 1 < w && c(x - 1, y) && c(x + 1, y)) ||
-                             (y > 0 && y + 1 < h && c(x, y - 1) && c(x, y + 1))))
+        if (c(x, y) == 0 &&
+            ((x > 0 && x + 1 < w && c(x - 1, y) && c(x + 1, y)) || (y > 0 && y + 1 < h && c(x, y - 1) && c(x, y + 1))))
           ++holes;
       }
     INFO("case " << i << " eye " << eye.x << "," << eye.y << "," << eye.z << " frame " << w << "x" << h << ": "

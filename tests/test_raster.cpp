@@ -38,8 +38,8 @@ void check_against_reference(const int32_t x[3], const int32_t y[3], int32_t w, 
     for (int32_t px = 0; px < w; ++px) {
       const int expect = covers(x, y, px, py) ? 1 : 0;
       if (g.at(px, py) != expect) {
-        INFO("triangle (" << x[0] << "," << y[0] << ") (" << x[1] << "," << y[1] << ") (" << x[2] << ","
-                          << y[2] << ") pixel " << px << "," << py);
+        INFO("triangle (" << x[0] << "," << y[0] << ") (" << x[1] << "," << y[1] << ") (" << x[2] << "," << y[2]
+                          << ") pixel " << px << "," << py);
         CHECK(g.at(px, py) == expect);
         return;
       }

@@ -31,8 +31,12 @@ namespace {
 using fixshade::test::all_scenes;
 using fixshade::test::scenes_dir;
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool same_bits(V3 a, V3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+bool same_bits(V3 a, V3 b) {
+  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+}
 
 // The library's frame (with traces) and the scene it drew, for one scene file and mode.
 struct Drawn {
@@ -104,7 +108,9 @@ RefLighting random_lighting(std::mt19937_64& rng) {
 
 }  // namespace
 
-TEST_CASE("reference lighting: the host-derived effect set equals the library's derived lighting bits for every bundled scene and mode") {
+TEST_CASE(
+    "reference lighting: the host-derived effect set equals the library's derived lighting bits for every bundled "
+    "scene and mode") {
   const std::vector<fsys::path> scenes = all_scenes();
   REQUIRE(scenes.size() >= 8);
   for (const fsys::path& path : scenes)
@@ -218,7 +224,9 @@ TEST_CASE("reference: effect-specialised shading == general shading, bit for bit
   CHECK(constant_meshes >= 3);  // fx_ambient in three modes at least
 }
 
-TEST_CASE("reference: an ambient-only draw skips every light term and its normals; a specular spot draw skips only attenuation") {
+TEST_CASE(
+    "reference: an ambient-only draw skips every light term and its normals; a specular spot draw skips only "
+    "attenuation") {
   Drawn amb, spot;
   draw(scenes_dir() / "fx" / "ambient.json", Shading::kGouraud, &amb);
   draw(scenes_dir() / "spot_plane.json", Shading::kPhong, &spot);
@@ -239,7 +247,9 @@ TEST_CASE("reference: an ambient-only draw skips every light term and its normal
   CHECK(reference_skipped(kGeneral | kShadePhong) == 0);
 }
 
-TEST_CASE("reference: the sweep's ideal (unquantised scene, Phong, perspective-correct) is the same bit for bit specialised or not") {
+TEST_CASE(
+    "reference: the sweep's ideal (unquantised scene, Phong, perspective-correct) is the same bit for bit specialised "
+    "or not") {
   for (const fsys::path& path : all_scenes()) {
     Drawn d;
     draw(path, Shading::kGouraud, &d);

@@ -25,7 +25,9 @@ void accumulate(std::vector<int>& counts, std::initializer_list<int64_t> xy) {
   rasterize_exact(x, y, kW, kH, [&](int px, int py, const double*) { ++counts[static_cast<size_t>(py * kW + px)]; });
 }
 
-int64_t sub(int px) { return 16 * px + 8; }  // pixel centre in subpixels
+int64_t sub(int px) {
+  return 16 * px + 8;
+}  // pixel centre in subpixels
 
 }  // namespace
 
@@ -55,8 +57,8 @@ TEST_CASE("reference raster: a fan around a vertex on a pixel centre covers ever
   // Eight triangles around (sub(6), sub(6)) tiling the square with corners on pixel centres
   // (1,1)–(11,11); the centre pixel (6,6) and the spokes through pixel centres are shared.
   const int64_t cx = sub(6), cy = sub(6);
-  const int64_t ring[8][2] = {{sub(1), sub(1)},  {sub(6), sub(1)},  {sub(11), sub(1)}, {sub(11), sub(6)},
-                              {sub(11), sub(11)}, {sub(6), sub(11)}, {sub(1), sub(11)},  {sub(1), sub(6)}};
+  const int64_t ring[8][2] = {{sub(1), sub(1)},   {sub(6), sub(1)},  {sub(11), sub(1)}, {sub(11), sub(6)},
+                              {sub(11), sub(11)}, {sub(6), sub(11)}, {sub(1), sub(11)}, {sub(1), sub(6)}};
   std::vector<int> c(kW * kH, 0);
   for (int i = 0; i < 8; ++i) {
     const int j = (i + 1) % 8;
@@ -96,13 +98,13 @@ TEST_CASE("reference raster: off-centre shared edges at odd slopes leave no hole
 
 TEST_CASE("reference raster: centres on a right or bottom edge are excluded, on a top or left edge included") {
   const int64_t x[3] = {sub(2), sub(5), sub(2)}, y[3] = {sub(2), sub(2), sub(5)};
-  CHECK(covers_exact(x, y, sub(2), sub(2)));   // top-left vertex
-  CHECK(covers_exact(x, y, sub(4), sub(2)));   // on the top edge
-  CHECK(covers_exact(x, y, sub(2), sub(4)));   // on the left edge
+  CHECK(covers_exact(x, y, sub(2), sub(2)));        // top-left vertex
+  CHECK(covers_exact(x, y, sub(4), sub(2)));        // on the top edge
+  CHECK(covers_exact(x, y, sub(2), sub(4)));        // on the left edge
   CHECK_FALSE(covers_exact(x, y, sub(5), sub(2)));  // top-right vertex: on the hypotenuse
   CHECK_FALSE(covers_exact(x, y, sub(2), sub(5)));  // bottom vertex
   CHECK_FALSE(covers_exact(x, y, sub(3), sub(4)));  // on the hypotenuse (right edge)
-  CHECK(covers_exact(x, y, sub(3), sub(3)));   // strictly inside
+  CHECK(covers_exact(x, y, sub(3), sub(3)));        // strictly inside
 }
 
 TEST_CASE("reference raster: zero-area triangles cover nothing") {

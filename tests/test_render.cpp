@@ -16,7 +16,8 @@ namespace {
 struct Frame {
   int32_t w, h;
   std::vector<uint16_t> color, depth;
-  Frame(int32_t w_, int32_t h_) : w(w_), h(h_), color(static_cast<size_t>(w_ * h_), 0), depth(static_cast<size_t>(w_ * h_), kDepthClear) {}
+  Frame(int32_t w_, int32_t h_)
+      : w(w_), h(h_), color(static_cast<size_t>(w_ * h_), 0), depth(static_cast<size_t>(w_ * h_), kDepthClear) {}
   Target target() {
     Target t;
     t.color = {color.data(), w, h, w};
@@ -116,7 +117,8 @@ TEST_CASE("render: banded rendering is bit-identical to a full-frame render") {
         t.band_y = y0;
         REQUIRE(raster(p, t) == Status::kOk);
         for (int32_t y = 0; y < hh; ++y)
-          for (int32_t x = 0; x < 160; ++x) out[static_cast<size_t>((y0 + y) * 160 + x)] = bc[static_cast<size_t>(y * 160 + x)];
+          for (int32_t x = 0; x < 160; ++x)
+            out[static_cast<size_t>((y0 + y) * 160 + x)] = bc[static_cast<size_t>(y * 160 + x)];
       }
       CHECK(out == full.color);
     }

@@ -94,7 +94,8 @@ TEST_CASE("scenes: every bundled scene loads, and together they cover the featur
   CHECK(count >= 7);
   CHECK(shading.size() == 3);
   CHECK(kinds.size() == 3);
-  CHECK((blinn && phong && local && infinite && eight && estimated && with_normals && view_light && world_light && ortho));
+  CHECK((blinn && phong && local && infinite && eight && estimated && with_normals && view_light && world_light &&
+         ortho));
   CHECK(min_n <= 1);
   CHECK(max_n >= 1000);
 }
@@ -232,8 +233,7 @@ TEST_CASE("OBJ: quads are split, Ns is rounded, an override replaces only the ke
   CHECK(ms[0].normals_estimated);
   for (const V3& n : ms[0].normals) CHECK(n.z == doctest::Approx(1.0));
 
-  const std::string scene = write_temp(
-      "quad.json", R"({"camera": {"eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 0]},
+  const std::string scene = write_temp("quad.json", R"({"camera": {"eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 0]},
         "meshes": [{"obj": "fixshade_test_quad.obj", "material": {"shininess": 7}}]})");
   SceneD s;
   INFO(err);
@@ -241,7 +241,8 @@ TEST_CASE("OBJ: quads are split, Ns is rounded, an override replaces only the ke
   REQUIRE(s.meshes.size() == 1);
   CHECK(s.meshes[0].material.shininess == 7);
   CHECK(s.meshes[0].material.diffuse.y == doctest::Approx(0.5));  // still the MTL's Kd
-  for (const char* f : {"m.mtl", "quad.obj", "quad.json"}) fs::remove(fs::temp_directory_path() / (std::string("fixshade_test_") + f));
+  for (const char* f : {"m.mtl", "quad.obj", "quad.json"})
+    fs::remove(fs::temp_directory_path() / (std::string("fixshade_test_") + f));
 }
 
 TEST_CASE("scene: transforms apply scale, then rotations in order, then translate") {

@@ -39,11 +39,12 @@ TEST_CASE("scenes: every bundled scene in every shading mode stays within the er
       s.shading = mode;
       SceneRun run;
       REQUIRE_MESSAGE(run_scene(s, RunOptions{}, &run, &err), err);
-      INFO(path.filename().string() << " " << std::string(shading_name(mode)) << ": max " << run.error.channel[0].max_abs << "/"
-                                    << run.error.channel[1].max_abs << "/" << run.error.channel[2].max_abs
-                                    << " LSB, coverage mismatches " << run.coverage_mismatches << ", written mismatches "
-                                    << run.written_mismatches << ", ill-conditioned " << run.ill_conditioned_pixels
-                                    << " of " << run.error_all.pixels_compared);
+      INFO(path.filename().string() << " " << std::string(shading_name(mode)) << ": max "
+                                    << run.error.channel[0].max_abs << "/" << run.error.channel[1].max_abs << "/"
+                                    << run.error.channel[2].max_abs << " LSB, coverage mismatches "
+                                    << run.coverage_mismatches << ", written mismatches " << run.written_mismatches
+                                    << ", ill-conditioned " << run.ill_conditioned_pixels << " of "
+                                    << run.error_all.pixels_compared);
       CHECK(run.ref.triangles > 0);
       CHECK(run.error.max_abs <= error_bound_lsb(mode));
       // Measured: Phong also stays within 1 LSB; say so (without failing) if that slips.
@@ -85,8 +86,8 @@ TEST_CASE("scenes: triangles clipped at the near plane and the guard band stay w
     REQUIRE_MESSAGE(run_scene(s, RunOptions{}, &run, &err), err);
     INFO(std::string(shading_name(mode)) << ": max " << run.error.channel[0].max_abs << "/"
                                          << run.error.channel[1].max_abs << "/" << run.error.channel[2].max_abs
-                                         << " LSB, coverage mismatches " << run.coverage_mismatches
-                                         << ", clipped " << run.fixed.total.triangles_clipped << ", ill-conditioned "
+                                         << " LSB, coverage mismatches " << run.coverage_mismatches << ", clipped "
+                                         << run.fixed.total.triangles_clipped << ", ill-conditioned "
                                          << run.ill_conditioned_pixels << " of " << run.error_all.pixels_compared);
     CHECK(run.fixed.total.triangles_clipped > 0);
     CHECK(run.error.max_abs <= error_bound_lsb(mode));

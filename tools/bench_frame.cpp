@@ -16,9 +16,10 @@
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
-    std::printf("usage: fixshade_bench SCENE.json [--general] [--frames N]\n"
-                "  Renders the scene's draw calls into a full frame; --general forces the general\n"
-                "  (unspecialised) path; --frames repeats the frame N times (default 1).\n");
+    std::printf(
+        "usage: fixshade_bench SCENE.json [--general] [--frames N]\n"
+        "  Renders the scene's draw calls into a full frame; --general forces the general\n"
+        "  (unspecialised) path; --frames repeats the frame N times (default 1).\n");
     return argc < 2 ? 2 : 0;
   }
   bool general = false;
@@ -61,8 +62,7 @@ int main(int argc, char** argv) {
     st = {};
     for (fixshade::DrawCall call : fs.draws) {
       call.options.force_general = general;
-      const fixshade::Status s =
-          fixshade::draw(call, t, scratch.data(), static_cast<uint32_t>(scratch.size()), &st);
+      const fixshade::Status s = fixshade::draw(call, t, scratch.data(), static_cast<uint32_t>(scratch.size()), &st);
       if (s != fixshade::Status::kOk) {
         std::fprintf(stderr, "draw failed: %s\n", fixshade::to_string(s));
         return 1;

@@ -17,9 +17,10 @@
 int main(int argc, char** argv) {
   using namespace fixshade::host;
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
-    std::printf("usage: fixshade_ref_bench SCENE.json [--general] [--shading flat|gouraud|phong]\n"
-                "  Renders the scene with the library, then with the double reference; --general\n"
-                "  makes the reference evaluate every term (ReferenceOptions::specialise = false).\n");
+    std::printf(
+        "usage: fixshade_ref_bench SCENE.json [--general] [--shading flat|gouraud|phong]\n"
+        "  Renders the scene with the library, then with the double reference; --general\n"
+        "  makes the reference evaluate every term (ReferenceOptions::specialise = false).\n");
     return argc < 2 ? 2 : 0;
   }
   bool general = false;

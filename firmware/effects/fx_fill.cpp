@@ -28,10 +28,10 @@ constexpr int16_t kT = 4915, kZ = 14830;
 constexpr fs::Vec3u kNormals[4] = {fs::raw3u(-kT, -kT, kZ), fs::raw3u(kT, -kT, kZ), fs::raw3u(kT, kT, kZ),
                                    fs::raw3u(-kT, kT, kZ)};
 constexpr uint16_t kIndices[6] = {0, 1, 2, 0, 2, 3};
-constexpr fs::Vec3q kNarrow[4] = {fs::raw3(-32768, -65536, 0), fs::raw3(32768, -65536, 0),
-                                  fs::raw3(32768, 65536, 0), fs::raw3(-32768, 65536, 0)};
-constexpr fs::Vec3q kWide[4] = {fs::raw3(-98304, -65536, 0), fs::raw3(98304, -65536, 0),
-                                fs::raw3(98304, 65536, 0), fs::raw3(-98304, 65536, 0)};
+constexpr fs::Vec3q kNarrow[4] = {fs::raw3(-32768, -65536, 0), fs::raw3(32768, -65536, 0), fs::raw3(32768, 65536, 0),
+                                  fs::raw3(-32768, 65536, 0)};
+constexpr fs::Vec3q kWide[4] = {fs::raw3(-98304, -65536, 0), fs::raw3(98304, -65536, 0), fs::raw3(98304, 65536, 0),
+                                fs::raw3(-98304, 65536, 0)};
 
 constexpr int kMaxTraced = 1024;
 constexpr int kW = bench::kWidth, kH = bench::kHeight;
@@ -125,7 +125,9 @@ bool reference(uint32_t overhead, Cost* cost) {
   return true;
 }
 
-uint32_t x100(uint32_t a, uint32_t b) { return b == 0 ? 0 : static_cast<uint32_t>(uint64_t{a} * 100 / b); }
+uint32_t x100(uint32_t a, uint32_t b) {
+  return b == 0 ? 0 : static_cast<uint32_t>(uint64_t{a} * 100 / b);
+}
 
 const char* mode_name(fs::ShadingMode m) {
   return m == fs::ShadingMode::kFlat ? "flat" : m == fs::ShadingMode::kGouraud ? "gouraud" : "phong";

@@ -77,7 +77,7 @@ int fw_main() {
   fw::print_value("icount frame", prepare_i + raster_i);
   fw::print_value("pixels_covered", covered);
   fw::print_value("stack used", fw::stack_used());
-  fw::print_value("static RAM bytes", static_cast<uint32_t>(sizeof g_color + sizeof g_depth + sizeof g_scratch +
-                                                            sizeof g_prepared));
+  fw::print_value("static RAM bytes",
+                  static_cast<uint32_t>(sizeof g_color + sizeof g_depth + sizeof g_scratch + sizeof g_prepared));
   return 0;
 }

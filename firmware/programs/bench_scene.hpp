@@ -36,7 +36,9 @@ struct SphereData {
 namespace detail {
 
 // Product of two Q2.30 values rounded to F fraction bits.
-constexpr int64_t mul30(int64_t a, int64_t b, int f) { return fixshade::detail::shift_round(a * b, 60 - f); }
+constexpr int64_t mul30(int64_t a, int64_t b, int f) {
+  return fixshade::detail::shift_round(a * b, 60 - f);
+}
 
 constexpr SphereData make_sphere() {
   SphereData d{};
@@ -105,8 +107,11 @@ inline constexpr fixshade::Material kMaterial = {
     /*shininess*/ 32,
 };
 
-inline constexpr fixshade::Mesh kMesh = {kSphere.positions, kSphere.normals, kSphere.indices,
-                                         static_cast<uint16_t>(kVertices), static_cast<uint16_t>(kTriangles),
+inline constexpr fixshade::Mesh kMesh = {kSphere.positions,
+                                         kSphere.normals,
+                                         kSphere.indices,
+                                         static_cast<uint16_t>(kVertices),
+                                         static_cast<uint16_t>(kTriangles),
                                          kMaterial};
 
 // Light towards (−1, 1, 1)/√3 in view space: 16384/√3 = 9459.2 → 9459 (|v| = 1 − 2.2e-5).
@@ -124,8 +129,8 @@ inline fixshade::Status make_call(fixshade::Camera* camera, fixshade::DrawCall* 
   namespace fs = fixshade;
   fs::Status s = fs::look_at(fs::raw3(0, 0, 2 << 16), fs::raw3(0, 0, 0), fs::raw3(0, 1 << 16, 0), &camera->view);
   if (s != fs::Status::kOk) return s;
-  s = fs::perspective(fs::Angle::degrees(90), kWidth, kHeight, fs::Q16_16::from_ratio(1, 10),
-                      fs::Q16_16::from_int(10), &camera->projection);
+  s = fs::perspective(fs::Angle::degrees(90), kWidth, kHeight, fs::Q16_16::from_ratio(1, 10), fs::Q16_16::from_int(10),
+                      &camera->projection);
   if (s != fs::Status::kOk) return s;
   call->mesh = &kMesh;
   call->model = fs::Mat4::identity();

@@ -5,5 +5,9 @@
 // Compiled into a static library that nothing links.
 #include <cstdlib>
 
-void* canary_allocates(unsigned n) { return std::malloc(n); }
-float canary_multiplies(float a, float b) { return a * b; }
+void* canary_allocates(unsigned n) {
+  return std::malloc(n);
+}
+float canary_multiplies(float a, float b) {
+  return a * b;
+}

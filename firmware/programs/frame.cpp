@@ -69,8 +69,8 @@ int fw_main() {
   fw::print_value("pixels_covered", stats.pixels_covered);
   fw::print_value("triangles_drawn", stats.triangles_drawn);
   if (stats.pixels_covered != 0)
-    fw::print_value("icount per covered pixel x100", static_cast<uint32_t>((uint64_t{prepare_i + raster_i} * 100) /
-                                                                            stats.pixels_covered));
+    fw::print_value("icount per covered pixel x100",
+                    static_cast<uint32_t>((uint64_t{prepare_i + raster_i} * 100) / stats.pixels_covered));
   fw::print_value("stack used", fw::stack_used());
   if (!fw::write_file("frame.rgb565", g_color.pixels, sizeof g_color.pixels)) {
     fw::print("frame: cannot write frame.rgb565\n");

@@ -27,9 +27,12 @@ fs::PreparedVertex g_scratch[sc::kMaxVertices];
 
 const char* mode_name(fs::ShadingMode m) {
   switch (m) {
-    case fs::ShadingMode::kFlat: return "flat";
-    case fs::ShadingMode::kGouraud: return "gouraud";
-    case fs::ShadingMode::kPhong: return "phong";
+    case fs::ShadingMode::kFlat:
+      return "flat";
+    case fs::ShadingMode::kGouraud:
+      return "gouraud";
+    case fs::ShadingMode::kPhong:
+      return "phong";
   }
   return "?";
 }

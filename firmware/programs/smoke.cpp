@@ -35,9 +35,13 @@ uint32_t next() {
   g_rng ^= g_rng << 5;
   return g_rng;
 }
-int32_t next_i32() { return static_cast<int32_t>(next()); }
+int32_t next_i32() {
+  return static_cast<int32_t>(next());
+}
 
-fs::Q16_16 q(int32_t raw) { return fs::Q16_16::from_raw(raw); }
+fs::Q16_16 q(int32_t raw) {
+  return fs::Q16_16::from_raw(raw);
+}
 
 // Random Q16.16 vector with components shifted right by s. The draws are sequenced here:
 // the order of evaluation of function arguments differs between compilers and targets.

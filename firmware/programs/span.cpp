@@ -21,10 +21,10 @@ constexpr fs::Vec3u kNormals[4] = {fs::raw3u(-kT, -kT, kZ), fs::raw3u(kT, -kT, k
                                    fs::raw3u(-kT, kT, kZ)};
 constexpr uint16_t kIndices[6] = {0, 1, 2, 0, 2, 3};
 // z = 0 plane, 2 units in front of the eye: x ∈ [−2, 2] spans the 320 columns (80 px/unit).
-constexpr fs::Vec3q kNarrow[4] = {fs::raw3(-32768, -65536, 0), fs::raw3(32768, -65536, 0),
-                                  fs::raw3(32768, 65536, 0), fs::raw3(-32768, 65536, 0)};
-constexpr fs::Vec3q kWide[4] = {fs::raw3(-98304, -65536, 0), fs::raw3(98304, -65536, 0),
-                                fs::raw3(98304, 65536, 0), fs::raw3(-98304, 65536, 0)};
+constexpr fs::Vec3q kNarrow[4] = {fs::raw3(-32768, -65536, 0), fs::raw3(32768, -65536, 0), fs::raw3(32768, 65536, 0),
+                                  fs::raw3(-32768, 65536, 0)};
+constexpr fs::Vec3q kWide[4] = {fs::raw3(-98304, -65536, 0), fs::raw3(98304, -65536, 0), fs::raw3(98304, 65536, 0),
+                                fs::raw3(-98304, 65536, 0)};
 
 fs::ColorBuffer<bench::kWidth, bench::kHeight> g_color;
 fs::DepthBuffer<bench::kWidth, bench::kHeight> g_depth;

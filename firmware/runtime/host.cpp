@@ -8,7 +8,9 @@
 
 namespace fw {
 
-void print(const char* s) { std::fputs(s, stderr); }
+void print(const char* s) {
+  std::fputs(s, stderr);
+}
 
 void print_value(const char* label, uint32_t value) {
   std::fprintf(stderr, "%s %lu\n", label, static_cast<unsigned long>(value));
@@ -45,12 +47,22 @@ bool write_file(const char* path, const void* data, uint32_t size) {
   return ok;
 }
 
-void exit(int code) { std::exit(code); }
-uint32_t stack_used() { return 0; }
-uint32_t stack_size() { return 0; }
+void exit(int code) {
+  std::exit(code);
+}
+uint32_t stack_used() {
+  return 0;
+}
+uint32_t stack_size() {
+  return 0;
+}
 
 }  // namespace fw
 
-extern "C" uint32_t fw_icount() { return 0; }
+extern "C" uint32_t fw_icount() {
+  return 0;
+}
 
-int main() { return fw_main(); }
+int main() {
+  return fw_main();
+}

@@ -34,7 +34,9 @@ uint32_t length(const char* s) {
 
 namespace fw {
 
-void print(const char* s) { semihost(kSysWrite0, s); }
+void print(const char* s) {
+  semihost(kSysWrite0, s);
+}
 
 void print_value(const char* label, uint32_t value) {
   char buf[96];

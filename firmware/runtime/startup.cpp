@@ -141,14 +141,15 @@ uint32_t stack_used() {
 }
 
 uint32_t stack_size() {
-  return static_cast<uint32_t>(reinterpret_cast<uintptr_t>(__stack_top) -
-                               reinterpret_cast<uintptr_t>(__stack_bottom));
+  return static_cast<uint32_t>(reinterpret_cast<uintptr_t>(__stack_top) - reinterpret_cast<uintptr_t>(__stack_bottom));
 }
 
 }  // namespace fw
 
 // A pure virtual call is a library bug: fault like any other broken invariant.
-extern "C" void __cxa_pure_virtual() { __builtin_trap(); }
+extern "C" void __cxa_pure_virtual() {
+  __builtin_trap();
+}
 
 // Cortex-M vector table: initial stack pointer, then the system exceptions. No interrupt is
 // enabled, so the external IRQ entries are not needed.
@@ -161,7 +162,10 @@ extern "C" __attribute__((section(".vectors"), used)) const Handler fw_vectors[1
     fw_fault_entry,  // MemManage
     fw_fault_entry,  // BusFault
     fw_fault_entry,  // UsageFault
-    nullptr, nullptr, nullptr, nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
     fw_fault_entry,  // SVCall
     fw_fault_entry,  // DebugMonitor
     nullptr,

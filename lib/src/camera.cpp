@@ -34,8 +34,7 @@ bool unit16(V64 v, Q16_16 out[3]) {
   const int64_t len = internal::isqrt64_round(len2);  // Q16
   if (len == 0) return false;
   const int64_t c[3] = {v.x, v.y, v.z};
-  for (int i = 0; i < 3; ++i)
-    out[i] = Q16_16::from_raw(static_cast<int32_t>(internal::div_round(c[i] * 65536, len)));
+  for (int i = 0; i < 3; ++i) out[i] = Q16_16::from_raw(static_cast<int32_t>(internal::div_round(c[i] * 65536, len)));
   return true;
 }
 
@@ -93,12 +92,12 @@ Status perspective(Angle fov_x, int32_t width, int32_t height, Q16_16 near, Q16_
   // f = cot(fov_x/2) = cos/sin of the half angle, from Q2.30 values.
   const internal::SinCos sc = internal::sincos_binary(static_cast<uint16_t>(fov_x.units / 2));
   if (sc.sin_q30 <= 0) return Status::kBadProjection;
-  const int64_t fx = internal::div_round(int64_t{sc.cos_q30} * 65536, sc.sin_q30);   // Q16.16
-  const int64_t fy = internal::div_round(fx * width, height);                        // square pixels
+  const int64_t fx = internal::div_round(int64_t{sc.cos_q30} * 65536, sc.sin_q30);  // Q16.16
+  const int64_t fy = internal::div_round(fx * width, height);                       // square pixels
   if (fx > INT32_MAX || fy > INT32_MAX || fx < 1 || fy < 1) return Status::kBadProjection;
   const int64_t n = near.raw(), f = far.raw();
-  const int64_t a = internal::div_round(-(f + n) * 65536, f - n);        // Q16.16
-  const int64_t b = internal::div_round(-2 * f * n, f - n);              // Q16.16 (n·f is Q32)
+  const int64_t a = internal::div_round(-(f + n) * 65536, f - n);  // Q16.16
+  const int64_t b = internal::div_round(-2 * f * n, f - n);        // Q16.16 (n·f is Q32)
   if (a < INT32_MIN || b < INT32_MIN) return Status::kBadProjection;
   Mat4 m{};
   m.m[0][0] = Q16_16::from_raw(static_cast<int32_t>(fx));

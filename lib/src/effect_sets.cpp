@@ -32,8 +32,7 @@ constexpr auto kTable = make_table<FIXSHADE_EFFECT_SETS>();
 constexpr EffectMask kDC = kDepthTest | kCullBack;
 constexpr auto kTable = make_table<
     // Gouraud: ambient only; + one or more directional diffuse; + Blinn specular
-    kShadeGouraud | kDC | kAmbient,
-    kShadeGouraud | kDC | kAmbient | kDiffuse | kVaryingColor,
+    kShadeGouraud | kDC | kAmbient, kShadeGouraud | kDC | kAmbient | kDiffuse | kVaryingColor,
     kShadeGouraud | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kVaryingColor,
     kShadeGouraud | kDC | kAmbient | kDiffuse | kSpecular | kVaryingColor,
     // Flat
@@ -53,11 +52,10 @@ constexpr auto kTable = make_table<
     // product names the sets it renders in FIXSHADE_EFFECT_SETS instead.
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kLocalViewer | kVaryingColor,
     kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kSpot | kLocalViewer | kVaryingColor,
-    kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kAttenuation | kSpot |
-        kLocalViewer | kVaryingColor,
-    kShadeGouraud | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kAttenuation | kVaryingColor,
-    kShadeGouraud | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kSpot | kLocalViewer |
+    kShadePhong | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kAttenuation | kSpot | kLocalViewer |
         kVaryingColor,
+    kShadeGouraud | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kAttenuation | kVaryingColor,
+    kShadeGouraud | kDC | kAmbient | kDiffuse | kSpecular | kBlinn | kPositional | kSpot | kLocalViewer | kVaryingColor,
     kShadeFlat | kDC | kDither | kAmbient | kDiffuse | kSpecular | kPositional | kAttenuation,
 #endif
     // General paths
@@ -69,9 +67,15 @@ constexpr auto kTable = make_table<
 EffectMask derive_mask(const Prepared& p, const DrawOptions& o) {
   EffectMask m = lighting_effects(p.lighting);
   switch (o.shading) {
-    case ShadingMode::kFlat: m |= kShadeFlat; break;
-    case ShadingMode::kGouraud: m |= kShadeGouraud; break;
-    case ShadingMode::kPhong: m |= kShadePhong; break;
+    case ShadingMode::kFlat:
+      m |= kShadeFlat;
+      break;
+    case ShadingMode::kGouraud:
+      m |= kShadeGouraud;
+      break;
+    case ShadingMode::kPhong:
+      m |= kShadePhong;
+      break;
   }
   if (o.depth_test) m |= kDepthTest;
   if (o.dither) m |= kDither;

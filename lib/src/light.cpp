@@ -8,7 +8,9 @@ namespace fixshade {
 
 namespace {
 
-bool non_negative(Rgb c) { return c.r.raw() >= 0 && c.g.raw() >= 0 && c.b.raw() >= 0; }
+bool non_negative(Rgb c) {
+  return c.r.raw() >= 0 && c.g.raw() >= 0 && c.b.raw() >= 0;
+}
 
 // |v| within 2^-12 (4 LSB of Q2.14) of 1: |v|_raw in [16380, 16388], compared squared.
 bool unit(Vec3u v) {
@@ -37,7 +39,9 @@ bool move_direction(const Mat4& view, Vec3u d, Vec3u* out) {
   return normalize(transform_dir(view, v), out);
 }
 
-bool saturated(Q16_16 v) { return v == Q16_16::max() || v == Q16_16::min(); }
+bool saturated(Q16_16 v) {
+  return v == Q16_16::max() || v == Q16_16::min();
+}
 
 }  // namespace
 

@@ -9,7 +9,9 @@ namespace fixshade {
 
 namespace {
 
-uint32_t u(Q16_16 v) { return static_cast<uint32_t>(v.raw()); }  // validated ≥ 0
+uint32_t u(Q16_16 v) {
+  return static_cast<uint32_t>(v.raw());
+}  // validated ≥ 0
 
 void products(Rgb m, Rgb l, uint32_t out[3]) {
   out[0] = mul_q16_sat(u(m.r), u(l.r));
@@ -17,7 +19,9 @@ void products(Rgb m, Rgb l, uint32_t out[3]) {
   out[2] = mul_q16_sat(u(m.b), u(l.b));
 }
 
-bool any(const uint32_t c[3]) { return (c[0] | c[1] | c[2]) != 0; }
+bool any(const uint32_t c[3]) {
+  return (c[0] | c[1] | c[2]) != 0;
+}
 
 }  // namespace
 
@@ -89,6 +93,8 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
   return Status::kOk;
 }
 
-EffectMask lighting_effects(const LightingSetup& setup) { return setup.effects; }
+EffectMask lighting_effects(const LightingSetup& setup) {
+  return setup.effects;
+}
 
 }  // namespace fixshade

@@ -7,7 +7,9 @@ namespace fixshade {
 namespace {
 // shift_round for any int64: floor(v/2^s + ½) as (v >> s) + bit s−1, so the rounding add
 // cannot overflow (a cofactor reaches 2^63 − 2^31). s ≥ 1.
-constexpr int64_t shift_round_any(int64_t v, int s) { return (v >> s) + ((v >> (s - 1)) & 1); }
+constexpr int64_t shift_round_any(int64_t v, int s) {
+  return (v >> s) + ((v >> (s - 1)) & 1);
+}
 }  // namespace
 
 NormalMatrix normal_matrix(const Mat4& a) {

@@ -7,8 +7,7 @@
 namespace fixshade {
 
 Status Mesh::validate() const {
-  if (positions == nullptr || indices == nullptr || vertex_count == 0 || triangle_count == 0)
-    return Status::kBadMesh;
+  if (positions == nullptr || indices == nullptr || vertex_count == 0 || triangle_count == 0) return Status::kBadMesh;
   for (uint32_t i = 0; i < uint32_t{triangle_count} * 3; ++i)
     if (indices[i] >= vertex_count) return Status::kBadMesh;
   return fixshade::validate(material);
@@ -20,8 +19,10 @@ struct Cross {
 };
 bool face_cross(const Vec3q* p, const uint16_t* idx, Cross* out) {
   const Vec3q a = p[idx[0]], b = p[idx[1]], c = p[idx[2]];
-  const int64_t e1[3] = {int64_t{b.x.raw()} - a.x.raw(), int64_t{b.y.raw()} - a.y.raw(), int64_t{b.z.raw()} - a.z.raw()};
-  const int64_t e2[3] = {int64_t{c.x.raw()} - a.x.raw(), int64_t{c.y.raw()} - a.y.raw(), int64_t{c.z.raw()} - a.z.raw()};
+  const int64_t e1[3] = {int64_t{b.x.raw()} - a.x.raw(), int64_t{b.y.raw()} - a.y.raw(),
+                         int64_t{b.z.raw()} - a.z.raw()};
+  const int64_t e2[3] = {int64_t{c.x.raw()} - a.x.raw(), int64_t{c.y.raw()} - a.y.raw(),
+                         int64_t{c.z.raw()} - a.z.raw()};
   constexpr int64_t kLim = int64_t{1} << 24;
   for (int i = 0; i < 3; ++i)
     if (internal::abs64(e1[i]) > kLim || internal::abs64(e2[i]) > kLim) return false;
@@ -30,8 +31,8 @@ bool face_cross(const Vec3q* p, const uint16_t* idx, Cross* out) {
 }
 }  // namespace
 
-Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uint16_t* indices,
-                        uint16_t triangle_count, Vec3<int32_t>* scratch, Vec3u* out) {
+Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uint16_t* indices, uint16_t triangle_count,
+                        Vec3<int32_t>* scratch, Vec3u* out) {
   if (positions == nullptr || indices == nullptr || scratch == nullptr || out == nullptr || vertex_count == 0)
     return Status::kBadMesh;
   for (uint32_t i = 0; i < uint32_t{triangle_count} * 3; ++i)

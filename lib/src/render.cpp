@@ -64,9 +64,9 @@ void project_vertex(const Prepared& p, PreparedVertex& v) {
   if (d < 0) d = 0;
   if (d > int64_t{65535} << kF) d = int64_t{65535} << kF;
   v.sx = static_cast<int32_t>(sx < -scanline::kMaxCoord ? -scanline::kMaxCoord
-                                                      : (sx > scanline::kMaxCoord ? scanline::kMaxCoord : sx));
+                                                        : (sx > scanline::kMaxCoord ? scanline::kMaxCoord : sx));
   v.sy = static_cast<int32_t>(sy < -scanline::kMaxCoord ? -scanline::kMaxCoord
-                                                      : (sy > scanline::kMaxCoord ? scanline::kMaxCoord : sy));
+                                                        : (sy > scanline::kMaxCoord ? scanline::kMaxCoord : sy));
   v.depth = static_cast<int32_t>(d) + (1 << (kF - 1));
 }
 
@@ -85,8 +85,8 @@ uint8_t outcode(const int32_t c[4], int32_t guard) {
 
 }  // namespace internal
 
-Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height,
-               PreparedVertex* scratch, uint32_t scratch_count, Prepared* out) {
+Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, PreparedVertex* scratch,
+               uint32_t scratch_count, Prepared* out) {
   if (call.mesh == nullptr || call.camera == nullptr) return Status::kBadMesh;
   const Mesh& mesh = *call.mesh;
   if (const Status s = mesh.validate(); s != Status::kOk) return s;
@@ -109,8 +109,7 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height,
   p.cull_back = call.options.cull_back;
   p.trace = call.options.trace;
   p.coverage_counts = call.options.coverage_counts;
-  if (const Status s = prepare_lighting(call.lighting, mesh.material, &p.lighting); s != Status::kOk)
-    return s;
+  if (const Status s = prepare_lighting(call.lighting, mesh.material, &p.lighting); s != Status::kOk) return s;
 
   // Clip coordinates from one transform by MVP; eye-space position and normal are computed
   // later, only for vertices of triangles that survive culling (Pipeline::ensure_eye).

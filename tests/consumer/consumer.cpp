@@ -3,7 +3,6 @@
 // Sets up a camera and checks the statuses; exit code 0 on success (QEMU semihosting on bare
 // metal, the process exit code on the host).
 #include <cstdint>
-
 #include <fixshade/camera.hpp>
 #include <fixshade/mat.hpp>
 
@@ -12,11 +11,10 @@ namespace {
 int run() {
   namespace fs = fixshade;
   fs::Camera camera;
-  if (fs::look_at(fs::raw3(0, 0, 2 << 16), fs::raw3(0, 0, 0), fs::raw3(0, 1 << 16, 0), &camera.view) !=
-      fs::Status::kOk)
+  if (fs::look_at(fs::raw3(0, 0, 2 << 16), fs::raw3(0, 0, 0), fs::raw3(0, 1 << 16, 0), &camera.view) != fs::Status::kOk)
     return 1;
-  if (fs::perspective(fs::Angle::degrees(90), 320, 240, fs::Q16_16::from_ratio(1, 10),
-                      fs::Q16_16::from_int(10), &camera.projection) != fs::Status::kOk)
+  if (fs::perspective(fs::Angle::degrees(90), 320, 240, fs::Q16_16::from_ratio(1, 10), fs::Q16_16::from_int(10),
+                      &camera.projection) != fs::Status::kOk)
     return 2;
   const fs::Vec4q p = fs::transform_point(camera.projection * camera.view, fs::raw3(0, 0, 0));
   // The origin is 2 units in front of the eye: w = 2.
@@ -44,11 +42,15 @@ extern "C" [[noreturn]] void reset() {
   for (uint32_t* d = bss_start; d < bss_end;) *d++ = 0;
   semihost_exit(run());
 }
-extern "C" [[noreturn]] void fault() { semihost_exit(4); }
+extern "C" [[noreturn]] void fault() {
+  semihost_exit(4);
+}
 
 using Handler = void (*)();
-extern "C" __attribute__((section(".vectors"), used)) const Handler vectors[4] = {
-    reinterpret_cast<Handler>(stack_top), reset, fault, fault};
+extern "C" __attribute__((section(".vectors"), used))
+const Handler vectors[4] = {reinterpret_cast<Handler>(stack_top), reset, fault, fault};
 #else
-int main() { return run(); }
+int main() {
+  return run();
+}
 #endif

@@ -157,8 +157,9 @@ Image8 half(const Image8& src) {
           const Rgb8 c = src.get(2 * x + i, 2 * y + j);
           s[0] += c.r, s[1] += c.g, s[2] += c.b;
         }
-      d.set(x, y, {static_cast<uint8_t>((s[0] + 2) / 4), static_cast<uint8_t>((s[1] + 2) / 4),
-                   static_cast<uint8_t>((s[2] + 2) / 4)});
+      d.set(x, y,
+            {static_cast<uint8_t>((s[0] + 2) / 4), static_cast<uint8_t>((s[1] + 2) / 4),
+             static_cast<uint8_t>((s[2] + 2) / 4)});
     }
   return d;
 }
@@ -173,7 +174,8 @@ Image8 half_max(const Image8& diff, const std::vector<int>& err, int w, int h) {
       for (int j = 0; j < 2; ++j)
         for (int i = 0; i < 2; ++i) {
           const int p = (2 * y + j) * w + 2 * x + i;
-          if (2 * x + i < w && 2 * y + j < h && err[static_cast<size_t>(p)] > worst) worst = err[static_cast<size_t>(p)], wi = p;
+          if (2 * x + i < w && 2 * y + j < h && err[static_cast<size_t>(p)] > worst)
+            worst = err[static_cast<size_t>(p)], wi = p;
         }
       if (worst > 0) d.set(x, y, diff.get(wi % w, wi / w));
     }
@@ -264,8 +266,9 @@ int run(const Args& a) {
     const Image8 fixed_img = image_from_rgb565(run.fixed.color, w, h);
     const Image8 ref_img = image_from_rgb565(run.ref.color, w, h);
     const Image8 diff_img = diff_heatmap(run.fixed.color.data(), run.ref.color.data(), run.mismatch.data(), w, h);
-    std::vector<Image8> cells = {half(fixed_img), half(ref_img),
-                                 half_max(diff_img, worst_channel(run.fixed.color.data(), run.ref.color.data(), npix), w, h)};
+    std::vector<Image8> cells = {
+        half(fixed_img), half(ref_img),
+        half_max(diff_img, worst_channel(run.fixed.color.data(), run.ref.color.data(), npix), w, h)};
     if (have_ideal) {
       std::vector<uint8_t> mask(npix, 0);
       for (size_t p = 0; p < npix; ++p)
@@ -322,19 +325,28 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
       const std::string s = argv[i];
       const bool has_value = i + 1 < argc;
-      if (s == "--write-ideal") a.write_ideal = true;
-      else if (s == "--ideal" && has_value) a.ideal_dir = argv[++i];
-      else if (s == "--out" && has_value) a.out = argv[++i];
-      else if (s == "--label" && has_value) a.label = argv[++i];
-      else if (s == "--bench" && has_value) bench_scene = argv[++i];
+      if (s == "--write-ideal")
+        a.write_ideal = true;
+      else if (s == "--ideal" && has_value)
+        a.ideal_dir = argv[++i];
+      else if (s == "--out" && has_value)
+        a.out = argv[++i];
+      else if (s == "--label" && has_value)
+        a.label = argv[++i];
+      else if (s == "--bench" && has_value)
+        bench_scene = argv[++i];
       else if (s == "--shading" && has_value) {
         const std::string v = argv[++i];
         a.overrides.shading_set = true;
-        if (v == "flat") a.overrides.shading = Shading::kFlat;
-        else if (v == "gouraud") a.overrides.shading = Shading::kGouraud;
-        else if (v == "phong") a.overrides.shading = Shading::kPhong;
+        if (v == "flat")
+          a.overrides.shading = Shading::kFlat;
+        else if (v == "gouraud")
+          a.overrides.shading = Shading::kGouraud;
+        else if (v == "phong")
+          a.overrides.shading = Shading::kPhong;
         else {
-          std::fprintf(stderr, "fixshade_sweep_run: --shading %s: expected flat, gouraud or phong\n%s", v.c_str(), usage);
+          std::fprintf(stderr, "fixshade_sweep_run: --shading %s: expected flat, gouraud or phong\n%s", v.c_str(),
+                       usage);
           return 1;
         }
       } else if (s == "--dither" && has_value) {
@@ -347,7 +359,8 @@ int main(int argc, char** argv) {
       } else if (!s.empty() && s[0] == '-') {
         std::fprintf(stderr, "fixshade_sweep_run: unknown or incomplete option %s\n%s", s.c_str(), usage);
         return 1;
-      } else a.scenes.push_back(s);
+      } else
+        a.scenes.push_back(s);
     }
     if (!bench_scene.empty()) return bench(bench_scene, a.overrides);
     if (a.scenes.empty()) {

@@ -29,8 +29,7 @@ struct View {
   // kOk when the view can be drawn into: non-null, 1 ≤ width, height ≤ kMaxBufferDim,
   // stride ≥ width.
   [[nodiscard]] constexpr Status validate() const {
-    if (data == nullptr || width < 1 || height < 1 || width > kMaxBufferDim ||
-        height > kMaxBufferDim || stride < width)
+    if (data == nullptr || width < 1 || height < 1 || width > kMaxBufferDim || height > kMaxBufferDim || stride < width)
       return Status::kBadBuffer;
     return Status::kOk;
   }
@@ -77,8 +76,8 @@ struct Target {
   [[nodiscard]] constexpr Status validate() const {
     if (color.validate() != Status::kOk || depth.validate() != Status::kOk) return Status::kBadBuffer;
     if (color.width != depth.width || color.height != depth.height) return Status::kBufferMismatch;
-    if (frame_width != color.width || frame_height < 1 || frame_height > kMaxBufferDim ||
-        band_y < 0 || band_y + color.height > frame_height)
+    if (frame_width != color.width || frame_height < 1 || frame_height > kMaxBufferDim || band_y < 0 ||
+        band_y + color.height > frame_height)
       return Status::kBufferMismatch;
     return Status::kOk;
   }

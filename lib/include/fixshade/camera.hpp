@@ -8,8 +8,8 @@
 // [0, 65535], smaller is nearer.
 #pragma once
 
-#include "fixshade/mat.hpp"
 #include "fixshade/config.hpp"
+#include "fixshade/mat.hpp"
 #include "fixshade/status.hpp"
 
 namespace fixshade {
@@ -29,8 +29,7 @@ struct Camera {
 // GL perspective with horizontal field of view fov_x in (0°, 180°) exclusive, for a frame of
 // width × height pixels (square pixels), near > 0, far > near. kBadProjection otherwise.
 // fov_x is a binary angle; use Angle::degrees(90) for 90°.
-[[nodiscard]] Status perspective(Angle fov_x, int32_t width, int32_t height, Q16_16 near,
-                                 Q16_16 far, Mat4* out);
+[[nodiscard]] Status perspective(Angle fov_x, int32_t width, int32_t height, Q16_16 near, Q16_16 far, Mat4* out);
 
 // GL orthographic projection of the box [−half_w, half_w] × [−half_h, half_h] × [−far, −near]
 // in eye space. half_w, half_h > 0, far > near. kBadProjection otherwise, also when a matrix

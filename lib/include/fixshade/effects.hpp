@@ -15,21 +15,21 @@ namespace fixshade {
 using EffectMask = uint32_t;
 
 namespace effect {
-inline constexpr EffectMask kAmbient = 1u << 0;       // any emission / ambient term is non-zero
-inline constexpr EffectMask kDiffuse = 1u << 1;       // some light with non-zero d_m·d_i
-inline constexpr EffectMask kSpecular = 1u << 2;      // some light with non-zero s_m·s_i
-inline constexpr EffectMask kBlinn = 1u << 3;         // specular uses n·h (else Phong r·v)
-inline constexpr EffectMask kPositional = 1u << 4;    // some point or spot light (needs l per vertex)
-inline constexpr EffectMask kAttenuation = 1u << 5;   // some positional light with kl or kq ≠ 0 or kc ≠ 1
-inline constexpr EffectMask kSpot = 1u << 6;          // some spot light
-inline constexpr EffectMask kLocalViewer = 1u << 7;   // v towards the eye (else (0,0,1))
-inline constexpr EffectMask kDepthTest = 1u << 8;     // depth test and write
-inline constexpr EffectMask kDither = 1u << 9;        // 4×4 ordered dither before 565 rounding
-inline constexpr EffectMask kVaryingColor = 1u << 10; // colour varies across a triangle (else one colour)
-inline constexpr EffectMask kShadeFlat = 1u << 11;    // one evaluation per triangle
-inline constexpr EffectMask kShadeGouraud = 1u << 12; // per vertex, colours interpolated
-inline constexpr EffectMask kShadePhong = 1u << 13;   // normals interpolated, lit per pixel
-inline constexpr EffectMask kCullBack = 1u << 14;     // back faces skipped
+inline constexpr EffectMask kAmbient = 1u << 0;        // any emission / ambient term is non-zero
+inline constexpr EffectMask kDiffuse = 1u << 1;        // some light with non-zero d_m·d_i
+inline constexpr EffectMask kSpecular = 1u << 2;       // some light with non-zero s_m·s_i
+inline constexpr EffectMask kBlinn = 1u << 3;          // specular uses n·h (else Phong r·v)
+inline constexpr EffectMask kPositional = 1u << 4;     // some point or spot light (needs l per vertex)
+inline constexpr EffectMask kAttenuation = 1u << 5;    // some positional light with kl or kq ≠ 0 or kc ≠ 1
+inline constexpr EffectMask kSpot = 1u << 6;           // some spot light
+inline constexpr EffectMask kLocalViewer = 1u << 7;    // v towards the eye (else (0,0,1))
+inline constexpr EffectMask kDepthTest = 1u << 8;      // depth test and write
+inline constexpr EffectMask kDither = 1u << 9;         // 4×4 ordered dither before 565 rounding
+inline constexpr EffectMask kVaryingColor = 1u << 10;  // colour varies across a triangle (else one colour)
+inline constexpr EffectMask kShadeFlat = 1u << 11;     // one evaluation per triangle
+inline constexpr EffectMask kShadeGouraud = 1u << 12;  // per vertex, colours interpolated
+inline constexpr EffectMask kShadePhong = 1u << 13;    // normals interpolated, lit per pixel
+inline constexpr EffectMask kCullBack = 1u << 14;      // back faces skipped
 // The general path: every lighting effect compiled in, and the choices the other bits
 // encode (Blinn or Phong, local or infinite viewer, which lights exist) read at run time.
 inline constexpr EffectMask kGeneral = 1u << 15;

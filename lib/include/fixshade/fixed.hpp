@@ -108,12 +108,8 @@ class Fixed {
   friend constexpr Fixed operator-(Fixed a) { return Fixed{} - a; }
   constexpr Fixed& operator+=(Fixed b) { return *this = *this + b; }
   constexpr Fixed& operator-=(Fixed b) { return *this = *this - b; }
-  friend constexpr Fixed add_sat(Fixed a, Fixed b) {
-    return from_raw(clamp_rep(int64_t{a.raw_} + int64_t{b.raw_}));
-  }
-  friend constexpr Fixed sub_sat(Fixed a, Fixed b) {
-    return from_raw(clamp_rep(int64_t{a.raw_} - int64_t{b.raw_}));
-  }
+  friend constexpr Fixed add_sat(Fixed a, Fixed b) { return from_raw(clamp_rep(int64_t{a.raw_} + int64_t{b.raw_})); }
+  friend constexpr Fixed sub_sat(Fixed a, Fixed b) { return from_raw(clamp_rep(int64_t{a.raw_} - int64_t{b.raw_})); }
   // Multiply by an integer; wraps like +.
   friend constexpr Fixed scale_wrap(Fixed a, int32_t k) {
     using U = std::make_unsigned_t<detail::wide_t<Rep>>;

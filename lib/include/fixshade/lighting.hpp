@@ -56,17 +56,16 @@ struct LightingSetup {
   Material material{};
   uint32_t base[3] = {0, 0, 0};  // e + a_m·a_global + Σ_directional a_m·a_i, saturated
   PreparedLight lights[kMaxLights]{};
-  uint8_t count = 0;             // lights with a non-zero product (others are dropped)
+  uint8_t count = 0;  // lights with a non-zero product (others are dropped)
   bool blinn = true;
   bool local_viewer = false;
-  SpecularPow shiny{};  // n_shiny: PowN, or the uniform table (precision::pow_method)
-  EffectMask effects = 0;        // lighting_effects()
+  SpecularPow shiny{};     // n_shiny: PowN, or the uniform table (precision::pow_method)
+  EffectMask effects = 0;  // lighting_effects()
 };
 
 // Validates params and material and fills *out. kTooManyLights, kBadLight, kBadMaterial
 // (then *out is untouched).
-[[nodiscard]] Status prepare_lighting(const LightingParams& params, const Material& material,
-                                      LightingSetup* out);
+[[nodiscard]] Status prepare_lighting(const LightingParams& params, const Material& material, LightingSetup* out);
 
 // The minimal lighting bits (effect::kLightingBits) this setup needs: kAmbient if any
 // emission/ambient product is non-zero, kDiffuse / kSpecular if some light's product is,
@@ -102,7 +101,9 @@ inline uint32_t attenuation(const PreparedLight& L, const VecLength* len) {
 
 // Squares in uint32 wrap (never undefined behaviour); for the near-unit vectors shade()
 // receives every sum is exact: |a ± b|² ≤ 4·(1 + 2^-12)² → Σ < 2^30.1.
-constexpr uint32_t sq_u32(int32_t d) { return static_cast<uint32_t>(d) * static_cast<uint32_t>(d); }
+constexpr uint32_t sq_u32(int32_t d) {
+  return static_cast<uint32_t>(d) * static_cast<uint32_t>(d);
+}
 // Σ (a_i − b_i)² of Q2.14 vectors = |a − b|²/2 in Q3.29: the t of pow_t.
 constexpr uint32_t dist2(Vec3u a, Vec3u b) {
   return sq_u32(a.x.raw() - b.x.raw()) + sq_u32(a.y.raw() - b.y.raw()) + sq_u32(a.z.raw() - b.z.raw());
@@ -191,7 +192,7 @@ Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
       if constexpr (E::needs_normals) {
         if (!l_valid) continue;
         const int32_t ndl = dot_q28(n, l);
-        if (ndl <= 0) continue;  // f_i = 0: no diffuse, no specular
+        if (ndl <= 0) continue;                                                  // f_i = 0: no diffuse, no specular
         const uint32_t ndl16 = (static_cast<uint32_t>(ndl) + (1u << 11)) >> 12;  // Q.16
         if constexpr (E::has_diffuse) {
           const uint32_t kd = mul_q16_small(s, min_u32(ndl16, 65536));

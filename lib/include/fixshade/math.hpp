@@ -21,7 +21,6 @@
 
 namespace fixshade {
 
-
 // A positive number in floating form: value = mant · 2^-shift, mant ≈ [2^30, 2^31].
 struct Mant {
   uint32_t mant;
@@ -30,12 +29,22 @@ struct Mant {
 
 namespace math_detail {
 
-constexpr int clz32(uint32_t v) { return v == 0 ? 32 : __builtin_clz(v); }
-constexpr int clz64(uint64_t v) { return v == 0 ? 64 : __builtin_clzll(v); }
+constexpr int clz32(uint32_t v) {
+  return v == 0 ? 32 : __builtin_clz(v);
+}
+constexpr int clz64(uint64_t v) {
+  return v == 0 ? 64 : __builtin_clzll(v);
+}
 // Two's-complement reinterpretation (modular on every supported compiler; C++20 defines it).
-constexpr int32_t as_signed(uint32_t v) { return static_cast<int32_t>(v); }
-constexpr uint32_t abs_u32(int32_t v) { return v < 0 ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v); }
-constexpr uint64_t abs_u64(int64_t v) { return v < 0 ? 0u - static_cast<uint64_t>(v) : static_cast<uint64_t>(v); }
+constexpr int32_t as_signed(uint32_t v) {
+  return static_cast<int32_t>(v);
+}
+constexpr uint32_t abs_u32(int32_t v) {
+  return v < 0 ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
+}
+constexpr uint64_t abs_u64(int64_t v) {
+  return v < 0 ? 0u - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
+}
 
 // rsqrt first guesses for a table of B index bits: bin j in [2^(B−2), 2^B) covers X = u/2^32
 // in [j/2^B, (j+1)/2^B), 3·2^(B−2) entries; k = y0·2^B is chosen to minimise max |1 − X·y0²|
@@ -115,11 +124,11 @@ static_assert(recip_table_max_residual() < 4200, "recip residual must stay below
 // (measured 1.3e-6 over 10^6 random and all edge inputs; bound: u rounded to 20 bits
 // 2^-20, dropped 5e³/16 ≤ 3.1e-7, truncations ≤ 2^-22).
 constexpr uint32_t rsqrt_core(uint32_t u) {
-  const uint32_t k = kRsqrt.k[(u >> 24) - 64];                 // y0·2^8, k ≤ 511
-  const uint32_t ut = (u >> 12) + ((u >> 11) & 1u);            // round(u/2^12) ≤ 2^20
-  const int32_t d = as_signed(0u - ut * (k * k));              // 2^36·e, wrapped product
-  const int32_t dd = d >> 15;                                   // e in Q.21, |dd| ≤ 2^15
-  const uint32_t sq = static_cast<uint32_t>(dd * dd);           // e² in Q.42, ≤ 2^30
+  const uint32_t k = kRsqrt.k[(u >> 24) - 64];                         // y0·2^8, k ≤ 511
+  const uint32_t ut = (u >> 12) + ((u >> 11) & 1u);                    // round(u/2^12) ≤ 2^20
+  const int32_t d = as_signed(0u - ut * (k * k));                      // 2^36·e, wrapped product
+  const int32_t dd = d >> 15;                                          // e in Q.21, |dd| ≤ 2^15
+  const uint32_t sq = static_cast<uint32_t>(dd * dd);                  // e² in Q.42, ≤ 2^30
   const int32_t p = (d >> 8) + static_cast<int32_t>((3u * sq) >> 16);  // e/2 + 3e²/8, Q.29
   return (k << 22) + static_cast<uint32_t>((static_cast<int32_t>(k) * p) >> 7);
 }
@@ -139,13 +148,13 @@ constexpr uint32_t rsqrt_core_b(uint32_t u) {
     return rsqrt_core(u);
   } else {
     const uint32_t k = kRsqrtB<B>.k[(u >> (32 - B)) - (1u << (B - 2))];  // y0·2^B
-    int64_t y = int64_t{k} << (30 - B);                                    // Q2.30
+    int64_t y = int64_t{k} << (30 - B);                                  // Q2.30
     for (int i = 0; i < S; ++i) {
       const uint64_t y2 = (static_cast<uint64_t>(y) * static_cast<uint64_t>(y)) >> 30;  // y² in Q.30, < 2^33
-      const int64_t xy2 = static_cast<int64_t>((uint64_t{u} * (y2 >> 1)) >> 31);     // X·y² in Q.30
-      const int64_t e = (int64_t{1} << 30) - xy2;                                     // |e| < 2^26.1
-      const int64_t p = e / 2 + ((3 * e * e) >> 33);                                  // e/2 + 3e²/8
-      y += (y * p) >> 30;                                                             // |y·p| < 2^57
+      const int64_t xy2 = static_cast<int64_t>((uint64_t{u} * (y2 >> 1)) >> 31);        // X·y² in Q.30
+      const int64_t e = (int64_t{1} << 30) - xy2;                                       // |e| < 2^26.1
+      const int64_t p = e / 2 + ((3 * e * e) >> 33);                                    // e/2 + 3e²/8
+      y += (y * p) >> 30;                                                               // |y·p| < 2^57
     }
     return static_cast<uint32_t>(y);
   }
@@ -160,7 +169,9 @@ constexpr int rsqrt_bits_for(int entries) {
 inline constexpr int kRsqrtBits = rsqrt_bits_for(BuildPrecision::rsqrt_entries);
 static_assert(kRsqrtBits > 0, "rsqrt_entries must be one of 24, 48, 96, 192, 384, 768");
 inline constexpr int kRsqrtSteps = BuildPrecision::rsqrt_newton;
-constexpr uint32_t rsqrt_core_build(uint32_t u) { return rsqrt_core_b<kRsqrtBits, kRsqrtSteps>(u); }
+constexpr uint32_t rsqrt_core_build(uint32_t u) {
+  return rsqrt_core_b<kRsqrtBits, kRsqrtSteps>(u);
+}
 
 // Unit-vector components are kept to unit_frac_bits fraction bits (precision.hpp): the
 // Q2.14 container stays, the value is rounded (half away from zero) to a multiple of
@@ -186,9 +197,9 @@ inline constexpr bool kUnitVectorsTight = kRsqrtSteps >= 1 && kUnitFracBits >= 1
 // y·2^30 ≈ 1/(u/2^32) for u in [2^31, 2^32); y in (1, 2]. Relative error ≤ 1.5e-6
 // (u rounded to 20 bits: 2^-20; dropped e³ ≤ 6.4e-8; truncations ≤ 2^-23).
 constexpr uint32_t recip_core(uint32_t u) {
-  const uint32_t k = kRecip.k[(u >> 24) - 128];                // y0·2^12, k ≤ 8192
-  const uint32_t ut = (u >> 12) + ((u >> 11) & 1u);            // round(u/2^12) ≤ 2^20
-  const int32_t d = as_signed(0u - ut * k);                    // 2^32·e, |d| < 2^24
+  const uint32_t k = kRecip.k[(u >> 24) - 128];                 // y0·2^12, k ≤ 8192
+  const uint32_t ut = (u >> 12) + ((u >> 11) & 1u);             // round(u/2^12) ≤ 2^20
+  const int32_t d = as_signed(0u - ut * k);                     // 2^32·e, |d| < 2^24
   const int32_t dd = d >> 9;                                    // e in Q.23, |dd| ≤ 2^15
   const uint32_t sq = static_cast<uint32_t>(dd * dd);           // e² in Q.46
   const int32_t c = (d >> 7) + static_cast<int32_t>(sq >> 21);  // e + e², Q.25
@@ -198,10 +209,10 @@ constexpr uint32_t recip_core(uint32_t u) {
 // Unit vector from magnitudes c (max in [2^14, 2^15], so Σc² in [2^28, 3·2^30]) and signs.
 constexpr void unit_from_mags(uint32_t cx, uint32_t cy, uint32_t cz, bool nx, bool ny, bool nz, Vec3u* out) {
   const uint32_t s = cx * cx + cy * cy + cz * cz;
-  const int z2 = clz32(s) & ~1;                                  // 0 or 2
-  const uint32_t y = rsqrt_core_build(s << z2);                  // 2^(16−z2/2)/sqrt(s) · 2^30
-  const uint32_t y16 = (y + (1u << 14)) >> 15;                   // ≤ 2^16 + 1
-  const int r = 17 - z2 / 2;                                     // out = c·y16 / 2^r
+  const int z2 = clz32(s) & ~1;                  // 0 or 2
+  const uint32_t y = rsqrt_core_build(s << z2);  // 2^(16−z2/2)/sqrt(s) · 2^30
+  const uint32_t y16 = (y + (1u << 14)) >> 15;   // ≤ 2^16 + 1
+  const int r = 17 - z2 / 2;                     // out = c·y16 / 2^r
   const uint32_t half = 1u << (r - 1);
   const auto comp = [&](uint32_t c, bool neg) {
     const int32_t v = quantize_unit<kUnitFracBits>(static_cast<int32_t>((c * y16 + half) >> r));
@@ -222,7 +233,9 @@ constexpr Mant rsqrt(uint32_t x) {
   return {math_detail::rsqrt_core_build(x << z), 46 - z / 2};
 }
 // The 16-bit entry point: the same core, so its error is swept over all 65,535 inputs.
-constexpr Mant rsqrt16(uint16_t x) { return rsqrt(x); }
+constexpr Mant rsqrt16(uint16_t x) {
+  return rsqrt(x);
+}
 
 // 1/x for x ≥ 1: 1/x ≈ mant·2^-shift, mant in (2^30, 2^31], shift = 62 − clz(x).
 // Relative error ≤ 1.5e-6. x = 0 saturates: {UINT32_MAX, 0}. Four 32-bit multiplies.
@@ -233,7 +246,9 @@ constexpr Mant recip(uint32_t x) {
   if ((x & (x - 1)) == 0) return {1u << 30, 61 - z};  // 2^-(31−z)
   return {math_detail::recip_core(x << z), 62 - z};
 }
-constexpr Mant recip16(uint16_t x) { return recip(x); }
+constexpr Mant recip16(uint16_t x) {
+  return recip(x);
+}
 
 // round(m.mant · 2^(frac − m.shift)) saturated to UINT32_MAX: a Mant as a fixed-point
 // number with `frac` fraction bits (e.g. 16 for Q16.16).
@@ -260,7 +275,7 @@ constexpr bool normalize(int32_t x, int32_t y, int32_t z, Vec3u* out) {
   if (m == 0) return false;
   const int sh = 17 - math_detail::clz32(m);  // bit length − 15
   if (sh > 0) {
-    const uint32_t half = 1u << (sh - 1);      // ax + half ≤ 2^31 + 2^16: no overflow
+    const uint32_t half = 1u << (sh - 1);  // ax + half ≤ 2^31 + 2^16: no overflow
     ax = (ax + half) >> sh, ay = (ay + half) >> sh, az = (az + half) >> sh;
   } else {
     ax <<= -sh, ay <<= -sh, az <<= -sh;
@@ -268,7 +283,9 @@ constexpr bool normalize(int32_t x, int32_t y, int32_t z, Vec3u* out) {
   math_detail::unit_from_mags(ax, ay, az, x < 0, y < 0, z < 0, out);
   return true;
 }
-constexpr bool normalize(Vec3<Q16_16> v, Vec3u* out) { return normalize(v.x.raw(), v.y.raw(), v.z.raw(), out); }
+constexpr bool normalize(Vec3<Q16_16> v, Vec3u* out) {
+  return normalize(v.x.raw(), v.y.raw(), v.z.raw(), out);
+}
 
 // Length of a vector in floating form: |v| ≈ mant · 2^exp (mant in [2^31, 2^32) or 0),
 // and |v|² ≈ sq · 2^sq_exp (sq = Σ of the 15-bit rounded magnitudes squared). Both in
@@ -313,7 +330,9 @@ constexpr bool normalize64(int64_t x, int64_t y, int64_t z, Vec3u* out) {
 }
 
 // min(a, b) for unsigned; branch-free on every target the compilers know.
-constexpr uint32_t min_u32(uint32_t a, uint32_t b) { return a < b ? a : b; }
+constexpr uint32_t min_u32(uint32_t a, uint32_t b) {
+  return a < b ? a : b;
+}
 
 // Product of two Q16.16-like unsigned values: round(a·b / 2^16), exact, as 64 bits (< 2^48).
 // On ARMv6-M (no long multiply) the common case b ≤ 2^16 takes two 32-bit multiplies;

@@ -37,8 +37,7 @@ struct Mesh {
 // of the busiest vertex (no int32 sum can overflow) — faces below that scale of the largest
 // face's area lose their weight (documented limit). kBadMesh as Mesh::validate; kOutOfRange
 // when an edge exceeds ±2^24 raw (256 units) so the cross product could overflow.
-[[nodiscard]] Status estimate_normals(const Vec3q* positions, uint16_t vertex_count,
-                                      const uint16_t* indices, uint16_t triangle_count,
-                                      Vec3<int32_t>* scratch, Vec3u* out);
+[[nodiscard]] Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uint16_t* indices,
+                                      uint16_t triangle_count, Vec3<int32_t>* scratch, Vec3u* out);
 
 }  // namespace fixshade

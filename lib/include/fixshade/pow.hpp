@@ -108,7 +108,7 @@ inline constexpr ETable kE = make_e_table();
 constexpr bool tables_ok() {
   if (kG.g[0] != 23637 || kG.g[kGEntries] != 32768) return false;  // 1/ln2·2^14, and g(½) = 2
   for (int j = 0; j < kGEntries; ++j)
-    if (kG.g[j + 1] <= kG.g[j]) return false;  // g strictly increasing
+    if (kG.g[j + 1] <= kG.g[j]) return false;           // g strictly increasing
   if (kE.e[0] != 32768 || kE.e[32] != 0) return false;  // 2^0 = 1, 2^-1 = ½ exactly
   for (int j = 0; j < 32; ++j)
     if (kE.e[j + 1] >= kE.e[j]) return false;  // strictly decreasing
@@ -123,14 +123,16 @@ static_assert(kTLimitNum == 2977044471u, "16·ln2·2^28");
 // The square-and-multiply method is used below this exponent.
 inline constexpr uint32_t kMinTableN = 16;
 
-constexpr uint32_t mul_uq16(uint32_t a, uint32_t b) { return (a * b + 0x8000u) >> 16; }  // a, b < 2^16
+constexpr uint32_t mul_uq16(uint32_t a, uint32_t b) {
+  return (a * b + 0x8000u) >> 16;
+}  // a, b < 2^16
 
 }  // namespace pow_detail
 
 // A prepared exponent (setup: make_pow uses one 32-bit division).
 struct PowN {
-  uint16_t n = 0;       // exponent, 0 .. 2048
-  uint32_t t_lim = 0;   // n ≥ 16: t > t_lim gives 0
+  uint16_t n = 0;      // exponent, 0 .. 2048
+  uint32_t t_lim = 0;  // n ≥ 16: t > t_lim gives 0
 };
 
 // n above 2048 is clamped to 2048.
@@ -152,7 +154,7 @@ constexpr uint32_t pow_t(PowN p, uint32_t t) {
   if (p.n < kMinTableN) {
     const uint32_t tr = (t + (1u << 12)) >> 13;  // t in UQ0.16, ≤ 65536
     if (tr == 0) return 65536u;
-    uint32_t base = 65536u - tr;                 // x ≤ 65535
+    uint32_t base = 65536u - tr;  // x ≤ 65535
     uint32_t acc = 0;
     bool have = false;
     for (uint32_t n = p.n;;) {
@@ -173,24 +175,23 @@ constexpr uint32_t pow_t(PowN p, uint32_t t) {
   } else {
     g = kG.g[(t + (1u << (kGShift - 1))) >> kGShift];  // nearest entry, index ≤ N
   }
-  const uint32_t nt = p.n * (t >> 1);                         // n·t in Q4.28, ≤ kTLimitNum
-  const uint32_t w = ((nt + (1u << 14)) >> 15) * g;          // n·G(t) in Q5.27, < 2^31.5
+  const uint32_t nt = p.n * (t >> 1);                // n·t in Q4.28, ≤ kTLimitNum
+  const uint32_t w = ((nt + (1u << 14)) >> 15) * g;  // n·G(t) in Q5.27, < 2^31.5
   const uint32_t wi = w >> 27;
   if (wi >= 16) return 0;
   const uint32_t jj = (w >> 22) & 31u;
   const uint32_t fr = (w >> 6) & 0xFFFFu;
   const uint32_t e0 = kE.e[jj] + 32768u;
   const uint32_t de = kE.e[jj] - kE.e[jj + 1];
-  const uint32_t v = e0 - ((de * fr + 0x8000u) >> 16);       // 2^(−frac) in Q0.16
+  const uint32_t v = e0 - ((de * fr + 0x8000u) >> 16);  // 2^(−frac) in Q0.16
   return (v + ((1u << wi) >> 1)) >> wi;
 }
 
-// The uniform method (pow_method = kUniform). A table of xⁿ for one exponent n, sampled uniformly in x = cos = 1 − t: entry j holds
-// round((j/N)ⁿ · 2^16) for j = 0 .. N − 1 (x = 1 gives 65536 and is not stored), read by
-// linear interpolation (Lerp) or as the nearest entry. This is the classic fixed-function
-// table (numerics.md §2): error ≤ n(n−1)/(8N²) + 2^-17 with interpolation, ≤ n/(2N) +
-// 2^-17 without, so it is good while the highlight spans several bins (n ≪ N) and poor
-// beyond; tests/test_pow.cpp sweeps it against those bounds. It is built by prepare
+// The uniform method (pow_method = kUniform). A table of xⁿ for one exponent n, sampled uniformly in x = cos = 1 − t:
+// entry j holds round((j/N)ⁿ · 2^16) for j = 0 .. N − 1 (x = 1 gives 65536 and is not stored), read by linear
+// interpolation (Lerp) or as the nearest entry. This is the classic fixed-function table (numerics.md §2): error ≤
+// n(n−1)/(8N²) + 2^-17 with interpolation, ≤ n/(2N) + 2^-17 without, so it is good while the highlight spans several
+// bins (n ≪ N) and poor beyond; tests/test_pow.cpp sweeps it against those bounds. It is built by prepare
 // (make_uniform_pow: for each entry from the top down, square-and-multiply in UQ1.31 with
 // 64-bit products, stopping once entries round to 0), so a draw pays for it once:
 // at most N·2·⌈log2 n⌉ 64-bit multiplies, about min(N, 12·N/n) entries computed.
@@ -260,7 +261,9 @@ constexpr uint32_t pow_t(const UniformPow<N, Lerp>& p, uint32_t t) {
 using SpecularPow = std::conditional_t<BuildPrecision::pow_method == precision::PowMethod::kUniform,
                                        UniformPow<BuildPrecision::pow_entries, BuildPrecision::pow_lerp>, PowN>;
 
-constexpr void make_specular_pow(uint32_t n, PowN* out) { *out = make_pow(n); }
+constexpr void make_specular_pow(uint32_t n, PowN* out) {
+  *out = make_pow(n);
+}
 template <int N, bool Lerp>
 constexpr void make_specular_pow(uint32_t n, UniformPow<N, Lerp>* out) {
   make_uniform_pow(n, out);

@@ -39,8 +39,8 @@ enum class Perspective : uint8_t { kAffine, kExact, kEveryN };
 
 template <PowMethod PowM = PowMethod::kTIndexed, int PowEntries = 64, bool PowLerp = true, bool ColorPacked = true,
           int ColorChunk = 8, int ColorFracBits = 16, int DepthFracBits = 14, int UnitFracBits = 14,
-          int RsqrtEntries = 192, int RsqrtNewton = 1, int SubpixelBits = 4,
-          Perspective Persp = Perspective::kAffine, int PerspSpan = 16>
+          int RsqrtEntries = 192, int RsqrtNewton = 1, int SubpixelBits = 4, Perspective Persp = Perspective::kAffine,
+          int PerspSpan = 16>
 struct Config {
   static constexpr PowMethod pow_method = PowM;
   static constexpr int pow_entries = PowEntries;

@@ -51,7 +51,9 @@ constexpr int64_t floor_div(int64_t n, int64_t d) {
     q = n / d;
   return (q * d > n) ? q - 1 : q;
 }
-constexpr int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }
+constexpr int64_t ceil_div(int64_t n, int64_t d) {
+  return -floor_div(-n, d);
+}
 
 // One edge from (x0, y0) to (x1, y1), y1 > y0, walked one pixel row at a time.
 // q = first pixel whose centre is at or right of the edge in the current row:
@@ -88,13 +90,25 @@ struct Edge {
 // triangle covers, with the covered columns [px_begin, px_end) clipped to [0, width);
 // empty spans are not reported. Rows are reported top to bottom.
 template <typename SpanFn>
-void for_each_span(const int32_t x[3], const int32_t y[3], int32_t width, int32_t row_begin,
-                   int32_t row_end, SpanFn&& span) {
+void for_each_span(const int32_t x[3], const int32_t y[3], int32_t width, int32_t row_begin, int32_t row_end,
+                   SpanFn&& span) {
   // Sort the vertices by y.
   int i0 = 0, i1 = 1, i2 = 2;
-  if (y[i1] < y[i0]) { int t = i0; i0 = i1; i1 = t; }
-  if (y[i2] < y[i1]) { int t = i1; i1 = i2; i2 = t; }
-  if (y[i1] < y[i0]) { int t = i0; i0 = i1; i1 = t; }
+  if (y[i1] < y[i0]) {
+    int t = i0;
+    i0 = i1;
+    i1 = t;
+  }
+  if (y[i2] < y[i1]) {
+    int t = i1;
+    i1 = i2;
+    i2 = t;
+  }
+  if (y[i1] < y[i0]) {
+    int t = i0;
+    i0 = i1;
+    i1 = t;
+  }
   const int32_t x0 = x[i0], y0 = y[i0], x1 = x[i1], y1 = y[i1], x2 = x[i2], y2 = y[i2];
   FIXSHADE_ASSERT(x0 >= -kMaxCoord && x0 <= kMaxCoord && y0 >= -kMaxCoord && y2 <= kMaxCoord);
   FIXSHADE_ASSERT(x1 >= -kMaxCoord && x1 <= kMaxCoord && x2 >= -kMaxCoord && x2 <= kMaxCoord);
@@ -105,9 +119,7 @@ void for_each_span(const int32_t x[3], const int32_t y[3], int32_t width, int32_
   const bool long_left = area2 > 0;
 
   // Rows whose centre lies in [y_top, y_bottom): py from ceil((y − kHalf)/kSubpixel).
-  auto first_row = [](int32_t yy) {
-    return static_cast<int32_t>(detail::ceil_div(int64_t{yy} - kHalf, kSubpixel));
-  };
+  auto first_row = [](int32_t yy) { return static_cast<int32_t>(detail::ceil_div(int64_t{yy} - kHalf, kSubpixel)); };
   const int32_t r0 = first_row(y0), r1 = first_row(y1), r2 = first_row(y2);
   const int32_t lo = r0 > row_begin ? r0 : row_begin;
   const int32_t hi = r2 < row_end ? r2 : row_end;

@@ -38,8 +38,8 @@ enum class ShadingMode : uint8_t {
 struct TracedTriangle {
   uint32_t source_triangle;  // index into the mesh's triangle list
   uint16_t source_vertex[3];
-  int32_t x[3], y[3];        // subpixels, frame coordinates
-  int32_t bary_q30[3][3];    // [traced vertex][source vertex]
+  int32_t x[3], y[3];      // subpixels, frame coordinates
+  int32_t bary_q30[3][3];  // [traced vertex][source vertex]
 };
 
 class TriangleSink {
@@ -91,15 +91,15 @@ namespace fixshade {
 // Transform and light mesh vertices into scratch[0 .. mesh->vertex_count).
 // Statuses: kBadMesh, kBadBuffer (frame size), kTooManyLights, kBadLight, kBadMaterial,
 // kScratchTooSmall, kEffectNotCompiled. On error *out is unusable and nothing was drawn.
-[[nodiscard]] Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height,
-                             PreparedVertex* scratch, uint32_t scratch_count, Prepared* out);
+[[nodiscard]] Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, PreparedVertex* scratch,
+                             uint32_t scratch_count, Prepared* out);
 
 // Rasterise a prepared draw into target (the whole frame or a band of it).
 // kBadBuffer / kBufferMismatch for a target that does not match the prepared frame size.
 [[nodiscard]] Status raster(const Prepared& prepared, const Target& target, DrawStats* stats = nullptr);
 
 // prepare() then raster() into a full-frame target.
-[[nodiscard]] Status draw(const DrawCall& call, const Target& target, PreparedVertex* scratch,
-                          uint32_t scratch_count, DrawStats* stats = nullptr);
+[[nodiscard]] Status draw(const DrawCall& call, const Target& target, PreparedVertex* scratch, uint32_t scratch_count,
+                          DrawStats* stats = nullptr);
 
 }  // namespace fixshade

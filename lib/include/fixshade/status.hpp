@@ -14,33 +14,45 @@ namespace fixshade {
 
 enum class Status : uint8_t {
   kOk = 0,
-  kDegenerateCamera,     // eye == target, or up parallel to the view direction
-  kBadProjection,        // near <= 0, far <= near, fov outside (0°, 180°), zero-size view
-  kBadBuffer,            // null data, zero size, stride < width, size above the 16-bit limit
-  kBufferMismatch,       // colour and depth views differ in size, or band outside the frame
-  kBadMesh,              // null arrays, index >= vertex_count, counts above the limits
-  kScratchTooSmall,      // caller scratch cannot hold the mesh's vertices
-  kTooManyLights,        // more than kMaxLights
-  kBadLight,             // non-unit direction, negative attenuation, cutoff outside [0°,90°]∪{180°}
-  kBadMaterial,          // shininess above 2048, negative coefficient
-  kEffectNotCompiled,    // the draw needs an effect set this build left out (see effects.hpp)
-  kOutOfRange,           // a value the fixed formats cannot represent (e.g. |coordinate| ≥ 32768)
+  kDegenerateCamera,   // eye == target, or up parallel to the view direction
+  kBadProjection,      // near <= 0, far <= near, fov outside (0°, 180°), zero-size view
+  kBadBuffer,          // null data, zero size, stride < width, size above the 16-bit limit
+  kBufferMismatch,     // colour and depth views differ in size, or band outside the frame
+  kBadMesh,            // null arrays, index >= vertex_count, counts above the limits
+  kScratchTooSmall,    // caller scratch cannot hold the mesh's vertices
+  kTooManyLights,      // more than kMaxLights
+  kBadLight,           // non-unit direction, negative attenuation, cutoff outside [0°,90°]∪{180°}
+  kBadMaterial,        // shininess above 2048, negative coefficient
+  kEffectNotCompiled,  // the draw needs an effect set this build left out (see effects.hpp)
+  kOutOfRange,         // a value the fixed formats cannot represent (e.g. |coordinate| ≥ 32768)
 };
 
 constexpr const char* to_string(Status s) {
   switch (s) {
-    case Status::kOk: return "ok";
-    case Status::kDegenerateCamera: return "degenerate camera (eye == target or up parallel to view)";
-    case Status::kBadProjection: return "bad projection parameters";
-    case Status::kBadBuffer: return "bad buffer (null, empty, stride < width or too large)";
-    case Status::kBufferMismatch: return "colour and depth buffers do not match";
-    case Status::kBadMesh: return "bad mesh (null arrays, index out of range or too many elements)";
-    case Status::kScratchTooSmall: return "scratch buffer too small for the mesh";
-    case Status::kTooManyLights: return "too many lights";
-    case Status::kBadLight: return "bad light parameters";
-    case Status::kBadMaterial: return "bad material parameters";
-    case Status::kEffectNotCompiled: return "effect set not compiled into this build";
-    case Status::kOutOfRange: return "value outside the representable range";
+    case Status::kOk:
+      return "ok";
+    case Status::kDegenerateCamera:
+      return "degenerate camera (eye == target or up parallel to view)";
+    case Status::kBadProjection:
+      return "bad projection parameters";
+    case Status::kBadBuffer:
+      return "bad buffer (null, empty, stride < width or too large)";
+    case Status::kBufferMismatch:
+      return "colour and depth buffers do not match";
+    case Status::kBadMesh:
+      return "bad mesh (null arrays, index out of range or too many elements)";
+    case Status::kScratchTooSmall:
+      return "scratch buffer too small for the mesh";
+    case Status::kTooManyLights:
+      return "too many lights";
+    case Status::kBadLight:
+      return "bad light parameters";
+    case Status::kBadMaterial:
+      return "bad material parameters";
+    case Status::kEffectNotCompiled:
+      return "effect set not compiled into this build";
+    case Status::kOutOfRange:
+      return "value outside the representable range";
   }
   return "unknown status";
 }

@@ -54,9 +54,9 @@ constexpr int64_t div_round(int64_t n, int64_t d) {
 constexpr uint64_t umul32x32_split(uint32_t a, uint32_t b) {
   const uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
   const uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;  // each < 2^32
-  const uint32_t mid = (ll >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);   // < 3·2^16
+  const uint32_t mid = (ll >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);      // < 3·2^16
   const uint32_t lo = (mid << 16) | (ll & 0xFFFFu);
-  const uint32_t hi = hh + (lh >> 16) + (hl >> 16) + (mid >> 16);     // < 2^32: a·b < 2^64
+  const uint32_t hi = hh + (lh >> 16) + (hl >> 16) + (mid >> 16);  // < 2^32: a·b < 2^64
   return (uint64_t{hi} << 32) | lo;
 }
 constexpr uint64_t umul32x32(uint32_t a, uint32_t b) {
@@ -84,13 +84,15 @@ struct Recip32 {
 // corrections loop on the remainder, so the result is exact whatever the estimate; checked
 // for all 2^31 normalised dn, where at most one correction was ever needed.
 constexpr uint32_t recip_v(uint32_t dn) {
-  const uint32_t x0 = 0xFFFFFFFFu / ((dn >> 16) + 1);                 // [2^16 − 1, 2^17)
-  const uint64_t e0 = 0 - (umul32x32(x0, dn) << 16);                   // 2^64 − V0·dn < 2^50
+  const uint32_t x0 = 0xFFFFFFFFu / ((dn >> 16) + 1);  // [2^16 − 1, 2^17)
+  const uint64_t e0 = 0 - (umul32x32(x0, dn) << 16);   // 2^64 − V0·dn < 2^50
   uint64_t big_v = (uint64_t{x0} << 16) + (umul32x32(x0, static_cast<uint32_t>(e0 >> 18)) >> 30);
   // V·dn for V < 2^33, mod 2^64.
-  uint64_t e = ~uint64_t{0} - (umul32x32(static_cast<uint32_t>(big_v), dn) + ((big_v >> 32) != 0 ? uint64_t{dn} << 32 : 0));
+  uint64_t e =
+      ~uint64_t{0} - (umul32x32(static_cast<uint32_t>(big_v), dn) + ((big_v >> 32) != 0 ? uint64_t{dn} << 32 : 0));
   if ((e >> 37) == 0) {  // always (V1 below by < 32): ⌊E·V/2^64⌋ from E/2^5 and V/2
-    const uint32_t k = static_cast<uint32_t>(umul32x32(static_cast<uint32_t>(e >> 5), static_cast<uint32_t>(big_v >> 1)) >> 58);
+    const uint32_t k =
+        static_cast<uint32_t>(umul32x32(static_cast<uint32_t>(e >> 5), static_cast<uint32_t>(big_v >> 1)) >> 58);
     big_v += k;
     e -= umul32x32(k, dn);
   }
@@ -204,7 +206,9 @@ constexpr int64_t div_floor(int64_t n, int64_t d) {
   return (q * d > n) ? q - 1 : q;
 }
 
-constexpr int64_t abs64(int64_t v) { return v < 0 ? -v : v; }
+constexpr int64_t abs64(int64_t v) {
+  return v < 0 ? -v : v;
+}
 
 // sin and cos of a binary angle (65536 = one turn) in Q2.30, error ≤ 4e-9 plus rounding.
 // Reduced to the first octant-pair quadrant, then Taylor series to x^11 in Q2.30 (the
@@ -218,9 +222,9 @@ namespace detail_sincos {
 // sin(x) for x = k·(π/2)/16384, k in [0, 16384], Q2.30.
 constexpr int64_t sin_quadrant(int64_t k) {
   // x in Q2.60? keep Q30: x = k·π/32768 ; π in Q30 = 3373259426.
-  const int64_t pi_q30 = 3373259426;  // round(π·2^30)
-  const int64_t x = (k * pi_q30) >> 15;          // Q30, ≤ π/2·2^30 < 2^31
-  const int64_t x2 = (x * x) >> 30;              // Q30
+  const int64_t pi_q30 = 3373259426;     // round(π·2^30)
+  const int64_t x = (k * pi_q30) >> 15;  // Q30, ≤ π/2·2^30 < 2^31
+  const int64_t x2 = (x * x) >> 30;      // Q30
   // Horner: x(1 − x²/6(1 − x²/20(1 − x²/42(1 − x²/72(1 − x²/110(1 − x²/156))))))
   int64_t t = (int64_t{1} << 30);
   const int64_t den[6] = {156, 110, 72, 42, 20, 6};
@@ -235,10 +239,14 @@ constexpr SinCos sincos_binary(uint16_t angle) {
   const int64_t s = detail_sincos::sin_quadrant(k);
   const int64_t c = detail_sincos::sin_quadrant(16384 - k);
   switch (quadrant) {
-    case 0: return {static_cast<int32_t>(s), static_cast<int32_t>(c)};
-    case 1: return {static_cast<int32_t>(c), static_cast<int32_t>(-s)};
-    case 2: return {static_cast<int32_t>(-s), static_cast<int32_t>(-c)};
-    default: return {static_cast<int32_t>(-c), static_cast<int32_t>(s)};
+    case 0:
+      return {static_cast<int32_t>(s), static_cast<int32_t>(c)};
+    case 1:
+      return {static_cast<int32_t>(c), static_cast<int32_t>(-s)};
+    case 2:
+      return {static_cast<int32_t>(-s), static_cast<int32_t>(-c)};
+    default:
+      return {static_cast<int32_t>(-c), static_cast<int32_t>(s)};
   }
 }
 

@@ -32,8 +32,7 @@
 
 namespace fixshade::internal {
 
-inline constexpr uint8_t kClipNear = 1, kClipFar = 2, kClipLeft = 4, kClipRight = 8, kClipBottom = 16,
-                         kClipTop = 32;
+inline constexpr uint8_t kClipNear = 1, kClipFar = 2, kClipLeft = 4, kClipRight = 8, kClipBottom = 16, kClipTop = 32;
 
 void project_vertex(const Prepared& p, PreparedVertex& v);
 void compute_eye(const Prepared& p, PreparedVertex& v);
@@ -41,7 +40,7 @@ uint8_t outcode(const int32_t c[4], int32_t guard);
 EffectMask derive_mask(const Prepared& p, const DrawOptions& o);
 RasterFn find_instantiation(EffectMask want, EffectMask* chosen);
 
-inline constexpr int kMaxAttr = 8;  // depth + 6 Phong attributes + 1/w (perspective)
+inline constexpr int kMaxAttr = 8;                          // depth + 6 Phong attributes + 1/w (perspective)
 inline constexpr int kChunk = BuildPrecision::color_chunk;  // packed Gouraud restart interval, pixels
 inline constexpr bool kPacked = BuildPrecision::color_packed;
 inline constexpr int kDepthFrac = BuildPrecision::depth_frac_bits;
@@ -58,10 +57,9 @@ inline constexpr uint8_t kBayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 
 
 // A vertex of the (possibly clipped) polygon being drawn.
 struct ClipVertex {
-  int32_t c[4];        // clip coordinates, Q16.16
-  int32_t bary[3];     // Q2.30 weights of the source triangle's vertices, sum 2^30
+  int32_t c[4];     // clip coordinates, Q16.16
+  int32_t bary[3];  // Q2.30 weights of the source triangle's vertices, sum 2^30
 };
-
 
 // v modulo 2^32 as int32, telling whether it did not fit. Interpolants are evaluated with
 // wrapping arithmetic, so A_ref + Δx·Gx + Δy·Gy is exact modulo 2^32 even when a sliver's
@@ -73,12 +71,15 @@ inline int32_t wrap32(int64_t v, bool* huge) {
 
 // Linear colour in [0, 65536] → (k·c + ½)·2^C with k = 31 or 63 (LSB units, C = kColorFrac
 // fraction bits; truncated when C < 16).
-inline int32_t to_lsb_units(int32_t c, int32_t k) { return (c * k + (1 << 15)) >> (16 - kColorFrac); }
+inline int32_t to_lsb_units(int32_t c, int32_t k) {
+  return (c * k + (1 << 15)) >> (16 - kColorFrac);
+}
 
 // RGB565 from colour in LSB units (to_lsb_units): the integer parts.
 inline uint16_t pack565_units(int32_t r, int32_t g, int32_t b) {
   return static_cast<uint16_t>(((static_cast<uint32_t>(r) >> kColorFrac) << 11) |
-                               ((static_cast<uint32_t>(g) >> kColorFrac) << 5) | (static_cast<uint32_t>(b) >> kColorFrac));
+                               ((static_cast<uint32_t>(g) >> kColorFrac) << 5) |
+                               (static_cast<uint32_t>(b) >> kColorFrac));
 }
 
 // RGB565 from linear Rgb [0, 1]: round(31·r) etc.
@@ -133,8 +134,8 @@ struct TriangleSetup {
 // Gradients of n attributes over the triangle (x, y in subpixels; area2 ≠ 0).
 // range[k][i]: the values whose [min, max] bounds attribute i (the vertex values themselves,
 // or for perspective-premultiplied attributes the uncorrected vertex values).
-inline void setup_gradients(TriangleSetup& t, const int32_t attr[3][kMaxAttr], const int32_t range[3][kMaxAttr],
-                            int n, int64_t area2) {
+inline void setup_gradients(TriangleSetup& t, const int32_t attr[3][kMaxAttr], const int32_t range[3][kMaxAttr], int n,
+                            int64_t area2) {
   t.n_attr = n;
   t.px_ref = static_cast<int32_t>(scanline::detail::floor_div(t.x[0], scanline::kSubpixel));
   t.py_ref = static_cast<int32_t>(scanline::detail::floor_div(t.y[0], scanline::kSubpixel));
@@ -243,7 +244,8 @@ struct AttrStream {
     }
   }
   void next(int32_t x_next) {
-    for (int i = 1; i < n; ++i) raw[i] = static_cast<int32_t>(static_cast<uint32_t>(raw[i]) + static_cast<uint32_t>(t->gx[i]));
+    for (int i = 1; i < n; ++i)
+      raw[i] = static_cast<int32_t>(static_cast<uint32_t>(raw[i]) + static_cast<uint32_t>(t->gx[i]));
     if constexpr (!kPerspOn) {
       for (int i = 1; i < n; ++i) val[i] = raw[i];
     } else if constexpr (kPersp == precision::Perspective::kExact) {
@@ -263,11 +265,11 @@ struct SpanContext {
   const Prepared* p;
   const Target* target;
   const TriangleSetup* t;
-  uint16_t flat565;     // flat colour (constant-colour spans)
-  Vec3u face_normal;    // Phong fallback when the interpolated normal vanishes
+  uint16_t flat565;   // flat colour (constant-colour spans)
+  Vec3u face_normal;  // Phong fallback when the interpolated normal vanishes
   bool depth_test;
   bool dither;
-  uint8_t* counts;      // coverage counters (frame coordinates) or null
+  uint8_t* counts;  // coverage counters (frame coordinates) or null
 };
 
 template <EffectMask M>
@@ -321,7 +323,10 @@ struct Pipeline {
     if (t.clamped) {
       for (int32_t x = x0; x < x1; ++x, ++cp, ++zp, z += dz) {
         const uint16_t zv = static_cast<uint16_t>(t.clamp_attr(0, static_cast<int32_t>(z)) >> kDepthFrac);
-        if (zv < *zp) { *zp = zv; *cp = c; }
+        if (zv < *zp) {
+          *zp = zv;
+          *cp = c;
+        }
       }
       return;
     }
@@ -465,7 +470,8 @@ struct Pipeline {
     int32_t z = t.at(0, x0, py);
     AttrStream a;
     a.start(t, x0, py, x1);
-    for (int32_t x = x0; x < x1; ++x, a.next(x), z = static_cast<int32_t>(static_cast<uint32_t>(z) + static_cast<uint32_t>(t.gx[0]))) {
+    for (int32_t x = x0; x < x1;
+         ++x, a.next(x), z = static_cast<int32_t>(static_cast<uint32_t>(z) + static_cast<uint32_t>(t.gx[0]))) {
       if (s.depth_test) {
         const int32_t zz = t.clamped ? t.clamp_attr(0, z) : z;
         const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
@@ -505,9 +511,9 @@ struct Pipeline {
     const int32_t row_end = tg.band_y + tg.color.height;
     bool constant = false;
     if constexpr (E::gouraud) {
-      if (!E::has_varying_color || (range[0][1] == range[1][1] && range[0][1] == range[2][1] &&
-                                     range[0][2] == range[1][2] && range[0][2] == range[2][2] &&
-                                     range[0][3] == range[1][3] && range[0][3] == range[2][3])) {
+      if (!E::has_varying_color ||
+          (range[0][1] == range[1][1] && range[0][1] == range[2][1] && range[0][2] == range[1][2] &&
+           range[0][2] == range[2][2] && range[0][3] == range[1][3] && range[0][3] == range[2][3])) {
         constant = true;
         s.flat565 = pack565_units(range[0][1], range[0][2], range[0][3]);
       }
@@ -547,23 +553,22 @@ struct Pipeline {
         return;
       }
     }
-    scanline::for_each_span(t.x, t.y, tg.frame_width, row_begin, row_end,
-                            [&](int32_t py, int32_t x0, int32_t x1) {
-                              covered += static_cast<uint32_t>(x1 - x0);
-                              if constexpr (E::flat) {
-                                span_flat(s, py, x0, x1);
-                              } else if constexpr (E::gouraud) {
-                                if (constant)
-                                  span_flat(s, py, x0, x1);
-                                else
-                                  span_wide(s, py, x0, x1);
-                              } else {
-                                if (constant)
-                                  span_flat(s, py, x0, x1);
-                                else
-                                  span_phong(s, py, x0, x1);
-                              }
-                            });
+    scanline::for_each_span(t.x, t.y, tg.frame_width, row_begin, row_end, [&](int32_t py, int32_t x0, int32_t x1) {
+      covered += static_cast<uint32_t>(x1 - x0);
+      if constexpr (E::flat) {
+        span_flat(s, py, x0, x1);
+      } else if constexpr (E::gouraud) {
+        if (constant)
+          span_flat(s, py, x0, x1);
+        else
+          span_wide(s, py, x0, x1);
+      } else {
+        if (constant)
+          span_flat(s, py, x0, x1);
+        else
+          span_phong(s, py, x0, x1);
+      }
+    });
     if (stats != nullptr) {
       stats->pixels_covered += covered;
       ++stats->triangles_drawn;
@@ -628,8 +633,8 @@ struct Pipeline {
       }
       if (oc_or == 0) {
         // Whole triangle inside: cull and band-reject before any lighting.
-        const int64_t area2 = cross2(v[1]->sx - v[0]->sx, v[2]->sy - v[0]->sy, v[2]->sx - v[0]->sx,
-                                     v[1]->sy - v[0]->sy);
+        const int64_t area2 =
+            cross2(v[1]->sx - v[0]->sx, v[2]->sy - v[0]->sy, v[2]->sx - v[0]->sx, v[1]->sy - v[0]->sy);
         // y down: a counter-clockwise (front) triangle in GL's y-up NDC has area2 < 0 here.
         if (area2 == 0 || (cull && area2 > 0)) {
           if (stats != nullptr) ++stats->triangles_culled;
@@ -664,9 +669,14 @@ struct Pipeline {
         int n = 3;
         ClipVertex* in = bufa;
         ClipVertex* out = bufb;
-        struct Plane { uint8_t bit; int axis; int32_t sign; int32_t k; };
-        const Plane planes[6] = {{kClipNear, 2, 1, 1},   {kClipFar, 2, -1, 1},
-                                 {kClipLeft, 0, 1, p.guard},  {kClipRight, 0, -1, p.guard},
+        struct Plane {
+          uint8_t bit;
+          int axis;
+          int32_t sign;
+          int32_t k;
+        };
+        const Plane planes[6] = {{kClipNear, 2, 1, 1},         {kClipFar, 2, -1, 1},
+                                 {kClipLeft, 0, 1, p.guard},   {kClipRight, 0, -1, p.guard},
                                  {kClipBottom, 1, 1, p.guard}, {kClipTop, 1, -1, p.guard}};
         for (const Plane& pl : planes) {
           if ((oc_or & pl.bit) == 0) continue;
@@ -684,10 +694,10 @@ struct Pipeline {
 
   // Per source triangle: lighting done once, before clipping splits it.
   struct TriangleState {
-    Rgb vcolor[3];      // Gouraud vertex colours
-    Vec3u normal[3];    // Phong vertex normals
-    Vec3u face;         // face normal
-    uint16_t flat565;   // flat colour
+    Rgb vcolor[3];     // Gouraud vertex colours
+    Vec3u normal[3];   // Phong vertex normals
+    Vec3u face;        // face normal
+    uint16_t flat565;  // flat colour
     int32_t flat_units[3];
   };
 
@@ -726,9 +736,9 @@ struct Pipeline {
   }
 
   // Rasterise a convex polygon (clip-space vertices with source weights) as a fan.
-  static void emit_polygon(const SpanContext& base, const Prepared& p, PreparedVertex* v[3],
-                           const TriangleState& st, const ClipVertex* poly, int n, bool unclipped, bool cull,
-                           uint32_t tri, TriangleSink* sink, DrawStats* stats) {
+  static void emit_polygon(const SpanContext& base, const Prepared& p, PreparedVertex* v[3], const TriangleState& st,
+                           const ClipVertex* poly, int n, bool unclipped, bool cull, uint32_t tri, TriangleSink* sink,
+                           DrawStats* stats) {
     // Screen positions and attributes for each polygon vertex.
     int32_t sx[12], sy[12];
     int32_t attr[12][kMaxAttr];
@@ -777,7 +787,8 @@ struct Pipeline {
           acc[4] += w * v[j]->eye.y.raw();
           acc[5] += w * v[j]->eye.z.raw();
         }
-        for (int i = 0; i < 3; ++i) attr[k][1 + i] = static_cast<int32_t>(detail::shift_round(acc[i], 14));  // Q2.14·2^16
+        for (int i = 0; i < 3; ++i)
+          attr[k][1 + i] = static_cast<int32_t>(detail::shift_round(acc[i], 14));  // Q2.14·2^16
         for (int i = 0; i < 3; ++i) attr[k][4 + i] = static_cast<int32_t>(detail::shift_round(acc[3 + i], 30));
       }
     }

@@ -20,15 +20,15 @@ struct Target;
 struct Prepared;
 
 struct PreparedVertex {
-  int32_t clip[4];   // clip coordinates x, y, z, w (Q16.16)
-  int32_t sx, sy;    // screen position in subpixels (valid when outcode == 0)
-  int32_t depth;     // depth·2^14 + 2^13 (valid when outcode == 0), see raster.hpp
-  Vec3q eye;         // eye-space position (valid when state & kHasEye)
-  Vec3u normal;      // eye-space unit normal, zero when the mesh has none (kHasEye)
-  uint8_t outcode;   // bit per clip plane the vertex is outside of
-  uint8_t state;     // kHasEye | kLit: eye data and colour are computed on first use,
-                     // so vertices of culled triangles never pay for them
-  Rgb color;         // lit colour, [0,1] per channel (Gouraud)
+  int32_t clip[4];  // clip coordinates x, y, z, w (Q16.16)
+  int32_t sx, sy;   // screen position in subpixels (valid when outcode == 0)
+  int32_t depth;    // depth·2^14 + 2^13 (valid when outcode == 0), see raster.hpp
+  Vec3q eye;        // eye-space position (valid when state & kHasEye)
+  Vec3u normal;     // eye-space unit normal, zero when the mesh has none (kHasEye)
+  uint8_t outcode;  // bit per clip plane the vertex is outside of
+  uint8_t state;    // kHasEye | kLit: eye data and colour are computed on first use,
+                    // so vertices of culled triangles never pay for them
+  Rgb color;        // lit colour, [0,1] per channel (Gouraud)
 };
 
 using RasterFn = Status (*)(const Prepared&, const Target&, DrawStats*);
@@ -45,7 +45,7 @@ struct Prepared {
   EffectMask derived_mask = 0;  // the minimal effect set the draw needs
   int32_t frame_width = 0;
   int32_t frame_height = 0;
-  int32_t guard = 1;            // guard band: |x|, |y| ≤ guard·w in clip space
+  int32_t guard = 1;  // guard band: |x|, |y| ≤ guard·w in clip space
   bool depth_test = true;
   bool dither = false;
   bool cull_back = true;
