@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "fixshade/camera.hpp"
-#include "fixshade/raster.hpp"
+#include "fixshade/internal/scanline.hpp"
 #include "fixshade/render.hpp"
 #include "fuzz_input.hpp"
 #include "raster_reference.hpp"

@@ -27,11 +27,11 @@ if(TARGET fixshade_sim)
   add_test(NAME sim.check_all_scenes_all_modes
            COMMAND fixshade_sim --check --no-images --shading all --out ${CMAKE_CURRENT_BINARY_DIR}/sim-check
                    ${fixshade_sim_scenes})
-  add_test(NAME sim.effects_names_what_the_reference_skipped
-           COMMAND fixshade_sim --effects --no-images --out ${CMAKE_CURRENT_BINARY_DIR}/sim-effects
+  add_test(NAME sim.features_name_what_the_reference_skipped
+           COMMAND fixshade_sim --features --no-images --out ${CMAKE_CURRENT_BINARY_DIR}/sim-features
                    ${PROJECT_SOURCE_DIR}/scenes/fx/ambient.json)
-  set_tests_properties(sim.effects_names_what_the_reference_skipped PROPERTIES PASS_REGULAR_EXPRESSION
-                       "library: ambient\\+depth_test\\+gouraud\\+cull_back\n  reference skipped: diffuse\\+specular")
+  set_tests_properties(sim.features_name_what_the_reference_skipped PROPERTIES PASS_REGULAR_EXPRESSION
+                       "library: gouraud_shading\n  reference: none; normals skipped, positions skipped")
   add_test(NAME sim.unknown_option_is_a_usage_error COMMAND fixshade_sim --no-such-option x.json)
   set_tests_properties(sim.unknown_option_is_a_usage_error PROPERTIES WILL_FAIL TRUE)
 endif()

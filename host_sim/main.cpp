@@ -61,9 +61,10 @@ Options:
   --check                exit with status 3 if any run exceeds the error bounds: max error
                          > 1 LSB (flat, Gouraud) or > 2 LSB (Phong) in any channel, any
                          coverage mismatch, or any pixel written by only one renderer
-  --effects              under each row, the effect set the library dispatched to and the
-                         effects the double reference skipped (the report's "effects" and
-                         "reference_effects")
+  --features             under each row, the features the library's draws used and the
+                         lighting features the double reference evaluated, with whether it
+                         formed normals and positions at all (the report's "features" and
+                         "reference_features")
   --html FILE            write an HTML page: per run fixed | reference | diff and metrics
                          (image paths relative to FILE's directory)
   --contact-sheet FILE   write one PNG of all runs' fixed frames, one row per scene and
@@ -87,7 +88,7 @@ struct Args {
   int sheet_downscale = 1;
   int sheet_columns = 0;  // 0: the number of modes
   bool overdraw = false, reference = true, images = true, library_matrices = false, check = false, quiet = false;
-  bool effects = false;
+  bool features = false;
 };
 
 bool parse_mode(const std::string& s, std::vector<Shading>* m) {
@@ -157,8 +158,8 @@ int parse_args(int argc, char** argv, Args* a) {
       a->library_matrices = true;
     } else if (s == "--check") {
       a->check = true;
-    } else if (s == "--effects") {
-      a->effects = true;
+    } else if (s == "--features") {
+      a->features = true;
     } else if (s == "--quiet" || s == "-q") {
       a->quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -312,7 +313,7 @@ bool write_html(const Args& a, const std::vector<RunRecord>& runs, std::string* 
   for (const RunRecord& r : runs) {
     const std::string base = (rel / r.label).generic_string();
     h += "<tr><td><b>" + html_escape(r.stem) + "</b><br>" + shading_name(r.run.shading) +
-         (r.run.dither ? "<br>dither" : "") + "<br><code>" + html_escape(effect_names(r.run.effects)) + "</code>";
+         (r.run.dither ? "<br>dither" : "") + "<br><code>" + html_escape(feature_names(r.run.features)) + "</code>";
     if (r.run.has_reference) {
       const ImageError& e = r.run.error;
       h += "<br>max " + std::to_string(e.channel[0].max_abs) + "/" + std::to_string(e.channel[1].max_abs) + "/" +
@@ -398,14 +399,15 @@ int run(int argc, char** argv) {
         return kExitInput;
       }
       if (!a.quiet) print_row(rec, a);
-      if (!a.quiet && a.effects) {
-        // What the run dispatched to and what the reference left out (report keys
-        // "effects" and "reference_effects", docs/report-format.md).
-        std::printf("  library: %s\n", effect_names(rec.run.effects).c_str());
+      if (!a.quiet && a.features) {
+        // What the run's draws used and what the reference evaluated (report keys "features"
+        // and "reference_features", docs/report-format.md).
+        std::printf("  library: %s\n", feature_names(rec.run.features).c_str());
         if (rec.run.has_reference) {
-          const nlohmann::json& re = rec.report["reference_effects"];
-          const std::string skipped = re["skipped"].get<std::string>();
-          std::printf("  reference skipped: %s\n", skipped.empty() ? "nothing" : skipped.c_str());
+          const nlohmann::json& rf = rec.report["reference_features"];
+          std::printf("  reference: %s; normals %s, positions %s\n", rf["names"].get<std::string>().c_str(),
+                      rf["normals"].get<bool>() ? "formed" : "skipped",
+                      rf["positions"].get<bool>() ? "formed" : "skipped");
         }
       }
       std::fflush(stdout);

@@ -84,25 +84,6 @@ uint16_t rgb565(Rgbd c) {
 
 }  // namespace
 
-EffectMask reference_effects(EffectMask lighting, const SceneD& scene, bool general) {
-  using namespace effect;
-  EffectMask m = general ? kGeneral : (lighting & kLightingBits);
-  const bool varies = general || (lighting & (kDiffuse | kSpecular | kPositional)) != 0;
-  if (scene.shading != Shading::kFlat && varies) m |= kVaryingColor;
-  m |= scene.shading == Shading::kFlat ? kShadeFlat : scene.shading == Shading::kGouraud ? kShadeGouraud : kShadePhong;
-  m |= kDepthTest;
-  if (scene.dither) m |= kDither;
-  return m;
-}
-
-EffectMask reference_skipped(EffectMask used) {
-  using namespace effect;
-  if (used & kGeneral) return 0;
-  constexpr EffectMask kSkippable =
-      kAmbient | kDiffuse | kSpecular | kPositional | kAttenuation | kSpot | kLocalViewer | kVaryingColor;
-  return kSkippable & ~used;
-}
-
 bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFrame* out, std::string* error,
                       const ReferenceOptions& options) {
   auto fail = [&](const std::string& what) {
@@ -146,21 +127,25 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
   f.coverage.resize(scene.meshes.size());
 
   double geom_sum = 0;
-  f.effects.assign(scene.meshes.size(), 0);
+  f.features.assign(scene.meshes.size(), 0);
+  f.formed_normals.assign(scene.meshes.size(), 0);
+  f.formed_positions.assign(scene.meshes.size(), 0);
   for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
     const MeshD& mesh = scene.meshes[mi];
     std::vector<uint8_t>& cov = f.coverage[mi];
     cov.assign(npix, 0);
-    // What this draw's lighting needs (ref_lighting.hpp); the general form needs everything.
-    const RefShader shader(ref_lighting(scene, eye_lights, mesh.material), options.specialise);
-    const bool general = !options.specialise;
-    const bool want_normals = general || shader.needs_normals();
-    const bool want_position = general || shader.needs_position();
-    const bool constant = !general && shader.constant();  // one colour for the whole mesh
-    const bool want_edges = general || shader.has_edges();
+    // What this draw's lighting needs (ref_lighting.hpp).
+    const RefLighting lit = ref_lighting(scene, eye_lights, mesh.material);
+    const FeatureMask lit_features = ref_lighting_features(lit);
+    const bool want_normals = ref_needs_normal(lit);
+    const bool want_position = ref_needs_position(lit);
+    const bool constant = !want_normals && !want_position;  // one colour for the whole mesh
+    const bool want_edges = (lit_features & (feature::kSpecular | feature::kSpotLight)) != 0;
     const Shading mode = scene.shading;
-    f.effects[mi] = reference_effects(shader.effects(), scene, general);
-    const Rgbd constant_colour = constant ? to_rgbd(shader.shade({}, {})) : Rgbd{};
+    f.features[mi] = lit_features;
+    f.formed_normals[mi] = want_normals;
+    f.formed_positions[mi] = want_position;
+    const Rgbd constant_colour = constant ? to_rgbd(ref_shade(lit, {}, {})) : Rgbd{};
     const M4 mv = view * mesh.model;
     const size_t nv = mesh.positions.size();
     const bool has_normals = mesh.normals.size() == nv && nv > 0;
@@ -204,13 +189,13 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
           flat = constant_colour;
         } else {
           const V3 centre = (1.0 / 3.0) * (pe[s[0]] + pe[s[1]] + pe[s[2]]);
-          flat = to_rgbd(shader.shade(centre, fn));
-          tri_edge = want_edges && shader.near_lighting_edge(centre, fn, edge_tol);
+          flat = to_rgbd(ref_shade(lit, centre, fn));
+          tri_edge = want_edges && ref_near_lighting_edge(lit, centre, fn, edge_tol);
         }
       } else if (mode == Shading::kGouraud && !constant) {
         for (int j = 0; j < 3; ++j) {
-          col_src[j] = to_rgbd(shader.shade(pe[s[j]], nsrc[j]));
-          tri_edge = tri_edge || (want_edges && shader.near_lighting_edge(pe[s[j]], nsrc[j], edge_tol));
+          col_src[j] = to_rgbd(ref_shade(lit, pe[s[j]], nsrc[j]));
+          tri_edge = tri_edge || (want_edges && ref_near_lighting_edge(lit, pe[s[j]], nsrc[j], edge_tol));
         }
       }
       // The traced vertices, rebuilt in double from the source vertices and the Q2.30 weights.
@@ -245,7 +230,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
       }
       const bool per_pixel_weights = lerp_colour || lerp_normal || lerp_position;
       // One colour for the whole triangle (flat, or nothing varies): quantised once.
-      const bool one_colour = !general && (mode == Shading::kFlat || constant);
+      const bool one_colour = mode == Shading::kFlat || constant;
       const Rgbd tri_colour = mode == Shading::kFlat ? flat : constant_colour;
       const uint16_t tri_565 = one_colour ? rgb565(tri_colour) : uint16_t{0};
       rasterize_exact(xs, ys, w, h, [&](int px, int py, const double* ls) {
@@ -281,8 +266,8 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
             nn = dot(n, n) < 1e-4 ? fn : normalize(n);
           }
           if (lerp_position) p = l[0] * pos_k[0] + l[1] * pos_k[1] + l[2] * pos_k[2];
-          c = to_rgbd(shader.shade(p, nn));
-          if (want_edges && shader.near_lighting_edge(p, nn, edge_tol)) f.ill_conditioned[i] |= kLightingEdge;
+          c = to_rgbd(ref_shade(lit, p, nn));
+          if (want_edges && ref_near_lighting_edge(lit, p, nn, edge_tol)) f.ill_conditioned[i] |= kLightingEdge;
         }
         f.exact[3 * i] = c.r;
         f.exact[3 * i + 1] = c.g;

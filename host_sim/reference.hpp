@@ -14,13 +14,11 @@
 //   - interpolation in screen space with exact barycentrics at pixel centres; lighting with
 //     ref_shade (exact pow); depth test in uint16 (floor(depth + ½), GL_LESS); RGB565 with
 //     round-to-nearest, and the 4×4 Bayer dither when the scene dithers.
-// Like the library, it does only the work a draw's effect set calls for (RefShader,
-// ref_lighting.hpp, derived in double from the scene): no normals (per vertex, per face,
-// interpolated or normalised per pixel) without diffuse or specular; no positions
-// interpolated when nothing depends on the point; one colour per mesh, neither shaded per
-// vertex nor interpolated, when nothing varies (no kVaryingColor); no discontinuity checks
-// for a discontinuity the set cannot have (n·l = 0 needs specular, the cone edge a spot).
-// ReferenceOptions::specialise = false does everything (the general form).
+// Like the library, it does only the work a draw's lighting calls for (ref_lighting.hpp,
+// derived in double from the scene): no normals (per vertex, per face, interpolated or
+// normalised per pixel) without diffuse or specular; no positions interpolated when nothing
+// depends on the point; one colour per mesh when nothing varies; no discontinuity checks for a
+// discontinuity the lighting cannot have (n·l = 0 needs specular, the cone edge a spot).
 // It also keeps the exact linear colour per pixel and the distance between every traced
 // (snapped) vertex and its double projection (the geometry error).
 #pragma once
@@ -30,8 +28,8 @@
 #include <utility>
 #include <vector>
 
-#include "fixshade/effects.hpp"
-#include "fixshade/raster.hpp"
+#include "fixshade/features.hpp"
+#include "fixshade/internal/scanline.hpp"
 #include "fixshade/render.hpp"
 #include "scene.hpp"
 
@@ -79,10 +77,11 @@ struct ReferenceFrame {
   double mean_geometry_error_subpx = 0;
   int64_t traced_vertices = 0;
   int64_t triangles = 0;  // traced triangles drawn
-  // Per mesh, the effect set the reference rendered it with (reference_effects): the host-
-  // derived lighting bits, kVaryingColor, the shading mode, kDepthTest, kDither; kGeneral
-  // (and no lighting bits) when options.specialise was false.
-  std::vector<EffectMask> effects;
+  // Per mesh, the lighting features the reference evaluated (ref_lighting_features: derived in
+  // double from the scene, by the library's rule), and what it skipped: whether it formed
+  // normals and positions at all.
+  std::vector<FeatureMask> features;
+  std::vector<uint8_t> formed_normals, formed_positions;
 };
 
 struct ReferenceOptions {
@@ -99,9 +98,6 @@ struct ReferenceOptions {
   // 65535) and the distance of n·l or −l·s from its discontinuity.
   double depth_tie_tolerance = 2.0;
   double discontinuity_tolerance = 1.0 / 1024;
-  // Skip the work the draw's effect set does not call for (bit-identical output, see
-  // tests/test_ref_effects.cpp); false: the general form, every term evaluated.
-  bool specialise = true;
 };
 
 inline constexpr uint8_t kDepthTie = 1, kLightingEdge = 2;
@@ -113,16 +109,6 @@ inline constexpr uint8_t kDepthTie = 1, kLightingEdge = 2;
 // out-of-range indices) or the camera is degenerate.
 bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFrame* out, std::string* error,
                       const ReferenceOptions& options = {});
-
-// The effect set the reference renders a draw with, from the host-derived lighting bits
-// (ref_lighting_effects) and the scene's shading and dither; general: kGeneral instead of
-// the lighting bits, everything evaluated.
-EffectMask reference_effects(EffectMask lighting, const SceneD& scene, bool general);
-// The effects whose work the reference skipped for a draw it rendered with `used`:
-// ambient, diffuse, specular, positional, attenuation, spot, local viewer and varying
-// colour, those not in `used` (0 for the general form). Without diffuse and specular no
-// normal is computed either.
-EffectMask reference_skipped(EffectMask used);
 
 // 565 conversion of a linear colour channel v in [0, 1] to max_value (31 or 63) steps:
 // floor(max·v + ½), or with dither threshold index b in 0..15 (Bayer[py&3][px&3]):

@@ -31,31 +31,12 @@ void add_stats(DrawStats& a, const DrawStats& b) {
 
 }  // namespace
 
-std::string effect_names(EffectMask m) {
-  static const struct {
-    EffectMask bit;
-    const char* name;
-  } kNames[] = {{effect::kAmbient, "ambient"},
-                {effect::kDiffuse, "diffuse"},
-                {effect::kSpecular, "specular"},
-                {effect::kBlinn, "blinn"},
-                {effect::kPositional, "positional"},
-                {effect::kAttenuation, "attenuation"},
-                {effect::kSpot, "spot"},
-                {effect::kLocalViewer, "local_viewer"},
-                {effect::kDepthTest, "depth_test"},
-                {effect::kDither, "dither"},
-                {effect::kVaryingColor, "varying_color"},
-                {effect::kShadeFlat, "flat"},
-                {effect::kShadeGouraud, "gouraud"},
-                {effect::kShadePhong, "phong"},
-                {effect::kCullBack, "cull_back"},
-                {effect::kGeneral, "general"}};
+std::string feature_names(FeatureMask m) {
   std::string s;
-  for (const auto& n : kNames)
-    if (m & n.bit) {
+  for (int b = 0; b < feature::kCount; ++b)
+    if (m & (1u << b)) {
       if (!s.empty()) s += '+';
-      s += n.name;
+      s += fixshade::feature_name(1u << b);
     }
   return s.empty() ? "none" : s;
 }
@@ -98,13 +79,15 @@ bool render_fixed(const std::vector<fixshade::DrawCall>& calls, int width, int h
     DrawStats st{};
     if (s == Status::kOk) s = fixshade::raster(prepared, target, &st);
     if (s != Status::kOk) {
-      if (error) *error = "draw call " + std::to_string(i) + ": " + fixshade::to_string(s);
+      if (error) {
+        *error = "draw call " + std::to_string(i) + ": " + fixshade::to_string(s);
+        if (s == Status::kFeatureNotCompiled) *error += " (" + feature_names(fixshade::missing_features(call)) + ")";
+      }
       return false;
     }
     f.stats.push_back(st);
     add_stats(f.total, st);
-    f.effects.push_back(prepared.mask);
-    f.derived_effects.push_back(prepared.derived_mask);
+    f.features.push_back(prepared.features);
     if (options.coverage) {
       f.overdraw_pixels[i] = count_over_one(f.coverage[i].data(), npix);
       f.overdraw_total += f.overdraw_pixels[i];
@@ -149,7 +132,7 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
     if (error) *error = scene.source_path + ": " + *error;
     return false;
   }
-  for (EffectMask m : r.fixed.effects) r.effects |= m;
+  for (FeatureMask m : r.fixed.features) r.features |= m;
   if (!options.reference) return true;
   ReferenceOptions ro;
   ro.perspective_correct = options.perspective_correct;
@@ -227,15 +210,12 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
   j["size"] = {scene.width, scene.height};
   j["shading"] = shading_name(run.shading);
   j["dither"] = run.dither;
-  j["effects"] = {{"mask", run.effects}, {"names", effect_names(run.effects)}};
+  j["features"] = {{"mask", run.features}, {"names", feature_names(run.features)}};
   json meshes = json::array();
   for (size_t i = 0; i < run.fixed.stats.size(); ++i) {
     json m;
     m["name"] = i < scene.meshes.size() ? scene.meshes[i].name : std::string();
-    m["effects"] = {{"mask", run.fixed.effects[i]},
-                    {"names", effect_names(run.fixed.effects[i])},
-                    {"derived_mask", run.fixed.derived_effects[i]},
-                    {"derived_names", effect_names(run.fixed.derived_effects[i])}};
+    m["features"] = {{"mask", run.fixed.features[i]}, {"names", feature_names(run.fixed.features[i])}};
     m["stats"] = stats_json(run.fixed.stats[i]);
     if (!run.fixed.coverage.empty()) m["overdraw_pixels"] = run.fixed.overdraw_pixels[i];
     meshes.push_back(m);
@@ -247,25 +227,24 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
     j["reference"] = nullptr;
     return j;
   }
-  // What the reference computed: the effect sets it rendered the draws with, and the work
-  // it skipped for every draw (reference.hpp).
-  EffectMask ref_used = 0, ref_skipped = ~EffectMask{0};
-  bool ref_normals = false;
-  for (size_t i = 0; i < run.ref.effects.size(); ++i) {
-    const EffectMask m = run.ref.effects[i];
-    ref_used |= m;
-    ref_skipped &= reference_skipped(m);
-    ref_normals = ref_normals || (m & effect::kGeneral) || (m & (effect::kDiffuse | effect::kSpecular));
+  // What the reference evaluated: the lighting features it derived in double from the scene,
+  // and whether it formed normals and positions at all (reference.hpp).
+  FeatureMask ref_features = 0;
+  bool ref_normals = false, ref_positions = false;
+  for (size_t i = 0; i < run.ref.features.size(); ++i) {
+    ref_features |= run.ref.features[i];
+    ref_normals = ref_normals || run.ref.formed_normals[i];
+    ref_positions = ref_positions || run.ref.formed_positions[i];
     if (i < j["meshes"].size())
-      j["meshes"][i]["reference_effects"] = {
-          {"mask", m}, {"names", effect_names(m)}, {"skipped", effect_names(reference_skipped(m))}};
+      j["meshes"][i]["reference_features"] = {{"mask", run.ref.features[i]},
+                                              {"names", feature_names(run.ref.features[i])},
+                                              {"normals", run.ref.formed_normals[i] != 0},
+                                              {"positions", run.ref.formed_positions[i] != 0}};
   }
-  if (run.ref.effects.empty()) ref_skipped = 0;
-  j["reference_effects"] = {{"mask", ref_used},
-                            {"names", effect_names(ref_used)},
-                            {"skipped_mask", ref_skipped},
-                            {"skipped", effect_names(ref_skipped)},
-                            {"normals", ref_normals}};
+  j["reference_features"] = {{"mask", ref_features},
+                             {"names", feature_names(ref_features)},
+                             {"normals", ref_normals},
+                             {"positions", ref_positions}};
   j["error"] = error_json(run.error);
   j["error_all_pixels"] = error_json(run.error_all);
   j["ill_conditioned"] = {{"pixels", run.ill_conditioned_pixels},

@@ -29,8 +29,7 @@ struct FixedFrame {
   int64_t overdraw_total = 0;                  // sum over draws
   std::vector<DrawStats> stats;                // per draw call
   DrawStats total{};                           // summed
-  std::vector<EffectMask> effects;             // per draw call: the effect set dispatched to
-  std::vector<EffectMask> derived_effects;     // per draw call: the minimal effect set
+  std::vector<FeatureMask> features;           // per draw call: the features it used (Prepared)
 };
 
 struct HostRenderOptions {
@@ -46,8 +45,8 @@ bool render_fixed(const std::vector<fixshade::DrawCall>& calls, int width, int h
 // The same for a quantised scene: its draws, frame size and clear colour.
 bool render_fixed(const FixedScene& scene, const HostRenderOptions& options, FixedFrame* out, std::string* error);
 
-// "ambient+diffuse+specular+blinn+…+gouraud" for a mask (empty mask: "none").
-std::string effect_names(EffectMask mask);
+// "gouraud_shading+specular+…" for a feature mask (empty mask: "none").
+std::string feature_names(FeatureMask mask);
 
 // --- one scene through both renderers, compared ---
 
@@ -86,7 +85,7 @@ struct SceneRun {
   int64_t written_mismatches = 0;
   std::vector<uint8_t> mismatch;  // per pixel: 1 where coverage or written state differs
   std::vector<uint8_t> compared;  // per pixel: 1 where either renderer wrote
-  EffectMask effects = 0;         // union over draws of the dispatched effect sets
+  FeatureMask features = 0;       // union over draws of the features they used
 };
 
 // Quantises scene, renders it with the library and (options.reference) with the double

@@ -12,15 +12,41 @@ target_link_libraries(fixshade PRIVATE $<BUILD_INTERFACE:fixshade_warnings>)
 
 # Whole-build choices (lib/include/fixshade/config.hpp documents both).
 set(FIXSHADE_PRECISION "" CACHE STRING
-    "Precision configuration type (precision.hpp), e.g. fixshade::precision::Config<...>; empty: Default")
+    "Precision configuration type (precision.hpp), derived from fixshade::precision::Default; empty: Default")
+set(FIXSHADE_PRECISION_HEADER "" CACHE FILEPATH "Header that defines the FIXSHADE_PRECISION type (if not the library's)")
 if(FIXSHADE_PRECISION)
   # PUBLIC: every translation unit that includes fixshade headers must see the same type.
   target_compile_definitions(fixshade PUBLIC "FIXSHADE_PRECISION=${FIXSHADE_PRECISION}")
 endif()
-set(FIXSHADE_EFFECT_SETS "" CACHE STRING
-    "Comma-separated effect masks to compile (effects.hpp names, e.g. kShadeGouraud|kDepthTest|kAmbient); empty: defaults")
-if(FIXSHADE_EFFECT_SETS)
-  target_compile_definitions(fixshade PRIVATE "FIXSHADE_EFFECT_SETS=${FIXSHADE_EFFECT_SETS}")
+if(FIXSHADE_PRECISION_HEADER)
+  target_compile_definitions(fixshade PUBLIC "FIXSHADE_PRECISION_HEADER=\"${FIXSHADE_PRECISION_HEADER}\"")
+endif()
+set(FIXSHADE_FEATURES "" CACHE STRING
+    "Features to compile (features.hpp names without the k, e.g. gouraud_shading;specular); empty: all")
+if(FIXSHADE_FEATURES)
+  set(fixshade_feature_names flat_shading gouraud_shading phong_shading no_depth_test dither specular
+      phong_specular local_viewer point_light spot_light attenuation)
+  set(fixshade_feature_expr "")
+  foreach(f ${FIXSHADE_FEATURES})
+    list(FIND fixshade_feature_names ${f} fixshade_feature_index)
+    if(fixshade_feature_index LESS 0)
+      message(FATAL_ERROR "FIXSHADE_FEATURES: unknown feature '${f}' (known: ${fixshade_feature_names})")
+    endif()
+    string(REPLACE "_" ";" fixshade_words ${f})
+    set(fixshade_camel "")
+    foreach(w ${fixshade_words})
+      string(SUBSTRING ${w} 0 1 w0)
+      string(TOUPPER ${w0} w0)
+      string(SUBSTRING ${w} 1 -1 w1)
+      string(APPEND fixshade_camel "${w0}${w1}")
+    endforeach()
+    if(fixshade_feature_expr)
+      string(APPEND fixshade_feature_expr "|")
+    endif()
+    string(APPEND fixshade_feature_expr "::fixshade::feature::k${fixshade_camel}")
+  endforeach()
+  # PUBLIC: the feature set is part of every translation unit that includes fixshade headers.
+  target_compile_definitions(fixshade PUBLIC "FIXSHADE_FEATURES=(${fixshade_feature_expr})")
 endif()
 
 # Install and export (cmake --install): headers, the archive, and a package config so that

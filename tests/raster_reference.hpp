@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "fixshade/raster.hpp"
+#include "fixshade/internal/scanline.hpp"
 
 namespace fixshade::testing {
 

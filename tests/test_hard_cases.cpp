@@ -12,12 +12,13 @@
 #include <vector>
 
 #include "fixshade/camera.hpp"
-#include "fixshade/internal/pipeline.hpp"
+#include "fixshade/internal/clip.hpp"
+#include "fixshade/internal/math.hpp"
+#include "fixshade/internal/pow.hpp"
+#include "fixshade/internal/raster.hpp"
+#include "fixshade/internal/scanline.hpp"
 #include "fixshade/mat.hpp"
-#include "fixshade/math.hpp"
 #include "fixshade/mesh.hpp"
-#include "fixshade/pow.hpp"
-#include "fixshade/raster.hpp"
 #include "fixshade/render.hpp"
 #include "raster_reference.hpp"
 #include "test_meshes.hpp"
@@ -182,8 +183,8 @@ struct Projector {
     const double cx = e(0, 0) * x + e(0, 1) * y + e(0, 2) * z + e(0, 3);
     const double cy = e(1, 0) * x + e(1, 1) * y + e(1, 2) * z + e(1, 3);
     const double cw = e(3, 0) * x + e(3, 1) * y + e(3, 2) * z + e(3, 3);
-    *sx = std::llround(8.0 * w * (cx / cw + 1));
-    *sy = std::llround(8.0 * h * (1 - cy / cw));
+    *sx = std::llround(scanline::kHalf * double(w) * (cx / cw + 1));
+    *sy = std::llround(scanline::kHalf * double(h) * (1 - cy / cw));
   }
 };
 // Pixels where the drawn coverage differs from the exact coverage of the unclipped triangle
@@ -200,7 +201,8 @@ int coverage_mismatches(const Draw& d, const Frame& f, const double v[3][3]) {
   int bad = 0;
   for (int32_t py = 0; py < f.h; ++py)
     for (int32_t px = 0; px < f.w; ++px) {
-      const int64_t cx = int64_t{px} * 16 + 8, cy = int64_t{py} * 16 + 8;
+      const int64_t cx = int64_t{px} * scanline::kSubpixel + scanline::kHalf,
+                    cy = int64_t{py} * scanline::kSubpixel + scanline::kHalf;
       bool in = area != 0;
       for (int i = 0; i < 3 && in; ++i) {
         const int j = (i + 1) % 3;
@@ -479,7 +481,8 @@ TEST_CASE(
     "sliver: 1 px wide and 300 px tall covers exactly one pixel per row; thin slivers at 720 angles match the "
     "reference") {
   {
-    const int32_t x[3] = {100 * 16 + 8, 101 * 16 + 8, 100 * 16 + 8}, y[3] = {0, 0, 300 * 16};
+    constexpr int32_t kS = scanline::kSubpixel, kH = scanline::kHalf;
+    const int32_t x[3] = {100 * kS + kH, 101 * kS + kH, 100 * kS + kH}, y[3] = {0, 0, 300 * kS};
     // Its left edge runs through the centres of column 100: left edge, so included; the
     // right edge tapers to the bottom vertex, so each row covers exactly one centre.
     std::vector<int> per_row(300, 0);
@@ -494,7 +497,8 @@ TEST_CASE(
     const double a = k * 3.14159265358979323846 / 360, c = std::cos(a), s = std::sin(a);
     for (double width : {0.05, 0.5, 1.0}) {
       // Long axis 60 px through the window centre, perpendicular width `width` px.
-      const double cx = 32 * 16 + 3, cy = 32 * 16 + 5, L = 30 * 16, W = width * 16;
+      const double s16 = scanline::kSubpixel / 16.0;  // sixteenths of a pixel
+      const double cx = (32 * 16 + 3) * s16, cy = (32 * 16 + 5) * s16, L = 30 * 16 * s16, W = width * 16 * s16;
       const int32_t x[3] = {static_cast<int32_t>(std::lround(cx - L * c)),
                             static_cast<int32_t>(std::lround(cx + L * c - W * s)),
                             static_cast<int32_t>(std::lround(cx + L * c + W * s))};
@@ -516,7 +520,8 @@ TEST_CASE(
 TEST_CASE("sub-pixel: every triangle on a 7×7 lattice of quarter-pixel points covers exactly the centres it contains") {
   // 49³ = 117,649 triangles inside a 2×2-pixel area, vertices on centres, edges and between.
   int32_t pts[49][2];
-  for (int i = 0; i < 49; ++i) pts[i][0] = 4 * (i % 7) + 2, pts[i][1] = 4 * (i / 7) + 2;
+  constexpr int32_t q = scanline::kSubpixel / 4;  // a quarter pixel (subpixel_bits ≥ 2)
+  for (int i = 0; i < 49; ++i) pts[i][0] = q * (i % 7) + q / 2, pts[i][1] = q * (i / 7) + q / 2;
   int bad = 0;
   for (int a = 0; a < 49; ++a)
     for (int b = 0; b < 49; ++b)
@@ -532,16 +537,17 @@ TEST_CASE("sub-pixel: every triangle on a 7×7 lattice of quarter-pixel points c
 }
 
 namespace {
-// Exact depth of a vertex from its clip coordinates (the convention's real number).
+// Depth of a prepared vertex (z = depth·2^F + 2^(F−1), F = depth_frac_bits).
 double depth_of(const PreparedVertex& v) {
-  return (static_cast<double>(v.clip[2]) / v.clip[3] + 1) / 2 * 65535;
+  constexpr int kF = BuildPrecision::depth_frac_bits;
+  return (static_cast<double>(v.z) - (1 << (kF - 1))) / (1 << kF);
 }
 int channel(uint16_t c, int k) {
   return k == 0 ? c >> 11 : k == 1 ? (c >> 5) & 63 : c & 31;
 }
-int channel_of(Rgb c, int k) {
-  const double v = (k == 0 ? c.r : k == 1 ? c.g : c.b).raw() / 65536.0;
-  return static_cast<int>(std::floor(v * (k == 1 ? 63 : 31) + 0.5));
+// A channel of a vertex's lit colour (the packed word's integer part: round(k·c)).
+int channel_of(uint32_t packed, int k) {
+  return channel(internal::PackedColor::pixel(packed), k);
 }
 }  // namespace
 
@@ -582,8 +588,9 @@ TEST_CASE(
     d.project(60, 48, 36, 0.5, 6000);
     Frame f(48, 36);
     REQUIRE(d.draw(f) == Status::kOk);
-    if ((d.scratch[0].state & kLit) == 0) continue;  // entirely clipped or off screen
-    const bool unclipped = (d.scratch[0].outcode | d.scratch[1].outcode | d.scratch[2].outcode) == 0;
+    if (d.scratch[0].color == internal::kUnlit) continue;  // entirely clipped or off screen
+    const auto inside = [&](size_t v) { return d.scratch[v].sy >= -scanline::kMaxCoord; };
+    const bool unclipped = inside(0) && inside(1) && inside(2);
     int lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
       lo[k] = 99, hi[k] = -1;
@@ -990,7 +997,8 @@ TEST_CASE("out of range: draw, prepare and raster return a status for every bad 
   CHECK(prepare(d.call, 16, 12, d.scratch.data(), 2, &p) == Status::kScratchTooSmall);
   DrawCall no_cam = d.call;
   no_cam.camera = nullptr;
-  CHECK(prepare(no_cam, 16, 12, d.scratch.data(), 3, &p) == Status::kBadMesh);
+  CHECK(prepare(no_cam, 16, 12, d.scratch.data(), 3, &p) == Status::kBadCamera);
+  CHECK(prepare(d.call, 16, 12, d.scratch.data(), 3, nullptr) == Status::kBadArgument);
   REQUIRE(prepare(d.call, 16, 12, d.scratch.data(), 3, &p) == Status::kOk);
   Frame other(17, 12);
   CHECK(raster(p, other.target()) == Status::kBufferMismatch);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// internal/imath.hpp: the exact division by reciprocal (umul32x32, make_recip32, udiv_floor,
-// RecipDivisor) against plain 64-bit division and div_round, bit for bit; umul32x32_split (the ARMv6-M
-// product) against the plain 64-bit product; transform_point's int64 fast path against SumQ16.
+// internal/imath.hpp: the 64-bit products without a 64-bit multiplier (umul32x32_split,
+// mul64_split: the ARMv6-M forms) against the plain 64-bit products; dot3_q16_wrap (both forms)
+// against the exact 128-bit sum; recip62 against its stated bound; cross2_small; and
+// transform_point's int64 fast path against SumQ16.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -15,20 +16,6 @@ using namespace fixshade::internal;
 
 namespace {
 
-// Divisors: 1..4096, every power of two and its neighbours ±3, the top of the range.
-std::vector<uint32_t> edge_divisors() {
-  std::vector<uint32_t> v;
-  for (uint32_t i = 1; i <= 4096; ++i) v.push_back(i);
-  for (int b = 0; b < 32; ++b) {
-    for (int64_t k = -3; k <= 3; ++k) {
-      const int64_t x = (int64_t{1} << b) + k;
-      if (x >= 1 && x <= UINT32_MAX) v.push_back(static_cast<uint32_t>(x));
-    }
-  }
-  for (uint32_t k = 0; k < 8; ++k) v.push_back(UINT32_MAX - k);
-  return v;
-}
-
 // A random value of a random bit length in [0, bits]: every magnitude equally often.
 uint64_t random_bits(std::mt19937_64& rng, int max_bits) {
   const int b = static_cast<int>(rng() % static_cast<uint64_t>(max_bits + 1));
@@ -37,167 +24,85 @@ uint64_t random_bits(std::mt19937_64& rng, int max_bits) {
   return b == 64 ? v : (v & ((uint64_t{1} << b) - 1)) | (uint64_t{1} << (b - 1));
 }
 
-// Numerators around the interesting points of divisor d: multiples, ties (k·d + d/2) and
-// their neighbours, the last input of the 32-bit-quotient fast path and the first beyond it.
-std::vector<uint64_t> edge_numerators(uint32_t d) {
-  std::vector<uint64_t> m = {0, 1, 2, UINT64_MAX, UINT64_MAX - 1, uint64_t{1} << 63, (uint64_t{1} << 63) - 1};
-  const uint64_t ks[] = {0,
-                         1,
-                         2,
-                         3,
-                         1000,
-                         uint64_t{1} << 31,
-                         (uint64_t{1} << 32) - 2,
-                         (uint64_t{1} << 32) - 1,
-                         uint64_t{1} << 32,
-                         (uint64_t{1} << 32) + 1};
-  for (uint64_t k : ks) {
-    if (k > UINT64_MAX / d - 1) continue;
-    const uint64_t base = k * d;
-    for (uint64_t off : {uint64_t{0}, uint64_t{d / 2}, uint64_t{d - 1u}}) {
-      for (int64_t e = -2; e <= 2; ++e) m.push_back(base + off + static_cast<uint64_t>(e));
+// Values around every power of two and the ends of the range, both signs.
+std::vector<int32_t> edge_values() {
+  std::vector<int32_t> v = {0, INT32_MIN, INT32_MIN + 1, INT32_MAX, INT32_MAX - 1};
+  for (int b = 0; b < 31; ++b)
+    for (int64_t k = -2; k <= 2; ++k) {
+      const int64_t x = (int64_t{1} << b) + k;
+      if (x >= INT32_MIN && x <= INT32_MAX) v.push_back(static_cast<int32_t>(x)), v.push_back(static_cast<int32_t>(-x));
     }
-  }
-  return m;
+  return v;
 }
 
-bool recip_exact(uint32_t d) {
-  const Recip32 r = make_recip32(d);
-  if ((r.dn >> 31) != 1 || (uint64_t{r.dn} >> r.s) != d) return false;
-  // V = 2^32 + v satisfies V·dn ≤ 2^64 − 1 < (V + 1)·dn.
-  __extension__ using u128 = unsigned __int128;
-  const u128 big_v = (u128{1} << 32) + r.v;
-  const u128 top = (u128{1} << 64) - 1;
-  return big_v * r.dn <= top && (big_v + 1) * r.dn > top;
+int32_t random_signed(std::mt19937_64& rng) {
+  const int32_t v = static_cast<int32_t>(random_bits(rng, 31));
+  return (rng() & 1) ? -v : v;
 }
 
 }  // namespace
 
 static_assert(umul32x32_split(UINT32_MAX, UINT32_MAX) == uint64_t{UINT32_MAX} * UINT32_MAX);
-static_assert(udiv_floor(UINT64_MAX, make_recip32(3)) == UINT64_MAX / 3);
-static_assert(make_recip32(1).v == UINT32_MAX && make_recip32(0xFFFFFFFFu).v == 1);
-static_assert(RecipDivisor(-7).div_round(-10) == 1 && RecipDivisor(7).div_round(-11) == -2);
-static_assert(Divisor(-7).div_round(-10) == 1 && Divisor(7).div_round(-11) == -2);
+static_assert(mul64_split(INT32_MIN, INT32_MIN) == int64_t{INT32_MIN} * INT32_MIN);
+static_assert(mul64_split(INT32_MIN, INT32_MAX) == int64_t{INT32_MIN} * INT32_MAX);
 
-TEST_CASE("imath: umul32x32_split equals the 64-bit product for edge × edge and 10^7 random pairs") {
-  const std::vector<uint32_t> e = edge_divisors();
-  std::vector<uint32_t> few;
-  for (size_t i = 0; i < e.size(); i += 7) few.push_back(e[i]);
-  few.push_back(0);
+TEST_CASE("imath: umul32x32_split and mul64_split equal the 64-bit products for edge × edge and 10^7 random pairs") {
+  const std::vector<int32_t> e = edge_values();
   uint64_t bad = 0;
-  for (uint32_t a : few)
-    for (uint32_t b : few) bad += umul32x32_split(a, b) != uint64_t{a} * b;
+  for (int32_t a : e)
+    for (int32_t b : e) {
+      bad += mul64_split(a, b) != int64_t{a} * b;
+      const uint32_t ua = static_cast<uint32_t>(a), ub = static_cast<uint32_t>(b);
+      bad += umul32x32_split(ua, ub) != uint64_t{ua} * ub;
+    }
   std::mt19937_64 rng(1);
   for (int i = 0; i < 10'000'000; ++i) {
-    const uint32_t a = static_cast<uint32_t>(random_bits(rng, 32)), b = static_cast<uint32_t>(rng());
-    bad += umul32x32_split(a, b) != uint64_t{a} * b;
-    bad += umul32x32(a, b) != uint64_t{a} * b;
-  }
-  CHECK(bad == 0);
-}
-
-TEST_CASE("imath: make_recip32 is floor((2^64 − 1)/dn) − 2^32 for every d < 2^21, the edges and 10^6 random d") {
-  uint64_t bad = 0;
-  for (uint32_t d = 1; d < (1u << 21); ++d) bad += !recip_exact(d);
-  for (uint32_t d : edge_divisors()) bad += !recip_exact(d);
-  std::mt19937_64 rng(2);
-  for (int i = 0; i < 1'000'000; ++i) bad += !recip_exact(static_cast<uint32_t>(random_bits(rng, 32)) | 1u);
-  CHECK(bad == 0);
-}
-
-TEST_CASE("imath: recip_v is exact for 10^7 random normalised divisors and the ends of the range") {
-  uint64_t bad = 0;
-  auto check = [&bad](uint32_t dn) {
-    const uint32_t ref = static_cast<uint32_t>(((uint64_t{~dn} << 32) | 0xFFFFFFFFu) / dn);
-    bad += recip_v(dn) != ref;
-  };
-  for (uint32_t k = 0; k < 65536; ++k) {
-    check(0x80000000u + k);
-    check(0xFFFFFFFFu - k);
-    check(0xC0000000u + k);
-  }
-  std::mt19937_64 rng(5);
-  for (int i = 0; i < 10'000'000; ++i) check(static_cast<uint32_t>(rng()) | 0x80000000u);
-  CHECK(bad == 0);
-}
-
-// All 2^31 normalised divisors (about a minute): run with --no-skip.
-TEST_CASE("imath: recip_v is exact for every normalised divisor" * doctest::skip()) {
-  uint64_t bad = 0;
-  for (uint64_t d = uint64_t{1} << 31; d < (uint64_t{1} << 32); ++d) {
-    const uint32_t dn = static_cast<uint32_t>(d);
-    bad += recip_v(dn) != static_cast<uint32_t>(((uint64_t{~dn} << 32) | 0xFFFFFFFFu) / dn);
-  }
-  CHECK(bad == 0);
-}
-
-TEST_CASE("imath: udiv_floor equals m / d for all m < 2^12 and d ≤ 512, the edges, and 2·10^7 random pairs") {
-  uint64_t bad = 0;
-  for (uint32_t d = 1; d <= 512; ++d) {
-    const Recip32 r = make_recip32(d);
-    for (uint64_t m = 0; m < 4096; ++m) bad += udiv_floor(m, r) != m / d;
-  }
-  for (uint32_t d : edge_divisors()) {
-    const Recip32 r = make_recip32(d);
-    for (uint64_t m : edge_numerators(d)) bad += udiv_floor(m, r) != m / d;
-  }
-  std::mt19937_64 rng(3);
-  for (int i = 0; i < 20'000'000; ++i) {
-    uint32_t d = static_cast<uint32_t>(random_bits(rng, 32));
-    if (d == 0) d = 1;
-    const uint64_t m = random_bits(rng, 64);
-    bad += udiv_floor(m, make_recip32(d)) != m / d;
+    const int32_t a = random_signed(rng), b = static_cast<int32_t>(rng());
+    bad += mul64_split(a, b) != int64_t{a} * b;
+    bad += mul64(a, b) != int64_t{a} * b;
+    const uint32_t ua = static_cast<uint32_t>(random_bits(rng, 32)), ub = static_cast<uint32_t>(rng());
+    bad += umul32x32_split(ua, ub) != uint64_t{ua} * ub;
+    bad += umul32x32(ua, ub) != uint64_t{ua} * ub;
   }
   CHECK(bad == 0);
 }
 
 TEST_CASE(
-    "imath: RecipDivisor::div_round equals div_round for |n| ≤ 2048 × 0 < |d| ≤ 300, the edges, ties and 2·10^7 random "
-    "pairs") {
+    "imath: dot3_q16_wrap (native and split) is round(Σ m·p / 2^16) + t modulo 2^32 for 10^6 random and edge rows") {
+  __extension__ using i128 = __int128;
+  std::mt19937_64 rng(2);
+  const std::vector<int32_t> e = edge_values();
+  auto pick = [&](int mode) {
+    return mode == 0 ? e[rng() % e.size()] : mode == 1 ? static_cast<int32_t>(rng()) : random_signed(rng);
+  };
   uint64_t bad = 0;
-  for (int64_t d = -300; d <= 300; ++d) {
-    if (d == 0) continue;
-    const RecipDivisor dv(d);
-    for (int64_t n = -2048; n <= 2048; ++n) bad += dv.div_round(n) != div_round(n, d);
-  }
-  // Edge divisors of both signs, and the wide ones (|d| ≥ 2^32, the fallback).
-  std::vector<int64_t> ds;
-  for (uint32_t d : edge_divisors()) {
-    ds.push_back(d);
-    ds.push_back(-int64_t{d});
-  }
-  for (int64_t d :
-       {int64_t{1} << 32, (int64_t{1} << 32) + 1, (int64_t{1} << 35) - 1, int64_t{1} << 40, INT64_MAX / 3}) {
-    ds.push_back(d);
-    ds.push_back(-d);
-  }
-  for (int64_t d : ds) {
-    const RecipDivisor dv(d);
-    const uint64_t ad = static_cast<uint64_t>(d < 0 ? -d : d);
-    std::vector<int64_t> ns = {0, 1, -1, INT64_MAX, -INT64_MAX, INT64_MAX - 1, -INT64_MAX + 1};
-    for (uint64_t k :
-         {uint64_t{0}, uint64_t{1}, uint64_t{5}, uint64_t{1} << 31, (uint64_t{1} << 32) - 1, uint64_t{1} << 32}) {
-      if (k > (uint64_t{1} << 62) / ad) continue;
-      // Ties k·|d| + |d|/2 (exact halves when |d| is even) and their neighbours.
-      const uint64_t t = k * ad + ad / 2;
-      for (int64_t e = -2; e <= 2; ++e) {
-        const int64_t n = static_cast<int64_t>(t) + e;
-        ns.push_back(n);
-        ns.push_back(-n);
-      }
-    }
-    for (int64_t n : ns) bad += dv.div_round(n) != div_round(n, d);
-  }
-  std::mt19937_64 rng(4);
-  for (int i = 0; i < 20'000'000; ++i) {
-    int64_t d = static_cast<int64_t>(random_bits(rng, i % 8 == 0 ? 40 : 32));
-    if (d == 0) d = 1;
-    if (rng() & 1) d = -d;
-    int64_t n = static_cast<int64_t>(random_bits(rng, 63));
-    if (rng() & 1) n = -n;
-    bad += RecipDivisor(d).div_round(n) != div_round(n, d);
+  for (int n = 0; n < 1'000'000; ++n) {
+    const int mode = n % 3;
+    const int32_t m[3] = {pick(mode), pick(mode), pick(mode)};
+    const int32_t x = pick(mode), y = pick(mode), z = pick(mode), t = pick(mode);
+    const i128 s = i128{m[0]} * x + i128{m[1]} * y + i128{m[2]} * z + 0x8000;
+    const uint32_t want = static_cast<uint32_t>(static_cast<uint64_t>(s >> 16)) + static_cast<uint32_t>(t);
+    bad += static_cast<uint32_t>(dot3_q16_wrap(m, x, y, z, t)) != want;
+    bad += static_cast<uint32_t>(dot3_q16_wrap_split(m, x, y, z, t)) != want;
   }
   CHECK(bad == 0);
+}
+
+TEST_CASE("imath: recip62 is within 2 units of 2^62/u and below 2^31 for every 2^12-th u and 10^7 random u") {
+  std::mt19937_64 rng(3);
+  int64_t worst = 0;
+  auto check = [&](uint32_t u) {
+    const uint32_t y = recip62(u);
+    REQUIRE(y <= 0x7FFFFFFFu);
+    const int64_t exact = static_cast<int64_t>((uint64_t{1} << 62) / u);  // floor; the error bound is against it ± 1
+    const int64_t err = static_cast<int64_t>(y) - exact;
+    worst = std::max(worst, err < 0 ? -err : err);
+  };
+  for (uint64_t u = uint64_t{1} << 31; u < (uint64_t{1} << 32); u += 4096) check(static_cast<uint32_t>(u));
+  check(0xFFFFFFFFu);
+  for (int i = 0; i < 10'000'000; ++i) check(static_cast<uint32_t>(rng()) | 0x80000000u);
+  MESSAGE("recip62 worst error: " << worst << " units");
+  CHECK(worst <= 2);
 }
 
 TEST_CASE("mat: transform_point equals the SumQ16 sums for 10^6 random and extreme matrices and points") {

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "fixshade/lighting.hpp"
+#include "fixshade/internal/lighting.hpp"
 #include "ref_lighting.hpp"
 
 using namespace fixshade;
@@ -162,7 +162,7 @@ double compare(const Scene& sc, int samples, Sampler sample, bool unclamped = tr
     Vec3u n{};
     if (!sample(i, &p, &n)) continue;
     const V3 want = unclamped ? host::ref_shade_unclamped(ref, d3(p), du(n)) : host::ref_shade(ref, d3(p), du(n));
-    const V3 have = to_v3(shade<effect::kGeneral>(st, p, n));
+    const V3 have = to_v3(shade(st, p, n));
     worst = std::max(worst, max_diff(have, want));
   }
   return worst;
@@ -185,7 +185,7 @@ TEST_CASE("lighting: emission and global ambient match the double formula to 2^-
   });
   CHECK(e <= 2.0 / 65536);
   const LightingSetup st = sc.setup();
-  CHECK(lighting_effects(st) == effect::kAmbient);
+  CHECK(lighting_features(st) == 0);  // ambient terms need no feature
 }
 
 TEST_CASE("lighting: Lambert diffuse of a directional light matches to 1e-4") {
@@ -337,12 +337,12 @@ TEST_CASE("lighting: spot cutoff 0° lights only the exact axis; 90° lights the
   sc.lights.push_back(l);
   LightingSetup st = sc.setup();
   const Vec3u up = raw3u(0, 0, 16384);
-  CHECK(shade<effect::kGeneral>(st, qp({0, 0, 0}), up).g.raw() == 65536);
-  CHECK(shade<effect::kGeneral>(st, qp({0.01, 0, 0}), up).g.raw() == 0);
+  CHECK(shade(st, qp({0, 0, 0}), up).g.raw() == 65536);
+  CHECK(shade(st, qp({0.01, 0, 0}), up).g.raw() == 0);
   sc.lights[0].cos_cutoff = Q2_14::zero();  // 90°
   st = sc.setup();
-  CHECK(shade<effect::kGeneral>(st, qp({0.01, 0, 0}), up).g.raw() > 65000);
-  CHECK(shade<effect::kGeneral>(st, qp({0, 0, 3}), up).g.raw() == 0);  // behind the spot
+  CHECK(shade(st, qp({0.01, 0, 0}), up).g.raw() > 65000);
+  CHECK(shade(st, qp({0, 0, 3}), up).g.raw() == 0);  // behind the spot
 }
 
 TEST_CASE("lighting: a light exactly at the vertex (d = 0) with kc = 0 saturates, never divides by zero") {
@@ -355,22 +355,20 @@ TEST_CASE("lighting: a light exactly at the vertex (d = 0) with kc = 0 saturates
   const Vec3u n = qu({0, 0, 1});
   LightingSetup st = sc.setup();
   // No ambient from the light: l is undefined at d = 0, so no diffuse or specular: black.
-  CHECK(shade<effect::kGeneral>(st, l.position, n) == Rgb{});
-  CHECK(max_diff(to_v3(shade<effect::kGeneral>(st, l.position, n)), host::ref_shade(sc.ref(), d3(l.position), du(n))) ==
-        0);
+  CHECK(shade(st, l.position, n) == Rgb{});
+  CHECK(max_diff(to_v3(shade(st, l.position, n)), host::ref_shade(sc.ref(), d3(l.position), du(n))) == 0);
   // With light ambient: att saturates, the ambient term reaches the clamp.
   sc.lights[0].ambient = qgray(0.01);
   st = sc.setup();
-  CHECK(shade<effect::kGeneral>(st, l.position, n) == qgray(1.0));
-  CHECK(max_diff(to_v3(shade<effect::kGeneral>(st, l.position, n)), host::ref_shade(sc.ref(), d3(l.position), du(n))) ==
-        0);
+  CHECK(shade(st, l.position, n) == qgray(1.0));
+  CHECK(max_diff(to_v3(shade(st, l.position, n)), host::ref_shade(sc.ref(), d3(l.position), du(n))) == 0);
   // Nearly at the vertex: huge but finite attenuation, clamped.
   const Vec3q p1 = raw3(l.position.x.raw() + 1, l.position.y.raw(), l.position.z.raw());
-  CHECK(shade<effect::kGeneral>(st, p1, n) == qgray(1.0));
+  CHECK(shade(st, p1, n) == qgray(1.0));
   // kc = 1 at d = 0: exactly the ambient product.
   sc.lights[0].kc = q16(1.0);
   st = sc.setup();
-  CHECK(shade<effect::kGeneral>(st, l.position, n).r.raw() == mul_q16_sat(13107, 655));
+  CHECK(shade(st, l.position, n).r.raw() == mul_q16_sat(13107, 655));
 }
 
 TEST_CASE("lighting: kc = 0 with distance gives 1/(kl·d + kq·d²)") {
@@ -380,7 +378,7 @@ TEST_CASE("lighting: kc = 0 with distance gives 1/(kl·d + kq·d²)") {
   l.kc = Q16_16::zero(), l.kl = q16(0.25), l.kq = q16(0.0625);
   sc.lights.push_back(l);
   const LightingSetup st = sc.setup();
-  const Rgb c = shade<effect::kGeneral>(st, qp({0, 0, 0}), raw3u(0, 0, 16384));
+  const Rgb c = shade(st, qp({0, 0, 0}), raw3u(0, 0, 16384));
   // d = 4: 1/(1 + 1) = 0.5 exactly.
   CHECK(c.r.raw() == 32768);
   const double e = compare(sc, 1, [&](int, Vec3q* p, Vec3u* n) {
@@ -402,12 +400,12 @@ TEST_CASE("lighting: grazing light n·l → 0⁺ keeps diffuse tiny and specular
   sc.lights.push_back(l);
   const LightingSetup st = sc.setup();
   const Vec3u n = raw3u(0, 0, 16384);
-  const Rgb c = shade<effect::kGeneral>(st, qp({0, 0, -1}), n);
+  const Rgb c = shade(st, qp({0, 0, -1}), n);
   const V3 want = host::ref_shade(sc.ref(), {0, 0, -1}, du(n));
   CHECK(max_diff(to_v3(c), want) < 2e-4);
   CHECK(c.r.raw() > 40000);                      // specular (n·h)^1 = cos 45° is on
   sc.lights[0].direction = raw3u(16384, 0, -1);  // n·l < 0: everything off
-  CHECK(shade<effect::kGeneral>(sc.setup(), qp({0, 0, -1}), n) == Rgb{});
+  CHECK(shade(sc.setup(), qp({0, 0, -1}), n) == Rgb{});
 }
 
 TEST_CASE("lighting: eight bright lights saturate at exactly 1.0; black and full materials are exact") {
@@ -422,8 +420,7 @@ TEST_CASE("lighting: eight bright lights saturate at exactly 1.0; black and full
   sc.global_ambient = qgray(32767.0);
   const LightingSetup st = sc.setup();
   std::mt19937_64 rng(8);
-  for (int i = 0; i < 1000; ++i)
-    REQUIRE(shade<effect::kGeneral>(st, qp({0, 0, -1}), qu(random_unit(rng))) == qgray(1.0));
+  for (int i = 0; i < 1000; ++i) REQUIRE(shade(st, qp({0, 0, -1}), qu(random_unit(rng))) == qgray(1.0));
   sc.lights.push_back(sc.lights[0]);
   LightingSetup dummy{};
   CHECK(prepare_lighting(sc.params(), sc.mat, &dummy) == Status::kTooManyLights);
@@ -433,15 +430,17 @@ TEST_CASE("lighting: eight bright lights saturate at exactly 1.0; black and full
   black.mat = Material{};
   black.mat.shininess = 7;
   const LightingSetup bs = black.setup();
-  CHECK(lighting_effects(bs) == 0);
+  CHECK(lighting_features(bs) == 0);
+  CHECK(!bs.needs_normal);
+  CHECK(!bs.needs_position);
   CHECK(bs.count == 0);
-  for (int i = 0; i < 100; ++i) REQUIRE(shade<effect::kGeneral>(bs, qp({0, 0, -1}), qu(random_unit(rng))) == Rgb{});
+  for (int i = 0; i < 100; ++i) REQUIRE(shade(bs, qp({0, 0, -1}), qu(random_unit(rng))) == Rgb{});
 
   Scene full;
   full.mat.emission = qgray(1.0);
   const LightingSetup fs = full.setup();
-  CHECK(shade<effect::kGeneral>(fs, qp({0, 0, -1}), raw3u(0, 0, 16384)) == qgray(1.0));
-  CHECK(shade<effect::kAmbient>(fs, qp({0, 0, -1}), raw3u(0, 0, 16384)) == qgray(1.0));
+  CHECK(shade(fs, qp({0, 0, -1}), raw3u(0, 0, 16384)) == qgray(1.0));
+  CHECK(shade(fs, qp({0, 0, -1}), raw3u(0, 0, 16384)) == qgray(1.0));
 }
 
 TEST_CASE("lighting: validation rejects bad lights and materials with the documented status") {
@@ -502,43 +501,8 @@ TEST_CASE("lighting: to_eye_space moves positions as points and directions by th
   CHECK(to_eye_space(far, translate(qp({10000, 0, 0})), &e) == Status::kOutOfRange);
 }
 
-// ---- bit identity: every valid specialised mask against the general path --------------------
+// ---- random setups against the double model ------------------------------------------------
 namespace {
-
-// A representative subset of the valid masks (all 100 would cost minutes of compile time):
-// diffuse on, ambient on/off, specular off or any of its four variants, positional off /
-// plain / with attenuation and spot; plus ambient-only, specular-only and diffuse+attenuation.
-constexpr size_t kMaskCount = 33;
-constexpr std::array<EffectMask, kMaskCount> make_masks() {
-  std::array<EffectMask, kMaskCount> m{};
-  size_t k = 0;
-  for (int amb = 0; amb < 2; ++amb)
-    for (int spec = 0; spec < 5; ++spec)   // off, or on × {Phong, Blinn} × {infinite, local}
-      for (int pos = 0; pos < 3; ++pos) {  // off, plain, attenuation + spot
-        EffectMask e = effect::kDiffuse;
-        if (amb) e |= effect::kAmbient;
-        if (spec) {
-          e |= effect::kSpecular;
-          if ((spec - 1) & 1) e |= effect::kBlinn;
-          if ((spec - 1) & 2) e |= effect::kLocalViewer;
-        }
-        if (pos) e |= effect::kPositional;
-        if (pos == 2) e |= effect::kAttenuation | effect::kSpot;
-        m[k++] = e;
-      }
-  m[k++] = effect::kAmbient;
-  m[k++] = effect::kSpecular | effect::kBlinn;
-  m[k++] = effect::kDiffuse | effect::kPositional | effect::kAttenuation;
-  return m;
-}
-constexpr std::array<EffectMask, kMaskCount> kMasks = make_masks();
-
-template <size_t... I>
-bool shade_masked(EffectMask mask, const LightingSetup& st, Vec3q p, Vec3u n, Rgb* out, std::index_sequence<I...>) {
-  bool found = false;
-  ((mask == kMasks[I] ? (*out = shade<kMasks[I]>(st, p, n), found = true) : false), ...);
-  return found;
-}
 
 Rgb random_rgb(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0, 1);
@@ -584,43 +548,41 @@ Scene random_scene(std::mt19937_64& rng) {
 
 }  // namespace
 
-TEST_CASE("lighting: shade<derived mask> and shade<superset> are bit-identical to shade<kGeneral> on random setups") {
+TEST_CASE("lighting: random setups (up to 8 lights of every kind) match the double model off its discontinuities") {
+  // Every term together, with the run-time skips shade() makes for zero products: the result is
+  // the double model's within the per-term tolerance (summed over the lights), except where
+  // the model jumps (n·l = 0 with specular, a spot cone's edge), which is left out.
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(0, 1);
-  int seen[kMaskCount] = {};
-  int tested = 0;
+  int compared = 0;
+  double worst = 0;
   for (int k = 0; k < 6000; ++k) {
     const Scene sc = random_scene(rng);
     const LightingSetup st = sc.setup();
-    const EffectMask m = lighting_effects(st);
-    EffectMask full = effect::kAmbient | effect::kDiffuse | effect::kSpecular | effect::kPositional |
-                      effect::kAttenuation | effect::kSpot;
-    if (st.blinn) full |= effect::kBlinn;
-    if (st.local_viewer) full |= effect::kLocalViewer;
-    size_t idx = kMaskCount;
-    for (size_t i = 0; i < kMaskCount; ++i)
-      if (kMasks[i] == m) idx = i;
-    if (idx < kMaskCount) ++seen[idx], ++tested;
+    const RefLighting ref = sc.ref();
     for (int s = 0; s < 30; ++s) {
       // Points near the lights too (d ≈ 0), and the eye itself.
       Vec3q p = qp({u(rng) * 8 - 4, u(rng) * 8 - 4, u(rng) * 8 - 4});
       if (s == 0 && !sc.lights.empty()) p = sc.lights[0].position;
       if (s == 1) p = Vec3q{};
       const Vec3u n = qu(random_unit(rng));
-      const Rgb g = shade<effect::kGeneral>(st, p, n);
-      Rgb a{}, b{};
-      REQUIRE(shade_masked(full, st, p, n, &b, std::make_index_sequence<kMaskCount>{}));
-      REQUIRE(b == g);
-      if (idx < kMaskCount) {
-        REQUIRE(shade_masked(m, st, p, n, &a, std::make_index_sequence<kMaskCount>{}));
-        REQUIRE(a == g);
+      if (host::ref_near_lighting_edge(ref, d3(p), du(n), 1.0 / 256)) continue;
+      bool near_light = false;  // within 2^-8 of a light: l is ill-conditioned in Q16.16
+      for (const Light& l : sc.lights)
+        near_light = near_light || (l.type != LightType::kDirectional && std::fabs(d3(l.position).x - d3(p).x) +
+                                                                                 std::fabs(d3(l.position).y - d3(p).y) +
+                                                                                 std::fabs(d3(l.position).z - d3(p).z) <
+                                                                             1.0 / 256);
+      if (near_light) continue;
+      const double d = max_diff(to_v3(shade(st, p, n)), host::ref_shade(ref, d3(p), du(n)));
+      worst = std::max(worst, d);
+      ++compared;
+      if (d > kTol * 8) {
+        INFO("setup " << k << " sample " << s << ": |fixed − double| = " << d);
+        REQUIRE(d <= kTol * 8);
       }
     }
   }
-  int distinct = 0;
-  for (int c : seen) distinct += c > 0;
-  MESSAGE("setups with an instantiated derived mask: " << tested << "; distinct masks exercised: " << distinct << " of "
-                                                       << kMaskCount);
-  CHECK(distinct >= 25);
-  CHECK(tested >= 1000);
+  MESSAGE("random setups: " << compared << " points compared, worst |fixed − double| " << worst);
+  CHECK(compared > 100000);
 }

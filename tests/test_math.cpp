@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "fixshade/math.hpp"
+#include "fixshade/internal/math.hpp"
 
 using namespace fixshade;
 

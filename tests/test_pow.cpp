@@ -9,7 +9,7 @@
 #include <string>
 
 #include "fixshade/config.hpp"
-#include "fixshade/pow.hpp"
+#include "fixshade/internal/pow.hpp"
 
 using namespace fixshade;
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "fixshade/camera.hpp"
-#include "fixshade/raster.hpp"
+#include "fixshade/internal/scanline.hpp"
 #include "fixshade/render.hpp"
 #include "raster_reference.hpp"
 #include "test_meshes.hpp"
@@ -21,6 +21,7 @@
 using namespace fixshade;
 using fixshade::scanline::for_each_span;
 using fixshade::scanline::kMaxCoord;
+constexpr int32_t kS = fixshade::scanline::kSubpixel, kH = fixshade::scanline::kHalf;
 using fixshade::testing::covers;
 using fixshade::testing::q14;
 using fixshade::testing::q16;
@@ -56,9 +57,9 @@ int32_t random_coord(std::mt19937& rng, int32_t centre) {
     case 3:
       return clamp_coord(centre + uni(-8192, 8192));
     case 4:
-      return clamp_coord(centre + uni(-64, 64) * 16 + 8);  // pixel centre
+      return clamp_coord(centre + uni(-64, 64) * kS + kH);  // pixel centre
     case 5:
-      return clamp_coord(centre + uni(-64, 64) * 16);  // pixel edge
+      return clamp_coord(centre + uni(-64, 64) * kS);  // pixel edge
     case 6:
       return (rng() & 1) != 0 ? kMaxCoord : -kMaxCoord;
     default:
@@ -104,9 +105,9 @@ TEST_CASE("property: random triangles over the whole representable range match t
     // The window: 48×48 pixels at columns [0, 48), rows anywhere in the range.
     const int32_t w = 48, h = 48;
     const int32_t rb = std::uniform_int_distribution<int32_t>(-4096, 4096 - h)(rng);
-    const int32_t cx = (rng() % 4 == 0) ? std::uniform_int_distribution<int32_t>(-kMaxCoord, kMaxCoord)(rng) : w * 8;
+    const int32_t cx = (rng() % 4 == 0) ? std::uniform_int_distribution<int32_t>(-kMaxCoord, kMaxCoord)(rng) : w * kH;
     const int32_t cy =
-        (rng() % 4 == 0) ? std::uniform_int_distribution<int32_t>(-kMaxCoord, kMaxCoord)(rng) : (rb + h / 2) * 16;
+        (rng() % 4 == 0) ? std::uniform_int_distribution<int32_t>(-kMaxCoord, kMaxCoord)(rng) : (rb + h / 2) * kS;
     Tri t;
     for (int k = 0; k < 3; ++k) {
       t.x[k] = random_coord(rng, cx);
@@ -207,8 +208,8 @@ struct Counts {
 // Eye-space point → subpixels with a 90° perspective over a w×h frame, rounded.
 void project(V3d e, int32_t w, int32_t h, int32_t* sx, int32_t* sy) {
   const double xn = e.x / -e.z, yn = e.y / -e.z * w / h;
-  *sx = clamp_coord(std::llround(8.0 * w * (xn + 1)));
-  *sy = clamp_coord(std::llround(8.0 * h * (1 - yn)));
+  *sx = clamp_coord(std::llround(kH * double(w) * (xn + 1)));
+  *sy = clamp_coord(std::llround(kH * double(h) * (1 - yn)));
 }
 
 testing::OwnedMesh torus(double R, double r, int seg, int sides) {
@@ -290,12 +291,11 @@ TEST_CASE("property: fans of 64 to 400 slivers around a shared vertex, and jitte
     if (i % 2 == 0) {
       // Fan: centre anywhere in the frame (sometimes exactly on a centre or an edge), rim on a
       // circle large enough to enclose the frame, 64..400 slivers.
-      int32_t cx = static_cast<int32_t>(rng() % (w * 16)), cy = static_cast<int32_t>(rng() % (h * 16));
-      if (i % 6 == 0) cx = cx / 16 * 16 + 8, cy = cy / 16 * 16 + 8;
-      if (i % 6 == 2) cx = cx / 16 * 16, cy = cy / 16 * 16;
+      int32_t cx = static_cast<int32_t>(rng() % (w * kS)), cy = static_cast<int32_t>(rng() % (h * kS));
+      if (i % 6 == 0) cx = cx / kS * kS + kH, cy = cy / kS * kS + kH;
+      if (i % 6 == 2) cx = cx / kS * kS, cy = cy / kS * kS;
       const int k = 64 + static_cast<int>(rng() % 337);
-      const double r = 16.0 * static_cast<double>(80 + rng() % 4000),
-                   phase = static_cast<double>(rng() % 1000) / 1000.0;
+      const double r = kS * static_cast<double>(80 + rng() % 4000), phase = static_cast<double>(rng() % 1000) / 1000.0;
       std::vector<int32_t> rx(static_cast<size_t>(k)), ry(static_cast<size_t>(k));
       for (int j = 0; j < k; ++j) {
         const double a = 6.283185307179586 * (j + phase) / k;
@@ -310,7 +310,7 @@ TEST_CASE("property: fans of 64 to 400 slivers around a shared vertex, and jitte
     } else {
       // Grid: (N+1)² vertices jittered by up to ±0.2 cell (quads stay convex), rotated, enclosing the frame.
       const int N = 6 + static_cast<int>(rng() % 20);
-      const double cell = 16.0 * (140.0 / N), ang = static_cast<double>(rng() % 6283) / 1000.0;
+      const double cell = kS * (140.0 / N), ang = static_cast<double>(rng() % 6283) / 1000.0;
       std::uniform_real_distribution<double> jit(-0.2, 0.2);
       std::vector<int32_t> gx(static_cast<size_t>((N + 1) * (N + 1))), gy(gx.size());
       for (int a = 0; a <= N; ++a)
@@ -319,9 +319,9 @@ TEST_CASE("property: fans of 64 to 400 slivers around a shared vertex, and jitte
           const double u = (b - N / 2.0 + (edge ? 0 : jit(rng))) * cell,
                        v = (a - N / 2.0 + (edge ? 0 : jit(rng))) * cell;
           gx[static_cast<size_t>(a * (N + 1) + b)] =
-              clamp_coord(std::llround(w * 8 + u * std::cos(ang) - v * std::sin(ang)));
+              clamp_coord(std::llround(w * kH + u * std::cos(ang) - v * std::sin(ang)));
           gy[static_cast<size_t>(a * (N + 1) + b)] =
-              clamp_coord(std::llround(h * 8 + u * std::sin(ang) + v * std::cos(ang)));
+              clamp_coord(std::llround(h * kH + u * std::sin(ang) + v * std::cos(ang)));
         }
       auto g = [&](int a, int b) { return static_cast<size_t>(a * (N + 1) + b); };
       for (int a = 0; a < N; ++a)

@@ -5,13 +5,19 @@
 #include <random>
 #include <vector>
 
-#include "fixshade/raster.hpp"
+#include "fixshade/internal/scanline.hpp"
 #include "raster_reference.hpp"
 
 using fixshade::scanline::for_each_span;
 using fixshade::testing::covers;
 
 namespace {
+
+// The tests below place vertices in sixteenths of a pixel; sub() converts them to the build's
+// subpixels (exact for subpixel_bits ≥ 4).
+constexpr int32_t sub(int32_t sixteenths) {
+  return static_cast<int32_t>(int64_t{sixteenths} * fixshade::scanline::kSubpixel / 16);
+}
 
 struct Grid {
   int32_t w, h;
@@ -50,8 +56,8 @@ void check_against_reference(const int32_t x[3], const int32_t y[3], int32_t w, 
 
 TEST_CASE("raster: a pixel centre on a shared edge is drawn by exactly one of the two triangles") {
   // A square split along its diagonal, with the diagonal passing exactly through pixel centres.
-  const int32_t ax[3] = {8, 168, 8}, ay[3] = {8, 168, 168};
-  const int32_t bx[3] = {8, 168, 168}, by[3] = {8, 8, 168};
+  const int32_t ax[3] = {sub(8), sub(168), sub(8)}, ay[3] = {sub(8), sub(168), sub(168)};
+  const int32_t bx[3] = {sub(8), sub(168), sub(168)}, by[3] = {sub(8), sub(8), sub(168)};
   Grid g(12, 12);
   g.draw(ax, ay);
   g.draw(bx, by);
@@ -64,14 +70,14 @@ TEST_CASE("raster: a pixel centre on a shared edge is drawn by exactly one of th
 
 TEST_CASE("raster: a centre exactly on a left or top edge is drawn, on a right or bottom edge it is not") {
   // Axis-aligned right triangle whose edges lie on pixel centres x = 24 and y = 24.
-  const int32_t x[3] = {24, 88, 24}, y[3] = {24, 24, 88};
+  const int32_t x[3] = {sub(24), sub(88), sub(24)}, y[3] = {sub(24), sub(24), sub(88)};
   Grid g(8, 8);
   g.draw(x, y);
   CHECK(g.at(1, 1) == 1);  // centre (24,24): on the top edge and the left edge
   CHECK(g.at(1, 4) == 1);  // centre (24, 72): on the left edge, inside the hypotenuse
   check_against_reference(x, y, 8, 8);
   // Mirror it so the vertical edge is a right edge: its centres are excluded.
-  const int32_t mx[3] = {88, 88, 24}, my[3] = {24, 88, 24};
+  const int32_t mx[3] = {sub(88), sub(88), sub(24)}, my[3] = {sub(24), sub(88), sub(24)};
   Grid m(8, 8);
   m.draw(mx, my);
   for (int py = 0; py < 8; ++py) CHECK(m.at(5, py) == 0);  // centre x = 88 lies on the right edge
@@ -79,10 +85,10 @@ TEST_CASE("raster: a centre exactly on a left or top edge is drawn, on a right o
 }
 
 TEST_CASE("raster: zero-area and collinear triangles cover nothing") {
-  const int32_t x[3] = {0, 50, 100}, y[3] = {0, 50, 100};
+  const int32_t x[3] = {0, sub(50), sub(100)}, y[3] = {0, sub(50), sub(100)};
   Grid g(10, 10);
   g.draw(x, y);
-  const int32_t px[3] = {40, 40, 40}, py[3] = {40, 40, 40};
+  const int32_t px[3] = {sub(40), sub(40), sub(40)}, py[3] = {sub(40), sub(40), sub(40)};
   g.draw(px, py);
   for (int v : g.hits) CHECK(v == 0);
 }
@@ -96,13 +102,13 @@ TEST_CASE("raster: random triangles match the exact 64-bit edge-function rule pi
     if (n % 4 == 0) {  // small triangles near pixel centres, where ties happen
       const int32_t bx = coord(rng) / 16 * 16 + 8, by = coord(rng) / 16 * 16 + 8;
       for (int k = 0; k < 3; ++k) {
-        x[k] = bx + small(rng) / 8 * 8 - 16;
-        y[k] = by + small(rng) / 8 * 8 - 16;
+        x[k] = sub(bx + small(rng) / 8 * 8 - 16);
+        y[k] = sub(by + small(rng) / 8 * 8 - 16);
       }
     } else {
       for (int k = 0; k < 3; ++k) {
-        x[k] = coord(rng);
-        y[k] = coord(rng);
+        x[k] = sub(coord(rng));
+        y[k] = sub(coord(rng));
       }
     }
     check_against_reference(x, y, 64, 64);
@@ -116,8 +122,8 @@ TEST_CASE("raster: a jittered grid mesh is watertight — every covered pixel dr
   int32_t vx[N + 1][N + 1], vy[N + 1][N + 1];
   for (int i = 0; i <= N; ++i)
     for (int j = 0; j <= N; ++j) {
-      vx[i][j] = -64 + j * 208 + ((j > 0 && j < N) ? jit(rng) * 8 : 0);
-      vy[i][j] = -64 + i * 208 + ((i > 0 && i < N) ? jit(rng) * 8 : 0);
+      vx[i][j] = sub(-64 + j * 208 + ((j > 0 && j < N) ? jit(rng) * 8 : 0));
+      vy[i][j] = sub(-64 + i * 208 + ((i > 0 && i < N) ? jit(rng) * 8 : 0));
     }
   Grid g(96, 96);
   for (int i = 0; i < N; ++i)
@@ -133,10 +139,10 @@ TEST_CASE("raster: a jittered grid mesh is watertight — every covered pixel dr
 
 TEST_CASE("raster: a fan of 64 slivers around a shared vertex covers every pixel once") {
   Grid g(64, 64);
-  const int32_t cx = 32 * 16 + 3, cy = 32 * 16 + 5;  // centre off the pixel grid
+  const int32_t cx = sub(32 * 16 + 3), cy = sub(32 * 16 + 5);  // centre off the pixel grid
   // Fan vertices on the border of a square larger than the frame (so the union covers it).
   std::vector<std::pair<int32_t, int32_t>> ring;
-  const int32_t lo = -100, hi = 64 * 16 + 100;
+  const int32_t lo = sub(-100), hi = sub(64 * 16 + 100);
   for (int k = 0; k < 16; ++k) ring.push_back({lo + (hi - lo) * k / 16, lo});
   for (int k = 0; k < 16; ++k) ring.push_back({hi, lo + (hi - lo) * k / 16});
   for (int k = 0; k < 16; ++k) ring.push_back({hi - (hi - lo) * k / 16, hi});
@@ -164,7 +170,7 @@ TEST_CASE("raster: spans are clipped to the width and the row range, never outsi
 }
 
 TEST_CASE("raster: a 1-pixel-wide, 300-pixel-tall sliver covers one pixel per row") {
-  const int32_t x[3] = {100 * 16, 101 * 16, 100 * 16}, y[3] = {0, 0, 300 * 16};
+  const int32_t x[3] = {sub(100 * 16), sub(101 * 16), sub(100 * 16)}, y[3] = {0, 0, sub(300 * 16)};
   Grid g(200, 300);
   g.draw(x, y);
   int total = 0;

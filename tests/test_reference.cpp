@@ -25,8 +25,9 @@ void accumulate(std::vector<int>& counts, std::initializer_list<int64_t> xy) {
   rasterize_exact(x, y, kW, kH, [&](int px, int py, const double*) { ++counts[static_cast<size_t>(py * kW + px)]; });
 }
 
+constexpr int64_t kS = fixshade::scanline::kSubpixel, kHalf = fixshade::scanline::kHalf;
 int64_t sub(int px) {
-  return 16 * px + 8;
+  return kS * px + kHalf;
 }  // pixel centre in subpixels
 
 }  // namespace
@@ -116,8 +117,9 @@ TEST_CASE("reference raster: zero-area triangles cover nothing") {
 }
 
 TEST_CASE("reference raster: rasterize_exact agrees with covers_exact and its weights reproduce the centre") {
-  const int64_t x[3] = {-37, 250, 91}, y[3] = {12, 60, 270};  // partly off-frame, odd positions
-  const double xd[3] = {-37, 250, 91}, yd[3] = {12, 60, 270};
+  const int64_t x[3] = {-37 * kS / 16, 250 * kS / 16, 91 * kS / 16},
+                y[3] = {12 * kS / 16, 60 * kS / 16, 270 * kS / 16};  // partly off-frame
+  const double xd[3] = {double(x[0]), double(x[1]), double(x[2])}, yd[3] = {double(y[0]), double(y[1]), double(y[2])};
   std::vector<int> c(kW * kH, 0);
   rasterize_exact(x, y, kW, kH, [&](int px, int py, const double* l) {
     ++c[static_cast<size_t>(py * kW + px)];
@@ -125,8 +127,8 @@ TEST_CASE("reference raster: rasterize_exact agrees with covers_exact and its we
     CHECK(l[1] >= 0);
     CHECK(l[2] >= 0);
     CHECK(std::fabs(l[0] + l[1] + l[2] - 1) < 1e-12);
-    CHECK(std::fabs(l[0] * xd[0] + l[1] * xd[1] + l[2] * xd[2] - (16.0 * px + 8)) < 1e-9);
-    CHECK(std::fabs(l[0] * yd[0] + l[1] * yd[1] + l[2] * yd[2] - (16.0 * py + 8)) < 1e-9);
+    CHECK(std::fabs(l[0] * xd[0] + l[1] * xd[1] + l[2] * xd[2] - (double(kS) * px + double(kHalf))) < 1e-9);
+    CHECK(std::fabs(l[0] * yd[0] + l[1] * yd[1] + l[2] * yd[2] - (double(kS) * py + double(kHalf))) < 1e-9);
   });
   for (int py = 0; py < kH; ++py)
     for (int px = 0; px < kW; ++px)

@@ -125,12 +125,26 @@ TEST_CASE("render: banded rendering is bit-identical to a full-frame render") {
   }
 }
 
-TEST_CASE("render: the general path gives the same pixels as the specialised one") {
+TEST_CASE("render: lights that contribute nothing are skipped exactly: the frame is the one without them") {
+  // A black light, a light whose colour the material zeroes, and a light with only a zero
+  // specular term: each is dropped (or its term skipped) by prepare, which must change no pixel.
   for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong}) {
     Scene s(mode);
     Frame a(160, 120), b(160, 120);
+    Light lights[4] = {s.light, {}, {}, {}};
+    lights[1].type = LightType::kPoint;  // black
+    lights[1].position = {q16(1), q16(1), q16(1)};
+    lights[2].type = LightType::kDirectional;  // blue only, on a material without blue specular and diffuse
+    lights[2].direction = {q14(0), q14(0), q14(1)};
+    lights[2].specular = {Q16_16::zero(), Q16_16::zero(), q16(1)};
+    lights[3] = s.light;  // the same light again, black but for a zero-product ambient
+    lights[3].diffuse = {};
+    lights[3].specular = {};
+    lights[3].ambient = {q16(0), q16(0), q16(0)};
+    s.mesh.material.specular = {s.mesh.material.specular.r, s.mesh.material.specular.g, Q16_16::zero()};
     REQUIRE(s.draw(a) == Status::kOk);
-    s.call.options.force_general = true;
+    s.call.lighting.lights = lights;
+    s.call.lighting.light_count = 4;
     REQUIRE(s.draw(b) == Status::kOk);
     CHECK(a.color == b.color);
     CHECK(a.depth == b.depth);

@@ -94,6 +94,6 @@ TEST_CASE("scenes: triangles clipped at the near plane and the guard band stay w
     CHECK(run.coverage_mismatches == 0);
     CHECK(run.written_mismatches == 0);
     CHECK(run.ill_conditioned_pixels * 20 <= run.error_all.pixels_compared);
-    CHECK(run.ref.max_geometry_error_subpx < 2.0);
+    CHECK(run.ref.max_geometry_error_subpx < fixshade::scanline::kSubpixel / 8.0);  // 1/8 px
   }
 }

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // fixshade_ref_bench — renders one frame of a scene with the library (for its traced
 // triangles), then the double reference once, so that callgrind can count the reference's
-// instructions alone (tools/effects-report toggles collection on
-// fixshade::host::render_reference). Prints the effect sets the reference used and skipped.
+// instructions alone (callgrind with collection toggled on fixshade::host::render_reference).
+// Prints the lighting features the reference evaluated.
 //
-//   fixshade_ref_bench SCENE.json [--general] [--shading flat|gouraud|phong]
+//   fixshade_ref_bench SCENE.json [--shading flat|gouraud|phong]
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -18,17 +18,13 @@ int main(int argc, char** argv) {
   using namespace fixshade::host;
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
     std::printf(
-        "usage: fixshade_ref_bench SCENE.json [--general] [--shading flat|gouraud|phong]\n"
-        "  Renders the scene with the library, then with the double reference; --general\n"
-        "  makes the reference evaluate every term (ReferenceOptions::specialise = false).\n");
+        "usage: fixshade_ref_bench SCENE.json [--shading flat|gouraud|phong]\n"
+        "  Renders the scene with the library, then with the double reference.\n");
     return argc < 2 ? 2 : 0;
   }
-  bool general = false;
   int mode = -1;
   for (int i = 2; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--general") == 0) {
-      general = true;
-    } else if (std::strcmp(argv[i], "--shading") == 0 && i + 1 < argc) {
+    if (std::strcmp(argv[i], "--shading") == 0 && i + 1 < argc) {
       const std::string m = argv[++i];
       mode = m == "flat" ? 0 : m == "gouraud" ? 1 : m == "phong" ? 2 : -2;
       if (mode == -2) {
@@ -53,16 +49,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
-  ReferenceOptions opt;
-  opt.specialise = !general;
   ReferenceFrame ref;
-  if (!render_reference(fs.snapped, frame.traces, &ref, &error, opt)) {
+  if (!render_reference(fs.snapped, frame.traces, &ref, &error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
-  fixshade::EffectMask used = 0, skipped = ~fixshade::EffectMask{0};
-  for (fixshade::EffectMask m : ref.effects) used |= m, skipped &= reference_skipped(m);
-  if (ref.effects.empty()) skipped = 0;
-  std::printf("reference %s skipped %s\n", effect_names(used).c_str(), effect_names(skipped).c_str());
+  fixshade::FeatureMask used = 0;
+  for (fixshade::FeatureMask m : ref.features) used |= m;
+  std::printf("reference %s\n", feature_names(used).c_str());
   return 0;
 }

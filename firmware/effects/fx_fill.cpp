@@ -15,7 +15,7 @@
 // fill cover different pixel counts.
 #include <cstdint>
 
-#include "fixshade/raster.hpp"
+#include "fixshade/internal/scanline.hpp"
 #include "fixshade/render.hpp"
 #include "fw.hpp"
 #include "fx_variants.hpp"

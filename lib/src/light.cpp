@@ -2,7 +2,7 @@
 // Lights: validation and the move to eye space.
 #include "fixshade/light.hpp"
 
-#include "fixshade/math.hpp"
+#include "fixshade/internal/math.hpp"
 
 namespace fixshade {
 

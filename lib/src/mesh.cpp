@@ -2,7 +2,7 @@
 #include "fixshade/mesh.hpp"
 
 #include "fixshade/internal/imath.hpp"
-#include "fixshade/math.hpp"
+#include "fixshade/internal/math.hpp"
 
 namespace fixshade {
 

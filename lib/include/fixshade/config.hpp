@@ -13,9 +13,10 @@
 //   FIXSHADE_PRECISION
 //       The precision preset type (fixshade::precision::*) the renderer is instantiated
 //       with by default; the accuracy sweep rebuilds with others. Default: precision::Default.
-//   FIXSHADE_EFFECT_SETS
-//       The effect sets compiled into this build (effects.hpp); draws needing another one
-//       return Status::kEffectNotCompiled. Default: all of them.
+//   FIXSHADE_FEATURES
+//       The feature set compiled into this build, a mask of fixshade::feature bits
+//       (features.hpp); draws needing another feature return Status::kFeatureNotCompiled.
+//       Default: every feature. CMake: -DFIXSHADE_FEATURES="gouraud_shading;specular".
 #pragma once
 
 #include <cstdint>

@@ -8,18 +8,22 @@
 //             to a full-frame render, because a triangle's setup never depends on the band.
 // draw() is prepare() followed by raster() for a full-frame target.
 //
-// Memory: nothing is allocated. Scratch is one PreparedVertex per mesh vertex
-// (sizeof(PreparedVertex) bytes each, see docs); Prepared itself is a few hundred bytes
-// (the lighting setup for up to kMaxLights lights).
+// Memory: nothing is allocated. Scratch is one PreparedVertex (16 bytes) per mesh vertex;
+// Prepared itself is about 1 KiB (the lighting setup for up to kMaxLights lights).
+//
+// Cost: only the shading mode, the depth test and the colour path (packed, per-pixel or
+// dithered) change the inner loops, and each has its own compiled loop; everything else a draw
+// calls for (which lights, attenuation, spot cones, specular model, viewer) is decided once by
+// prepare() and skipped at run time where it contributes nothing. Whole features a firmware
+// never uses are compiled out with the feature set (features.hpp).
 #pragma once
 
 #include <cstdint>
 
 #include "fixshade/buffer.hpp"
 #include "fixshade/camera.hpp"
-#include "fixshade/effects.hpp"
+#include "fixshade/features.hpp"
 #include "fixshade/light.hpp"
-#include "fixshade/lighting.hpp"
 #include "fixshade/mesh.hpp"
 #include "fixshade/status.hpp"
 
@@ -55,9 +59,6 @@ struct DrawOptions {
   bool cull_back = true;
   bool depth_test = true;
   bool dither = false;
-  // Use the general path (every lighting effect, decided at run time) instead of the
-  // minimal instantiation for this draw. Output is identical; only the cost differs.
-  bool force_general = false;
   TriangleSink* trace = nullptr;  // host tools; null in firmware
   // Host diagnostics: if set, frame_width × frame_height counters (row-major, stride =
   // frame width, frame coordinates even when drawing a band), incremented (saturating at
@@ -88,9 +89,21 @@ struct DrawStats {
 
 namespace fixshade {
 
-// Transform and light mesh vertices into scratch[0 .. mesh->vertex_count).
-// Statuses: kBadMesh, kBadBuffer (frame size), kTooManyLights, kBadLight, kBadMaterial,
-// kScratchTooSmall, kEffectNotCompiled. On error *out is unusable and nothing was drawn.
+// The features (features.hpp) a draw uses: its shading mode, no_depth_test and dither from
+// its options, and the lighting features its lights and material call for (a light whose
+// products with the material are all zero calls for nothing). 0 when the call cannot be
+// prepared (null mesh or camera, invalid lighting).
+FeatureMask required_features(const DrawCall& call);
+// required_features(call) that this build left out (0: the draw can be prepared).
+inline FeatureMask missing_features(const DrawCall& call) {
+  return required_features(call) & ~kCompiledFeatures;
+}
+
+// Transform mesh vertices into scratch[0 .. mesh->vertex_count) (lighting happens later, for
+// vertices of triangles that survive culling). Statuses: kBadMesh, kBadCamera, kBadBuffer
+// (frame size), kTooManyLights, kBadLight, kBadMaterial, kScratchTooSmall,
+// kFeatureNotCompiled (missing_features names which). On error *out is unusable and nothing
+// was drawn.
 [[nodiscard]] Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, PreparedVertex* scratch,
                              uint32_t scratch_count, Prepared* out);
 

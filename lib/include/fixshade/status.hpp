@@ -14,17 +14,20 @@ namespace fixshade {
 
 enum class Status : uint8_t {
   kOk = 0,
-  kDegenerateCamera,   // eye == target, or up parallel to the view direction
-  kBadProjection,      // near <= 0, far <= near, fov outside (0°, 180°), zero-size view
-  kBadBuffer,          // null data, zero size, stride < width, size above the 16-bit limit
-  kBufferMismatch,     // colour and depth views differ in size, or band outside the frame
-  kBadMesh,            // null arrays, index >= vertex_count, counts above the limits
-  kScratchTooSmall,    // caller scratch cannot hold the mesh's vertices
-  kTooManyLights,      // more than kMaxLights
-  kBadLight,           // non-unit direction, negative attenuation, cutoff outside [0°,90°]∪{180°}
-  kBadMaterial,        // shininess above 2048, negative coefficient
-  kEffectNotCompiled,  // the draw needs an effect set this build left out (see effects.hpp)
-  kOutOfRange,         // a value the fixed formats cannot represent (e.g. |coordinate| ≥ 32768)
+  kDegenerateCamera,    // eye == target, or up parallel to the view direction
+  kBadProjection,       // near <= 0, far <= near, fov outside (0°, 180°), zero-size view
+  kBadBuffer,           // null data, zero size, stride < width, size above the 16-bit limit
+  kBufferMismatch,      // colour and depth views differ in size, or band outside the frame
+  kBadMesh,             // null arrays, index >= vertex_count, counts above the limits
+  kScratchTooSmall,     // caller scratch cannot hold the mesh's vertices
+  kTooManyLights,       // more than kMaxLights
+  kBadLight,            // non-unit direction, negative attenuation, cutoff outside [0°,90°]∪{180°}
+  kBadMaterial,         // shininess above 2048, negative coefficient
+  kFeatureNotCompiled,  // the draw needs a feature this build left out (features.hpp, missing_features)
+  kOutOfRange,          // a value the fixed formats cannot represent (e.g. |coordinate| ≥ 32768)
+  kBadCamera,           // a draw call without a camera
+  kBadArgument,         // a null output pointer
+  kBadBand,             // the band's rows lie outside the frame, or its width is not the frame's
 };
 
 constexpr const char* to_string(Status s) {
@@ -49,10 +52,16 @@ constexpr const char* to_string(Status s) {
       return "bad light parameters";
     case Status::kBadMaterial:
       return "bad material parameters";
-    case Status::kEffectNotCompiled:
-      return "effect set not compiled into this build";
+    case Status::kFeatureNotCompiled:
+      return "a feature the draw needs is not compiled into this build (see missing_features)";
     case Status::kOutOfRange:
       return "value outside the representable range";
+    case Status::kBadCamera:
+      return "draw call without a camera";
+    case Status::kBadArgument:
+      return "null output pointer";
+    case Status::kBadBand:
+      return "band outside the frame (rows past its height, or not as wide as the frame)";
   }
   return "unknown status";
 }

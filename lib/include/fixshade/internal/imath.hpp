@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include "fixshade/internal/math.hpp"
+
 namespace fixshade::internal {
 
 // floor(sqrt(v)) for v < 2^64, exact. Bit-by-bit, 32 iterations: setup only.
@@ -39,12 +41,7 @@ constexpr int64_t div_round(int64_t n, int64_t d) {
   return neg ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
 }
 
-// ---- exact division by a reciprocal ---------------------------------------------------
-// On ARMv6-M every 64-bit `/` is a __aeabi_uldivmod call costing hundreds of instructions.
-// A divisor used several times (w for the three coordinates of a vertex, area2 for every
-// attribute gradient of a triangle) is inverted once (Divisor), and each division is then a
-// multiply by the reciprocal plus an exact remainder correction: the results are bit for bit
-// those of div_round / plain division, for every input (tests/test_imath.cpp).
+// ---- 64-bit products without a 64-bit multiplier -------------------------------------------
 
 // a·b, 32×32 → 64 bits unsigned, exact. On ARMv6-M (no UMULL) from four 16×16 products
 // inline instead of a __aeabi_lmul call, which multiplies 64×64 (umul32x32_split, also
@@ -67,119 +64,74 @@ constexpr uint64_t umul32x32(uint32_t a, uint32_t b) {
 #endif
 }
 
-// The reciprocal of a 32-bit divisor d ≥ 1 in Möller & Granlund's form ("Improved division
-// by invariant integers", IEEE TC 2011): dn = d·2^s with the top bit set, and
-// v = floor((2^64 − 1)/dn) − 2^32 ∈ [0, 2^32), exact.
-struct Recip32 {
-  uint32_t d;
-  uint32_t dn;
-  uint32_t v;
-  int s;
-};
-// v for a normalised dn (top bit set), without a 64-bit division: V = 2^32 + v from a 32-bit
-// division (x0 = floor((2^32 − 1)/(⌊dn/2^16⌋ + 1)), so V0 = x0·2^16 ≤ 2^64/dn with relative
-// error < 1.5·2^-15), one Newton step V1 = V0 + V0·(2^64 − V0·dn)/2^64 (error squared: V1
-// is at most ~20 below), then the exact remainder E = 2^64 − 1 − V·dn: one more step
-// V += ⌊E·V/2^64⌋ and ±1 corrections until 0 ≤ E < dn, which is the definition of V. The
-// corrections loop on the remainder, so the result is exact whatever the estimate; checked
-// for all 2^31 normalised dn, where at most one correction was ever needed.
-constexpr uint32_t recip_v(uint32_t dn) {
-  const uint32_t x0 = 0xFFFFFFFFu / ((dn >> 16) + 1);  // [2^16 − 1, 2^17)
-  const uint64_t e0 = 0 - (umul32x32(x0, dn) << 16);   // 2^64 − V0·dn < 2^50
-  uint64_t big_v = (uint64_t{x0} << 16) + (umul32x32(x0, static_cast<uint32_t>(e0 >> 18)) >> 30);
-  // V·dn for V < 2^33, mod 2^64.
-  uint64_t e =
-      ~uint64_t{0} - (umul32x32(static_cast<uint32_t>(big_v), dn) + ((big_v >> 32) != 0 ? uint64_t{dn} << 32 : 0));
-  if ((e >> 37) == 0) {  // always (V1 below by < 32): ⌊E·V/2^64⌋ from E/2^5 and V/2
-    const uint32_t k =
-        static_cast<uint32_t>(umul32x32(static_cast<uint32_t>(e >> 5), static_cast<uint32_t>(big_v >> 1)) >> 58);
-    big_v += k;
-    e -= umul32x32(k, dn);
-  }
-  while (static_cast<int64_t>(e) < 0) {
-    --big_v;
-    e += dn;
-  }
-  while (e >= dn) {
-    ++big_v;
-    e -= dn;
-  }
-  return static_cast<uint32_t>(big_v - (uint64_t{1} << 32));
+// a·b exactly, int32 × int32 → int64, from four 16×16 products (the ARMv6-M form of mul64: no
+// __aeabi_lmul call, which multiplies 64 × 64). Compiled everywhere, so tests compare it.
+constexpr int64_t mul64_split(int32_t a, int32_t b) {
+  const uint32_t al = static_cast<uint32_t>(a) & 0xFFFFu, bl = static_cast<uint32_t>(b) & 0xFFFFu;
+  const int32_t ah = a >> 16, bh = b >> 16;
+  const uint32_t ll = al * bl;
+  const int32_t lh = static_cast<int32_t>(al) * bh, hl = ah * static_cast<int32_t>(bl);  // |.| < 2^31
+  uint32_t lo = ll;
+  uint32_t t = static_cast<uint32_t>(lh) << 16;
+  lo += t;
+  uint32_t c = lo < t;
+  t = static_cast<uint32_t>(hl) << 16;
+  lo += t;
+  c += lo < t;
+  const uint32_t hi =
+      static_cast<uint32_t>(ah * bh) + static_cast<uint32_t>(lh >> 16) + static_cast<uint32_t>(hl >> 16) + c;
+  return static_cast<int64_t>((uint64_t{hi} << 32) | lo);
 }
-constexpr Recip32 make_recip32(uint32_t d) {
-  const int s = __builtin_clz(d);  // d ≥ 1
-  const uint32_t dn = d << s;
-  return {d, dn, recip_v(dn), s};
-}
-
-// floor(m / d), exact for every m < 2^64. When the quotient fits 32 bits (m < d·2^32) it is
-// Möller & Granlund's Algorithm 4 (udiv_qrnnd_preinv) on mn = m·2^s < dn·2^32, whose
-// high word u1 is below dn as the algorithm requires: one umul32x32, one 32-bit multiply,
-// at most two corrections by the exact remainder mod 2^32 (the theorem: the estimate q1 is
-// the quotient or one above/below, and r ∈ [0, dn) identifies it). Otherwise m / d.
-constexpr uint64_t udiv_floor(uint64_t m, const Recip32& r) {
-  if ((m >> 32) >= r.d) return m / r.d;
-  const uint64_t mn = m << r.s;
-  const uint32_t u1 = static_cast<uint32_t>(mn >> 32), u0 = static_cast<uint32_t>(mn);
-  const uint64_t sum = umul32x32(r.v, u1) + mn;  // (q1:q0) = v·u1 + (u1:u0) mod 2^64
-  uint32_t q1 = static_cast<uint32_t>(sum >> 32) + 1;
-  const uint32_t q0 = static_cast<uint32_t>(sum);
-  uint32_t rem = u0 - q1 * r.dn;  // mod 2^32
-  if (rem > q0) {
-    --q1;
-    rem += r.dn;
-  }
-  if (rem >= r.dn) ++q1;
-  return q1;
-}
-
-// A nonzero int64 divisor prepared for repeated div_round by reciprocal (|d| < 2^32; larger
-// divisors fall back to the 64-bit division, with the same results).
-class RecipDivisor {
- public:
-  explicit constexpr RecipDivisor(int64_t d)
-      : d_(d),
-        r_(make_recip32(d < 0 ? (d > -(int64_t{1} << 32) ? static_cast<uint32_t>(-d) : 1u)
-                              : (d < (int64_t{1} << 32) ? static_cast<uint32_t>(d) : 1u))),
-        neg_(d < 0),
-        wide_(d <= -(int64_t{1} << 32) || d >= (int64_t{1} << 32)) {}
-  // Exactly div_round(n, d) for every n with |n| ≤ 2^63 − 1: the same expression, sign ·
-  // floor((|n| + floor(|d|/2)) / |d|), with the floor division by udiv_floor (exact), and
-  // |n| + floor(|d|/2) < 2^64.
-  constexpr int64_t div_round(int64_t n) const {
-    if (wide_) return internal::div_round(n, d_);
-    const bool neg = (n < 0) != neg_;
-    const uint64_t an = n < 0 ? 0 - static_cast<uint64_t>(n) : static_cast<uint64_t>(n);
-    const uint64_t q = udiv_floor(an + (r_.d >> 1), r_);
-    return neg ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
-  }
-
- private:
-  int64_t d_;
-  Recip32 r_;
-  bool neg_;
-  bool wide_;
-};
-
-// The same interface dividing directly, for targets with a 64-bit hardware divide, where one
-// division is fewer instructions than the reciprocal's multiplies and corrections.
-class PlainDivisor {
- public:
-  explicit constexpr PlainDivisor(int64_t d) : d_(d) {}
-  constexpr int64_t div_round(int64_t n) const { return internal::div_round(n, d_); }
-
- private:
-  int64_t d_;
-};
-
-// Divisor: what project_vertex and setup_gradients divide by — RecipDivisor on 32-bit targets
-// (no 64-bit divide: Cortex-M, where `/` is __aeabi_uldivmod), PlainDivisor on 64-bit hosts.
-// Both give div_round's results bit for bit (tests/test_imath.cpp; firmware frames = host).
-#if UINTPTR_MAX > 0xFFFFFFFFu
-using Divisor = PlainDivisor;
+// a·b exactly, int32 × int32 → int64: the native product where the core has a long multiply.
+constexpr int64_t mul64(int32_t a, int32_t b) {
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+  return mul64_split(a, b);
 #else
-using Divisor = RecipDivisor;
+  return int64_t{a} * b;
 #endif
+}
+
+// round(Σ_{j<3} m[j]·p[j] / 2^16) + t, modulo 2^32: bits 16..47 of the exact sum + 2^15, plus t.
+// Exact (no rounding beyond the one stated) whenever the true value fits int32; callers prove
+// that bound first (vertex.hpp). This form splits each product in 16-bit halves and forms only
+// the bits that reach the result: the high×high and mixed products, and the carry out of the
+// low×low parts (whose low halves are summed exactly) — 12 32-bit multiplies, no 64-bit
+// arithmetic: the ARMv6-M form of dot3_q16_wrap.
+constexpr int32_t dot3_q16_wrap_split(const int32_t m[3], int32_t x, int32_t y, int32_t z, int32_t t) {
+  const int32_t p[3] = {x, y, z};
+  uint32_t acc = static_cast<uint32_t>(t), low = 0x8000u;
+  for (int j = 0; j < 3; ++j) {
+    const uint32_t ml = static_cast<uint32_t>(m[j]) & 0xFFFFu, pl = static_cast<uint32_t>(p[j]) & 0xFFFFu;
+    const int32_t mh = m[j] >> 16, ph = p[j] >> 16;
+    const uint32_t ll = ml * pl;
+    acc += (static_cast<uint32_t>(mh * ph) << 16) + static_cast<uint32_t>(mh * static_cast<int32_t>(pl)) +
+           static_cast<uint32_t>(static_cast<int32_t>(ml) * ph) + (ll >> 16);
+    low += ll & 0xFFFFu;
+  }
+  return static_cast<int32_t>(acc + (low >> 16));
+}
+constexpr int32_t dot3_q16_wrap(const int32_t m[3], int32_t x, int32_t y, int32_t z, int32_t t) {
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+  return dot3_q16_wrap_split(m, x, y, z, t);
+#else
+  // Summed modulo 2^64 (three products reach 3·2^62): bits 16..47 are those of the true sum.
+  const uint64_t s = static_cast<uint64_t>(int64_t{m[0]} * x) + static_cast<uint64_t>(int64_t{m[1]} * y) +
+                     static_cast<uint64_t>(int64_t{m[2]} * z) + 0x8000u;
+  return static_cast<int32_t>(static_cast<uint32_t>(s >> 16) + static_cast<uint32_t>(t));
+#endif
+}
+
+// 2^62 / u for u in [2^31, 2^32): the table guess recip_core (relative error ≤ 1.5e-6) and one
+// Newton step y += y·(2^62 − u·y)/2^62 in 64 bits. Within 2 units of the exact quotient, and
+// below 2^31 (u = 2^31 gives 2^31 − 1). Cost: one table read, six 32-bit multiplies and two
+// 32×32 → 64-bit products.
+constexpr uint32_t recip62(uint32_t u) {
+  uint32_t y = math_detail::recip_core(u);                                        // (2^30, 2^31]
+  const int64_t e = static_cast<int64_t>((uint64_t{1} << 62) - umul32x32(u, y));  // |e| < 2^43
+  y = static_cast<uint32_t>(static_cast<int64_t>(y) +
+                            (mul64(static_cast<int32_t>(y >> 1), static_cast<int32_t>(e >> 12)) >> 49));
+  return y > 0x7FFFFFFFu ? 0x7FFFFFFFu : y;
+}
 
 // a·b − c·d for int32 inputs, exact (each product ≤ 2^62, the difference < 2^63). When all
 // four lie in [−2^15, 2^15) the products are within (−2^30, 2^30] and the difference within

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
-// fixshade/lighting.hpp — evaluation of the lighting model of light.hpp.
+// fixshade/internal/lighting.hpp — evaluation of the lighting model of light.hpp.
 //
 // prepare_lighting() validates and precomputes a draw's lighting once (material × light
 // colour products, directional lights' ambient folded into one base colour, the infinite
-// viewer's half vectors, spot cut-offs, prepared pow exponents); shade<M>() evaluates the
-// model at one point. Everything is integer; only shade's positional-light attenuation
-// uses 64-bit multiplies.
+// viewer's half vectors, spot cut-offs, prepared pow exponents, and which terms are exactly
+// zero); shade() evaluates the model at one point and skips, per light, every term the setup
+// marked zero, so a draw pays only for what its lighting calls for. Code for features the
+// build leaves out (features.hpp) is not compiled. Everything is integer; only shade's
+// positional-light attenuation uses 64-bit multiplies.
 //
 // Numeric summary (docs/numerics.md has the measured figures):
 //   - colour products m·l: Q16.16 rounded half up, saturated at 65535.99 (uint32).
@@ -24,10 +26,10 @@
 //     v = (0, 0, 1).
 #pragma once
 
-#include "fixshade/effects.hpp"
+#include "fixshade/features.hpp"
+#include "fixshade/internal/math.hpp"
+#include "fixshade/internal/pow.hpp"
 #include "fixshade/light.hpp"
-#include "fixshade/math.hpp"
-#include "fixshade/pow.hpp"
 
 namespace fixshade {
 
@@ -35,7 +37,10 @@ namespace fixshade {
 struct PreparedLight {
   LightType type = LightType::kDirectional;
   bool attenuated = false;  // positional and (kc, kl, kq) ≠ (1, 0, 0)
+  bool ambient = false;     // positional: some channel of a_m·a_i ≠ 0 (directional: in base)
+  bool diffuse = false;     // some channel of d_m·d_i ≠ 0
   bool specular = false;    // some channel of s_m·s_i ≠ 0
+  bool spot = false;        // a spot cone (kSpot)
   bool h_valid = false;     // directional: l + (0,0,1) ≠ 0
   Vec3q position{};         // positional: eye space
   Vec3u l{};                // directional: unit vector towards the light
@@ -59,18 +64,23 @@ struct LightingSetup {
   uint8_t count = 0;  // lights with a non-zero product (others are dropped)
   bool blinn = true;
   bool local_viewer = false;
-  SpecularPow shiny{};     // n_shiny: PowN, or the uniform table (precision::pow_method)
-  EffectMask effects = 0;  // lighting_effects()
+  // What the lit colour depends on: the normal (some diffuse or specular term) and the point
+  // (a positional light, or specular seen by a local viewer). Neither: one colour everywhere.
+  bool needs_normal = false;
+  bool needs_position = false;
+  SpecularPow shiny{};       // n_shiny: PowN, or the uniform table (precision::pow_method)
+  FeatureMask features = 0;  // lighting_features()
 };
 
 // Validates params and material and fills *out. kTooManyLights, kBadLight, kBadMaterial
-// (then *out is untouched).
+// (then *out is untouched). A light whose three products with the material are all zero
+// contributes exactly nothing and is dropped.
 [[nodiscard]] Status prepare_lighting(const LightingParams& params, const Material& material, LightingSetup* out);
 
-// The minimal lighting bits (effect::kLightingBits) this setup needs: kAmbient if any
-// emission/ambient product is non-zero, kDiffuse / kSpecular if some light's product is,
-// kBlinn and kLocalViewer only with kSpecular, kPositional / kAttenuation / kSpot per light.
-EffectMask lighting_effects(const LightingSetup& setup);
+// The lighting features (features.hpp) this setup uses: kSpecular if some light's specular
+// product is non-zero, and then kPhongSpecular (r·v model) and kLocalViewer from the
+// parameters; kPointLight, kSpotLight, kAttenuation per light that contributes.
+FeatureMask lighting_features(const LightingSetup& setup);
 
 namespace lighting_detail {
 
@@ -141,96 +151,8 @@ constexpr Vec3i28 unit_q28(Vec3u u) {
 }  // namespace lighting_detail
 
 // The lit colour at eye-space point p with unit normal n (Q2.14, |n| within 2^-12 of 1),
-// each channel clamped to [0, 1] (Q16.16, 0 .. 65536).
-//
-// M is an effect mask: either general (effect::kGeneral set: every lighting effect compiled
-// in, choices read from the setup) or a mask containing at least lighting_effects(setup),
-// with kBlinn and kLocalViewer equal to the setup's (when kSpecular is set). The result is
-// bit-identical for every such M: a specialised mask only removes code whose contribution
-// is exactly zero for this setup (tests/test_lighting.cpp checks it on random setups).
-template <EffectMask M>
-Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
-  using E = Effects<M>;
-  using namespace lighting_detail;
-  uint64_t r = 0, g = 0, b = 0;  // non-negative terms, each < 2^48: no overflow
-  if constexpr (E::has_ambient) r = setup.base[0], g = setup.base[1], b = setup.base[2];
-  const auto add3 = [&r, &g, &b](const uint32_t c[3], uint32_t k) {
-    r += mul_q16_wide(c[0], k), g += mul_q16_wide(c[1], k), b += mul_q16_wide(c[2], k);
-  };
-  if constexpr (E::needs_normals || E::has_positional) {
-    const bool blinn = E::general ? setup.blinn : E::blinn;
-    const bool local = E::general ? setup.local_viewer : E::local_viewer;
-    Vec3u v = raw3u(0, 0, 16384);
-    if constexpr (E::has_specular) {
-      if (local) {
-        Vec3u pv{};
-        if (normalize(p, &pv)) v = -pv;  // towards the eye; the eye itself keeps (0,0,1)
-      }
-    }
-    const int count = setup.count;
-    for (int i = 0; i < count; ++i) {
-      const PreparedLight& L = setup.lights[i];
-      const bool positional = E::has_positional && L.type != LightType::kDirectional;
-      Vec3u l = L.l;
-      bool l_valid = true;
-      uint32_t s = 65536;  // att·spot, Q16.16
-      if (positional) {
-        const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
-        const int64_t dy = int64_t{L.position.y.raw()} - p.y.raw();
-        const int64_t dz = int64_t{L.position.z.raw()} - p.z.raw();
-        const bool need_len = E::has_attenuation && L.attenuated;
-        VecLength len{};
-        l_valid = normalize_len64(dx, dy, dz, &l, need_len ? &len : nullptr);
-        if (need_len) s = attenuation(L, l_valid ? &len : nullptr);
-        if (E::has_spot && L.type == LightType::kSpot) {
-          const uint32_t ts = l_valid ? sum2(l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
-          const uint32_t spot = ts <= L.spot_tcut ? pow_t(L.spot_pow, ts) : 0;
-          s = mul_q16_small(s, spot);
-        }
-        if constexpr (E::has_ambient) add3(L.amb, s);
-      }
-      if constexpr (E::needs_normals) {
-        if (!l_valid) continue;
-        const int32_t ndl = dot_q28(n, l);
-        if (ndl <= 0) continue;                                                  // f_i = 0: no diffuse, no specular
-        const uint32_t ndl16 = (static_cast<uint32_t>(ndl) + (1u << 11)) >> 12;  // Q.16
-        if constexpr (E::has_diffuse) {
-          const uint32_t kd = mul_q16_small(s, min_u32(ndl16, 65536));
-          add3(L.dif, kd);
-        }
-        if constexpr (E::has_specular) {
-          if (!L.specular) continue;
-          uint32_t t = 1u << 29;  // cos = 0 where h is undefined
-          if (blinn) {
-            if (!positional && !local) {
-              if (L.h_valid) t = dist2(n, L.h);
-            } else {
-              // l and v are unit only within ~2^-14; h = normalize(l + v) amplifies that by
-              // 1/|l + v|, so both are rescaled to unit length first (first order, in Q.28).
-              const Vec3i28 lu = unit_q28(l), vu = unit_q28(v);
-              Vec3u h{};
-              if (normalize(lu.x + vu.x, lu.y + vu.y, lu.z + vu.z, &h)) t = dist2(n, h);
-            }
-          } else {
-            // r = 2(n·l)n − l: ndl16·n_i ≤ (2^16 + 64)(2^15) < 2^31 (ndl16 ≤ 2^16 + 16 for
-            // near-unit input; the clamp only keeps garbage input defined).
-            const int32_t k = static_cast<int32_t>(min_u32(ndl16, 65600));
-            const auto refl = [k](Q2_14 nc, Q2_14 lc) {
-              return static_cast<int16_t>(((k * nc.raw() + (1 << 14)) >> 15) - lc.raw());
-            };
-            t = dist2(raw3u(refl(n.x, l.x), refl(n.y, l.y), refl(n.z, l.z)), v);
-          }
-          const uint32_t ks = mul_q16_small(s, pow_t(setup.shiny, t));
-          add3(L.spe, ks);
-        }
-      }
-    }
-  }
-  const auto out = [](uint64_t a) { return Q16_16::from_raw(static_cast<int32_t>(a > 65536 ? 65536 : a)); };
-  return {out(r), out(g), out(b)};
-}
-
-// The general path, compiled once in lighting.cpp.
-extern template Rgb shade<effect::kGeneral>(const LightingSetup&, Vec3q, Vec3u);
+// each channel clamped to [0, 1] (Q16.16, 0 .. 65536). Terms the setup marked zero are
+// skipped, which changes no result: each would add exactly 0.
+Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n);
 
 }  // namespace fixshade

@@ -1,0 +1,337 @@
+// SPDX-License-Identifier: MIT
+// fixshade/internal/raster.hpp — the per-triangle pipeline and the span loops.
+//
+// Per triangle: trivial reject by outcodes; back-face culling and band rejection on the
+// snapped screen vertices; lighting of the source triangle (flat: once, Gouraud: per vertex on
+// first use, Phong: per pixel); clipping against near, far and the guard band in homogeneous
+// space (Sutherland–Hodgman, weights kept as Q2.30 barycentrics of the source triangle) for
+// triangles that cross them; set-up of exact edges (scanline.hpp) and of the varyings' planes
+// (setup.hpp); then a walk down the rows that steps each varying along the left edge and
+// across each span. Only the row walkers and span loops are compiled per shading mode
+// (raster_mode<M>); clipping and set-up are shared.
+//
+// Varyings (named per mode below; every one a raw int32 stepped with wrapping arithmetic):
+//   depth   depth·2^F + 2^(F−1) (F = depth_frac_bits, so >> F rounds), in [2^(F−1), 65535.5·2^F]
+//           ⊂ [0, 2^30]: stepping overshoot of a few raw units can never wrap it
+//   colour  (k·c + ½)·2^C for r and b (k = 31), g (k = 63), C = color_frac_bits: LSB units
+//   normal  Q2.14 components ·2^14 (Phong)
+//   eye     Q16.16 eye-space position (Phong)
+//   q       2^28·w_min/w (perspective-correct builds)
+// The packed Gouraud colour word (PackedColor) holds all three channels with their fractions,
+// so a span steps them with one add per pixel.
+#pragma once
+
+#include <cstdint>
+
+#include "fixshade/buffer.hpp"
+#include "fixshade/internal/lighting.hpp"
+#include "fixshade/internal/scanline.hpp"
+#include "fixshade/internal/setup.hpp"
+#include "fixshade/internal/vertex.hpp"
+#include "fixshade/precision.hpp"
+#include "fixshade/render.hpp"
+
+namespace fixshade::internal {
+
+inline constexpr int kDepthFrac = BuildPrecision::depth_frac_bits;
+inline constexpr int kColorFrac = BuildPrecision::color_frac_bits;
+inline constexpr int kChunk = BuildPrecision::color_chunk;
+inline constexpr bool kPacked = BuildPrecision::color_packed;
+inline constexpr precision::Perspective kPersp = BuildPrecision::perspective;
+inline constexpr bool kPerspOn = kPersp != precision::Perspective::kAffine;
+inline constexpr int kPerspSpan = BuildPrecision::perspective_span;
+inline constexpr int kQBits = 28;  // q = 2^28·w_min/w ∈ (0, 2^28] per triangle
+
+// ---- colour formats ------------------------------------------------------------------------
+
+// 4×4 Bayer matrix, [py & 3][px & 3].
+inline constexpr uint8_t kBayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+
+// A colour in LSB units with 16 fraction bits: (k·c + ½)·2^16, k = 31, 63, 31.
+struct ColorUnits {
+  int32_t r, g, b;
+};
+// From linear Rgb in [0, 1] (Q16.16, 0 .. 65536): exact.
+constexpr ColorUnits to_units(Rgb c) {
+  return {c.r.raw() * 31 + 32768, c.g.raw() * 63 + 32768, c.b.raw() * 31 + 32768};
+}
+// RGB565 of units: the integer parts, i.e. round(k·c).
+constexpr uint16_t pack565(ColorUnits u) {
+  return static_cast<uint16_t>(((static_cast<uint32_t>(u.r) >> 16) << 11) | ((static_cast<uint32_t>(u.g) >> 16) << 5) |
+                               (static_cast<uint32_t>(u.b) >> 16));
+}
+// Dithered RGB565: min(k, floor(k·c + (B + ½)/16)), from units with `frac` fraction bits.
+template <int kFrac>
+constexpr uint16_t pack565_dither(int32_t r, int32_t g, int32_t b, int32_t px, int32_t py) {
+  // (B + ½)/16 − ½ in units of 2^-frac.
+  const int32_t off = ((2 * kBayer[py & 3][px & 3] + 1) * 2048 - 32768) >> (16 - kFrac);
+  auto q = [off](int32_t v, int32_t mx) {
+    const int32_t t = (v + off) >> kFrac;
+    return t < 0 ? 0 : (t > mx ? mx : t);
+  };
+  return static_cast<uint16_t>((q(r, 31) << 11) | (q(g, 63) << 5) | q(b, 31));
+}
+// RGB565 of units with `frac` fraction bits (the integer parts).
+template <int kFrac>
+constexpr uint16_t pack565_frac(int32_t r, int32_t g, int32_t b) {
+  return static_cast<uint16_t>(((static_cast<uint32_t>(r) >> kFrac) << 11) |
+                               ((static_cast<uint32_t>(g) >> kFrac) << 5) | (static_cast<uint32_t>(b) >> kFrac));
+}
+
+// The packed colour word W: all three channels with their fractions,
+//   bits 26..31 g (6 bits)  21..25 g fraction (5)
+//   bits 16..20 r (5 bits)  10..15 r fraction (6)
+//   bits  5..9  b (5 bits)   0..4  b fraction (5)
+// so pixel = (Y >> 5) | (Y >> 21) with Y = W & kPackedMask, and one 32-bit add steps all three.
+// Each field holds k·c + ½ ∈ [½, k + ½] LSB, inside its [0, k + 1) capacity with ½ LSB margin on
+// both sides; within a chunk of kChunk pixels the rounded steps drift by at most kChunk·2^-6 ≤
+// ¼ LSB, so no field ever borrows or carries into its neighbour. Vertices keep their lit colour
+// in this form (PreparedVertex::color): 1/64 (r) and 1/32 (g, b) LSB resolution.
+struct PackedColor {
+  static constexpr uint32_t kMask = 0xFC1F03E0u;
+  static constexpr uint32_t pack(uint32_t r, uint32_t g, uint32_t b) {  // units, 16 fraction bits
+    return ((g >> 11) << 21) + ((r >> 10) << 10) + (b >> 11);
+  }
+  static constexpr uint32_t pack(ColorUnits u) {
+    return pack(static_cast<uint32_t>(u.r), static_cast<uint32_t>(u.g), static_cast<uint32_t>(u.b));
+  }
+  static constexpr ColorUnits units(uint32_t w) {  // back to 16 fraction bits
+    return {static_cast<int32_t>(((w >> 10) & 0x7FFu) << 10), static_cast<int32_t>((w >> 21) << 11),
+            static_cast<int32_t>((w & 0x3FFu) << 11)};
+  }
+  static constexpr uint16_t pixel(uint32_t w) {
+    const uint32_t y = w & kMask;
+    return static_cast<uint16_t>((y >> 5) | (y >> 21));
+  }
+};
+
+// ---- the draw's destination ------------------------------------------------------------------
+
+struct RowPointers {
+  uint16_t* color;
+  uint16_t* depth;
+  intptr_t color_stride, depth_stride;
+  int32_t band_y;
+  uint16_t* color_row(int32_t row) const { return color + static_cast<intptr_t>(row - band_y) * color_stride; }
+  uint16_t* depth_row(int32_t row) const { return depth + static_cast<intptr_t>(row - band_y) * depth_stride; }
+};
+
+// What every triangle of a raster() call shares.
+struct RasterContext {
+  const Prepared* p;
+  RowPointers rows;
+  int32_t width;
+  int32_t row_begin, row_end;  // the band's rows
+  bool depth_test, dither, cull;
+  uint32_t covered = 0;
+  uint32_t drawn = 0;
+};
+
+// ---- span loops --------------------------------------------------------------------------------
+
+// One colour, depth from the plane (or none).
+inline void span_constant(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz, uint16_t c, bool depth_test) {
+  if (!compiled(feature::kNoDepthTest) || depth_test) {
+    uint16_t* const ze = zp + n;
+    uint16_t* const ce = cp + n;
+    for (intptr_t k = -static_cast<intptr_t>(n); k != 0; ++k) {
+      const uint32_t zv = z >> kDepthFrac;  // z < 2^30, so zv < 2^16
+      if (zv < ze[k]) {
+        ze[k] = static_cast<uint16_t>(zv);
+        ce[k] = c;
+      }
+      z += dz;
+    }
+  } else {
+    for (int32_t k = 0; k < n; ++k) cp[k] = c;
+  }
+}
+
+// Packed Gouraud: r, g, b (16 fraction bits) at the first pixel, steps per pixel.
+struct PackedSteps {
+  uint32_t dw;                         // the packed step: each channel's step rounded to its field
+  uint32_t r_chunk, g_chunk, b_chunk;  // the exact steps over kChunk pixels
+};
+inline PackedSteps make_packed_steps(int32_t dr, int32_t dg, int32_t db) {
+  PackedSteps s;
+  s.dw = (static_cast<uint32_t>((dg + (1 << 10)) >> 11) << 21) + (static_cast<uint32_t>((dr + (1 << 9)) >> 10) << 10) +
+         static_cast<uint32_t>((db + (1 << 10)) >> 11);
+  s.r_chunk = static_cast<uint32_t>(dr) * kChunk;
+  s.g_chunk = static_cast<uint32_t>(dg) * kChunk;
+  s.b_chunk = static_cast<uint32_t>(db) * kChunk;
+  return s;
+}
+
+// The packed chunk loop: c pixels from zp/cp on, depth z stepping by dz, packed colour w by dw.
+// Writes the colour and depth of every pixel that passes the depth test (GL_LESS).
+inline void packed_chunk(uint16_t* cp, uint16_t* zp, int32_t c, uint32_t& z, uint32_t dz, uint32_t w, uint32_t dw) {
+  uint16_t* const ze = zp + c;
+  uint16_t* const ce = cp + c;
+  for (intptr_t k = -static_cast<intptr_t>(c); k != 0; ++k) {
+    const uint32_t zv = z >> kDepthFrac;  // z < 2^30, so zv < 2^16
+    if (zv < ze[k]) {
+      ze[k] = static_cast<uint16_t>(zv);
+      ce[k] = PackedColor::pixel(w);
+    }
+    z += dz;
+    w += dw;
+  }
+}
+
+// A packed Gouraud span of n ≥ 1 pixels: r, g, b (16 fraction bits) at the first pixel; the
+// packed word restarts from them every kChunk pixels.
+inline void span_packed(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz, uint32_t r, uint32_t g,
+                        uint32_t b, const PackedSteps& s, bool depth_test) {
+  for (;;) {
+    const int32_t c = n < kChunk ? n : kChunk;
+    const uint32_t w = PackedColor::pack(r, g, b);  // exact restart (truncated = round of k·c)
+    if (!compiled(feature::kNoDepthTest) || depth_test) {
+      packed_chunk(cp, zp, c, z, dz, w, s.dw);
+    } else {
+      uint32_t ww = w;
+      for (int32_t k = 0; k < c; ++k, ww += s.dw) cp[k] = PackedColor::pixel(ww);
+    }
+    n -= c;
+    if (n <= 0) return;
+    zp += c;
+    cp += c;
+    r += s.r_chunk;
+    g += s.g_chunk;
+    b += s.b_chunk;
+  }
+}
+
+// ---- perspective correction ----------------------------------------------------------------
+
+// a = (a·q)·2^28/q: the corrected value of a premultiplied varying.
+inline int32_t perspective_correct(int32_t aq, int32_t q) {
+  if (q <= 0) return aq;  // outside the triangle by rounding only; keep it finite
+  return static_cast<int32_t>((int64_t{aq} << kQBits) / q);
+}
+
+// ---- row walking -------------------------------------------------------------------------------
+
+// Walks the rows of the screen triangle t inside the band, calling sh.left_edge(q, row, step)
+// where the left edge (re)starts, sh.span(row, x0, x1, skip) per covered row (skip = x0 − q,
+// > 0 only where the frame's left border clips the span) and sh.next_row(carry) after each row.
+// Returns the covered pixels.
+template <typename Shader>
+uint32_t walk_rows(const scanline::Triangle& t, const RasterContext& ctx, Shader& sh) {
+  const int32_t lo = t.row_top > ctx.row_begin ? t.row_top : ctx.row_begin;
+  const int32_t hi = t.row_bottom < ctx.row_end ? t.row_bottom : ctx.row_end;
+  if (lo >= hi) return 0;
+  const int32_t width = ctx.width;
+  scanline::Edge long_edge, short_edge;
+  scanline::start_edge(long_edge, t.x[0], t.y[0], t.x[2], t.y[2], lo);
+  scanline::Edge& left = t.long_left ? long_edge : short_edge;
+  scanline::Edge& right = t.long_left ? short_edge : long_edge;
+  const int32_t mid = t.row_mid < lo ? lo : (t.row_mid > hi ? hi : t.row_mid);
+  uint32_t covered = 0;
+  bool left_ready = false;
+  for (int part = 0; part < 2; ++part) {
+    const int32_t from = part == 0 ? lo : mid, to = part == 0 ? mid : hi;
+    if (from >= to) continue;
+    if (part == 0)
+      scanline::start_edge(short_edge, t.x[0], t.y[0], t.x[1], t.y[1], from);
+    else
+      scanline::start_edge(short_edge, t.x[1], t.y[1], t.x[2], t.y[2], from);
+    if (!left_ready || !t.long_left) {
+      sh.left_edge(left.q, from, left.step);
+      left_ready = true;
+    }
+    for (int32_t row = from; row < to; ++row) {
+      const int32_t xl = left.q < 0 ? 0 : left.q;
+      const int32_t xr = right.q > width ? width : right.q;
+      if (xl < xr) {
+        sh.span(row, xl, xr, xl - left.q);
+        covered += static_cast<uint32_t>(xr - xl);
+      }
+      const int32_t carry = left.advance();
+      right.advance();
+      sh.next_row(carry);
+    }
+  }
+  return covered;
+}
+
+// The packed Gouraud walk: walk_rows with the four varyings (depth, r, g, b) stepped along the
+// left edge in locals, and the row pointers moved by their strides, so the per-row work is a few
+// adds (measured in the benchmark: spans average 8 pixels, so this overhead matters).
+inline uint32_t walk_packed(const scanline::Triangle& t, const RasterContext& ctx, const TriangleGradients& g,
+                            const Plane* pl, const PackedSteps& ps) {
+  const int32_t lo = t.row_top > ctx.row_begin ? t.row_top : ctx.row_begin;
+  const int32_t hi = t.row_bottom < ctx.row_end ? t.row_bottom : ctx.row_end;
+  if (lo >= hi) return 0;
+  const int32_t width = ctx.width;
+  scanline::Edge long_edge, short_edge;
+  scanline::start_edge(long_edge, t.x[0], t.y[0], t.x[2], t.y[2], lo);
+  scanline::Edge& left = t.long_left ? long_edge : short_edge;
+  scanline::Edge& right = t.long_left ? short_edge : long_edge;
+  const int32_t mid = t.row_mid < lo ? lo : (t.row_mid > hi ? hi : t.row_mid);
+  const uint32_t dz = static_cast<uint32_t>(pl[0].dx), dr = static_cast<uint32_t>(pl[1].dx),
+                 dg = static_cast<uint32_t>(pl[2].dx), db = static_cast<uint32_t>(pl[3].dx);
+  uint32_t z = 0, r = 0, gg = 0, b = 0, iz = 0, ir = 0, ig = 0, ib = 0;
+  uint16_t* crow = ctx.rows.color_row(lo);
+  uint16_t* zrow = ctx.rows.depth_row(lo);
+  const intptr_t cstride = ctx.rows.color_stride, zstride = ctx.rows.depth_stride;
+  const bool depth_test = ctx.depth_test;
+  uint32_t covered = 0;
+  bool left_ready = false;
+  for (int part = 0; part < 2; ++part) {
+    const int32_t from = part == 0 ? lo : mid, to = part == 0 ? mid : hi;
+    if (from >= to) continue;
+    if (part == 0)
+      scanline::start_edge(short_edge, t.x[0], t.y[0], t.x[1], t.y[1], from);
+    else
+      scanline::start_edge(short_edge, t.x[1], t.y[1], t.x[2], t.y[2], from);
+    if (!left_ready || !t.long_left) {
+      const uint32_t st = static_cast<uint32_t>(left.step);
+      z = static_cast<uint32_t>(pl[0].at(left.q, from, g.px_ref, g.py_ref)),
+      iz = static_cast<uint32_t>(pl[0].dy) + st * dz;
+      r = static_cast<uint32_t>(pl[1].at(left.q, from, g.px_ref, g.py_ref)),
+      ir = static_cast<uint32_t>(pl[1].dy) + st * dr;
+      gg = static_cast<uint32_t>(pl[2].at(left.q, from, g.px_ref, g.py_ref)),
+      ig = static_cast<uint32_t>(pl[2].dy) + st * dg;
+      b = static_cast<uint32_t>(pl[3].at(left.q, from, g.px_ref, g.py_ref)),
+      ib = static_cast<uint32_t>(pl[3].dy) + st * db;
+      left_ready = true;
+    }
+    for (int32_t row = from; row < to; ++row) {
+      const int32_t xl = left.q < 0 ? 0 : left.q;
+      const int32_t xr = right.q > width ? width : right.q;
+      if (xl < xr) {
+        if (xl == left.q) {
+          span_packed(crow + xl, zrow + xl, xr - xl, z, dz, r, gg, b, ps, depth_test);
+        } else {  // the frame's left border clips the span
+          const uint32_t k = static_cast<uint32_t>(xl - left.q);
+          span_packed(crow + xl, zrow + xl, xr - xl, z + k * dz, dz, r + k * dr, gg + k * dg, b + k * db, ps,
+                      depth_test);
+        }
+        covered += static_cast<uint32_t>(xr - xl);
+      }
+      z += iz, r += ir, gg += ig, b += ib;
+      if (left.advance()) z += dz, r += dr, gg += dg, b += db;
+      right.advance();
+      crow += cstride;
+      zrow += zstride;
+    }
+  }
+  return covered;
+}
+
+// A varying as a row walker steps it: its value at the left edge, and the two ways it moves
+// per row (the edge moved step or step + 1 columns).
+struct EdgeValue {
+  uint32_t v = 0, inc = 0, inc_carry = 0;
+  void start(const Plane& pl, const TriangleGradients& g, int32_t q, int32_t row, int32_t step) {
+    v = static_cast<uint32_t>(pl.at(q, row, g.px_ref, g.py_ref));
+    inc = static_cast<uint32_t>(pl.dy) + static_cast<uint32_t>(step) * static_cast<uint32_t>(pl.dx);
+    inc_carry = inc + static_cast<uint32_t>(pl.dx);
+  }
+  void next(int32_t carry) { v += carry ? inc_carry : inc; }
+  uint32_t at(int32_t skip, const Plane& pl) const {
+    return v + static_cast<uint32_t>(skip) * static_cast<uint32_t>(pl.dx);
+  }
+};
+
+}  // namespace fixshade::internal

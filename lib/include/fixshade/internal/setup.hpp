@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+// fixshade/internal/setup.hpp — triangle set-up: the plane of each varying over the screen.
+//
+// A varying (depth, a colour channel, a normal or eye-position component, 1/w, …) has one raw
+// int32 value per vertex; its plane is its value at the centre of a reference pixel and its
+// steps per pixel in x and y. The value at pixel (px, py) is
+//     at_ref + (px − px_ref)·dx + (py − py_ref)·dy      (modulo 2^32)
+// evaluated exactly in wrapping 32-bit arithmetic, so stepping along a row or an edge gives the
+// same value as evaluating it directly: rounding errors never accumulate, and a band started
+// mid-triangle sees the values a full-frame walk would.
+//
+// Steps come from the barycentric gradients of the triangle, formed once per triangle:
+// λ1 and λ2 (the weights of vertices 1 and 2) change by Lx_i per pixel in x and Ly_i in y,
+// held as 30-bit mantissas M with one exponent E (L = M·2^-E). A varying's step is then
+//     dx = round((a1 − a0)·Mx1 + (a2 − a0)·Mx2) / 2^E)      (likewise dy)
+// two 32×32 → 64-bit products per step and no division: the triangle's one reciprocal (of its
+// area) serves every varying. Error: ≤ ½ raw unit + 2^-28·(|Δa1·Lx1| + |Δa2·Lx2|) per step (the
+// mantissas' and the reciprocal's relative errors), so for any pixel of the triangle the value
+// is within a few raw units of the exact plane. A step or reference value beyond int32 (a
+// sliver, or a huge range) sets `clamped`: the values are still exact modulo 2^32 for covered
+// pixels whose true value fits, and span code clamps each value to the vertices' range.
+#pragma once
+
+#include <cstdint>
+
+#include "fixshade/internal/imath.hpp"
+#include "fixshade/internal/scanline.hpp"
+
+namespace fixshade::internal {
+
+// The plane of one varying (raw units of its format).
+struct Plane {
+  int32_t at_ref = 0;      // value at the centre of the reference pixel
+  int32_t dx = 0, dy = 0;  // per pixel
+  int32_t lo = 0, hi = 0;  // the vertices' range: a covered pixel's exact value lies in it
+
+  // Value at pixel (px, py) given the triangle's reference pixel (wrapping).
+  int32_t at(int32_t px, int32_t py, int32_t px_ref, int32_t py_ref) const {
+    return static_cast<int32_t>(static_cast<uint32_t>(at_ref) +
+                                static_cast<uint32_t>(px - px_ref) * static_cast<uint32_t>(dx) +
+                                static_cast<uint32_t>(py - py_ref) * static_cast<uint32_t>(dy));
+  }
+  int32_t clamp(int32_t v) const { return v < lo ? lo : (v > hi ? hi : v); }
+};
+
+// Per-triangle geometry shared by all its varyings.
+struct TriangleGradients {
+  int32_t x0, y0;              // vertex 0 in subpixels
+  int32_t px_ref, py_ref;      // the pixel containing vertex 0
+  int32_t ox, oy;              // from vertex 0 to that pixel's centre, subpixels, in (−S/2, S/2]
+  int32_t mx1, mx2, my1, my2;  // λ1, λ2 per pixel in x and y, mantissas below 2^30
+  int e = 0;                   // their exponent: L = M·2^-e
+  bool clamped = false;        // some varying's step or reference value did not fit int32
+};
+
+// Sets up the gradients of the screen triangle x, y (subpixels) with twice its signed area
+// area2 ≠ 0 (as cross2 of its edges).
+inline void make_gradients(const int32_t x[3], const int32_t y[3], int64_t area2, TriangleGradients* g) {
+  constexpr int kB = scanline::kSubpixelBits;
+  g->x0 = x[0];
+  g->y0 = y[0];
+  g->px_ref = scanline::floor_div(x[0], scanline::kSubpixel);
+  g->py_ref = scanline::floor_div(y[0], scanline::kSubpixel);
+  g->ox = g->px_ref * scanline::kSubpixel + scanline::kHalf - x[0];
+  g->oy = g->py_ref * scanline::kSubpixel + scanline::kHalf - y[0];
+  g->clamped = false;
+  // λ1 = (dy2·X − dx2·Y)/A, λ2 = (dx1·Y − dy1·X)/A for subpixel offsets (X, Y) from vertex 0.
+  const int32_t dx1 = x[1] - x[0], dy1 = y[1] - y[0], dx2 = x[2] - x[0], dy2 = y[2] - y[0];
+  const bool neg = area2 < 0;
+  uint64_t a = neg ? 0 - static_cast<uint64_t>(area2) : static_cast<uint64_t>(area2);
+  // a = an·2^k with an in [2^31, 2^32): y = 2^62/an, so 1/|A| = y·2^-(62 + k).
+  int k = 0;
+  while (a >= (uint64_t{1} << 32)) a >>= 1, ++k;  // truncation: relative error < 2^-31
+  const int lz = math_detail::clz32(static_cast<uint32_t>(a));
+  const uint32_t an = static_cast<uint32_t>(a) << lz;
+  k -= lz;
+  const int32_t inv = static_cast<int32_t>(recip62(an));  // < 2^31
+  int64_t p[4] = {mul64(dy2, inv), mul64(-dy1, inv), mul64(-dx2, inv), mul64(dx1, inv)};
+  if (neg)
+    for (int64_t& v : p) v = -v;
+  uint64_t m = 0;
+  for (int64_t v : p) m |= math_detail::abs_u64(v);
+  int s = 0;
+  while ((m >> s) >= (uint64_t{1} << 30)) ++s;  // |p| < 2^53: s ≤ 23
+  g->mx1 = static_cast<int32_t>(p[0] >> s);
+  g->mx2 = static_cast<int32_t>(p[1] >> s);
+  g->my1 = static_cast<int32_t>(p[2] >> s);
+  g->my2 = static_cast<int32_t>(p[3] >> s);
+  // Per pixel (× S = 2^B): L = p·2^(B − 62 − k) = M·2^-(62 + k − s − B).
+  int e = 62 + k - s - kB;
+  for (; e > 62; --e) g->mx1 >>= 1, g->mx2 >>= 1, g->my1 >>= 1, g->my2 >>= 1;  // steps far below one raw unit
+  g->e = e;
+}
+
+namespace setup_detail {
+// round(v / 2^e) for e ≥ 1, or v·2^-e (wrapping) for e ≤ 0; tells whether it left int32.
+inline int32_t scale_down(int64_t v, int e, bool* clamped) {
+  int64_t r;
+  if (e >= 1) {
+    r = (v + (int64_t{1} << (e - 1))) >> e;
+  } else {
+    r = static_cast<int64_t>(static_cast<uint64_t>(v) << (-e > 62 ? 62 : -e));
+    *clamped = true;
+  }
+  if (r > INT32_MAX || r < INT32_MIN) *clamped = true;
+  return static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(r)));
+}
+}  // namespace setup_detail
+
+// The plane of a varying with vertex values a0, a1, a2 (raw int32) over the triangle g.
+inline Plane make_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2) {
+  using setup_detail::scale_down;
+  Plane pl;
+  const int64_t d1 = int64_t{a1} - a0, d2 = int64_t{a2} - a0;
+  int64_t sx, sy;
+  if (d1 >= INT32_MIN && d1 <= INT32_MAX && d2 >= INT32_MIN && d2 <= INT32_MAX) {
+    const int32_t e1 = static_cast<int32_t>(d1), e2 = static_cast<int32_t>(d2);
+    sx = mul64(e1, g.mx1) + mul64(e2, g.mx2);  // each < 2^61
+    sy = mul64(e1, g.my1) + mul64(e2, g.my2);
+  } else {
+    // Differences up to 2^32: the products are split so no sum passes int64 (a rare path).
+    const int32_t h1 = static_cast<int32_t>(d1 >> 1), h2 = static_cast<int32_t>(d2 >> 1);
+    const int32_t l1 = static_cast<int32_t>(d1 & 1), l2 = static_cast<int32_t>(d2 & 1);
+    sx = (mul64(h1, g.mx1) + mul64(h2, g.mx2)) * 2 + l1 * int64_t{g.mx1} + l2 * int64_t{g.mx2};
+    sy = (mul64(h1, g.my1) + mul64(h2, g.my2)) * 2 + l1 * int64_t{g.my1} + l2 * int64_t{g.my2};
+  }
+  pl.dx = scale_down(sx, g.e, &g.clamped);
+  pl.dy = scale_down(sy, g.e, &g.clamped);
+  // Reference value: a0 + (ox·dx + oy·dy)/S, rounded.
+  const int64_t off = (mul64(g.ox, pl.dx) + mul64(g.oy, pl.dy) + (scanline::kSubpixel >> 1)) >> scanline::kSubpixelBits;
+  const int64_t ref = a0 + off;
+  if (ref > INT32_MAX || ref < INT32_MIN) g.clamped = true;
+  pl.at_ref = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(ref)));
+  int32_t lo = a0, hi = a0;
+  lo = a1 < lo ? a1 : lo, hi = a1 > hi ? a1 : hi;
+  lo = a2 < lo ? a2 : lo, hi = a2 > hi ? a2 : hi;
+  pl.lo = lo;
+  pl.hi = hi;
+  return pl;
+}
+
+}  // namespace fixshade::internal

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// Clipping in homogeneous space (internal/clip.hpp).
+#include "fixshade/internal/clip.hpp"
+
+#include "fixshade/fixed.hpp"
+#include "fixshade/internal/imath.hpp"
+
+namespace fixshade::internal {
+
+int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, int axis, int32_t sign, int32_t k) {
+  auto dist = [&](const ClipVertex& v) { return int64_t{sign} * v.c[axis] + int64_t{k} * v.c[3]; };
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    const ClipVertex& a = in[i];
+    const ClipVertex& b = in[(i + 1) % n];
+    const int64_t da = dist(a), db = dist(b);
+    if (da >= 0) out[m++] = a;
+    if ((da >= 0) != (db >= 0)) {
+      // t = da / (da − db) in Q30; the new point lies on the plane up to rounding. |da| may
+      // reach (guard + 1)·2^31, so both terms are scaled down until da·2^30 fits int64
+      // (|da − db| < 2^33 keeps ≥ 32 bits in the denominator).
+      int64_t num = da, den = da - db;
+      while (den >= (int64_t{1} << 33) || den <= -(int64_t{1} << 33)) {
+        num /= 2;
+        den /= 2;
+      }
+      const int64_t t = div_round(num * (int64_t{1} << 30), den);
+      ClipVertex v;
+      for (int j = 0; j < 4; ++j)
+        v.c[j] = static_cast<int32_t>(a.c[j] + detail::shift_round((int64_t{b.c[j]} - a.c[j]) * t, 30));
+      int32_t s = 0;
+      for (int j = 0; j < 2; ++j) {
+        v.bary[j] = static_cast<int32_t>(a.bary[j] + detail::shift_round((int64_t{b.bary[j]} - a.bary[j]) * t, 30));
+        s += v.bary[j];
+      }
+      v.bary[2] = (1 << 30) - s;  // weights sum to exactly 2^30
+      out[m++] = v;
+    }
+  }
+  return m;
+}
+
+}  // namespace fixshade::internal

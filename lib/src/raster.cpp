@@ -1,0 +1,485 @@
+// SPDX-License-Identifier: MIT
+// The per-triangle pipeline (internal/raster.hpp): one instantiation per compiled shading mode.
+#include "fixshade/internal/raster.hpp"
+
+#include "fixshade/internal/clip.hpp"
+#include "fixshade/internal/imath.hpp"
+
+namespace fixshade::internal {
+
+namespace {
+
+// ---- clipping --------------------------------------------------------------------------------
+
+// The polygon of the source triangle inside every plane its vertices' outcodes name; returns
+// its vertex count (< 3: nothing left). out has room for 12 vertices.
+int clip_triangle(const Prepared& p, const uint16_t idx[3], uint8_t oc_or, ClipVertex* buf_a, ClipVertex* buf_b,
+                  ClipVertex** result) {
+  for (int k = 0; k < 3; ++k) {
+    clip_coords(p.transform, p.mesh->positions[idx[k]], buf_a[k].c);
+    for (int j = 0; j < 3; ++j) buf_a[k].bary[j] = (j == k) ? (1 << 30) : 0;
+  }
+  int n = 3;
+  ClipVertex* in = buf_a;
+  ClipVertex* out = buf_b;
+  struct Plane {
+    uint8_t bit;
+    int axis;
+    int32_t sign;
+    int32_t k;
+  };
+  const int32_t g = p.transform.guard;
+  const Plane planes[6] = {{kClipNear, 2, 1, 1},   {kClipFar, 2, -1, 1},   {kClipLeft, 0, 1, g},
+                           {kClipRight, 0, -1, g}, {kClipBottom, 1, 1, g}, {kClipTop, 1, -1, g}};
+  for (const Plane& pl : planes) {
+    if ((oc_or & pl.bit) == 0) continue;
+    n = clip_polygon(in, n, out, pl.axis, pl.sign, pl.k);
+    ClipVertex* tmp = in;
+    in = out;
+    out = tmp;
+    if (n < 3) break;
+  }
+  *result = in;
+  return n;
+}
+
+// round(Σ w_j·a_j / 2^30) for Q2.30 weights summing to 2^30.
+int32_t combine(const int32_t w[3], int32_t a0, int32_t a1, int32_t a2) {
+  const int64_t s = mul64(w[0], a0) + mul64(w[1], a1) + mul64(w[2], a2);
+  return static_cast<int32_t>(detail::shift_round(s, 30));
+}
+
+// ---- vertices -----------------------------------------------------------------------------------
+
+// The eye-space normal of a source vertex, or the face normal when the mesh has none.
+Vec3u vertex_normal(const Prepared& p, uint16_t i, Vec3u face) {
+  if (p.mesh->normals == nullptr) return face;
+  Vec3u n;
+  eye_normal(p.transform, p.mesh->normals[i], &n);
+  return n;
+}
+
+Vec3u face_normal(const Prepared& p, const uint16_t idx[3]) {
+  Vec3u n{};
+  const Vec3q* pos = p.mesh->positions;
+  eye_face_normal(p.transform, pos[idx[0]], pos[idx[1]], pos[idx[2]], &n);
+  return n;
+}
+
+// ---- the screen triangles of a source triangle, in each mode ---------------------------------
+
+// What a mode's emit() receives per screen triangle: snapped vertices and their area.
+struct ScreenTriangle {
+  int32_t x[3], y[3];
+  int64_t area2;
+};
+
+void trace(const Prepared& p, uint32_t tri, const uint16_t idx[3], const ScreenTriangle& st, const ClipVertex* poly,
+           const int corner[3]) {
+  TriangleSink* sink = static_cast<TriangleSink*>(const_cast<void*>(p.trace));
+  TracedTriangle tt{};
+  tt.source_triangle = tri;
+  for (int j = 0; j < 3; ++j) {
+    tt.source_vertex[j] = idx[j];
+    tt.x[j] = st.x[j];
+    tt.y[j] = st.y[j];
+    for (int q = 0; q < 3; ++q)
+      tt.bary_q30[j][q] = poly != nullptr ? poly[corner[j]].bary[q] : (corner[j] == q ? (1 << 30) : 0);
+  }
+  sink->triangle(tt);
+}
+
+void count_coverage(const RasterContext& ctx, const ScreenTriangle& st) {
+  uint8_t* const counts = ctx.p->coverage_counts;
+  const int32_t fw = ctx.p->frame_width;
+  scanline::for_each_span(st.x, st.y, ctx.width, ctx.row_begin, ctx.row_end, [&](int32_t py, int32_t x0, int32_t x1) {
+    uint8_t* row = counts + static_cast<intptr_t>(py) * fw;
+    for (int32_t x = x0; x < x1; ++x)
+      if (row[x] != 255) ++row[x];
+  });
+}
+
+// A constant colour (or dithered constant units) over the triangle: depth only.
+struct ConstantShader {
+  const RasterContext& ctx;
+  const TriangleGradients& g;
+  const Plane& depth;
+  uint16_t color;
+  EdgeValue z;
+  void left_edge(int32_t q, int32_t row, int32_t step) { z.start(depth, g, q, row, step); }
+  void next_row(int32_t carry) { z.next(carry); }
+  void span(int32_t row, int32_t x0, int32_t x1, int32_t skip) {
+    uint32_t zz = z.at(skip, depth);
+    uint16_t* cp = ctx.rows.color_row(row) + x0;
+    uint16_t* zp = ctx.rows.depth_row(row) + x0;
+    if (g.clamped) {  // a sliver: each value clamped to the vertices' range
+      for (int32_t k = 0; k < x1 - x0; ++k, zz += static_cast<uint32_t>(depth.dx)) {
+        const uint16_t zv = static_cast<uint16_t>(depth.clamp(static_cast<int32_t>(zz)) >> kDepthFrac);
+        if (!ctx.depth_test || zv < zp[k]) {
+          if (ctx.depth_test) zp[k] = zv;
+          cp[k] = color;
+        }
+      }
+      return;
+    }
+    span_constant(cp, zp, x1 - x0, zz, static_cast<uint32_t>(depth.dx), color, ctx.depth_test);
+  }
+};
+
+// Per-pixel colour: the packed path's fallback (slivers, dither) and the wide-colour and
+// perspective-correct builds. Each value is clamped to its vertices' range.
+struct WideShader {
+  const RasterContext& ctx;
+  const TriangleGradients& g;
+  const Plane* planes;  // depth, r, g, b[, q]
+  int n;                // planes in use
+  EdgeValue e[5];
+  void left_edge(int32_t q, int32_t row, int32_t step) {
+    for (int i = 0; i < n; ++i) e[i].start(planes[i], g, q, row, step);
+  }
+  void next_row(int32_t carry) {
+    for (int i = 0; i < n; ++i) e[i].next(carry);
+  }
+  void span(int32_t row, int32_t x0, int32_t x1, int32_t skip) {
+    uint16_t* cp = ctx.rows.color_row(row);
+    uint16_t* zp = ctx.rows.depth_row(row);
+    uint32_t v[5];
+    for (int i = 0; i < n; ++i) v[i] = e[i].at(skip, planes[i]);
+    for (int32_t x = x0; x < x1; ++x) {
+      const uint16_t zv = static_cast<uint16_t>(planes[0].clamp(static_cast<int32_t>(v[0])) >> kDepthFrac);
+      if (!ctx.depth_test || zv < zp[x]) {
+        if (ctx.depth_test) zp[x] = zv;
+        int32_t c[3];
+        for (int i = 0; i < 3; ++i) {
+          int32_t a = static_cast<int32_t>(v[1 + i]);
+          if constexpr (kPerspOn) a = perspective_correct(a, static_cast<int32_t>(v[4]));
+          c[i] = planes[1 + i].clamp(a);
+        }
+        cp[x] = ctx.dither ? pack565_dither<kColorFrac>(c[0], c[1], c[2], x, row)
+                           : pack565_frac<kColorFrac>(c[0], c[1], c[2]);
+      }
+      for (int i = 0; i < n; ++i) v[i] += static_cast<uint32_t>(planes[i].dx);
+    }
+  }
+};
+
+// Phong shading: normal and eye position interpolated, renormalised and lit per pixel.
+struct PhongShader {
+  const RasterContext& ctx;
+  const TriangleGradients& g;
+  const Plane* planes;  // depth, nx, ny, nz, ex, ey, ez[, q]
+  int n;
+  Vec3u face;
+  EdgeValue e[8];
+  void left_edge(int32_t q, int32_t row, int32_t step) {
+    for (int i = 0; i < n; ++i) e[i].start(planes[i], g, q, row, step);
+  }
+  void next_row(int32_t carry) {
+    for (int i = 0; i < n; ++i) e[i].next(carry);
+  }
+  void span(int32_t row, int32_t x0, int32_t x1, int32_t skip) {
+    uint16_t* cp = ctx.rows.color_row(row);
+    uint16_t* zp = ctx.rows.depth_row(row);
+    uint32_t v[8];
+    for (int i = 0; i < n; ++i) v[i] = e[i].at(skip, planes[i]);
+    const LightingSetup& lit = ctx.p->lighting;
+    for (int32_t x = x0; x < x1; ++x) {
+      const int32_t zz = g.clamped ? planes[0].clamp(static_cast<int32_t>(v[0])) : static_cast<int32_t>(v[0]);
+      const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
+      if (!ctx.depth_test || zv < zp[x]) {
+        if (ctx.depth_test) zp[x] = zv;
+        int32_t a[7];
+        for (int i = 1; i < 7; ++i) {
+          int32_t t = static_cast<int32_t>(v[i]);
+          if constexpr (kPerspOn) t = perspective_correct(t, static_cast<int32_t>(v[7]));
+          a[i] = g.clamped ? planes[i].clamp(t) : t;
+        }
+        Vec3u nn = face;
+        // Interpolated normals shrink; renormalise, falling back to the face normal when the
+        // length is below 1/100 of unit (squared < 1e-4).
+        const int64_t l2 = int64_t{a[1] >> 12} * (a[1] >> 12) + int64_t{a[2] >> 12} * (a[2] >> 12) +
+                           int64_t{a[3] >> 12} * (a[3] >> 12);  // unit ↦ 2^32
+        if (l2 > (int64_t{1} << 32) / 10000) {
+          Vec3u u;
+          if (normalize(a[1], a[2], a[3], &u)) nn = u;
+        }
+        const Vec3q pos{Q16_16::from_raw(a[4]), Q16_16::from_raw(a[5]), Q16_16::from_raw(a[6])};
+        const ColorUnits c = to_units(shade(lit, pos, nn));
+        cp[x] = ctx.dither ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
+      }
+      for (int i = 0; i < n; ++i) v[i] += static_cast<uint32_t>(planes[i].dx);
+    }
+  }
+};
+
+// Premultiplies the varyings [1, n) of each vertex by q = 2^28·w_min/w and appends q.
+[[maybe_unused]] void premultiply(int32_t (*a)[8], const int32_t* w, int count, int n) {
+  int32_t wmin = INT32_MAX;
+  for (int k = 0; k < count; ++k) wmin = w[k] < wmin ? w[k] : wmin;
+  for (int k = 0; k < count; ++k) {
+    const int64_t q = (int64_t{wmin} << kQBits) / w[k];
+    for (int i = 1; i < n; ++i) a[k][i] = static_cast<int32_t>((int64_t{a[k][i]} * q) >> kQBits);
+    a[k][n] = static_cast<int32_t>(q);
+  }
+}
+
+// The shading mode's part of the pipeline.
+template <ShadingMode M>
+struct Mode {
+  static constexpr bool kFlat = M == ShadingMode::kFlat;
+  static constexpr bool kGouraud = M == ShadingMode::kGouraud;
+  static constexpr bool kPhong = M == ShadingMode::kPhong;
+  // Varyings per vertex: depth; Gouraud r, g, b; Phong nx, ny, nz, ex, ey, ez; then q.
+  static constexpr int kVaryings = kFlat ? 1 : (kGouraud ? 4 : 7);
+
+  // Lighting of one source triangle, before clipping splits it.
+  struct Source {
+    uint16_t color = 0;       // flat colour, or a constant Gouraud/Phong colour
+    bool constant = false;    // one colour for the whole triangle
+    ColorUnits flat_units{};  // flat: the units (dithered spans)
+    int32_t var[3][8] = {};   // per source vertex: the varyings after depth (index 1..)
+    Vec3u face{};
+  };
+
+  static void light_source(const Prepared& p, const uint16_t idx[3], Source& s) {
+    const LightingSetup& lit = p.lighting;
+    const Mesh& mesh = *p.mesh;
+    if constexpr (kFlat) {
+      Vec3u n{};
+      if (lit.needs_normal) n = face_normal(p, idx);
+      Vec3q centre{};
+      if (lit.needs_position) {
+        const Vec3q* pos = mesh.positions;
+        auto avg = [](Q16_16 a, Q16_16 b, Q16_16 c) {
+          return Q16_16::from_raw(static_cast<int32_t>(div_round(int64_t{a.raw()} + b.raw() + c.raw(), 3)));
+        };
+        const Vec3q mc{avg(pos[idx[0]].x, pos[idx[1]].x, pos[idx[2]].x),
+                       avg(pos[idx[0]].y, pos[idx[1]].y, pos[idx[2]].y),
+                       avg(pos[idx[0]].z, pos[idx[1]].z, pos[idx[2]].z)};
+        centre = eye_position(p.transform, mc);
+      }
+      s.flat_units = to_units(shade(lit, centre, n));
+      s.color = pack565(s.flat_units);
+      s.constant = true;
+    } else if constexpr (kGouraud) {
+      if (!lit.needs_normal && !lit.needs_position) {
+        s.flat_units = to_units(shade(lit, {}, {}));
+        s.color = pack565(s.flat_units);
+        s.constant = true;
+        return;
+      }
+      const bool per_face = mesh.normals == nullptr && lit.needs_normal;  // colours differ per triangle
+      Vec3u face{};
+      if (per_face) face = face_normal(p, idx);
+      uint32_t w[3];
+      for (int k = 0; k < 3; ++k) {
+        PreparedVertex& v = p.vertices[idx[k]];
+        if (!per_face && v.color != kUnlit) {
+          w[k] = v.color;
+          continue;
+        }
+        const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
+        const Vec3q e = lit.needs_position ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+        w[k] = PackedColor::pack(to_units(shade(lit, e, n)));
+        if (!per_face) v.color = w[k];
+      }
+      if (w[0] == w[1] && w[0] == w[2]) {
+        s.color = PackedColor::pixel(w[0]);
+        s.flat_units = PackedColor::units(w[0]);
+        s.constant = true;
+      }
+      for (int k = 0; k < 3; ++k) {
+        const ColorUnits u = PackedColor::units(w[k]);
+        s.var[k][1] = u.r >> (16 - kColorFrac);
+        s.var[k][2] = u.g >> (16 - kColorFrac);
+        s.var[k][3] = u.b >> (16 - kColorFrac);
+      }
+    } else {
+      if (!lit.needs_normal && !lit.needs_position) {
+        s.flat_units = to_units(shade(lit, {}, {}));
+        s.color = pack565(s.flat_units);
+        s.constant = !p.dither;  // dithered spans shade per pixel
+      }
+      s.face = face_normal(p, idx);
+      for (int k = 0; k < 3; ++k) {
+        const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], s.face) : Vec3u{};
+        s.var[k][1] = n.x.raw() * (1 << 14);
+        s.var[k][2] = n.y.raw() * (1 << 14);
+        s.var[k][3] = n.z.raw() * (1 << 14);
+        if (lit.needs_position) {
+          const Vec3q e = eye_position(p.transform, mesh.positions[idx[k]]);
+          s.var[k][4] = e.x.raw(), s.var[k][5] = e.y.raw(), s.var[k][6] = e.z.raw();
+        }
+      }
+    }
+  }
+
+  // Draws one screen triangle whose vertices carry varyings a[k][0 .. kVaryings) (and q).
+  static void draw(RasterContext& ctx, const Source& s, const ScreenTriangle& st, int32_t (*a)[8]) {
+    TriangleGradients g;
+    make_gradients(st.x, st.y, st.area2, &g);
+    scanline::Triangle t;
+    scanline::sort_triangle(st.x, st.y, st.area2, &t);
+    constexpr int kN = kVaryings + (kPerspOn && !kFlat ? 1 : 0);
+    Plane planes[8];
+    const bool constant = s.constant;
+    const int n = constant ? 1 : kN;
+    for (int i = 0; i < n; ++i) planes[i] = make_plane(g, a[0][i], a[1][i], a[2][i]);
+    if (ctx.p->coverage_counts != nullptr) count_coverage(ctx, st);
+    uint32_t covered = 0;
+    if (constant && !ctx.dither) {
+      ConstantShader sh{ctx, g, planes[0], s.color, {}};
+      covered = walk_rows(t, ctx, sh);
+    } else if constexpr (kPhong) {
+      PhongShader sh{ctx, g, planes, n, s.face, {}};
+      covered = walk_rows(t, ctx, sh);
+    } else {
+      if (constant) {  // dithered constant colour: the per-pixel path with constant units
+        const int32_t u[3] = {s.flat_units.r >> (16 - kColorFrac), s.flat_units.g >> (16 - kColorFrac),
+                              s.flat_units.b >> (16 - kColorFrac)};
+        for (int i = 0; i < 3; ++i) planes[1 + i] = Plane{u[i], 0, 0, u[i], u[i]};
+      }
+      if (kPacked && !kFlat && !constant && !g.clamped && !ctx.dither) {
+        covered = walk_packed(t, ctx, g, planes, make_packed_steps(planes[1].dx, planes[2].dx, planes[3].dx));
+      } else {
+        WideShader sh{ctx, g, planes, constant ? 4 : kN, {}};
+        covered = walk_rows(t, ctx, sh);
+      }
+    }
+    ctx.covered += covered;
+    ++ctx.drawn;
+  }
+};
+
+template <ShadingMode M>
+Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
+  using Md = Mode<M>;
+  RasterContext ctx{};
+  ctx.p = &p;
+  ctx.rows = {target.color.data, target.depth.data, target.color.stride, target.depth.stride, target.band_y};
+  ctx.width = target.frame_width;
+  ctx.row_begin = target.band_y;
+  ctx.row_end = target.band_y + target.color.height;
+  ctx.depth_test = !compiled(feature::kNoDepthTest) || p.depth_test;
+  ctx.dither = compiled(feature::kDither) && p.dither;
+  ctx.cull = p.cull_back;
+  const Mesh& mesh = *p.mesh;
+  const PreparedVertex* vs = p.vertices;
+  const int32_t band_top = ctx.row_begin * scanline::kSubpixel;
+  const int32_t band_bottom = ctx.row_end * scanline::kSubpixel;
+  constexpr int32_t kInside = -scanline::kMaxCoord;  // sy of every inside vertex is ≥ this
+  uint32_t culled = 0, clipped = 0;
+
+  for (uint32_t tri = 0; tri < mesh.triangle_count; ++tri) {
+    const uint16_t idx[3] = {mesh.indices[3 * tri], mesh.indices[3 * tri + 1], mesh.indices[3 * tri + 2]};
+    const PreparedVertex& v0 = vs[idx[0]];
+    const PreparedVertex& v1 = vs[idx[1]];
+    const PreparedVertex& v2 = vs[idx[2]];
+    const bool inside = v0.sy >= kInside && v1.sy >= kInside && v2.sy >= kInside;
+    if (inside) {
+      ScreenTriangle st{{v0.sx, v1.sx, v2.sx}, {v0.sy, v1.sy, v2.sy}, 0};
+      // y down: a counter-clockwise (front) triangle in GL's y-up NDC has area2 < 0 here.
+      st.area2 = cross2(st.x[1] - st.x[0], st.y[2] - st.y[0], st.x[2] - st.x[0], st.y[1] - st.y[0]);
+      if (st.area2 == 0 || (ctx.cull && st.area2 > 0)) {
+        ++culled;
+        continue;
+      }
+      int32_t ymin = st.y[0], ymax = st.y[0];
+      ymin = st.y[1] < ymin ? st.y[1] : ymin, ymax = st.y[1] > ymax ? st.y[1] : ymax;
+      ymin = st.y[2] < ymin ? st.y[2] : ymin, ymax = st.y[2] > ymax ? st.y[2] : ymax;
+      if (ymax + scanline::kHalf <= band_top || ymin - scanline::kHalf >= band_bottom) continue;
+      typename Md::Source s;
+      Md::light_source(p, idx, s);
+      int32_t a[3][8];
+      a[0][0] = static_cast<int32_t>(v0.z), a[1][0] = static_cast<int32_t>(v1.z), a[2][0] = static_cast<int32_t>(v2.z);
+      for (int k = 0; k < 3; ++k)
+        for (int i = 1; i < Md::kVaryings; ++i) a[k][i] = s.var[k][i];
+      if constexpr (kPerspOn && !Md::kFlat) {
+        int32_t w[3];
+        for (int k = 0; k < 3; ++k) {
+          int32_t c[4];
+          clip_coords(p.transform, mesh.positions[idx[k]], c);
+          w[k] = c[3];
+        }
+        premultiply(a, w, 3, Md::kVaryings);
+      }
+      if (p.trace != nullptr) {
+        static constexpr int kCorner[3] = {0, 1, 2};
+        trace(p, tri, idx, st, nullptr, kCorner);
+      }
+      Md::draw(ctx, s, st, a);
+      continue;
+    }
+    const int32_t o0 = v0.sy >= kInside ? 0 : (v0.sy & 63), o1 = v1.sy >= kInside ? 0 : (v1.sy & 63),
+                  o2 = v2.sy >= kInside ? 0 : (v2.sy & 63);
+    if ((o0 & o1 & o2) != 0) {
+      ++culled;
+      continue;
+    }
+    ++clipped;
+    ClipVertex buf_a[12], buf_b[12];
+    ClipVertex* poly = nullptr;
+    const int n = clip_triangle(p, idx, static_cast<uint8_t>(o0 | o1 | o2), buf_a, buf_b, &poly);
+    if (n < 3) continue;
+    typename Md::Source s;
+    bool lit = false;
+    // Screen positions and varyings of each polygon vertex.
+    int32_t sx[12], sy[12], a[12][8], w[12];
+    bool ok = true;
+    for (int k = 0; k < n && ok; ++k) {
+      if (poly[k].c[3] <= 0)
+        ok = false;  // cannot happen after the near clip; be safe
+      else {
+        const ScreenVertex sv = project(p.transform, poly[k].c);
+        sx[k] = sv.x, sy[k] = sv.y, a[k][0] = static_cast<int32_t>(sv.z), w[k] = poly[k].c[3];
+      }
+    }
+    if (!ok) continue;
+    for (int k = 1; k + 1 < n; ++k) {
+      const int corner[3] = {0, k, k + 1};
+      ScreenTriangle st{{sx[0], sx[k], sx[k + 1]}, {sy[0], sy[k], sy[k + 1]}, 0};
+      st.area2 = cross2(st.x[1] - st.x[0], st.y[2] - st.y[0], st.x[2] - st.x[0], st.y[1] - st.y[0]);
+      if (st.area2 == 0 || (ctx.cull && st.area2 > 0)) continue;
+      if (!lit) {
+        Md::light_source(p, idx, s);
+        for (int m = 0; m < n; ++m)
+          for (int i = 1; i < Md::kVaryings; ++i)
+            a[m][i] = combine(poly[m].bary, s.var[0][i], s.var[1][i], s.var[2][i]);
+        if constexpr (kPerspOn && !Md::kFlat) premultiply(a, w, n, Md::kVaryings);
+        lit = true;
+      }
+      if (p.trace != nullptr) trace(p, tri, idx, st, poly, corner);
+      int32_t a3[3][8];
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 8; ++i) a3[j][i] = a[corner[j]][i];
+      Md::draw(ctx, s, st, a3);
+    }
+  }
+  if (stats != nullptr) {
+    stats->triangles_in += mesh.triangle_count;
+    stats->triangles_culled += culled;
+    stats->triangles_clipped += clipped;
+    stats->triangles_drawn += ctx.drawn;
+    stats->pixels_covered += ctx.covered;
+  }
+  return Status::kOk;
+}
+
+}  // namespace
+
+RasterFn raster_fn(ShadingMode mode) {
+  switch (mode) {
+    case ShadingMode::kFlat:
+      if constexpr (compiled(feature::kFlatShading)) return &raster_mode<ShadingMode::kFlat>;
+      break;
+    case ShadingMode::kGouraud:
+      if constexpr (compiled(feature::kGouraudShading)) return &raster_mode<ShadingMode::kGouraud>;
+      break;
+    case ShadingMode::kPhong:
+      if constexpr (compiled(feature::kPhongShading)) return &raster_mode<ShadingMode::kPhong>;
+      break;
+  }
+  return nullptr;
+}
+
+}  // namespace fixshade::internal

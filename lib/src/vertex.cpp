@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: MIT
+// The vertex stage (internal/vertex.hpp).
+#include "fixshade/internal/vertex.hpp"
+
+#include "fixshade/internal/imath.hpp"
+#include "fixshade/internal/math.hpp"
+#include "fixshade/internal/scanline.hpp"
+#include "fixshade/precision.hpp"
+
+namespace fixshade::internal {
+
+namespace {
+
+constexpr uint32_t uabs(int32_t v) {
+  return v < 0 ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
+}
+
+// The largest L such that every row of m (rows × 4, raw Q16.16) maps points with components
+// ≤ L to values below 2^31 − 1: Σ_j |m_ij|·L/2^16 + |t_i| + 1 < 2^31.
+uint32_t row_limit(const int32_t (*m)[4], int rows) {
+  uint64_t lim = 0xFFFFFFFFu;
+  for (int i = 0; i < rows; ++i) {
+    const uint64_t sum = uint64_t{uabs(m[i][0])} + uabs(m[i][1]) + uabs(m[i][2]);
+    const uint64_t t = uabs(m[i][3]);
+    if (t + 2 >= (uint64_t{1} << 31)) return 0;
+    if (sum == 0) continue;
+    const uint64_t l = (((uint64_t{1} << 31) - 2 - t) << 16) / sum;
+    lim = l < lim ? l : lim;
+  }
+  return static_cast<uint32_t>(lim);
+}
+
+uint32_t max_abs(Vec3q p) {
+  const uint32_t a = uabs(p.x.raw()), b = uabs(p.y.raw()), c = uabs(p.z.raw());
+  const uint32_t m = a > b ? a : b;
+  return m > c ? m : c;
+}
+
+// Row i of m applied to (p, 1): exact when p is inside the fast limit, else saturating.
+int32_t apply_row(const int32_t row[4], Vec3q p) {
+  return dot3_q16_wrap(row, p.x.raw(), p.y.raw(), p.z.raw(), row[3]);
+}
+
+Mat4 to_mat4(const int32_t (*m)[4], int rows) {
+  Mat4 r = Mat4::identity();
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < 4; ++j) r.m[i][j] = Q16_16::from_raw(m[i][j]);
+  return r;
+}
+
+}  // namespace
+
+void make_vertex_transform(const Mat4& mv, const Mat4& proj, int32_t width, int32_t height, VertexTransform* out) {
+  VertexTransform& t = *out;
+  const Mat4 mvp = proj * mv;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) t.mvp[i][j] = mvp.m[i][j].raw();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j) t.mv[i][j] = mv.m[i][j].raw();
+  const uint32_t a = row_limit(t.mvp, 4), b = row_limit(t.mv, 3);
+  t.fast_limit = a < b ? a : b;
+
+  const NormalMatrix nm = normal_matrix(mv);  // largest entry in [½, 1] as Q16.16, or all zero
+  t.nm_valid = false;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      t.nm[i][j] = static_cast<int16_t>((nm.m[i][j].raw() + 2) >> 2);  // Q1.14, |.| ≤ 2^14
+      t.nm_valid = t.nm_valid || nm.m[i][j].raw() != 0;
+    }
+
+  t.frame_width = width;
+  t.frame_height = height;
+  // Guard band: screen coordinates stay within ±4096 px when |x_ndc| ≤ guard, since
+  // x_screen = (x_ndc + 1)·W/2 ≤ (guard + 1)·W/2.
+  const int32_t dim = width > height ? width : height;
+  t.guard = 8192 / dim - 1;
+  if (t.guard < 1) t.guard = 1;
+  // x/w within ±(guard + 1) after clipping: (guard + 2)·2^F ≤ 2^31.
+  int f = 30;
+  while (int64_t{t.guard + 2} << f > (int64_t{1} << 31)) --f;
+  t.ratio_bits = f;
+}
+
+void clip_coords(const VertexTransform& t, Vec3q p, int32_t c[4]) {
+  if (max_abs(p) <= t.fast_limit) {
+    for (int i = 0; i < 4; ++i) c[i] = apply_row(t.mvp[i], p);
+    return;
+  }
+  const Vec4q q = transform_point(to_mat4(t.mvp, 4), p);  // saturates where the sums leave Q16.16
+  c[0] = q.x.raw(), c[1] = q.y.raw(), c[2] = q.z.raw(), c[3] = q.w.raw();
+}
+
+Vec3q eye_position(const VertexTransform& t, Vec3q p) {
+  if (max_abs(p) <= t.fast_limit) return raw3(apply_row(t.mv[0], p), apply_row(t.mv[1], p), apply_row(t.mv[2], p));
+  const Vec4q q = transform_point(to_mat4(t.mv, 3), p);
+  return {q.x, q.y, q.z};
+}
+
+bool eye_normal(const VertexTransform& t, Vec3u n, Vec3u* out) {
+  int32_t c[3];
+  for (int i = 0; i < 3; ++i)  // |nm| ≤ 2^14, |n| < 1.07·2^14: each sum < 2^30
+    c[i] = t.nm[i][0] * n.x.raw() + t.nm[i][1] * n.y.raw() + t.nm[i][2] * n.z.raw();
+  if (!normalize(c[0], c[1], c[2], out)) {
+    *out = {};
+    return false;
+  }
+  return true;
+}
+
+bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u* out) {
+  *out = {};
+  int64_t e1[3] = {int64_t{b.x.raw()} - a.x.raw(), int64_t{b.y.raw()} - a.y.raw(), int64_t{b.z.raw()} - a.z.raw()};
+  int64_t e2[3] = {int64_t{c.x.raw()} - a.x.raw(), int64_t{c.y.raw()} - a.y.raw(), int64_t{c.z.raw()} - a.z.raw()};
+  // Edges (< 2^33) scaled below 2^24 so the cross product (< 2^49) fits int64 with room.
+  uint64_t mx = 0;
+  for (int i = 0; i < 3; ++i) {
+    mx |= math_detail::abs_u64(e1[i]);
+    mx |= math_detail::abs_u64(e2[i]);
+  }
+  int sh = 0;
+  while ((mx >> sh) >= (uint64_t{1} << 24)) ++sh;
+  for (int i = 0; i < 3; ++i) e1[i] >>= sh, e2[i] >>= sh;
+  int64_t cr[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  // Then below 2^15, so the normal-matrix products (≤ 2^14 each) stay in 32 bits.
+  uint64_t cm = math_detail::abs_u64(cr[0]) | math_detail::abs_u64(cr[1]) | math_detail::abs_u64(cr[2]);
+  if (cm == 0) return false;
+  int s2 = 0;
+  while ((cm >> s2) >= (uint64_t{1} << 15)) ++s2;
+  const int32_t m[3] = {static_cast<int32_t>(cr[0] >> s2), static_cast<int32_t>(cr[1] >> s2),
+                        static_cast<int32_t>(cr[2] >> s2)};
+  int32_t v[3];
+  for (int i = 0; i < 3; ++i) v[i] = t.nm[i][0] * m[0] + t.nm[i][1] * m[1] + t.nm[i][2] * m[2];
+  return normalize(v[0], v[1], v[2], out);
+}
+
+uint8_t outcode(const int32_t c[4], int32_t guard) {
+  const int64_t x = c[0], y = c[1], z = c[2], w = c[3];
+  const int64_t gw = w * guard;
+  uint8_t oc = 0;
+  if (z < -w || w <= 0) oc |= kClipNear;  // w = 0 with x = y = z = 0 passes every plane test
+  if (z > w) oc |= kClipFar;
+  if (x < -gw) oc |= kClipLeft;
+  if (x > gw) oc |= kClipRight;
+  if (y < -gw) oc |= kClipBottom;
+  if (y > gw) oc |= kClipTop;
+  return oc;
+}
+
+ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
+  FIXSHADE_ASSERT(c[3] > 0);
+  const uint32_t w = static_cast<uint32_t>(c[3]);
+  const int s = math_detail::clz32(w);  // ≥ 1
+  const int64_t y = recip62(w << s);    // 2^(62 + s)/w, < 2^31
+  // x/w in Q(F): x·y / 2^(62 + s − F), rounded.
+  const int f = t.ratio_bits;
+  const auto ratio = [y, s](int32_t v, int frac) {
+    const int sh = 62 - frac - s;  // ≥ 1
+    return static_cast<int32_t>((mul64(v, static_cast<int32_t>(y)) + (int64_t{1} << (sh - 1))) >> sh);
+  };
+  const int32_t rx = ratio(c[0], f), ry = ratio(c[1], f);
+  // screen = (1 ± ratio)·W·S/2, rounded: (W·S·(2^F ± r) + 2^F) / 2^(F+1).
+  constexpr int32_t kS = scanline::kSubpixel;
+  const auto screen = [f](int32_t dim, int32_t r) {
+    const int64_t v = (mul64(dim * kS, r + (int32_t{1} << f)) + (int64_t{1} << f)) >> (f + 1);
+    return static_cast<int32_t>(v < -scanline::kMaxCoord ? -scanline::kMaxCoord
+                                                         : (v > scanline::kMaxCoord ? scanline::kMaxCoord : v));
+  };
+  ScreenVertex out;
+  out.x = screen(t.frame_width, rx);
+  out.y = screen(t.frame_height, -ry);  // y is flipped
+  // depth: u = (z/w + 1)·2^30 ∈ [0, 2^31]; depth·2^F = u·65535 / 2^(31 − F).
+  int32_t rz = ratio(c[2], 30);
+  rz = rz < -(1 << 30) ? -(1 << 30) : (rz > (1 << 30) ? (1 << 30) : rz);
+  const uint32_t u = static_cast<uint32_t>(rz + (1 << 30));
+  constexpr int kF = BuildPrecision::depth_frac_bits;
+  const uint64_t d = ((uint64_t{u} << 16) - u + (uint64_t{1} << (30 - kF))) >> (31 - kF);  // ≤ 65535·2^F
+  out.z = static_cast<uint32_t>(d) + (1u << (kF - 1));
+  return out;
+}
+
+}  // namespace fixshade::internal
