@@ -23,3 +23,8 @@ if(FIXSHADE_CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${FIXSHADE_CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 endif()
+
+# Packaging and hygiene: what a user of the library or of the repository meets first.
+add_test(NAME packaging.requirements
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE=${PROJECT_SOURCE_DIR}/lib/include
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/requirements -P ${CMAKE_CURRENT_SOURCE_DIR}/check_requirements.cmake)

@@ -18,6 +18,10 @@
 //       return Status::kEffectNotCompiled. Default: all of them.
 #pragma once
 
+// clang-format off
+#include "fixshade/requirements.hpp"  // first: C++17 and a 32-bit target, or one clear #error
+// clang-format on
+
 #include <cstdint>
 
 #ifndef FIXSHADE_ENABLE_ASSERTS
