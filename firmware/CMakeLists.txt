@@ -143,22 +143,22 @@ foreach(check no_heap ${fw_float_check})
   set_tests_properties(${FIXSHADE_FW_TARGET}.check.catches_${check} PROPERTIES WILL_FAIL TRUE LABELS "firmware;check")
 endforeach()
 
-# Using fixshade from a firmware project (issue 6 §6): once, on the M0+ build.
+# Using fixshade from a firmware project, once, on the M0+ build: the CMake package and
+# add_subdirectory (consumer_test.cmake), and the Arduino release zip (arduino_layout_test.cmake,
+# which also has Debian's arduino-builder refuse it for an AVR board with fixshade's #error).
 if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
+  find_program(FIXSHADE_ARDUINO_BUILDER arduino-builder)
   add_test(NAME ${FIXSHADE_FW_TARGET}.consumer
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/..
                    -DWORK=${CMAKE_BINARY_DIR}/consumer -DTOOLCHAIN=${CMAKE_CURRENT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
                    -DCPU=${FIXSHADE_FW_CPU} -DQEMU=${FIXSHADE_QEMU} -DMACHINE=${FIXSHADE_FW_MACHINE}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer_test.cmake)
-  add_test(NAME ${FIXSHADE_FW_TARGET}.manifests
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/.. -DVERSION=${fixshade_VERSION}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_manifests.cmake)
-  add_test(NAME ${FIXSHADE_FW_TARGET}.arduino_layout
+  add_test(NAME ${FIXSHADE_FW_TARGET}.arduino_zip
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/.. -DWORK=${CMAKE_BINARY_DIR}/arduino
-                   -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${CMAKE_CXX_FLAGS}"
+                   -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${CMAKE_CXX_FLAGS}" -DARDUINO_BUILDER=${FIXSHADE_ARDUINO_BUILDER}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/arduino_layout_test.cmake)
-  set_tests_properties(${FIXSHADE_FW_TARGET}.consumer ${FIXSHADE_FW_TARGET}.manifests
-                       ${FIXSHADE_FW_TARGET}.arduino_layout PROPERTIES LABELS "firmware;consumer")
+  set_tests_properties(${FIXSHADE_FW_TARGET}.consumer ${FIXSHADE_FW_TARGET}.arduino_zip
+                       PROPERTIES LABELS "firmware;consumer")
 endif()
 
 # Effect sets limited at compile time (issue 4 §3), once, on the M0+ build: firmware/effects

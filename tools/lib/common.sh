@@ -8,7 +8,7 @@ JOBS="${JOBS:-$(nproc)}"
 FIXSHADE_HOST_PACKAGES=(cmake ninja-build g++ clang-format doctest-dev libstb-dev nlohmann-json3-dev
   libtinyobjloader-dev valgrind clang libclang-rt-14-dev)
 FIXSHADE_FIRMWARE_PACKAGES=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
-  qemu-system-arm)
+  qemu-system-arm arduino-builder arduino-core-avr)
 
 # Install the Debian packages in "$@" that are missing (needs root or sudo).
 ensure_packages() {
