@@ -28,3 +28,6 @@ endif()
 add_test(NAME packaging.requirements
          COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE=${PROJECT_SOURCE_DIR}/lib/include
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/requirements -P ${CMAKE_CURRENT_SOURCE_DIR}/check_requirements.cmake)
+add_test(NAME packaging.manifests
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+                 -P ${PROJECT_SOURCE_DIR}/firmware/cmake/check_manifests.cmake)
