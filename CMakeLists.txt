@@ -12,6 +12,13 @@ if(CMAKE_CROSSCOMPILING OR fixshade_has_parent)
 else()
   set(fixshade_host_default ON)
 endif()
+# Configured on its own without a build type (the documented `cmake -S . -B build` before
+# `cmake --install`), fixshade builds optimised, not at CMake's empty default (no -O at all:
+# about 1.6 times the code). A parent project's choice, or an explicit one, is left alone.
+get_property(fixshade_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(NOT fixshade_has_parent AND NOT fixshade_multi_config AND NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type: Release (default), RelWithDebInfo, MinSizeRel or Debug" FORCE)
+endif()
 option(FIXSHADE_BUILD_HOST "Build the host simulator, tests and tools" ${fixshade_host_default})
 option(FIXSHADE_WERROR "Treat warnings as errors" OFF)
 set(FIXSHADE_SANITIZE "" CACHE STRING "Sanitizers for host builds, e.g. address,undefined")

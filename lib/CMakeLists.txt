@@ -23,11 +23,18 @@ if(FIXSHADE_EFFECT_SETS)
   target_compile_definitions(fixshade PRIVATE "FIXSHADE_EFFECT_SETS=${FIXSHADE_EFFECT_SETS}")
 endif()
 
-# Install and export (cmake --install): headers, the archive, and a package config so that
-# find_package(fixshade) gives the imported target fixshade::fixshade. The version file
-# accepts requests for the same major.minor (0.x releases may change the API).
+# Install and export (cmake --install): headers, the archive, the licence, and a package config
+# so that find_package(fixshade) gives the imported target fixshade::fixshade. Its version file
+# accepts requests for the same major.minor (0.x releases may change the API) and refuses a
+# project that builds for another architecture, FPU or float ABI than this archive
+# (cmake/fixshadeConfigVersion.cmake.in).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/fixshadeTarget.cmake)
+# The licence travels with the archive: the file, and the imported target's SPDX_LICENSE.
+set_target_properties(fixshade PROPERTIES SPDX_LICENSE MIT EXPORT_PROPERTIES SPDX_LICENSE)
+set(fixshade_doc_dir ${CMAKE_INSTALL_DATAROOTDIR}/doc/fixshade)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/../LICENSE DESTINATION ${fixshade_doc_dir})
 install(TARGETS fixshade EXPORT fixshadeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION include)
@@ -36,9 +43,15 @@ set(fixshade_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/fixshade)
 install(EXPORT fixshadeTargets NAMESPACE fixshade:: DESTINATION ${fixshade_cmake_dir})
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/fixshadeConfig.cmake.in
                               ${CMAKE_CURRENT_BINARY_DIR}/fixshadeConfig.cmake
-                              INSTALL_DESTINATION ${fixshade_cmake_dir})
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fixshadeConfigVersion.cmake
+                              INSTALL_DESTINATION ${fixshade_cmake_dir} PATH_VARS fixshade_doc_dir)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fixshadeVersionRule.cmake
                                  VERSION ${fixshade_VERSION} COMPATIBILITY SameMinorVersion)
+fixshade_target_description(fixshade_target)
+message(STATUS "fixshade: the package is built for ${fixshade_target}")
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/fixshadeConfigVersion.cmake.in
+               ${CMAKE_CURRENT_BINARY_DIR}/fixshadeConfigVersion.cmake @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fixshadeConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/fixshadeConfigVersion.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/fixshadeVersionRule.cmake
+              ${CMAKE_CURRENT_SOURCE_DIR}/../cmake/fixshadeTarget.cmake
         DESTINATION ${fixshade_cmake_dir})

@@ -17,6 +17,12 @@ if(FIXSHADE_CONSUMER_MODE STREQUAL "subdirectory")
   add_subdirectory(${FIXSHADE_SOURCE_DIR} fixshade)
 else()
   find_package(fixshade ${FIXSHADE_CONSUMER_VERSION} REQUIRED CONFIG)
+  # The licence travels with the package: the variable, the file and the target's property.
+  get_target_property(license fixshade::fixshade SPDX_LICENSE)
+  if(NOT fixshade_LICENSE STREQUAL "MIT" OR NOT license STREQUAL "MIT" OR NOT EXISTS "${fixshade_LICENSE_FILE}")
+    message(FATAL_ERROR "fixshade package: licence '${fixshade_LICENSE}', SPDX_LICENSE '${license}', "
+                        "file '${fixshade_LICENSE_FILE}' (want MIT and the installed LICENSE)")
+  endif()
 endif()
 
 add_executable(consumer consumer.cpp)

@@ -1,24 +1,62 @@
 // SPDX-License-Identifier: MIT
 // A firmware application using fixshade through its public headers and fixshade::fixshade.
-// Sets up a camera and checks the statuses; exit code 0 on success (QEMU semihosting on bare
-// metal, the process exit code on the host).
+// Sets up a camera, draws a lit triangle and checks the statuses and a pixel; exit code 0 on
+// success (QEMU semihosting on bare metal, the process exit code on the host).
 #include <cstdint>
-#include <fixshade/camera.hpp>
-#include <fixshade/mat.hpp>
+#include <fixshade/render.hpp>
 
 namespace {
 
+namespace fs = fixshade;
+
+// One triangle facing the viewer, lit head-on by a white directional light with the benchmark's
+// effects (ambient, Lambert diffuse, Blinn-Phong specular, Gouraud): the effect set the consumer
+// test compiles alone.
+constexpr fs::Vec3q kPositions[] = {fs::raw3(-65536, -65536, 0), fs::raw3(65536, -65536, 0), fs::raw3(0, 65536, 0)};
+constexpr fs::Vec3u kNormals[] = {fs::raw3u(0, 0, 16384), fs::raw3u(0, 0, 16384), fs::raw3u(0, 0, 16384)};
+constexpr uint16_t kIndices[] = {0, 1, 2};
+
 int run() {
-  namespace fs = fixshade;
   fs::Camera camera;
   if (fs::look_at(fs::raw3(0, 0, 2 << 16), fs::raw3(0, 0, 0), fs::raw3(0, 1 << 16, 0), &camera.view) != fs::Status::kOk)
     return 1;
-  if (fs::perspective(fs::Angle::degrees(90), 320, 240, fs::Q16_16::from_ratio(1, 10), fs::Q16_16::from_int(10),
+  if (fs::perspective(fs::Angle::degrees(90), 32, 32, fs::Q16_16::from_ratio(1, 10), fs::Q16_16::from_int(10),
                       &camera.projection) != fs::Status::kOk)
     return 2;
-  const fs::Vec4q p = fs::transform_point(camera.projection * camera.view, fs::raw3(0, 0, 0));
   // The origin is 2 units in front of the eye: w = 2.
-  return p.w == fs::Q16_16::from_int(2) ? 0 : 3;
+  const fs::Vec4q p = fs::transform_point(camera.projection * camera.view, fs::raw3(0, 0, 0));
+  if (p.w != fs::Q16_16::from_int(2)) return 3;
+
+  static fs::ColorBuffer<32, 32> color;
+  static fs::DepthBuffer<32, 32> depth;
+  static fs::PreparedVertex scratch[3];
+  fs::Mesh mesh;
+  mesh.positions = kPositions;
+  mesh.normals = kNormals;
+  mesh.indices = kIndices;
+  mesh.vertex_count = 3;
+  mesh.triangle_count = 1;
+  mesh.material.ambient = fs::rgb_ratio(1, 1, 1, 10);
+  mesh.material.diffuse = fs::rgb_ratio(7, 7, 7, 10);
+  mesh.material.specular = fs::rgb_ratio(1, 1, 1, 2);
+  mesh.material.shininess = 32;
+  fs::Light light;
+  light.direction = fs::raw3u(0, 0, 16384);
+  light.diffuse = fs::rgb_ratio(1, 1, 1, 1);
+  light.specular = fs::rgb_ratio(1, 1, 1, 1);
+  fs::DrawCall call;
+  call.mesh = &mesh;
+  call.camera = &camera;
+  call.lighting.global_ambient = fs::rgb_ratio(1, 1, 1, 1);
+  call.lighting.lights = &light;
+  call.lighting.light_count = 1;
+  fs::Target target{color.view(), depth.view(), 32, 32, 0};
+  target.color.fill(0);
+  target.depth.fill(fs::kDepthClear);
+  fs::DrawStats stats;
+  if (fs::draw(call, target, scratch, 3, &stats) != fs::Status::kOk || stats.pixels_covered == 0) return 4;
+  // Lit head-on: ambient 0.1 + diffuse 0.7 + specular 0.5 saturates, the triangle's centre is white.
+  return color.pixels[16 * 32 + 16] == 0xFFFF ? 0 : 5;
 }
 
 }  // namespace
@@ -43,7 +81,7 @@ extern "C" [[noreturn]] void reset() {
   semihost_exit(run());
 }
 extern "C" [[noreturn]] void fault() {
-  semihost_exit(4);
+  semihost_exit(9);
 }
 
 using Handler = void (*)();
