@@ -24,10 +24,35 @@ if(FIXSHADE_CLANG_FORMAT)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 endif()
 
-# Packaging and hygiene: what a user of the library or of the repository meets first.
+# Packaging and hygiene: what a user of the library or of the repository meets first. They
+# do not depend on the build's flags, so a sanitizer build does not run them again.
+if(FIXSHADE_SANITIZE)
+  return()
+endif()
 add_test(NAME packaging.requirements
          COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE=${PROJECT_SOURCE_DIR}/lib/include
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/requirements -P ${CMAKE_CURRENT_SOURCE_DIR}/check_requirements.cmake)
 add_test(NAME packaging.manifests
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
                  -P ${PROJECT_SOURCE_DIR}/firmware/cmake/check_manifests.cmake)
+
+# Every tool answers --help (and refuses an unknown option): each script under tools/ and
+# firmware/tools/ (a file starting with #!), and the programs built from tools/ and host_sim/.
+file(GLOB fixshade_tool_candidates ${PROJECT_SOURCE_DIR}/tools/* ${PROJECT_SOURCE_DIR}/firmware/tools/*)
+set(fixshade_tools "")
+foreach(f ${fixshade_tool_candidates})
+  if(NOT IS_DIRECTORY ${f})
+    file(STRINGS ${f} first LIMIT_COUNT 1)
+    if(first MATCHES "^#!")
+      list(APPEND fixshade_tools ${f})
+    endif()
+  endif()
+endforeach()
+foreach(tool ${fixshade_tools})
+  file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${tool})
+  add_test(NAME help.${name} COMMAND ${CMAKE_COMMAND} -DTOOL=${tool} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_help.cmake)
+endforeach()
+foreach(program scene2header fixshade_sim)
+  add_test(NAME help.${program} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${program}>
+                                        -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_help.cmake)
+endforeach()

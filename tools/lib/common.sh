@@ -36,3 +36,15 @@ configure_build() {
   fi
   cmake --build "$dir" -j "$JOBS"
 }
+
+# help_text SCRIPT: the script's leading comment block, its documentation and Usage line (every
+# tool answers --help with it).
+help_text() {
+  awk 'NR == 1 || /^# SPDX-License-Identifier/ { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$1"
+}
+
+# unknown_option TOOL ARG: the message and exit status (2) for an argument a tool does not take.
+unknown_option() {
+  echo "$1: unknown option '$2' (try --help)" >&2
+  exit 2
+}
