@@ -109,7 +109,7 @@ endfunction()
 
 include(programs/programs.cmake)
 
-# Checks on the library archive and every ELF (issue 6 §5).
+# Checks on the library archive and every ELF (docs/firmware.md, "The checks").
 get_property(fw_programs GLOBAL PROPERTY fw_programs)
 set(FIXSHADE_FW_ELVES "")
 foreach(p ${fw_programs})
@@ -161,7 +161,7 @@ if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
                        PROPERTIES LABELS "firmware;consumer")
 endif()
 
-# Effect sets limited at compile time (issue 4 §3), once, on the M0+ build: firmware/effects
+# Effect sets limited at compile time (docs/effects.md), once, on the M0+ build: firmware/effects
 # built with the diffuse-only set alone refuses other draws and carries no specular code.
 if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/effects/effects_test.cmake)
   add_test(NAME ${FIXSHADE_FW_TARGET}.effects

@@ -41,7 +41,7 @@ PrimitiveCounts cube_counts(int subdivisions);
 MeshD make_cube(double size, int subdivisions);
 
 // Per-vertex normals from the adjacent faces, each face weighted by its area (the
-// un-normalised cross product; lecture slide 54), then normalised. A vertex no face uses,
+// un-normalised cross product), then normalised. A vertex no face uses,
 // or whose sum cancels, gets (0, 0, 1), as fixshade::estimate_normals. Sets
 // normals_estimated.
 void estimate_normals_area(MeshD* mesh);

@@ -56,3 +56,8 @@ foreach(program scene2header fixshade_sim)
   add_test(NAME help.${program} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${program}>
                                         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_help.cmake)
 endforeach()
+
+# The repository stands alone: no reference into the issue tracker, course material or the
+# workplace's shared folder, no Markdown link that leaves the repository or goes nowhere.
+add_test(NAME packaging.references COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                                           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_references.cmake)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Malformed and hostile scene, OBJ and MTL files (issue 3 §5): each is rejected with a
+// Malformed and hostile scene, OBJ and MTL files: each is rejected with a
 // message naming the file and, where one applies, the line — never a crash or a hang.
 #include <doctest/doctest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Effect sets (issue 4): every bundled scene, in every shading mode, renders bit-identically
+// Effect sets (docs/effects.md): every bundled scene, in every shading mode, renders bit-identically
 // (colour and depth) through the instantiation its derived effect set dispatches to and
 // through the general path; the dispatch picks the derived set itself whenever it is
 // compiled, and otherwise the general path of the draw's shading mode; the derived set is

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Numerically hard cases (issue 3 §1, §3): each TEST_CASE holds one promise listed in
+// Numerically hard cases (docs/hard-cases.md): each TEST_CASE holds one promise listed in
 // docs/hard-cases.md. Host-side test code: double is allowed here, never in lib/.
 #include <doctest/doctest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Property tests (issue 3 §2): seeded random inputs, a few thousand per property in CI;
+// Property tests (docs/hard-cases.md): seeded random inputs, a few thousand per property in CI;
 // FIXSHADE_PROPERTY_CASES=N multiplies the counts for a longer run on demand (N = 1 is the
 // CI default, e.g. N = 100 for a long run). Each failure prints the seed and the case.
 #include <doctest/doctest.h>

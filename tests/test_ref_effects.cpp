@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The double reference specialised by effect set (issue 4 §4): its host-derived lighting
-// bits equal the library's for every bundled scene and mode; the specialised shading and
-// discontinuity test equal the general form's bit for bit on random setups and every
-// bundled scene; and the reference frames of both forms are identical.
+// The double reference specialised by effect set (docs/effects.md, "Host side"): its
+// host-derived lighting bits equal the library's for every bundled scene and mode; the
+// specialised shading and discontinuity test equal the general form's bit for bit on random
+// setups and every bundled scene; and the reference frames of both forms are identical.
 #include <doctest/doctest.h>
 
 #include <algorithm>

@@ -149,7 +149,7 @@ TEST_CASE("primitives: area-weighted normal estimation matches the sphere's anal
   for (size_t i = 0; i < exact.size(); ++i) CHECK(dot(exact[i], m.normals[i]) > 0.998);
 }
 
-TEST_CASE("benchmark scene: the numbers of issue 2 section 6") {
+TEST_CASE("benchmark scene: the numbers of the benchmark frame") {
   const SceneD s = load("benchmark.json");
   CHECK(s.width == 320);
   CHECK(s.height == 240);

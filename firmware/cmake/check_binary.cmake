@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Static checks on the library archive and the firmware ELFs (issue 6 §5):
+# Static checks on the library archive and the firmware ELFs (docs/firmware.md, "The checks"):
 #   cmake -DCHECK=no_heap|no_soft_float|no_vfp -DNM=… -DOBJDUMP=… -DARCHIVE=libfixshade.a
 #         [-DELVES=a.elf;b.elf] -P check_binary.cmake
 # no_heap        neither the archive nor any ELF references or defines malloc, calloc,

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Effect sets on Cortex-M under QEMU (issue 4): the library as a firmware project configures
+# Effect sets on Cortex-M under QEMU (docs/effects.md): the library as a firmware project configures
 # it (FIXSHADE_EFFECT_SETS from the cache), the programs of this directory, and ctest tests.
 #
 #   cmake -S firmware/effects -B build/fx-m0plus -G Ninja -DFIXSHADE_FW_CPU=cortex-m0plus \

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# The compile-time limit of issue 4 §3, as one ctest (m0plus.effects, firmware/CMakeLists.txt):
+# The compile-time limit of the effect sets (FIXSHADE_EFFECT_SETS, docs/effects.md), as one
+# ctest (m0plus.effects, firmware/CMakeLists.txt):
 #   cmake -DSOURCE_DIR=<fixshade> -DWORK=<dir> -DTOOLCHAIN=… -DCPU=… -DDEFAULT_ARCHIVE=<libfixshade.a>
 #         -P effects_test.cmake
 # configures firmware/effects with FIXSHADE_EFFECT_SETS = the diffuse-only Gouraud set alone

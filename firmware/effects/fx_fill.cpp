@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Issue 4's fill target: the spans of an ambient-only (constant-colour) scene against a plain
-// depth-tested fill of the same pixels.
+// The fill target of docs/effects.md (ambient-only spans within 1.2× of a plain fill): the
+// spans of an ambient-only (constant-colour) scene against a plain depth-tested fill of the
+// same pixels.
 //
 // The reference fill walks the very screen triangles the library rasterised (captured with a
 // TriangleSink in an unmeasured pass) with the library's edge walker (scanline::for_each_span)

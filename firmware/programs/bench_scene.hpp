@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The benchmark scene of issue 2 §6, as const data that stays in flash: a UV sphere r = 1,
+// The benchmark scene (scenes/benchmark.json), as const data that stays in flash: a UV sphere r = 1,
 // 32 slices × 16 stacks (482 vertices, 960 triangles), generated at compile time with the
 // library's integer sin/cos (no float); eye (0,0,2) looking at the origin, 90° horizontal
 // field of view, 320×240; one directional light towards (−1,1,1)/√3 in view space; ambient
