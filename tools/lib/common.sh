@@ -8,7 +8,7 @@ JOBS="${JOBS:-$(nproc)}"
 FIXSHADE_HOST_PACKAGES=(cmake ninja-build g++ clang-format doctest-dev libstb-dev nlohmann-json3-dev
   libtinyobjloader-dev valgrind clang libclang-rt-14-dev)
 FIXSHADE_FIRMWARE_PACKAGES=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
-  qemu-system-arm)
+  qemu-system-arm arduino-builder arduino-core-avr)
 
 # Install the Debian packages in "$@" that are missing (needs root or sudo).
 ensure_packages() {
@@ -35,4 +35,16 @@ configure_build() {
     cmake -S "$FIXSHADE_ROOT" -B "$dir" -G Ninja "$@" >/dev/null
   fi
   cmake --build "$dir" -j "$JOBS"
+}
+
+# help_text SCRIPT: the script's leading comment block, its documentation and Usage line (every
+# tool answers --help with it).
+help_text() {
+  awk 'NR == 1 || /^# SPDX-License-Identifier/ { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$1"
+}
+
+# unknown_option TOOL ARG: the message and exit status (2) for an argument a tool does not take.
+unknown_option() {
+  echo "$1: unknown option '$2' (try --help)" >&2
+  exit 2
 }

@@ -19,6 +19,10 @@
 //       Default: every feature. CMake: -DFIXSHADE_FEATURES="gouraud_shading;specular".
 #pragma once
 
+// clang-format off
+#include "fixshade/requirements.hpp"  // first: C++17 and a 32-bit target, or one clear #error
+// clang-format on
+
 #include <cstdint>
 
 #ifndef FIXSHADE_ENABLE_ASSERTS
