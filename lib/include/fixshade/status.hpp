@@ -25,6 +25,7 @@ enum class Status : uint8_t {
   kBadMaterial,        // shininess above 2048, negative coefficient
   kEffectNotCompiled,  // the draw needs an effect set this build left out (see effects.hpp)
   kOutOfRange,         // a value the fixed formats cannot represent (e.g. |coordinate| ≥ 32768)
+  kSinkFailed,         // a band sink (stream.hpp) could not send a band to the display
 };
 
 constexpr const char* to_string(Status s) {
@@ -53,6 +54,8 @@ constexpr const char* to_string(Status s) {
       return "effect set not compiled into this build";
     case Status::kOutOfRange:
       return "value outside the representable range";
+    case Status::kSinkFailed:
+      return "the band sink could not send a band";
   }
   return "unknown status";
 }
