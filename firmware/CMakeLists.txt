@@ -7,7 +7,7 @@
 #   cmake -S firmware -B build/fw-m4f -G Ninja -DFIXSHADE_FW_CPU=cortex-m4 \
 #         -DFIXSHADE_FW_HOST_DIR=build/firmware-host
 #   cmake --build build/fw-m4f && (cd build/fw-m4f && ctest --output-on-failure)
-# tools/firmware-test does this for all four cores. The host build produces the reference
+# tools/firmware-test does this for all five cores. The host build produces the reference
 # output files the firmware's are compared with byte for byte.
 cmake_minimum_required(VERSION 3.20)
 if(NOT CMAKE_TOOLCHAIN_FILE)
@@ -25,21 +25,54 @@ set(FIXSHADE_FW_HOST_DIR "" CACHE PATH "Build directory of firmware/host: the re
 find_program(FIXSHADE_QEMU qemu-system-arm REQUIRED)
 set(FIXSHADE_FW_QEMU_TIMEOUT 120 CACHE STRING "Seconds before a QEMU run counts as hung")
 
-if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
-  set(fw_machine mps2-an385)
+# The boards, as QEMU 7.2 models them. A board runs some cores; a program names the boards
+# it is written for (fw_program BOARDS, default mps2) and is built for the one that runs this
+# build's core, if any.
+#   mps2         mps2-an385 (Cortex-M3; also runs the ARMv6-M build as "M0+"), mps2-an386 (M4F),
+#                mps2-an500 (M7): 4 MiB of flash, 4 MiB of RAM; CMSDK timer for fw_icount()
+#   microbit     BBC micro:bit, nRF51822: a real Cortex-M0, 256 KiB flash, 16 KiB RAM; nRF51
+#                TIMER0 for fw_icount()
+#   lm3s6965evb  Stellaris LM3S6965EVB: Cortex-M3, 256 KiB flash, 64 KiB RAM, SSD0323 OLED on
+#                SSI0; no instruction counter
+set(fw_board_mps2_cpus cortex-m0plus cortex-m3 cortex-m4 cortex-m7)
+set(fw_board_mps2_flash 0x400000)
+set(fw_board_mps2_ram 0x400000)
+set(fw_board_mps2_stack 16384)
+set(fw_board_microbit_cpus cortex-m0)
+set(fw_board_microbit_machine microbit)
+set(fw_board_microbit_flash 0x40000)
+set(fw_board_microbit_ram 0x4000)
+set(fw_board_microbit_stack 4096)
+set(fw_board_lm3s6965evb_cpus cortex-m3)
+set(fw_board_lm3s6965evb_machine lm3s6965evb)
+set(fw_board_lm3s6965evb_flash 0x40000)
+set(fw_board_lm3s6965evb_ram 0x10000)
+set(fw_board_lm3s6965evb_stack 8192)
+
+if(FIXSHADE_FW_CPU STREQUAL "cortex-m0")
+  set(fw_target m0)
+elseif(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
+  set(fw_board_mps2_machine mps2-an385)
   set(fw_target m0plus)
 elseif(FIXSHADE_FW_CPU STREQUAL "cortex-m3")
-  set(fw_machine mps2-an385)
+  set(fw_board_mps2_machine mps2-an385)
   set(fw_target m3)
 elseif(FIXSHADE_FW_CPU STREQUAL "cortex-m4")
-  set(fw_machine mps2-an386)
+  set(fw_board_mps2_machine mps2-an386)
   set(fw_target m4f)
 elseif(FIXSHADE_FW_CPU STREQUAL "cortex-m7")
-  set(fw_machine mps2-an500)
+  set(fw_board_mps2_machine mps2-an500)
   set(fw_target m7)
 endif()
-set(FIXSHADE_FW_MACHINE ${fw_machine} CACHE INTERNAL "")
 set(FIXSHADE_FW_TARGET ${fw_target} CACHE INTERNAL "")
+# The board this core's general programs run on (the first that runs it).
+foreach(b mps2 microbit)
+  if(FIXSHADE_FW_CPU IN_LIST fw_board_${b}_cpus)
+    set(FIXSHADE_FW_MACHINE ${fw_board_${b}_machine} CACHE INTERNAL "")
+    set(FIXSHADE_FW_BOARD ${b} CACHE INTERNAL "")
+    break()
+  endif()
+endforeach()
 
 enable_testing()
 
@@ -50,20 +83,48 @@ add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. fixshade)
 target_compile_options(fixshade PRIVATE -fstack-usage)
 get_directory_property(fixshade_VERSION DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/.. DEFINITION fixshade_VERSION)
 
-add_library(fw_runtime OBJECT runtime/startup.cpp runtime/semihost.cpp)
-target_include_directories(fw_runtime PUBLIC runtime)
-target_link_libraries(fw_runtime PRIVATE fixshade_warnings)
+# One runtime per board that runs this core: common startup and semihosting, the board's counter.
+foreach(b mps2 microbit lm3s6965evb)
+  if(FIXSHADE_FW_CPU IN_LIST fw_board_${b}_cpus)
+    add_library(fw_runtime_${b} OBJECT runtime/startup.cpp runtime/semihost.cpp runtime/board_${b}.cpp)
+    target_include_directories(fw_runtime_${b} PUBLIC runtime)
+    target_link_libraries(fw_runtime_${b} PRIVATE fixshade_warnings)
+  endif()
+endforeach()
 
 set(fw_run_script ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_qemu.cmake)
 set(fw_check_script ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_binary.cmake)
+set(fw_screendump_script ${CMAKE_CURRENT_SOURCE_DIR}/tools/qemu-screendump)
 
-# fw_program(NAME SOURCES src... [OUTPUTS file...] [RAM_SIZE bytes] [STACK_SIZE bytes]
-#            [EXPECT_EXIT code] [REFERENCE host_program] [FIRMWARE_ONLY])
-# Builds NAME.elf and adds the test <target>.NAME: run under QEMU, pass when the exit code is
+# fw_program(NAME SOURCES src... [BOARDS board...] [OUTPUTS file...] [RAM_SIZE bytes]
+#            [STACK_SIZE bytes] [EXPECT_EXIT code] [REFERENCE host_program] [FIRMWARE_ONLY]
+#            [SCREENDUMP file] [SCENE id] [DEFINITIONS def...])
+# Builds NAME.elf for the first of BOARDS (default: mps2) that runs this build's core (none:
+# not built) and adds the test <target>.NAME: run under QEMU, pass when the exit code is
 # EXPECT_EXIT (default 0) and every OUTPUTS file equals the file of the same name written by
-# the host build of REFERENCE (default: NAME itself). FIRMWARE_ONLY: no host build of NAME.
+# the host build of REFERENCE (default: NAME itself). Exit code 77 means "does not fit this
+# board" (the program prints why): the test is reported as skipped. SOURCES are relative to
+# programs/ unless absolute. RAM_SIZE limits the RAM below the board's. SCREENDUMP: the test
+# takes a screendump through the QEMU monitor once the program prints "fw: frame sent" and
+# compares it with the host's file of that name (tools/qemu-screendump). SCENE: the program
+# includes the bundled scene header scene_<id>.hpp (programs/scenes.cmake).
+# FIRMWARE_ONLY: no host build of NAME.
 function(fw_program name)
-  cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT;REFERENCE" "SOURCES;OUTPUTS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT;REFERENCE;SCREENDUMP;SCENE"
+                        "SOURCES;OUTPUTS;DEFINITIONS;BOARDS" ${ARGN})
+  if(NOT P_BOARDS)
+    set(P_BOARDS mps2)
+  endif()
+  set(board "")
+  foreach(b ${P_BOARDS})
+    if(FIXSHADE_FW_CPU IN_LIST fw_board_${b}_cpus)
+      set(board ${b})
+      break()
+    endif()
+  endforeach()
+  if(NOT board)
+    return()
+  endif()
   if(NOT P_REFERENCE)
     set(P_REFERENCE ${name})
   endif()
@@ -71,45 +132,68 @@ function(fw_program name)
     set(P_EXPECT_EXIT 0)
   endif()
   if(NOT P_RAM_SIZE)
-    set(P_RAM_SIZE 0x400000)
+    set(P_RAM_SIZE ${fw_board_${board}_ram})
+  elseif(P_RAM_SIZE GREATER fw_board_${board}_ram)
+    message(FATAL_ERROR "fw_program(${name}): RAM_SIZE ${P_RAM_SIZE} exceeds ${board}'s RAM")
   endif()
   if(NOT P_STACK_SIZE)
-    set(P_STACK_SIZE 16384)
+    set(P_STACK_SIZE ${fw_board_${board}_stack})
   endif()
-  set(FW_FLASH_SIZE 0x400000)
+  set(FW_BOARD ${board})
+  set(FW_FLASH_SIZE ${fw_board_${board}_flash})
   set(FW_RAM_SIZE ${P_RAM_SIZE})
   set(FW_STACK_SIZE ${P_STACK_SIZE})
   set(ld ${CMAKE_BINARY_DIR}/ld/${name}.ld)
-  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/runtime/mps2.ld.in ${ld} @ONLY)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/runtime/cortex-m.ld.in ${ld} @ONLY)
 
-  list(TRANSFORM P_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/programs/)
-  add_executable(${name} ${P_SOURCES})
+  set(sources "")
+  foreach(src ${P_SOURCES})
+    if(NOT IS_ABSOLUTE ${src})
+      set(src ${CMAKE_CURRENT_SOURCE_DIR}/programs/${src})
+    endif()
+    list(APPEND sources ${src})
+  endforeach()
+  add_executable(${name} ${sources})
   set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS ${ld})
-  target_compile_definitions(${name} PRIVATE ${P_DEFINITIONS})
+  target_compile_definitions(${name} PRIVATE ${P_DEFINITIONS} FW_RAM_SIZE=${P_RAM_SIZE}
+                                             FW_STACK_SIZE=${P_STACK_SIZE})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/programs)
-  target_link_libraries(${name} PRIVATE fw_runtime fixshade fixshade_warnings)
+  target_link_libraries(${name} PRIVATE fw_runtime_${board} fixshade fixshade_warnings)
   target_link_options(${name} PRIVATE -T${ld} -Wl,-Map=${CMAKE_BINARY_DIR}/${name}.map)
+  if(P_SCENE)
+    target_compile_definitions(${name} PRIVATE FW_SCENE=scene_${P_SCENE})
+    target_include_directories(${name} PRIVATE ${FIXSHADE_FW_HOST_DIR}/scenes)
+  endif()
 
   set(expected "")
-  if(P_OUTPUTS)
+  if(P_OUTPUTS OR P_SCREENDUMP)
     if(NOT FIXSHADE_FW_HOST_DIR)
       message(FATAL_ERROR "fw_program(${name}) compares with the host build: set -DFIXSHADE_FW_HOST_DIR "
                           "to a build of firmware/host (tools/firmware-test does)")
     endif()
     set(expected ${FIXSHADE_FW_HOST_DIR}/out/${P_REFERENCE})
   endif()
-  add_test(NAME ${FIXSHADE_FW_TARGET}.${name}
-           COMMAND ${CMAKE_COMMAND} -DQEMU=${FIXSHADE_QEMU} -DMACHINE=${FIXSHADE_FW_MACHINE}
-                   -DELF=$<TARGET_FILE:${name}> -DWORKDIR=${CMAKE_BINARY_DIR}/run/${name}
-                   -DEXPECTED_DIR=${expected} "-DOUTPUTS=${P_OUTPUTS}" -DEXPECT_EXIT=${P_EXPECT_EXIT}
-                   -DTIMEOUT=${FIXSHADE_FW_QEMU_TIMEOUT} -P ${fw_run_script})
-  set_tests_properties(${FIXSHADE_FW_TARGET}.${name} PROPERTIES LABELS "firmware;qemu")
+  set(test ${FIXSHADE_FW_TARGET}.${name})
+  if(P_SCREENDUMP)
+    add_test(NAME ${test}
+             COMMAND ${fw_screendump_script} --qemu ${FIXSHADE_QEMU} --machine ${fw_board_${board}_machine}
+                     --elf $<TARGET_FILE:${name}> --workdir ${CMAKE_BINARY_DIR}/run/${name}
+                     --expected ${expected}/${P_SCREENDUMP} --compare ${FIXSHADE_FW_HOST_DIR}/ppm_compare
+                     --timeout ${FIXSHADE_FW_QEMU_TIMEOUT})
+  else()
+    add_test(NAME ${test}
+             COMMAND ${CMAKE_COMMAND} -DQEMU=${FIXSHADE_QEMU} -DMACHINE=${fw_board_${board}_machine}
+                     -DELF=$<TARGET_FILE:${name}> -DWORKDIR=${CMAKE_BINARY_DIR}/run/${name}
+                     -DEXPECTED_DIR=${expected} "-DOUTPUTS=${P_OUTPUTS}" -DEXPECT_EXIT=${P_EXPECT_EXIT}
+                     -DTIMEOUT=${FIXSHADE_FW_QEMU_TIMEOUT} -P ${fw_run_script})
+  endif()
+  set_tests_properties(${test} PROPERTIES LABELS "firmware;qemu;${board}" SKIP_REGULAR_EXPRESSION "FW-SKIP:")
   set_property(GLOBAL APPEND PROPERTY fw_programs ${name})
 endfunction()
 
 include(programs/programs.cmake)
 
-# Checks on the library archive and every ELF (issue 6 §5).
+# Checks on the library archive and every ELF.
 get_property(fw_programs GLOBAL PROPERTY fw_programs)
 set(FIXSHADE_FW_ELVES "")
 foreach(p ${fw_programs})
@@ -118,7 +202,7 @@ endforeach()
 add_test(NAME ${FIXSHADE_FW_TARGET}.check.no_heap
          COMMAND ${CMAKE_COMMAND} -DCHECK=no_heap -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP}
                  -DARCHIVE=$<TARGET_FILE:fixshade> "-DELVES=${FIXSHADE_FW_ELVES}" -P ${fw_check_script})
-if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus" OR FIXSHADE_FW_CPU STREQUAL "cortex-m3")
+if(FIXSHADE_FW_CPU MATCHES "^cortex-m(0|0plus|3)$")
   add_test(NAME ${FIXSHADE_FW_TARGET}.check.no_soft_float
            COMMAND ${CMAKE_COMMAND} -DCHECK=no_soft_float -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP}
                    -DARCHIVE=$<TARGET_FILE:fixshade> "-DELVES=${FIXSHADE_FW_ELVES}" -P ${fw_check_script})
@@ -131,7 +215,7 @@ set_tests_properties(${FIXSHADE_FW_TARGET}.check.no_heap PROPERTIES LABELS "firm
 
 # The checks are not vacuous: each must fail on an archive that breaks its rule.
 add_library(fw_check_canary STATIC programs/check_canary.cpp)
-if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus" OR FIXSHADE_FW_CPU STREQUAL "cortex-m3")
+if(FIXSHADE_FW_CPU MATCHES "^cortex-m(0|0plus|3)$")
   set(fw_float_check no_soft_float)
 else()
   set(fw_float_check no_vfp)
@@ -143,7 +227,7 @@ foreach(check no_heap ${fw_float_check})
   set_tests_properties(${FIXSHADE_FW_TARGET}.check.catches_${check} PROPERTIES WILL_FAIL TRUE LABELS "firmware;check")
 endforeach()
 
-# Using fixshade from a firmware project (issue 6 §6): once, on the M0+ build.
+# Using fixshade from a firmware project: once, on the M0+ build.
 if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
   add_test(NAME ${FIXSHADE_FW_TARGET}.consumer
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/..
@@ -161,7 +245,7 @@ if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
                        ${FIXSHADE_FW_TARGET}.arduino_layout PROPERTIES LABELS "firmware;consumer")
 endif()
 
-# Effect sets limited at compile time (issue 4 §3), once, on the M0+ build: firmware/effects
+# Effect sets limited at compile time, once, on the M0+ build: firmware/effects
 # built with the diffuse-only set alone refuses other draws and carries no specular code.
 if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/effects/effects_test.cmake)
   add_test(NAME ${FIXSHADE_FW_TARGET}.effects

@@ -5,6 +5,7 @@
 #         -DCMAKE_TOOLCHAIN_FILE=firmware/cmake/arm-none-eabi.cmake -DFIXSHADE_FW_CPU=cortex-m4
 #
 # FIXSHADE_FW_CPU selects the core and its floating-point unit:
+#   cortex-m0      ARMv6-M, no FPU               -mcpu=cortex-m0 -mfloat-abi=soft
 #   cortex-m0plus  ARMv6-M, no FPU               -mcpu=cortex-m0plus -mfloat-abi=soft
 #   cortex-m3      ARMv7-M, no FPU               -mcpu=cortex-m3 -mfloat-abi=soft
 #   cortex-m4      ARMv7E-M + FPv4-SP (M4F)      -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
@@ -19,12 +20,14 @@
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
 
-set(FIXSHADE_FW_CPU "cortex-m0plus" CACHE STRING "Target core: cortex-m0plus, cortex-m3, cortex-m4 or cortex-m7")
-set_property(CACHE FIXSHADE_FW_CPU PROPERTY STRINGS cortex-m0plus cortex-m3 cortex-m4 cortex-m7)
+set(FIXSHADE_FW_CPU "cortex-m0plus" CACHE STRING "Target core: cortex-m0, cortex-m0plus, cortex-m3, cortex-m4 or cortex-m7")
+set_property(CACHE FIXSHADE_FW_CPU PROPERTY STRINGS cortex-m0 cortex-m0plus cortex-m3 cortex-m4 cortex-m7)
 # try_compile projects re-read this file; hand them the CPU.
 list(APPEND CMAKE_TRY_COMPILE_PLATFORM_VARIABLES FIXSHADE_FW_CPU)
 
-if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
+if(FIXSHADE_FW_CPU STREQUAL "cortex-m0")
+  set(fixshade_fw_arch_flags "-mcpu=cortex-m0 -mthumb -mfloat-abi=soft")
+elseif(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
   set(fixshade_fw_arch_flags "-mcpu=cortex-m0plus -mthumb -mfloat-abi=soft")
 elseif(FIXSHADE_FW_CPU STREQUAL "cortex-m3")
   set(fixshade_fw_arch_flags "-mcpu=cortex-m3 -mthumb -mfloat-abi=soft")
@@ -33,7 +36,7 @@ elseif(FIXSHADE_FW_CPU STREQUAL "cortex-m4")
 elseif(FIXSHADE_FW_CPU STREQUAL "cortex-m7")
   set(fixshade_fw_arch_flags "-mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard")
 else()
-  message(FATAL_ERROR "FIXSHADE_FW_CPU='${FIXSHADE_FW_CPU}': use cortex-m0plus, cortex-m3, cortex-m4 or cortex-m7")
+  message(FATAL_ERROR "FIXSHADE_FW_CPU='${FIXSHADE_FW_CPU}': use cortex-m0, cortex-m0plus, cortex-m3, cortex-m4 or cortex-m7")
 endif()
 
 find_program(FIXSHADE_ARM_GCC arm-none-eabi-gcc REQUIRED)

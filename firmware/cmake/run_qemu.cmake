@@ -3,6 +3,8 @@
 #   -DWORKDIR=… [-DEXPECTED_DIR=… -DOUTPUTS=a;b] [-DEXPECT_EXIT=n] [-DTIMEOUT=s] -P run_qemu.cmake
 # Fails (non-zero exit) when QEMU's exit code — the program's, via SYS_EXIT_EXTENDED — is not
 # EXPECT_EXIT (default 0), or when an output file differs from EXPECTED_DIR's. The console goes to WORKDIR/console.txt.
+# Exit code 77 is a program's "does not fit this board" (it printed why): the script prints
+# "FW-SKIP:", which the test's SKIP_REGULAR_EXPRESSION turns into a skipped test, and succeeds.
 cmake_minimum_required(VERSION 3.20)
 if(NOT EXPECT_EXIT)
   set(EXPECT_EXIT 0)
@@ -20,6 +22,10 @@ execute_process(COMMAND ${cmd} WORKING_DIRECTORY "${WORKDIR}" RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE out TIMEOUT ${TIMEOUT})
 file(WRITE "${WORKDIR}/console.txt" "${out}")
 message("${out}")
+if(rc STREQUAL "77" AND NOT EXPECT_EXIT STREQUAL "77")
+  message("FW-SKIP: ${ELF} does not fit this board (exit code 77; its reasons above)")
+  return()
+endif()
 if(NOT rc STREQUAL "${EXPECT_EXIT}")
   message(FATAL_ERROR "${ELF}: exit code ${rc}, expected ${EXPECT_EXIT} (3 = fault, 134 = QEMU lockup)")
 endif()

@@ -55,15 +55,16 @@ enable_testing()
 set(fw_dir ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_subdirectory(${fw_dir}/.. fixshade)
 
-add_library(fx_runtime OBJECT ${fw_dir}/runtime/startup.cpp ${fw_dir}/runtime/semihost.cpp)
+add_library(fx_runtime OBJECT ${fw_dir}/runtime/startup.cpp ${fw_dir}/runtime/semihost.cpp ${fw_dir}/runtime/board_mps2.cpp)
 target_include_directories(fx_runtime PUBLIC ${fw_dir}/runtime)
 target_link_libraries(fx_runtime PRIVATE fixshade_warnings)
 
 set(FW_FLASH_SIZE 0x400000)
 set(FW_RAM_SIZE 0x400000)
 set(FW_STACK_SIZE 16384)
+set(FW_BOARD mps2)
 set(fx_ld ${CMAKE_BINARY_DIR}/fx.ld)
-configure_file(${fw_dir}/runtime/mps2.ld.in ${fx_ld} @ONLY)
+configure_file(${fw_dir}/runtime/cortex-m.ld.in ${fx_ld} @ONLY)
 
 # fx_program(NAME SOURCE LIB [RUN] [DEFINITIONS ...] [INCLUDES ...])
 function(fx_program name source lib)

@@ -15,16 +15,32 @@ set(fw_dir ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 add_subdirectory(${fw_dir}/.. fixshade)
 
+# fw_program() as in firmware/CMakeLists.txt; here every program not FIRMWARE_ONLY is built
+# for the host whatever its BOARDS, and run at build time when it has OUTPUTS or a SCREENDUMP
+# (the screendump's reference is a file the host program writes).
 function(fw_program name)
-  cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT;REFERENCE" "SOURCES;OUTPUTS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT;REFERENCE;SCREENDUMP;SCENE"
+                        "SOURCES;OUTPUTS;DEFINITIONS;BOARDS" ${ARGN})
   if(P_FIRMWARE_ONLY)
     return()
   endif()
-  list(TRANSFORM P_SOURCES PREPEND ${fw_dir}/programs/)
-  add_executable(host_${name} ${P_SOURCES} ${fw_dir}/runtime/host.cpp)
+  set(sources "")
+  foreach(src ${P_SOURCES})
+    if(NOT IS_ABSOLUTE ${src})
+      set(src ${fw_dir}/programs/${src})
+    endif()
+    list(APPEND sources ${src})
+  endforeach()
+  add_executable(host_${name} ${sources} ${fw_dir}/runtime/host.cpp)
   target_compile_definitions(host_${name} PRIVATE ${P_DEFINITIONS})
   target_include_directories(host_${name} PRIVATE ${fw_dir}/runtime ${fw_dir}/programs)
   target_link_libraries(host_${name} PRIVATE fixshade fixshade_warnings)
+  if(P_SCENE)
+    target_compile_definitions(host_${name} PRIVATE FW_SCENE=scene_${P_SCENE})
+    target_include_directories(host_${name} PRIVATE ${CMAKE_BINARY_DIR}/scenes)
+    add_dependencies(host_${name} check_scene_${P_SCENE})  # the header exists and is checked
+  endif()
+  list(APPEND P_OUTPUTS ${P_SCREENDUMP})
   if(P_OUTPUTS)
     set(dir ${CMAKE_BINARY_DIR}/out/${name})
     file(MAKE_DIRECTORY ${dir})
@@ -39,3 +55,7 @@ function(fw_program name)
 endfunction()
 
 include(${fw_dir}/programs/programs.cmake)
+
+# Compares a QEMU screendump with the host program's image (tools/qemu-screendump runs it).
+add_executable(ppm_compare ${fw_dir}/tools/ppm_compare.cpp)
+target_link_libraries(ppm_compare PRIVATE fixshade_warnings)

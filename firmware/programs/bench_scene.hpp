@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The benchmark scene of issue 2 §6, as const data that stays in flash: a UV sphere r = 1,
+// The benchmark scene, as const data that stays in flash: a UV sphere r = 1,
 // 32 slices × 16 stacks (482 vertices, 960 triangles), generated at compile time with the
 // library's integer sin/cos (no float); eye (0,0,2) looking at the origin, 90° horizontal
 // field of view, 320×240; one directional light towards (−1,1,1)/√3 in view space; ambient
@@ -7,8 +7,8 @@
 //
 // Same topology and ring order as host_sim's sphere primitive; vertex positions differ from the
 // host_sim quantisation in the last bits (integer sin/cos here), which does not matter for the
-// firmware-versus-host comparison: both sides render this very data. Replaceable by a header
-// from tools/scene2header once it exists.
+// firmware-versus-host comparison: both sides render this very data. make_sphere<S, T>() makes
+// the same sphere with other tessellations (band_16k: the scene on a 16 KiB part).
 #pragma once
 
 #include <cstdint>
@@ -27,7 +27,10 @@ inline constexpr int kTriangles = 2 * kSlices * (kStacks - 1);
 inline constexpr int32_t kWidth = 320;
 inline constexpr int32_t kHeight = 240;
 
+template <int Slices, int Stacks>
 struct SphereData {
+  static constexpr int kVertices = Slices * (Stacks - 1) + 2;
+  static constexpr int kTriangles = 2 * Slices * (Stacks - 1);
   fixshade::Vec3q positions[kVertices];
   fixshade::Vec3u normals[kVertices];
   uint16_t indices[kTriangles * 3];
@@ -40,8 +43,9 @@ constexpr int64_t mul30(int64_t a, int64_t b, int f) {
   return fixshade::detail::shift_round(a * b, 60 - f);
 }
 
-constexpr SphereData make_sphere() {
-  SphereData d{};
+template <int Slices, int Stacks>
+constexpr SphereData<Slices, Stacks> make_sphere() {
+  SphereData<Slices, Stacks> d{};
   int v = 0;
   auto add = [&](int64_t x30, int64_t y30, int64_t z30) {
     // Unit direction in Q2.30 → position (r = 1) in Q16.16 and normal in Q2.14.
@@ -55,10 +59,10 @@ constexpr SphereData make_sphere() {
   };
   constexpr int64_t one30 = int64_t{1} << 30;
   add(0, one30, 0);
-  for (int i = 1; i < kStacks; ++i) {
-    const auto t = fixshade::internal::sincos_binary(static_cast<uint16_t>(32768 * i / kStacks));
-    for (int j = 0; j < kSlices; ++j) {
-      const auto p = fixshade::internal::sincos_binary(static_cast<uint16_t>(65536 * j / kSlices));
+  for (int i = 1; i < Stacks; ++i) {
+    const auto t = fixshade::internal::sincos_binary(static_cast<uint16_t>(32768 * i / Stacks));
+    for (int j = 0; j < Slices; ++j) {
+      const auto p = fixshade::internal::sincos_binary(static_cast<uint16_t>(65536 * j / Slices));
       add(mul30(t.sin_q30, p.cos_q30, 30), t.cos_q30, -mul30(t.sin_q30, p.sin_q30, 30));
     }
   }
@@ -80,22 +84,22 @@ constexpr SphereData make_sphere() {
     d.indices[n++] = static_cast<uint16_t>(outward ? b : c);
     d.indices[n++] = static_cast<uint16_t>(outward ? c : b);
   };
-  const int south = kSlices * (kStacks - 1) + 1;
-  auto ring = [](int i, int j) { return 1 + (i - 1) * kSlices + (j % kSlices); };
-  for (int j = 0; j < kSlices; ++j) tri(0, ring(1, j), ring(1, j + 1));
-  for (int i = 1; i + 1 < kStacks; ++i)
-    for (int j = 0; j < kSlices; ++j) {
+  const int south = Slices * (Stacks - 1) + 1;
+  auto ring = [](int i, int j) { return 1 + (i - 1) * Slices + (j % Slices); };
+  for (int j = 0; j < Slices; ++j) tri(0, ring(1, j), ring(1, j + 1));
+  for (int i = 1; i + 1 < Stacks; ++i)
+    for (int j = 0; j < Slices; ++j) {
       tri(ring(i, j), ring(i + 1, j), ring(i + 1, j + 1));
       tri(ring(i, j), ring(i + 1, j + 1), ring(i, j + 1));
     }
-  for (int j = 0; j < kSlices; ++j) tri(south, ring(kStacks - 1, j + 1), ring(kStacks - 1, j));
+  for (int j = 0; j < Slices; ++j) tri(south, ring(Stacks - 1, j + 1), ring(Stacks - 1, j));
   return d;
 }
 
 }  // namespace detail
 
 // In flash (.rodata): constexpr data with static storage.
-inline constexpr SphereData kSphere = detail::make_sphere();
+inline constexpr SphereData<kSlices, kStacks> kSphere = detail::make_sphere<kSlices, kStacks>();
 
 inline constexpr fixshade::Rgb kColor = fixshade::rgb_ratio(85, 55, 25, 100);
 
@@ -107,12 +111,17 @@ inline constexpr fixshade::Material kMaterial = {
     /*shininess*/ 32,
 };
 
-inline constexpr fixshade::Mesh kMesh = {kSphere.positions,
-                                         kSphere.normals,
-                                         kSphere.indices,
-                                         static_cast<uint16_t>(kVertices),
-                                         static_cast<uint16_t>(kTriangles),
-                                         kMaterial};
+template <int Slices, int Stacks>
+constexpr fixshade::Mesh mesh_of(const SphereData<Slices, Stacks>& d) {
+  return {d.positions,
+          d.normals,
+          d.indices,
+          static_cast<uint16_t>(SphereData<Slices, Stacks>::kVertices),
+          static_cast<uint16_t>(SphereData<Slices, Stacks>::kTriangles),
+          kMaterial};
+}
+
+inline constexpr fixshade::Mesh kMesh = mesh_of(kSphere);
 
 // Light towards (−1, 1, 1)/√3 in view space: 16384/√3 = 9459.2 → 9459 (|v| = 1 − 2.2e-5).
 inline constexpr fixshade::Light kLight = [] {
@@ -124,15 +133,16 @@ inline constexpr fixshade::Light kLight = [] {
   return l;
 }();
 
-// The camera and the draw call (the camera is computed by the library at run time).
-inline fixshade::Status make_call(fixshade::Camera* camera, fixshade::DrawCall* call) {
+// The camera and the draw call of mesh (the camera is computed by the library at run time).
+inline fixshade::Status make_call(fixshade::Camera* camera, fixshade::DrawCall* call,
+                                  const fixshade::Mesh* mesh = &kMesh) {
   namespace fs = fixshade;
   fs::Status s = fs::look_at(fs::raw3(0, 0, 2 << 16), fs::raw3(0, 0, 0), fs::raw3(0, 1 << 16, 0), &camera->view);
   if (s != fs::Status::kOk) return s;
   s = fs::perspective(fs::Angle::degrees(90), kWidth, kHeight, fs::Q16_16::from_ratio(1, 10), fs::Q16_16::from_int(10),
                       &camera->projection);
   if (s != fs::Status::kOk) return s;
-  call->mesh = &kMesh;
+  call->mesh = mesh;
   call->model = fs::Mat4::identity();
   call->camera = camera;
   call->lighting.global_ambient = fs::rgb_ratio(1, 1, 1, 10);

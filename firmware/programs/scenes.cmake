@@ -64,7 +64,7 @@ foreach(json ${fw_scene_files})
                        DEPENDS ref_${prog} ${CMAKE_BINARY_DIR}/out/${prog}/flat.rgb565 ${refs}
                        COMMENT "${stem}: frames rendered from scene_${id}.hpp equal host_sim's render of ${stem}.json")
     add_custom_target(check_${prog} ALL DEPENDS ${ref}/header_matches.stamp)
-  else()
+  elseif(TARGET ${prog})  # built when this core runs on the scene programs' board
     target_include_directories(${prog} PRIVATE ${fw_scene_dir})
   endif()
 endforeach()

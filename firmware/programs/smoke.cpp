@@ -14,13 +14,23 @@ namespace fs = fixshade;
 
 namespace {
 
-// Results buffer: static, so the stack stays small; little-endian on both sides.
-constexpr uint32_t kMaxWords = 24576;
-int32_t g_words[kMaxWords];
-uint32_t g_count = 0;
+// Results go to smoke.bin in chunks of a 1 KiB buffer (static, so the stack stays small and the
+// program fits a 16 KiB part); little-endian on both sides.
+constexpr uint32_t kChunkWords = 256;
+int32_t g_words[kChunkWords];
+uint32_t g_count = 0;  // words in the buffer
+uint32_t g_total = 0;  // words written so far
+fw::File g_file;
+bool g_ok = true;  // every write succeeded
 
+void flush() {
+  g_ok = fw::write(g_file, g_words, g_count * 4) && g_ok;
+  g_total += g_count;
+  g_count = 0;
+}
 void put(int32_t v) {
-  if (g_count < kMaxWords) g_words[g_count++] = v;
+  g_words[g_count++] = v;
+  if (g_count == kChunkWords) flush();
 }
 void put(const fs::Mat4& m) {
   for (const auto& row : m.m)
@@ -55,6 +65,11 @@ fs::Vec3q random3(int s) {
 }  // namespace
 
 int fw_main() {
+  g_file = fw::open_write("smoke.bin");
+  if (!g_file.ok()) {
+    fw::print("smoke: cannot open smoke.bin\n");
+    return 1;
+  }
   // Fixed-point arithmetic over random operands: the full range, so saturation is exercised.
   for (int i = 0; i < 512; ++i) {
     const fs::Q16_16 a = q(next_i32()), b = q(next_i32() >> (i & 15));
@@ -162,15 +177,13 @@ int fw_main() {
   put(r.x.raw());
   put(r.w.raw());
 
-  if (g_count == kMaxWords) {
-    fw::print("smoke: results buffer full\n");
-    return 1;
-  }
-  if (!fw::write_file("smoke.bin", g_words, g_count * 4)) {
+  flush();
+  fw::close(g_file);
+  if (!g_ok) {
     fw::print("smoke: cannot write smoke.bin\n");
     return 1;
   }
-  fw::print_value("smoke words", g_count);
+  fw::print_value("smoke words", g_total);
   fw::print_value("stack used", fw::stack_used());
   return 0;
 }

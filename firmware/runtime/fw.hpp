@@ -48,12 +48,14 @@ uint32_t stack_size();
 
 }  // namespace fw
 
-// Deterministic instruction counter: guest instructions executed since reset, from the CMSDK
-// APB timer 0 (0x40000000, 25 MHz) under `qemu-system-arm -icount shift=7`, where the timer
-// advances exactly 3.2 ticks per instruction, so instructions = ticks · 5/16 (resolution
-// 0.3125 instruction, result truncated). Valid for the first 1.34e9 instructions (the 32-bit
-// timer then wraps). Without -icount the timer follows host time and the value means nothing.
-// Host builds return 0.
+// Deterministic instruction counter: guest instructions executed since reset, under
+// `qemu-system-arm -icount shift=7`, where every instruction takes 128 ns of virtual time.
+// MPS2 boards (board_mps2.cpp): CMSDK APB timer 0 at 25 MHz, 3.2 ticks per instruction, so
+// instructions = ticks · 5/16 (resolution 0.3125 instruction, truncated; valid for the first
+// 1.34e9 instructions). micro:bit (board_microbit.cpp): nRF51 TIMER0 at 16 MHz, 2.048 ticks
+// per instruction (resolution 0.49; 2.1e9 instructions). LM3S6965EVB: none (not defined).
+// Without -icount the timers follow host time and the value means nothing. Host builds
+// return 0.
 //
 // A call costs a fixed few instructions; measure it (two calls back to back) and subtract.
 // GCC may move pure computations across the call, so pin the operands and the result:

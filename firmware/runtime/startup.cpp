@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
-// Vector table, reset handler and fault handlers for the MPS2 boards under QEMU
-// (mps2-an385: Cortex-M3, also running the Cortex-M0+ build; mps2-an386: M4F; mps2-an500: M7).
+// Vector table, reset handler and fault handlers, common to the boards under QEMU (MPS2
+// mps2-an385/an386/an500, BBC micro:bit, Stellaris LM3S6965EVB); what differs per board (the
+// instruction counter) is in board_<board>.cpp.
 //
-// Reset: enable the FPU when the build uses it, set the configuration traps (UNALIGN_TRP on the
-// M0+ build so unaligned accesses fault as on a real ARMv6-M core; DIV_0_TRP on ARMv7-M so a
-// division by zero faults instead of yielding 0), copy .data, zero .bss, paint the free stack
-// for fw::stack_used(), start the instruction counter (CMSDK timer 0), run static
+// Reset: enable the FPU when the build uses it, set the configuration traps (UNALIGN_TRP on
+// ARMv6-M so unaligned accesses fault on the M3 model running the M0+ build as on a real
+// ARMv6-M core, where the bit reads as one anyway; DIV_0_TRP on ARMv7-M so a division by zero
+// faults instead of yielding 0), copy .data, zero .bss, paint the free stack for
+// fw::stack_used(), start the board (fw_board_init: the instruction counter), run static
 // constructors, call fw_main() and exit with its result. There is no heap.
 #include <cstdint>
 
@@ -17,6 +19,8 @@ extern uint32_t __data_start[], __data_end[], __data_load[];
 extern uint32_t __bss_start[], __bss_end[];
 extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
+// board_<board>.cpp: starts what the board needs before fw_main() (the instruction counter).
+void fw_board_init();
 }
 
 namespace {
@@ -35,12 +39,6 @@ constexpr uintptr_t kScbHfsr = 0xE000ED2C;
 constexpr uintptr_t kScbBfar = 0xE000ED38;
 constexpr uint32_t kCcrUnalignTrp = 1u << 3;
 constexpr uint32_t kCcrDiv0Trp = 1u << 4;
-
-// CMSDK APB timer 0: 25 MHz, counts down from RELOAD.
-constexpr uintptr_t kTimer0 = 0x40000000;
-constexpr uintptr_t kTimerCtrl = kTimer0 + 0x0;
-constexpr uintptr_t kTimerValue = kTimer0 + 0x4;
-constexpr uintptr_t kTimerReload = kTimer0 + 0x8;
 
 void append(char* buf, uint32_t& n, const char* s) {
   while (*s != '\0' && n < 190) buf[n++] = *s++;
@@ -119,17 +117,9 @@ extern "C" [[noreturn]] void Reset_Handler() {
     asm volatile("mov %0, sp" : "=r"(sp));
     for (uint32_t* p = __stack_bottom; p < sp - 32; ++p) *p = kStackPaint;
   }
-  reg(kTimerCtrl) = 0;
-  reg(kTimerReload) = 0xFFFFFFFFu;
-  reg(kTimerValue) = 0xFFFFFFFFu;
-  reg(kTimerCtrl) = 1;  // enable, no interrupt
+  fw_board_init();
   for (void (**f)() = __init_array_start; f < __init_array_end; ++f) (*f)();
   fw::exit(fw_main());
-}
-
-extern "C" uint32_t fw_icount() {
-  const uint32_t ticks = 0xFFFFFFFFu - reg(kTimerValue);
-  return (ticks >> 4) * 5 + (((ticks & 15) * 5) >> 4);  // ticks / 3.2 without a 64-bit multiply
 }
 
 namespace fw {
