@@ -8,3 +8,13 @@ add_test(NAME example.readme_quotes_it
          COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
                  -DSNIPPET=${CMAKE_CURRENT_SOURCE_DIR}/hello_sphere.cpp
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.cmake)
+
+# The ST7789 / ILI9341 driver (examples/st7789) against a model of the panel, on the host. The
+# board examples (examples/<board>/app.cpp) are built for their cores and run under QEMU by the
+# firmware build (firmware/programs/programs.cmake).
+add_library(fixshade_example_display STATIC st7789/st7789.cpp st7789/spi_capture.cpp)
+target_include_directories(fixshade_example_display PUBLIC st7789 common)
+target_link_libraries(fixshade_example_display PUBLIC fixshade PRIVATE fixshade_warnings)
+add_executable(test_st7789 st7789/test_st7789.cpp)
+target_link_libraries(test_st7789 PRIVATE fixshade_example_display fixshade_test_main fixshade_warnings)
+add_test(NAME example.st7789 COMMAND test_st7789)

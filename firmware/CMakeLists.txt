@@ -98,7 +98,7 @@ set(fw_screendump_script ${CMAKE_CURRENT_SOURCE_DIR}/tools/qemu-screendump)
 
 # fw_program(NAME SOURCES src... [BOARDS board...] [OUTPUTS file...] [RAM_SIZE bytes]
 #            [STACK_SIZE bytes] [EXPECT_EXIT code] [REFERENCE host_program] [FIRMWARE_ONLY]
-#            [SCREENDUMP file] [SCENE id] [DEFINITIONS def...])
+#            [SCREENDUMP file] [SCENE id] [DEFINITIONS def...] [CPUS cpu...] [INCLUDES dir...])
 # Builds NAME.elf for the first of BOARDS (default: mps2) that runs this build's core (none:
 # not built) and adds the test <target>.NAME: run under QEMU, pass when the exit code is
 # EXPECT_EXIT (default 0) and every OUTPUTS file equals the file of the same name written by
@@ -107,11 +107,12 @@ set(fw_screendump_script ${CMAKE_CURRENT_SOURCE_DIR}/tools/qemu-screendump)
 # programs/ unless absolute. RAM_SIZE limits the RAM below the board's. SCREENDUMP: the test
 # takes a screendump through the QEMU monitor once the program prints "fw: frame sent" and
 # compares it with the host's file of that name (tools/qemu-screendump). SCENE: the program
-# includes the bundled scene header scene_<id>.hpp (programs/scenes.cmake).
+# includes the bundled scene header scene_<id>.hpp (programs/scenes.cmake). CPUS: built only
+# for these cores (FIXSHADE_FW_CPU values). INCLUDES: more include directories.
 # FIRMWARE_ONLY: no host build of NAME.
 function(fw_program name)
   cmake_parse_arguments(P "FIRMWARE_ONLY" "RAM_SIZE;STACK_SIZE;EXPECT_EXIT;REFERENCE;SCREENDUMP;SCENE"
-                        "SOURCES;OUTPUTS;DEFINITIONS;BOARDS" ${ARGN})
+                        "SOURCES;OUTPUTS;DEFINITIONS;BOARDS;CPUS;INCLUDES" ${ARGN})
   if(NOT P_BOARDS)
     set(P_BOARDS mps2)
   endif()
@@ -122,7 +123,7 @@ function(fw_program name)
       break()
     endif()
   endforeach()
-  if(NOT board)
+  if(NOT board OR (P_CPUS AND NOT FIXSHADE_FW_CPU IN_LIST P_CPUS))
     return()
   endif()
   if(NOT P_REFERENCE)
@@ -157,7 +158,7 @@ function(fw_program name)
   set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS ${ld})
   target_compile_definitions(${name} PRIVATE ${P_DEFINITIONS} FW_RAM_SIZE=${P_RAM_SIZE}
                                              FW_STACK_SIZE=${P_STACK_SIZE})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/programs)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/programs ${P_INCLUDES})
   target_link_libraries(${name} PRIVATE fw_runtime_${board} fixshade fixshade_warnings)
   target_link_options(${name} PRIVATE -T${ld} -Wl,-Map=${CMAKE_BINARY_DIR}/${name}.map)
   if(P_SCENE)

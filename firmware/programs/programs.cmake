@@ -33,3 +33,16 @@ include(${CMAKE_CURRENT_LIST_DIR}/scenes.cmake)
 # (128×64, 4-bit grey) over SSI0; the test's screendump through the QEMU monitor must equal the
 # host's render of the same scene converted the same way (oled.ppm).
 fw_program(oled SOURCES oled.cpp BOARDS lm3s6965evb SCREENDUMP oled.ppm SCENE point_lights)
+# The board examples (examples/<board>/app.cpp with the ST7789/ILI9341 driver), each on its own
+# core, its RAM limited to the board's: the panel's SPI traffic, recorded by the QEMU board
+# (example_board.cpp), must equal the host's; the host tests decode that record with a model of
+# the panel (examples/st7789/test_st7789.cpp).
+set(fw_examples ${CMAKE_CURRENT_LIST_DIR}/../../examples)
+set(fw_example_sources ${fw_examples}/st7789/st7789.cpp ${fw_examples}/st7789/spi_capture.cpp example_board.cpp)
+set(fw_example_includes ${fw_examples}/common ${fw_examples}/st7789)
+fw_program(example_rp2040_m0plus SOURCES ${fw_examples}/rp2040_m0plus/app.cpp ${fw_example_sources}
+           INCLUDES ${fw_example_includes} OUTPUTS panel.spi CPUS cortex-m0plus RAM_SIZE 0x42000)
+fw_program(example_stm32f4_m4f SOURCES ${fw_examples}/stm32f4_m4f/app.cpp ${fw_example_sources}
+           INCLUDES ${fw_example_includes} OUTPUTS panel.spi CPUS cortex-m4 RAM_SIZE 0x20000)
+fw_program(example_teensy4_m7 SOURCES ${fw_examples}/teensy4_m7/app.cpp ${fw_example_sources}
+           INCLUDES ${fw_example_includes} OUTPUTS panel.spi CPUS cortex-m7 RAM_SIZE 0x80000)
