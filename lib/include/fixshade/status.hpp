@@ -28,6 +28,7 @@ enum class Status : uint8_t {
   kBadCamera,           // a draw call without a camera
   kBadArgument,         // a null output pointer
   kBadBand,             // the band's rows lie outside the frame, or its width is not the frame's
+  kSinkFailed,          // a band sink (stream.hpp) could not send a band to the display
 };
 
 constexpr const char* to_string(Status s) {
@@ -62,6 +63,8 @@ constexpr const char* to_string(Status s) {
       return "null output pointer";
     case Status::kBadBand:
       return "band outside the frame (rows past its height, or not as wide as the frame)";
+    case Status::kSinkFailed:
+      return "the band sink could not send a band";
   }
   return "unknown status";
 }
