@@ -11,6 +11,7 @@
 // farthest; clear to 65535.
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include <cstdint>
 
 #include "fixshade/config.hpp"

@@ -8,6 +8,7 @@
 // [0, 65535], smaller is nearer.
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include "fixshade/config.hpp"
 #include "fixshade/mat.hpp"
 #include "fixshade/status.hpp"

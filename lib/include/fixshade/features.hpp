@@ -22,7 +22,10 @@
 //   kAttenuation        1/(kc + kl·d + kq·d²) for positional lights with (kc, kl, kq) ≠ (1, 0, 0)
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include <cstdint>
+
+#include "fixshade/config.hpp"
 
 namespace fixshade {
 

@@ -26,9 +26,12 @@
 //   p/q to nearest (ties away from zero) and is constexpr.
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+
+#include "fixshade/config.hpp"
 
 namespace fixshade {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // fixshade/light.hpp — lights, materials and the lighting parameters of a draw.
 //
-// The model is GL 1.x fixed function (ES 1.1 §2.12.1), as in the lecture:
+// The model is GL 1.x fixed-function lighting (OpenGL ES 1.1 §2.12.1; docs/lighting.md):
 //   c = e + a_m·a_global + Σ_i att_i·spot_i·[a_m·a_i + (n⊙l_i)·d_m·d_i + f_i·(n⊙h_i)^s·s_m·s_i]
 // with u⊙v = max(u·v, 0), f_i = 1 iff n·l_i > 0, h_i = normalize(l_i + v) (Blinn) or the
 // Phong term (r⊙v)^s with r = 2(n·l)n − l; 0^0 = 1; each channel clamped to [0, 1] once,
@@ -13,6 +13,7 @@
 // Directions are unit vectors in Q2.14 (|v| within 2^-12 of 1, else kBadLight).
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include "fixshade/config.hpp"
 #include "fixshade/fixed.hpp"
 #include "fixshade/mat.hpp"

@@ -7,6 +7,8 @@
 // entry, so composing k matrices adds at most k·2^-17 per entry.
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
+#include "fixshade/config.hpp"
 #include "fixshade/fixed.hpp"
 #include "fixshade/internal/imath.hpp"
 #include "fixshade/vec.hpp"

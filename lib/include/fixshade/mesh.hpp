@@ -6,6 +6,7 @@
 // three per triangle, counter-clockwise seen from the front. One material per mesh.
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include <cstdint>
 
 #include "fixshade/config.hpp"
@@ -28,7 +29,7 @@ struct Mesh {
   [[nodiscard]] Status validate() const;
 };
 
-// Per-vertex normals from the adjacent faces (lecture slide 54): each vertex gets the
+// Per-vertex normals from the adjacent faces (the usual smooth-shading estimate): each vertex gets the
 // normalised sum of the un-normalised cross products of its faces, i.e. the face normals
 // weighted by face area. Written to out[vertex_count]; scratch[vertex_count] is caller
 // memory for the int32 sums. A vertex no face uses, or whose sum cancels, gets (0, 0, 1).

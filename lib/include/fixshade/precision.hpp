@@ -36,7 +36,10 @@
 //                                       every perspective_span pixels (2..64)
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include <cstdint>
+
+#include "fixshade/config.hpp"
 
 namespace fixshade::precision {
 

@@ -18,10 +18,12 @@
 // never uses are compiled out with the feature set (features.hpp).
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include <cstdint>
 
 #include "fixshade/buffer.hpp"
 #include "fixshade/camera.hpp"
+#include "fixshade/config.hpp"
 #include "fixshade/features.hpp"
 #include "fixshade/light.hpp"
 #include "fixshade/mesh.hpp"

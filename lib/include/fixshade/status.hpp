@@ -8,7 +8,10 @@
 // gets a Status.
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include <cstdint>
+
+#include "fixshade/config.hpp"
 
 namespace fixshade {
 

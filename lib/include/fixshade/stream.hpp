@@ -23,8 +23,10 @@
 // (success or error) no shipped band is still in flight unless wait() itself failed.
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include <cstdint>
 
+#include "fixshade/config.hpp"
 #include "fixshade/render.hpp"
 #include "fixshade/status.hpp"
 

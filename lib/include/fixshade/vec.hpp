@@ -8,6 +8,8 @@
 //   Vec3<Q2_14>   unit vectors (normals, light directions); |v| = 1 within 2^-13
 #pragma once
 
+// First: the toolchain check (requirements.hpp) before any other header is parsed.
+#include "fixshade/config.hpp"
 #include "fixshade/fixed.hpp"
 
 namespace fixshade {
