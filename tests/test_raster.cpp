@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "fixshade/internal/raster.hpp"
 #include "fixshade/internal/scanline.hpp"
 #include "raster_reference.hpp"
 
@@ -178,4 +179,51 @@ TEST_CASE("raster: a 1-pixel-wide, 300-pixel-tall sliver covers one pixel per ro
   check_against_reference(x, y, 200, 300);
   CHECK(total > 0);
   CHECK(total <= 300);
+}
+
+TEST_CASE("raster: the pipeline's batched row walk covers exactly what for_each_span covers, across batch ends") {
+  // RowWalker (internal/raster.hpp) walks the edges in batches of kRowBatch rows and switches to
+  // the short edge v1→v2 at the middle vertex's row, wherever that falls in a batch (also exactly
+  // at a batch's first row). Tall triangles with every middle row, and random ones.
+  using fixshade::internal::kRowBatch;
+  using fixshade::internal::RowBatch;
+  using fixshade::internal::RowWalker;
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int32_t> col(-20, 120);
+  int bad = 0, walked = 0;
+  for (int n = 0; n < 4000; ++n) {
+    int32_t x[3], y[3];
+    const int32_t top = static_cast<int32_t>(rng() % 8),
+                  mid_row = top + 1 + static_cast<int32_t>(rng() % (3 * kRowBatch));
+    const int32_t bottom = mid_row + 1 + static_cast<int32_t>(rng() % (2 * kRowBatch));
+    const int32_t rows[3] = {top, mid_row, bottom};
+    for (int k = 0; k < 3; ++k) {
+      x[k] = sub(col(rng) * 16 + static_cast<int32_t>(rng() % 16));
+      y[k] = sub(rows[k] * 16 + static_cast<int32_t>(rng() % 16));
+    }
+    if (n % 3 == 1) std::swap(x[0], x[2]), std::swap(y[0], y[2]);  // any vertex order
+    const int32_t w = 100, band_top = n % 5 == 0 ? static_cast<int32_t>(rng() % 40) : 0, band_bottom = 200;
+    std::vector<int> want(static_cast<size_t>(w * 200), 0), got(want.size(), 0);
+    for_each_span(x, y, w, band_top, band_bottom, [&](int32_t py, int32_t x0, int32_t x1) {
+      for (int32_t px = x0; px < x1; ++px) ++want[static_cast<size_t>(py * w + px)];
+    });
+    const int64_t area2 = fixshade::scanline::area2_of(x, y);
+    if (area2 == 0) continue;
+    fixshade::scanline::Triangle t;
+    fixshade::scanline::sort_triangle(x, y, area2, &t);
+    RowWalker walker;
+    uint32_t covered = 0;
+    if (walker.start(t, band_top, band_bottom, w)) {
+      RowBatch b;
+      while (walker.next(&b, &covered))
+        for (int i = 0; i < b.n; ++i)
+          for (int32_t px = b.x0[i]; px < b.x1[i]; ++px) ++got[static_cast<size_t>((b.row0 + i) * w + px)];
+    }
+    uint32_t total = 0;
+    for (int v : got) total += static_cast<uint32_t>(v);
+    bad += got != want || total != covered;
+    ++walked;
+  }
+  CHECK(walked > 3000);
+  CHECK(bad == 0);
 }

@@ -7,6 +7,69 @@
 
 namespace fixshade::internal {
 
+bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width) {
+  lo_ = t.row_top > row_begin ? t.row_top : row_begin;
+  hi_ = t.row_bottom < row_end ? t.row_bottom : row_end;
+  if (lo_ >= hi_) return false;
+  t_ = &t;
+  row_ = lo_;
+  width_ = width;
+  scanline::Edge lng, shrt;
+  scanline::start_edge(lng, t.x[0], t.y[0], t.x[2], t.y[2], lo_);
+  if (lo_ < t.row_mid)
+    scanline::start_edge(shrt, t.x[0], t.y[0], t.x[1], t.y[1], lo_);
+  else
+    scanline::start_edge(shrt, t.x[1], t.y[1], t.x[2], t.y[2], lo_);
+  left_ = t.long_left ? lng : shrt;
+  right_ = t.long_left ? shrt : lng;
+  return true;
+}
+
+namespace {
+// Rows [from, to) between edges l and r (both plain locals of the caller's loop).
+inline uint32_t edge_rows(scanline::Edge& l, scanline::Edge& r, int32_t from, int32_t to, int32_t width, int16_t* x0,
+                          int16_t* x1) {
+  uint32_t c = 0;
+  for (int32_t row = from; row < to; ++row) {
+    const int32_t xl = l.q < 0 ? 0 : l.q;
+    const int32_t xr = r.q > width ? width : r.q;
+    *x0++ = static_cast<int16_t>(xl);
+    *x1++ = static_cast<int16_t>(xr);
+    if (xl < xr) c += static_cast<uint32_t>(xr - xl);
+    l.advance();
+    r.advance();
+  }
+  return c;
+}
+}  // namespace
+
+bool RowWalker::next(RowBatch* b, uint32_t* covered) {
+  if (row_ >= hi_) return false;
+  const int32_t end = hi_ - row_ < kRowBatch ? hi_ : row_ + kRowBatch;
+  const int32_t mid = t_->row_mid;
+  b->row0 = row_;
+  b->n = static_cast<int>(end - row_);
+  scanline::Edge l = left_, r = right_;
+  uint32_t c = 0;
+  int32_t row = row_;
+  if (mid > lo_ && mid >= row && mid < end) {  // the middle vertex's row lies in this batch
+    c += edge_rows(l, r, row, mid, width_, b->x0, b->x1);
+    scanline::Edge e;  // the short edge v1→v2 starts at its row
+    scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
+    if (t_->long_left)
+      r = e;
+    else
+      l = e;
+    row = mid;
+  }
+  c += edge_rows(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
+  left_ = l;
+  right_ = r;
+  row_ = end;
+  *covered += c;
+  return true;
+}
+
 namespace {
 
 // ---- clipping --------------------------------------------------------------------------------
@@ -89,40 +152,56 @@ void trace(const Prepared& p, uint32_t tri, const uint16_t idx[3], const ScreenT
   sink->triangle(tt);
 }
 
-void count_coverage(const RasterContext& ctx, const ScreenTriangle& st) {
+// Host diagnostics: the pixels the drawing walk covers (the same RowWalker the spans use, so the
+// reference's exact coverage check tests what is drawn), counted before the depth test.
+void count_coverage(const RasterContext& ctx, const scanline::Triangle& t) {
   uint8_t* const counts = ctx.p->coverage_counts;
   const int32_t fw = ctx.p->frame_width;
-  scanline::for_each_span(st.x, st.y, ctx.width, ctx.row_begin, ctx.row_end, [&](int32_t py, int32_t x0, int32_t x1) {
-    uint8_t* row = counts + static_cast<intptr_t>(py) * fw;
-    for (int32_t x = x0; x < x1; ++x)
-      if (row[x] != 255) ++row[x];
-  });
+  RowWalker w;
+  if (!w.start(t, ctx.row_begin, ctx.row_end, ctx.width)) return;
+  RowBatch b;
+  uint32_t ignored = 0;
+  while (w.next(&b, &ignored))
+    for (int i = 0; i < b.n; ++i) {
+      uint8_t* row = counts + static_cast<intptr_t>(b.row0 + i) * fw;
+      for (int32_t x = b.x0[i]; x < b.x1[i]; ++x)
+        if (row[x] != 255) ++row[x];
+    }
 }
 
-// A constant colour (or dithered constant units) over the triangle: depth only.
+// A constant colour over the triangle: depth only.
 struct ConstantShader {
   const RasterContext& ctx;
   const TriangleGradients& g;
   const Plane& depth;
   uint16_t color;
-  EdgeValue z;
-  void left_edge(int32_t q, int32_t row, int32_t step) { z.start(depth, g, q, row, step); }
-  void next_row(int32_t carry) { z.next(carry); }
-  void span(int32_t row, int32_t x0, int32_t x1, int32_t skip) {
-    uint32_t zz = z.at(skip, depth);
-    uint16_t* cp = ctx.rows.color_row(row) + x0;
-    uint16_t* zp = ctx.rows.depth_row(row) + x0;
-    if (g.clamped) {  // a sliver: each value clamped to the vertices' range
-      for (int32_t k = 0; k < x1 - x0; ++k, zz += static_cast<uint32_t>(depth.dx)) {
-        const uint16_t zv = static_cast<uint16_t>(depth.clamp(static_cast<int32_t>(zz)) >> kDepthFrac);
-        if (!ctx.depth_test || zv < zp[k]) {
-          if (ctx.depth_test) zp[k] = zv;
-          cp[k] = color;
+  RowValue z{};
+  uint16_t* crow = nullptr;
+  uint16_t* zrow = nullptr;
+  void start(int32_t row) {
+    z.start(depth, g, row);
+    crow = ctx.rows.color_row(row);
+    zrow = ctx.rows.depth_row(row);
+  }
+  void rows(const RowBatch& batch) {
+    for (int i = 0; i < batch.n; ++i, z.base += z.dy, crow += ctx.rows.color_stride, zrow += ctx.rows.depth_stride) {
+      const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
+      if (x0 >= x1) continue;
+      uint32_t zz = z.at(x0);
+      uint16_t* cp = crow + x0;
+      uint16_t* zp = zrow + x0;
+      if (g.clamped) {  // a sliver: each value clamped to the vertices' range
+        for (int32_t k = 0; k < x1 - x0; ++k, zz += z.dx) {
+          const uint16_t zv = static_cast<uint16_t>(depth.clamp(static_cast<int32_t>(zz)) >> kDepthFrac);
+          if (!ctx.depth_test || zv < zp[k]) {
+            if (ctx.depth_test) zp[k] = zv;
+            cp[k] = color;
+          }
         }
+        continue;
       }
-      return;
+      span_constant(cp, zp, x1 - x0, zz, z.dx, color, ctx.depth_test);
     }
-    span_constant(cp, zp, x1 - x0, zz, static_cast<uint32_t>(depth.dx), color, ctx.depth_test);
   }
 };
 
@@ -133,32 +212,35 @@ struct WideShader {
   const TriangleGradients& g;
   const Plane* planes;  // depth, r, g, b[, q]
   int n;                // planes in use
-  EdgeValue e[5];
-  void left_edge(int32_t q, int32_t row, int32_t step) {
-    for (int i = 0; i < n; ++i) e[i].start(planes[i], g, q, row, step);
+  RowValue e[5] = {};
+  int32_t row = 0;
+  void start(int32_t first) {
+    row = first;
+    for (int i = 0; i < n; ++i) e[i].start(planes[i], g, first);
   }
-  void next_row(int32_t carry) {
-    for (int i = 0; i < n; ++i) e[i].next(carry);
-  }
-  void span(int32_t row, int32_t x0, int32_t x1, int32_t skip) {
-    uint16_t* cp = ctx.rows.color_row(row);
-    uint16_t* zp = ctx.rows.depth_row(row);
-    uint32_t v[5];
-    for (int i = 0; i < n; ++i) v[i] = e[i].at(skip, planes[i]);
-    for (int32_t x = x0; x < x1; ++x) {
-      const uint16_t zv = static_cast<uint16_t>(planes[0].clamp(static_cast<int32_t>(v[0])) >> kDepthFrac);
-      if (!ctx.depth_test || zv < zp[x]) {
-        if (ctx.depth_test) zp[x] = zv;
-        int32_t c[3];
-        for (int i = 0; i < 3; ++i) {
-          int32_t a = static_cast<int32_t>(v[1 + i]);
-          if constexpr (kPerspOn) a = perspective_correct(a, static_cast<int32_t>(v[4]));
-          c[i] = planes[1 + i].clamp(a);
+  void rows(const RowBatch& batch) {
+    for (int j = 0; j < batch.n; ++j, ++row) {
+      const int32_t x0 = batch.x0[j], x1 = batch.x1[j];
+      uint32_t v[5];
+      for (int i = 0; i < n; ++i) v[i] = e[i].at(x0), e[i].base += e[i].dy;
+      if (x0 >= x1) continue;
+      uint16_t* cp = ctx.rows.color_row(row);
+      uint16_t* zp = ctx.rows.depth_row(row);
+      for (int32_t x = x0; x < x1; ++x) {
+        const uint16_t zv = static_cast<uint16_t>(planes[0].clamp(static_cast<int32_t>(v[0])) >> kDepthFrac);
+        if (!ctx.depth_test || zv < zp[x]) {
+          if (ctx.depth_test) zp[x] = zv;
+          int32_t c[3];
+          for (int i = 0; i < 3; ++i) {
+            int32_t a = static_cast<int32_t>(v[1 + i]);
+            if constexpr (kPerspOn) a = perspective_correct(a, static_cast<int32_t>(v[4]));
+            c[i] = planes[1 + i].clamp(a);
+          }
+          cp[x] = ctx.dither ? pack565_dither<kColorFrac>(c[0], c[1], c[2], x, row)
+                             : pack565_frac<kColorFrac>(c[0], c[1], c[2]);
         }
-        cp[x] = ctx.dither ? pack565_dither<kColorFrac>(c[0], c[1], c[2], x, row)
-                           : pack565_frac<kColorFrac>(c[0], c[1], c[2]);
+        for (int i = 0; i < n; ++i) v[i] += e[i].dx;
       }
-      for (int i = 0; i < n; ++i) v[i] += static_cast<uint32_t>(planes[i].dx);
     }
   }
 };
@@ -170,44 +252,47 @@ struct PhongShader {
   const Plane* planes;  // depth, nx, ny, nz, ex, ey, ez[, q]
   int n;
   Vec3u face;
-  EdgeValue e[8];
-  void left_edge(int32_t q, int32_t row, int32_t step) {
-    for (int i = 0; i < n; ++i) e[i].start(planes[i], g, q, row, step);
+  RowValue e[8] = {};
+  int32_t row = 0;
+  void start(int32_t first) {
+    row = first;
+    for (int i = 0; i < n; ++i) e[i].start(planes[i], g, first);
   }
-  void next_row(int32_t carry) {
-    for (int i = 0; i < n; ++i) e[i].next(carry);
-  }
-  void span(int32_t row, int32_t x0, int32_t x1, int32_t skip) {
-    uint16_t* cp = ctx.rows.color_row(row);
-    uint16_t* zp = ctx.rows.depth_row(row);
-    uint32_t v[8];
-    for (int i = 0; i < n; ++i) v[i] = e[i].at(skip, planes[i]);
+  void rows(const RowBatch& batch) {
     const LightingSetup& lit = ctx.p->lighting;
-    for (int32_t x = x0; x < x1; ++x) {
-      const int32_t zz = g.clamped ? planes[0].clamp(static_cast<int32_t>(v[0])) : static_cast<int32_t>(v[0]);
-      const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
-      if (!ctx.depth_test || zv < zp[x]) {
-        if (ctx.depth_test) zp[x] = zv;
-        int32_t a[7];
-        for (int i = 1; i < 7; ++i) {
-          int32_t t = static_cast<int32_t>(v[i]);
-          if constexpr (kPerspOn) t = perspective_correct(t, static_cast<int32_t>(v[7]));
-          a[i] = g.clamped ? planes[i].clamp(t) : t;
+    for (int j = 0; j < batch.n; ++j, ++row) {
+      const int32_t x0 = batch.x0[j], x1 = batch.x1[j];
+      uint32_t v[8];
+      for (int i = 0; i < n; ++i) v[i] = e[i].at(x0), e[i].base += e[i].dy;
+      if (x0 >= x1) continue;
+      uint16_t* cp = ctx.rows.color_row(row);
+      uint16_t* zp = ctx.rows.depth_row(row);
+      for (int32_t x = x0; x < x1; ++x) {
+        const int32_t zz = g.clamped ? planes[0].clamp(static_cast<int32_t>(v[0])) : static_cast<int32_t>(v[0]);
+        const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
+        if (!ctx.depth_test || zv < zp[x]) {
+          if (ctx.depth_test) zp[x] = zv;
+          int32_t a[7];
+          for (int i = 1; i < 7; ++i) {
+            int32_t tv = static_cast<int32_t>(v[i]);
+            if constexpr (kPerspOn) tv = perspective_correct(tv, static_cast<int32_t>(v[7]));
+            a[i] = g.clamped ? planes[i].clamp(tv) : tv;
+          }
+          Vec3u nn = face;
+          // Interpolated normals shrink; renormalise, falling back to the face normal when the
+          // length is below 1/100 of unit (squared < 1e-4).
+          const int64_t l2 = int64_t{a[1] >> 12} * (a[1] >> 12) + int64_t{a[2] >> 12} * (a[2] >> 12) +
+                             int64_t{a[3] >> 12} * (a[3] >> 12);  // unit ↦ 2^32
+          if (l2 > (int64_t{1} << 32) / 10000) {
+            Vec3u u;
+            if (normalize(a[1], a[2], a[3], &u)) nn = u;
+          }
+          const Vec3q pos{Q16_16::from_raw(a[4]), Q16_16::from_raw(a[5]), Q16_16::from_raw(a[6])};
+          const ColorUnits c = to_units(shade(lit, pos, nn));
+          cp[x] = ctx.dither ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
         }
-        Vec3u nn = face;
-        // Interpolated normals shrink; renormalise, falling back to the face normal when the
-        // length is below 1/100 of unit (squared < 1e-4).
-        const int64_t l2 = int64_t{a[1] >> 12} * (a[1] >> 12) + int64_t{a[2] >> 12} * (a[2] >> 12) +
-                           int64_t{a[3] >> 12} * (a[3] >> 12);  // unit ↦ 2^32
-        if (l2 > (int64_t{1} << 32) / 10000) {
-          Vec3u u;
-          if (normalize(a[1], a[2], a[3], &u)) nn = u;
-        }
-        const Vec3q pos{Q16_16::from_raw(a[4]), Q16_16::from_raw(a[5]), Q16_16::from_raw(a[6])};
-        const ColorUnits c = to_units(shade(lit, pos, nn));
-        cp[x] = ctx.dither ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
+        for (int i = 0; i < n; ++i) v[i] += e[i].dx;
       }
-      for (int i = 0; i < n; ++i) v[i] += static_cast<uint32_t>(planes[i].dx);
     }
   }
 };
@@ -325,13 +410,13 @@ struct Mode {
     const bool constant = s.constant;
     const int n = constant ? 1 : kN;
     for (int i = 0; i < n; ++i) planes[i] = make_plane(g, a[0][i], a[1][i], a[2][i]);
-    if (ctx.p->coverage_counts != nullptr) count_coverage(ctx, st);
+    if (ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
     uint32_t covered = 0;
     if (constant && !ctx.dither) {
-      ConstantShader sh{ctx, g, planes[0], s.color, {}};
+      ConstantShader sh{ctx, g, planes[0], s.color};
       covered = walk_rows(t, ctx, sh);
     } else if constexpr (kPhong) {
-      PhongShader sh{ctx, g, planes, n, s.face, {}};
+      PhongShader sh{ctx, g, planes, n, s.face};
       covered = walk_rows(t, ctx, sh);
     } else {
       if (constant) {  // dithered constant colour: the per-pixel path with constant units
@@ -340,9 +425,10 @@ struct Mode {
         for (int i = 0; i < 3; ++i) planes[1 + i] = Plane{u[i], 0, 0, u[i], u[i]};
       }
       if (kPacked && !kFlat && !constant && !g.clamped && !ctx.dither) {
-        covered = walk_packed(t, ctx, g, planes, make_packed_steps(planes[1].dx, planes[2].dx, planes[3].dx));
+        PackedShader sh{ctx, g, planes, make_packed_steps(planes[1].dx, planes[2].dx, planes[3].dx)};
+        covered = walk_rows(t, ctx, sh);
       } else {
-        WideShader sh{ctx, g, planes, constant ? 4 : kN, {}};
+        WideShader sh{ctx, g, planes, constant ? 4 : kN};
         covered = walk_rows(t, ctx, sh);
       }
     }

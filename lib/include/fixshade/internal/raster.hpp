@@ -182,6 +182,10 @@ inline void packed_chunk(uint16_t* cp, uint16_t* zp, int32_t c, uint32_t& z, uin
 // packed word restarts from them every kChunk pixels.
 inline void span_packed(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz, uint32_t r, uint32_t g,
                         uint32_t b, const PackedSteps& s, bool depth_test) {
+  if (n <= kChunk && (!compiled(feature::kNoDepthTest) || depth_test)) {  // most spans: one chunk
+    packed_chunk(cp, zp, n, z, dz, PackedColor::pack(r, g, b), s.dw);
+    return;
+  }
   for (;;) {
     const int32_t c = n < kChunk ? n : kChunk;
     const uint32_t w = PackedColor::pack(r, g, b);  // exact restart (truncated = round of k·c)
@@ -210,127 +214,94 @@ inline int32_t perspective_correct(int32_t aq, int32_t q) {
 }
 
 // ---- row walking -------------------------------------------------------------------------------
+//
+// A triangle is drawn in two passes over batches of rows, so that each pass has few live values
+// (a Cortex-M has 8 to 13 registers for them): the edge pass (RowWalker, compiled once) walks
+// the two edges and records each row's covered columns; the span pass (per shading mode) draws
+// them, each varying taken from its plane at the row's first covered pixel as
+// base(row) + x0·dx, base stepping by dy per row — the plane's value exactly (mod 2^32), so a
+// band started mid-triangle draws what a full-frame walk would.
 
-// Walks the rows of the screen triangle t inside the band, calling sh.left_edge(q, row, step)
-// where the left edge (re)starts, sh.span(row, x0, x1, skip) per covered row (skip = x0 − q,
-// > 0 only where the frame's left border clips the span) and sh.next_row(carry) after each row.
-// Returns the covered pixels.
+inline constexpr int kRowBatch = 32;
+
+// Rows [row0, row0 + n) of a triangle: row row0 + i covers columns [x0[i], x1[i]) (empty when
+// x0[i] ≥ x1[i]), already clipped to [0, width).
+struct RowBatch {
+  int32_t row0 = 0;
+  int n = 0;
+  int16_t x0[kRowBatch], x1[kRowBatch];
+};
+
+// The edge pass over the rows of a screen triangle inside [row_begin, row_end).
+class RowWalker {
+ public:
+  // False when the triangle covers no row of the band.
+  bool start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width);
+  // The next batch of rows (false when none is left); adds its covered pixels to *covered.
+  bool next(RowBatch* b, uint32_t* covered);
+  int32_t first_row() const { return lo_; }
+
+ private:
+  scanline::Edge left_, right_;
+  const scanline::Triangle* t_ = nullptr;
+  int32_t row_ = 0, lo_ = 0, hi_ = 0, width_ = 0;
+};
+
+// A varying's value at column 0 of the current row: base + x·dx is its value at column x.
+struct RowValue {
+  uint32_t base, dx, dy;
+  void start(const Plane& pl, const TriangleGradients& g, int32_t row) {
+    dx = static_cast<uint32_t>(pl.dx);
+    dy = static_cast<uint32_t>(pl.dy);
+    base = static_cast<uint32_t>(pl.at(0, row, g.px_ref, g.py_ref));
+  }
+  uint32_t at(int32_t x) const { return base + static_cast<uint32_t>(x) * dx; }
+};
+
+// Draws the rows of triangle t with shader sh: sh.start(first_row) once, then sh.rows(batch)
+// for each batch. Returns the covered pixels.
 template <typename Shader>
 uint32_t walk_rows(const scanline::Triangle& t, const RasterContext& ctx, Shader& sh) {
-  const int32_t lo = t.row_top > ctx.row_begin ? t.row_top : ctx.row_begin;
-  const int32_t hi = t.row_bottom < ctx.row_end ? t.row_bottom : ctx.row_end;
-  if (lo >= hi) return 0;
-  const int32_t width = ctx.width;
-  scanline::Edge long_edge, short_edge;
-  scanline::start_edge(long_edge, t.x[0], t.y[0], t.x[2], t.y[2], lo);
-  scanline::Edge& left = t.long_left ? long_edge : short_edge;
-  scanline::Edge& right = t.long_left ? short_edge : long_edge;
-  const int32_t mid = t.row_mid < lo ? lo : (t.row_mid > hi ? hi : t.row_mid);
+  RowWalker w;
+  if (!w.start(t, ctx.row_begin, ctx.row_end, ctx.width)) return 0;
+  sh.start(w.first_row());
   uint32_t covered = 0;
-  bool left_ready = false;
-  for (int part = 0; part < 2; ++part) {
-    const int32_t from = part == 0 ? lo : mid, to = part == 0 ? mid : hi;
-    if (from >= to) continue;
-    if (part == 0)
-      scanline::start_edge(short_edge, t.x[0], t.y[0], t.x[1], t.y[1], from);
-    else
-      scanline::start_edge(short_edge, t.x[1], t.y[1], t.x[2], t.y[2], from);
-    if (!left_ready || !t.long_left) {
-      sh.left_edge(left.q, from, left.step);
-      left_ready = true;
-    }
-    for (int32_t row = from; row < to; ++row) {
-      const int32_t xl = left.q < 0 ? 0 : left.q;
-      const int32_t xr = right.q > width ? width : right.q;
-      if (xl < xr) {
-        sh.span(row, xl, xr, xl - left.q);
-        covered += static_cast<uint32_t>(xr - xl);
-      }
-      const int32_t carry = left.advance();
-      right.advance();
-      sh.next_row(carry);
-    }
-  }
+  RowBatch b;
+  while (w.next(&b, &covered)) sh.rows(b);
   return covered;
 }
 
-// The packed Gouraud walk: walk_rows with the four varyings (depth, r, g, b) stepped along the
-// left edge in locals, and the row pointers moved by their strides, so the per-row work is a few
-// adds (measured in the benchmark: spans average 8 pixels, so this overhead matters).
-inline uint32_t walk_packed(const scanline::Triangle& t, const RasterContext& ctx, const TriangleGradients& g,
-                            const Plane* pl, const PackedSteps& ps) {
-  const int32_t lo = t.row_top > ctx.row_begin ? t.row_top : ctx.row_begin;
-  const int32_t hi = t.row_bottom < ctx.row_end ? t.row_bottom : ctx.row_end;
-  if (lo >= hi) return 0;
-  const int32_t width = ctx.width;
-  scanline::Edge long_edge, short_edge;
-  scanline::start_edge(long_edge, t.x[0], t.y[0], t.x[2], t.y[2], lo);
-  scanline::Edge& left = t.long_left ? long_edge : short_edge;
-  scanline::Edge& right = t.long_left ? short_edge : long_edge;
-  const int32_t mid = t.row_mid < lo ? lo : (t.row_mid > hi ? hi : t.row_mid);
-  const uint32_t dz = static_cast<uint32_t>(pl[0].dx), dr = static_cast<uint32_t>(pl[1].dx),
-                 dg = static_cast<uint32_t>(pl[2].dx), db = static_cast<uint32_t>(pl[3].dx);
-  uint32_t z = 0, r = 0, gg = 0, b = 0, iz = 0, ir = 0, ig = 0, ib = 0;
-  uint16_t* crow = ctx.rows.color_row(lo);
-  uint16_t* zrow = ctx.rows.depth_row(lo);
-  const intptr_t cstride = ctx.rows.color_stride, zstride = ctx.rows.depth_stride;
-  const bool depth_test = ctx.depth_test;
-  uint32_t covered = 0;
-  bool left_ready = false;
-  for (int part = 0; part < 2; ++part) {
-    const int32_t from = part == 0 ? lo : mid, to = part == 0 ? mid : hi;
-    if (from >= to) continue;
-    if (part == 0)
-      scanline::start_edge(short_edge, t.x[0], t.y[0], t.x[1], t.y[1], from);
-    else
-      scanline::start_edge(short_edge, t.x[1], t.y[1], t.x[2], t.y[2], from);
-    if (!left_ready || !t.long_left) {
-      const uint32_t st = static_cast<uint32_t>(left.step);
-      z = static_cast<uint32_t>(pl[0].at(left.q, from, g.px_ref, g.py_ref)),
-      iz = static_cast<uint32_t>(pl[0].dy) + st * dz;
-      r = static_cast<uint32_t>(pl[1].at(left.q, from, g.px_ref, g.py_ref)),
-      ir = static_cast<uint32_t>(pl[1].dy) + st * dr;
-      gg = static_cast<uint32_t>(pl[2].at(left.q, from, g.px_ref, g.py_ref)),
-      ig = static_cast<uint32_t>(pl[2].dy) + st * dg;
-      b = static_cast<uint32_t>(pl[3].at(left.q, from, g.px_ref, g.py_ref)),
-      ib = static_cast<uint32_t>(pl[3].dy) + st * db;
-      left_ready = true;
-    }
-    for (int32_t row = from; row < to; ++row) {
-      const int32_t xl = left.q < 0 ? 0 : left.q;
-      const int32_t xr = right.q > width ? width : right.q;
-      if (xl < xr) {
-        if (xl == left.q) {
-          span_packed(crow + xl, zrow + xl, xr - xl, z, dz, r, gg, b, ps, depth_test);
-        } else {  // the frame's left border clips the span
-          const uint32_t k = static_cast<uint32_t>(xl - left.q);
-          span_packed(crow + xl, zrow + xl, xr - xl, z + k * dz, dz, r + k * dr, gg + k * dg, b + k * db, ps,
-                      depth_test);
-        }
-        covered += static_cast<uint32_t>(xr - xl);
-      }
-      z += iz, r += ir, gg += ig, b += ib;
-      if (left.advance()) z += dz, r += dr, gg += dg, b += db;
-      right.advance();
-      crow += cstride;
-      zrow += zstride;
-    }
+// Packed Gouraud: depth and the three colours from their planes; the packed word per span.
+struct PackedShader {
+  const RasterContext& ctx;
+  const TriangleGradients& g;
+  const Plane* planes;  // depth, r, g, b
+  PackedSteps steps;
+  RowValue z{}, r{}, gg{}, b{};
+  uint16_t* crow = nullptr;
+  uint16_t* zrow = nullptr;
+  void start(int32_t row) {
+    z.start(planes[0], g, row), r.start(planes[1], g, row), gg.start(planes[2], g, row), b.start(planes[3], g, row);
+    crow = ctx.rows.color_row(row);
+    zrow = ctx.rows.depth_row(row);
   }
-  return covered;
-}
-
-// A varying as a row walker steps it: its value at the left edge, and the two ways it moves
-// per row (the edge moved step or step + 1 columns).
-struct EdgeValue {
-  uint32_t v = 0, inc = 0, inc_carry = 0;
-  void start(const Plane& pl, const TriangleGradients& g, int32_t q, int32_t row, int32_t step) {
-    v = static_cast<uint32_t>(pl.at(q, row, g.px_ref, g.py_ref));
-    inc = static_cast<uint32_t>(pl.dy) + static_cast<uint32_t>(step) * static_cast<uint32_t>(pl.dx);
-    inc_carry = inc + static_cast<uint32_t>(pl.dx);
-  }
-  void next(int32_t carry) { v += carry ? inc_carry : inc; }
-  uint32_t at(int32_t skip, const Plane& pl) const {
-    return v + static_cast<uint32_t>(skip) * static_cast<uint32_t>(pl.dx);
+  void rows(const RowBatch& batch) {
+    const intptr_t cs = ctx.rows.color_stride, zs = ctx.rows.depth_stride;
+    const bool depth_test = ctx.depth_test;
+    RowValue vz = z, vr = r, vg = gg, vb = b;
+    uint16_t* cp = crow;
+    uint16_t* zp = zrow;
+    for (int i = 0; i < batch.n; ++i) {
+      const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
+      if (x0 < x1)
+        span_packed(cp + x0, zp + x0, x1 - x0, vz.at(x0), vz.dx, vr.at(x0), vg.at(x0), vb.at(x0), steps, depth_test);
+      vz.base += vz.dy, vr.base += vr.dy, vg.base += vg.dy, vb.base += vb.dy;
+      cp += cs;
+      zp += zs;
+    }
+    z = vz, r = vr, gg = vg, b = vb;
+    crow = cp;
+    zrow = zp;
   }
 };
 

@@ -11,14 +11,16 @@
 //
 // Steps come from the barycentric gradients of the triangle, formed once per triangle:
 // λ1 and λ2 (the weights of vertices 1 and 2) change by Lx_i per pixel in x and Ly_i in y,
-// held as 30-bit mantissas M with one exponent E (L = M·2^-E). A varying's step is then
-//     dx = round((a1 − a0)·Mx1 + (a2 − a0)·Mx2) / 2^E)      (likewise dy)
-// two 32×32 → 64-bit products per step and no division: the triangle's one reciprocal (of its
-// area) serves every varying. Error: ≤ ½ raw unit + 2^-28·(|Δa1·Lx1| + |Δa2·Lx2|) per step (the
-// mantissas' and the reciprocal's relative errors), so for any pixel of the triangle the value
-// is within a few raw units of the exact plane. A step or reference value beyond int32 (a
-// sliver, or a huge range) sets `clamped`: the values are still exact modulo 2^32 for covered
-// pixels whose true value fits, and span code clamps each value to the vertices' range.
+// held as 32-bit mantissas M with one exponent e (L = M·2^-e), e = 32 whenever every |L| < ½
+// (any triangle wider than two pixels across). A varying's step is then
+//     dx = round(((a1 − a0)·Mx1 + (a2 − a0)·Mx2) / 2^e)      (likewise dy)
+// two 32×32 → 64-bit products and, for e = 32, the high word of their sum: no division and no
+// shift (one reciprocal, of the area, serves every varying of the triangle). Error of a step:
+// ≤ ½ raw unit + (|Δa1| + |Δa2|)·2^-(e+1) + 2^-30·|true step| (the mantissas' rounding and the
+// reciprocal's), so a value anywhere in the triangle is within a few raw units of the exact
+// plane. A step or reference value beyond int32 (a sliver, or a huge range) sets `clamped`: the
+// values are still exact modulo 2^32 for covered pixels whose true value fits, and span code
+// clamps each value to the vertices' range.
 #pragma once
 
 #include <cstdint>
@@ -30,9 +32,9 @@ namespace fixshade::internal {
 
 // The plane of one varying (raw units of its format).
 struct Plane {
-  int32_t at_ref = 0;      // value at the centre of the reference pixel
-  int32_t dx = 0, dy = 0;  // per pixel
-  int32_t lo = 0, hi = 0;  // the vertices' range: a covered pixel's exact value lies in it
+  int32_t at_ref;  // value at the centre of the reference pixel
+  int32_t dx, dy;  // per pixel
+  int32_t lo, hi;  // the vertices' range: a covered pixel's exact value lies in it
 
   // Value at pixel (px, py) given the triangle's reference pixel (wrapping).
   int32_t at(int32_t px, int32_t py, int32_t px_ref, int32_t py_ref) const {
@@ -67,29 +69,36 @@ inline void make_gradients(const int32_t x[3], const int32_t y[3], int64_t area2
   // λ1 = (dy2·X − dx2·Y)/A, λ2 = (dx1·Y − dy1·X)/A for subpixel offsets (X, Y) from vertex 0.
   const int32_t dx1 = x[1] - x[0], dy1 = y[1] - y[0], dx2 = x[2] - x[0], dy2 = y[2] - y[0];
   const bool neg = area2 < 0;
-  uint64_t a = neg ? 0 - static_cast<uint64_t>(area2) : static_cast<uint64_t>(area2);
-  // a = an·2^k with an in [2^31, 2^32): y = 2^62/an, so 1/|A| = y·2^-(62 + k).
-  int k = 0;
-  while (a >= (uint64_t{1} << 32)) a >>= 1, ++k;  // truncation: relative error < 2^-31
-  const int lz = math_detail::clz32(static_cast<uint32_t>(a));
-  const uint32_t an = static_cast<uint32_t>(a) << lz;
-  k -= lz;
+  const uint64_t a = neg ? 0 - static_cast<uint64_t>(area2) : static_cast<uint64_t>(area2);  // < 2^44
+  // a = an·2^k with an in [2^31, 2^32) (truncated: relative error < 2^-31); y = 2^62/an, so
+  // 1/|A| = y·2^-(62 + k).
+  const int k = 32 - math_detail::clz64(a);
+  const uint32_t an = static_cast<uint32_t>(k >= 0 ? a >> k : a << -k);
   const int32_t inv = static_cast<int32_t>(recip62(an));  // < 2^31
-  int64_t p[4] = {mul64(dy2, inv), mul64(-dy1, inv), mul64(-dx2, inv), mul64(dx1, inv)};
-  if (neg)
-    for (int64_t& v : p) v = -v;
+  const int32_t d[4] = {neg ? -dy2 : dy2, neg ? dy1 : -dy1, neg ? dx2 : -dx2, neg ? -dx1 : dx1};
+  int64_t p[4];
   uint64_t m = 0;
-  for (int64_t v : p) m |= math_detail::abs_u64(v);
-  int s = 0;
-  while ((m >> s) >= (uint64_t{1} << 30)) ++s;  // |p| < 2^53: s ≤ 23
-  g->mx1 = static_cast<int32_t>(p[0] >> s);
-  g->mx2 = static_cast<int32_t>(p[1] >> s);
-  g->my1 = static_cast<int32_t>(p[2] >> s);
-  g->my2 = static_cast<int32_t>(p[3] >> s);
-  // Per pixel (× S = 2^B): L = p·2^(B − 62 − k) = M·2^-(62 + k − s − B).
-  int e = 62 + k - s - kB;
-  for (; e > 62; --e) g->mx1 >>= 1, g->mx2 >>= 1, g->my1 >>= 1, g->my2 >>= 1;  // steps far below one raw unit
-  g->e = e;
+  for (int i = 0; i < 4; ++i) {
+    p[i] = mul64(d[i], inv);  // |p| < 2^52
+    m |= math_detail::abs_u64(p[i]);
+  }
+  // Per pixel (× S = 2^B): L = p·2^(B − 62 − k) = M·2^-e with M = p·2^(e + B − 62 − k), |M| < 2^30
+  // (the largest at least 2^29 unless e is capped at 32, where the mantissas may be smaller).
+  const int need = m == 0 ? 0 : 64 - math_detail::clz64(m) - 30;  // p >> need has ≤ 30 bits
+  int sh = 62 + k - kB - 32;                                      // right shift of p for e = 32
+  if (sh < need) sh = need;                                       // a sliver: |L| ≥ ½, e < 32
+  g->e = 62 + k - kB - sh;
+  if (g->e > 62) {  // steps far below one raw unit (a huge triangle): keep the shift within range
+    sh += g->e - 62;
+    g->e = 62;
+  }
+  const auto take = [sh](int64_t v) {
+    return static_cast<int32_t>(sh >= 0 ? v >> (sh > 63 ? 63 : sh) : v * (int64_t{1} << -sh));
+  };
+  g->mx1 = take(p[0]);
+  g->mx2 = take(p[1]);
+  g->my1 = take(p[2]);
+  g->my2 = take(p[3]);
 }
 
 namespace setup_detail {
@@ -112,20 +121,29 @@ inline Plane make_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2
   using setup_detail::scale_down;
   Plane pl;
   const int64_t d1 = int64_t{a1} - a0, d2 = int64_t{a2} - a0;
-  int64_t sx, sy;
-  if (d1 >= INT32_MIN && d1 <= INT32_MAX && d2 >= INT32_MIN && d2 <= INT32_MAX) {
+  if (g.e == 32 && d1 >= INT32_MIN && d1 <= INT32_MAX && d2 >= INT32_MIN && d2 <= INT32_MAX) {
+    // The common case: each step is the high word of a rounded 64-bit sum (modulo 2^64; the true
+    // sum is below 2^62 in magnitude).
     const int32_t e1 = static_cast<int32_t>(d1), e2 = static_cast<int32_t>(d2);
-    sx = mul64(e1, g.mx1) + mul64(e2, g.mx2);  // each < 2^61
-    sy = mul64(e1, g.my1) + mul64(e2, g.my2);
+    const int64_t half = int64_t{1} << 31;
+    pl.dx = static_cast<int32_t>((half + mul64(e1, g.mx1) + mul64(e2, g.mx2)) >> 32);  // arithmetic shift: floor
+    pl.dy = static_cast<int32_t>((half + mul64(e1, g.my1) + mul64(e2, g.my2)) >> 32);
   } else {
-    // Differences up to 2^32: the products are split so no sum passes int64 (a rare path).
-    const int32_t h1 = static_cast<int32_t>(d1 >> 1), h2 = static_cast<int32_t>(d2 >> 1);
-    const int32_t l1 = static_cast<int32_t>(d1 & 1), l2 = static_cast<int32_t>(d2 & 1);
-    sx = (mul64(h1, g.mx1) + mul64(h2, g.mx2)) * 2 + l1 * int64_t{g.mx1} + l2 * int64_t{g.mx2};
-    sy = (mul64(h1, g.my1) + mul64(h2, g.my2)) * 2 + l1 * int64_t{g.my1} + l2 * int64_t{g.my2};
+    int64_t sx, sy;
+    if (d1 >= INT32_MIN && d1 <= INT32_MAX && d2 >= INT32_MIN && d2 <= INT32_MAX) {
+      const int32_t e1 = static_cast<int32_t>(d1), e2 = static_cast<int32_t>(d2);
+      sx = mul64(e1, g.mx1) + mul64(e2, g.mx2);  // each < 2^61
+      sy = mul64(e1, g.my1) + mul64(e2, g.my2);
+    } else {
+      // Differences up to 2^32: the products are split so no sum passes int64 (a rare path).
+      const int32_t h1 = static_cast<int32_t>(d1 >> 1), h2 = static_cast<int32_t>(d2 >> 1);
+      const int32_t l1 = static_cast<int32_t>(d1 & 1), l2 = static_cast<int32_t>(d2 & 1);
+      sx = (mul64(h1, g.mx1) + mul64(h2, g.mx2)) * 2 + l1 * int64_t{g.mx1} + l2 * int64_t{g.mx2};
+      sy = (mul64(h1, g.my1) + mul64(h2, g.my2)) * 2 + l1 * int64_t{g.my1} + l2 * int64_t{g.my2};
+    }
+    pl.dx = scale_down(sx, g.e, &g.clamped);
+    pl.dy = scale_down(sy, g.e, &g.clamped);
   }
-  pl.dx = scale_down(sx, g.e, &g.clamped);
-  pl.dy = scale_down(sy, g.e, &g.clamped);
   // Reference value: a0 + (ox·dx + oy·dy)/S, rounded.
   const int64_t off = (mul64(g.ox, pl.dx) + mul64(g.oy, pl.dy) + (scanline::kSubpixel >> 1)) >> scanline::kSubpixelBits;
   const int64_t ref = a0 + off;
