@@ -6,7 +6,7 @@ JOBS="${JOBS:-$(nproc)}"
 
 # Debian packages the project needs, by purpose.
 FIXSHADE_HOST_PACKAGES=(cmake ninja-build g++ clang-format doctest-dev libstb-dev nlohmann-json3-dev
-  libtinyobjloader-dev valgrind clang libclang-rt-14-dev)
+  libtinyobjloader-dev valgrind clang libclang-rt-14-dev libosmesa6-dev)
 FIXSHADE_FIRMWARE_PACKAGES=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-system-arm arduino-builder arduino-core-avr)
 
