@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "html_report.hpp"
 #include "image.hpp"
 #include "metrics.hpp"
 #include "render_host.hpp"
@@ -65,8 +66,9 @@ Options:
                          lighting features the double reference evaluated, with whether it
                          formed normals and positions at all (the report's "features" and
                          "reference_features")
-  --html FILE            write an HTML page: per run fixed | reference | diff and metrics
-                         (image paths relative to FILE's directory)
+  --html FILE            write an HTML report: a sortable summary table, then per run
+                         fixed | reference | diff with zoom and flicker (image paths
+                         relative to FILE's directory)
   --contact-sheet FILE   write one PNG of all runs' fixed frames, one row per scene and
                          one column per shading mode, labelled
   --sheet-columns N      contact-sheet columns (default: the number of shading modes
@@ -280,60 +282,19 @@ bool write_contact_sheet(const Args& a, const std::vector<RunRecord>& runs, size
   return write_png(a.sheet, sheet, error);
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
-
 bool write_html(const Args& a, const std::vector<RunRecord>& runs, std::string* error) {
   std::error_code ec;
   const fs::path page = fs::absolute(a.html, ec);
   const fs::path outdir = fs::absolute(a.out, ec);
   fs::path rel = outdir.lexically_relative(page.parent_path());
-  if (rel.empty()) rel = ".";
-  std::string h =
-      "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>fixshade: fixed vs reference</title>\n"
-      "<style>body{font-family:sans-serif;background:#16161a;color:#ddd}td{padding:4px;vertical-align:top}"
-      "img{image-rendering:pixelated}table{border-collapse:collapse}tr{border-bottom:1px solid #333}"
-      ".bad{color:#f66}.ok{color:#6c6}code{color:#aaf}</style></head><body>\n"
-      "<h1>fixshade: fixed-point pipeline vs double reference</h1>\n"
-      "<p>Columns: the library's RGB565 frame | the double reference (same algorithm) | the diff "
-      "(worst channel, native LSBs: reference dimmed = 0, blue 1, cyan 2, green 3, yellow 4&ndash;7, red &ge;8, "
-      "magenta = coverage mismatch). 8-bit images by bit replication.</p>\n<table>\n";
-  for (const RunRecord& r : runs) {
-    const std::string base = (rel / r.label).generic_string();
-    h += "<tr><td><b>" + html_escape(r.stem) + "</b><br>" + shading_name(r.run.shading) +
-         (r.run.dither ? "<br>dither" : "") + "<br><code>" + html_escape(feature_names(r.run.features)) + "</code>";
-    if (r.run.has_reference) {
-      const ImageError& e = r.run.error;
-      h += "<br>max " + std::to_string(e.channel[0].max_abs) + "/" + std::to_string(e.channel[1].max_abs) + "/" +
-           std::to_string(e.channel[2].max_abs) + " LSB<br>&gt;1 LSB: " + fmt("%.3f", 100 * e.share_over1) +
-           " %<br>=1 LSB: " + fmt("%.3f", 100 * e.share_eq1) + " %<br>PSNR " + db(e.psnr_native_db) + " dB (565), " +
-           db(e.psnr_8bit_db) + " dB (8-bit)<br>coverage mismatches " + std::to_string(r.run.coverage_mismatches) +
-           "<br>overdraw " + std::to_string(r.run.fixed.overdraw_total) + "<br>ill-conditioned " +
-           std::to_string(r.run.ill_conditioned_pixels) + " (max incl. them " +
-           std::to_string(r.run.error_all.channel[0].max_abs) + "/" +
-           std::to_string(r.run.error_all.channel[1].max_abs) + "/" +
-           std::to_string(r.run.error_all.channel[2].max_abs) + ")<br><span class=\"" +
-           (r.ok ? "ok\">within bounds" : "bad\">" + html_escape(r.why)) + "</span>";
-    }
-    h += "</td><td><img src=\"" + base + "_fixed.png\"></td>";
-    if (r.run.has_reference)
-      h += "<td><img src=\"" + base + "_ref.png\"></td><td><img src=\"" + base + "_diff.png\"></td>";
-    h += "</tr>\n";
-  }
-  h += "</table></body></html>\n";
-  return write_text(a.html, h, error);
+  HtmlOptions o;
+  o.image_dir = rel.empty() ? "." : rel.generic_string();
+  o.images = a.images;
+  o.overdraw = a.overdraw;
+  o.check = a.check;
+  std::vector<HtmlRun> page_runs;
+  for (const RunRecord& r : runs) page_runs.push_back({r.label, r.stem, &r.run, &r.report, r.ok, r.why});
+  return write_html_report(a.html, page_runs, o, error);
 }
 
 int run(int argc, char** argv) {
