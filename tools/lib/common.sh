@@ -7,6 +7,8 @@ JOBS="${JOBS:-$(nproc)}"
 # Debian packages the project needs, by purpose.
 FIXSHADE_HOST_PACKAGES=(cmake ninja-build g++ clang-format doctest-dev libstb-dev nlohmann-json3-dev
   libtinyobjloader-dev valgrind clang libclang-rt-14-dev libosmesa6-dev)
+# The report page's browser test (tools/report-page-test): Debian's Chromium, driven by node.
+FIXSHADE_BROWSER_PACKAGES=(chromium)
 FIXSHADE_FIRMWARE_PACKAGES=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-system-arm arduino-builder arduino-core-avr)
 
