@@ -263,11 +263,12 @@ std::vector<uint32_t> read_depth(int w, int h) {
   return d;
 }
 
-// Flat shading: per triangle, the 8-bit colour Mesa lights at its centroid with its face
-// normal (see mesa_render.hpp), indexed by the scene-wide triangle index.
-std::vector<uint32_t> flat_colours(MesaFormat f, const SceneD& s, const M4& view, std::string* error) {
+// Flat shading: per triangle, the colour (as a code, set_colour_code) Mesa lights at its
+// centroid with its face normal (see mesa_render.hpp), indexed by the scene-wide triangle
+// index. False with *error on a GL error.
+bool flat_colours(MesaFormat f, const SceneD& s, const M4& view, std::vector<uint32_t>* out, std::string* error) {
   const size_t per_batch = static_cast<size_t>(s.width) * static_cast<size_t>(s.height);
-  std::vector<uint32_t> colours;
+  std::vector<uint32_t>& colours = *out;
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_LIGHTING);
   set_lights(s);
@@ -307,11 +308,11 @@ std::vector<uint32_t> flat_colours(MesaFormat f, const SceneD& s, const M4& view
       glVertex3d(centre.x, centre.y, centre.z);
       glEnd();
     }
-    if (!gl_ok("flat lighting points", error)) return {};
+    if (!gl_ok("flat lighting points", error)) return false;
     const std::vector<uint32_t> px = read_codes(f, s.width, s.height);
     std::copy_n(px.begin(), n, colours.begin() + static_cast<std::ptrdiff_t>(first));
   }
-  return colours;
+  return true;
 }
 
 // Draws every triangle of the scene. lit: GL lighting per vertex (Gouraud); otherwise each
@@ -385,8 +386,7 @@ bool render_mesa(MesaContext& ctx, const SceneD& s, MesaFrame* out, std::string*
   // The shaded frame.
   std::vector<uint32_t> flat;
   if (s.shading == Shading::kFlat) {
-    flat = flat_colours(f, s, view, error);
-    if (!error->empty()) return false;
+    if (!flat_colours(f, s, view, &flat, error)) return false;
   }
   clear(s);
   if (s.shading == Shading::kFlat)

@@ -20,7 +20,7 @@
 // one GL_POINTS vertex per triangle at the model-space centroid with the model-space face
 // normal (both in double from the snapped vertices; GL's normal matrix and GL_NORMALIZE
 // turn it into the eye-space face normal), under a projection that sends the point to a
-// pixel of its own; the 8-bit colour Mesa writes there is then the triangle's colour in a
+// pixel of its own; the colour Mesa writes there is then the triangle's colour in a
 // glShadeModel(GL_FLAT) pass with lighting off.
 //
 // A second pass draws every triangle in one unlit flat colour that encodes its index (24
