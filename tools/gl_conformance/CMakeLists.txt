@@ -34,3 +34,6 @@ set_tests_properties(gl_conformance.refuses_perspective PROPERTIES PASS_REGULAR_
 set_tests_properties(gl_conformance.llvmpipe_rgba8_within_1_lsb gl_conformance.softpipe_rgb565_within_1_lsb
                      gl_conformance.bound_0_fails gl_conformance.refuses_perspective
                      PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+# Every tool answers --help (tests/check_tool_help.cmake).
+add_test(NAME help.fixshade_gl_conformance COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:fixshade_gl_conformance>
+                                                   -P ${PROJECT_SOURCE_DIR}/tests/check_tool_help.cmake)
