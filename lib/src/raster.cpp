@@ -7,6 +7,94 @@
 
 namespace fixshade::internal {
 
+// The packed pixel loop. On Arm cores the two-pixel body is written in assembly, because GCC 12
+// at -O2 spills its live values where the core has the registers for them (17 instructions per
+// pixel on Cortex-M0+, 14 on M4, against 14.5 and 12.5 here). Every form computes exactly what
+// the C one does: frames are bit-identical across targets (the firmware tests compare them).
+void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w, const PackedSteps& s) {
+  const uint32_t dz = s.dz, dw = s.dw;
+  if (n & 1) {
+    const uint32_t zv = z >> kDepthFrac;  // z < 2^30, so zv < 2^16
+    if (zv < *zp) {
+      *zp = static_cast<uint16_t>(zv);
+      *cp = PackedColor::pixel(w);
+    }
+    z += dz, w += dw, ++zp, ++cp;
+  }
+  const intptr_t m = n & ~1;
+  if (m == 0) return;
+  // Two pixels per iteration, from the end pointers at a negative offset counting up to 0.
+  uint16_t* const ze = zp + m;
+  uint16_t* const ce = cp + m;
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+  intptr_t k = -2 * m;  // bytes
+  uint32_t mask = PackedColor::kMask, t0, t1;
+#define FIXSHADE_PACKED_PIXEL(skip)   \
+  "ldrh  %[t0], [%[ze], %[k]]\n\t"    \
+  "lsrs  %[t1], %[z], %[f]\n\t"       \
+  "cmp   %[t0], %[t1]\n\t"            \
+  "bls   " skip                       \
+  "f\n\t"                             \
+  "strh  %[t1], [%[ze], %[k]]\n\t"    \
+  "movs  %[t0], %[w]\n\t"             \
+  "ands  %[t0], %[mask]\n\t"          \
+  "lsrs  %[t1], %[t0], #21\n\t"       \
+  "lsrs  %[t0], %[t0], #5\n\t"        \
+  "orrs  %[t0], %[t1]\n\t"            \
+  "strh  %[t0], [%[ce], %[k]]\n" skip \
+  ":\n\t"                             \
+  "add   %[z], %[dz]\n\t"             \
+  "add   %[w], %[dw]\n\t"             \
+  "adds  %[k], #2\n\t"
+  asm volatile(
+      ".syntax unified\n"  // GCC wraps Thumb-1 inline assembly in the divided syntax
+      "1:\n\t" FIXSHADE_PACKED_PIXEL("2") FIXSHADE_PACKED_PIXEL("3") "bne   1b\n\t"
+      : [k] "+l"(k), [z] "+l"(z), [w] "+l"(w), [t0] "=&l"(t0), [t1] "=&l"(t1)
+      : [ze] "l"(ze), [ce] "l"(ce), [mask] "l"(mask), [dz] "h"(dz), [dw] "h"(dw), [f] "I"(kDepthFrac)
+      : "cc", "memory");
+#undef FIXSHADE_PACKED_PIXEL
+#elif defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__)
+  intptr_t k = -2 * m;  // bytes
+  const uint32_t mask = PackedColor::kMask;
+  uint32_t t0, t1;
+#define FIXSHADE_PACKED_PIXEL(skip, step) \
+  "ldrh  %[t0], [%[ze], %[k]]\n\t"        \
+  "cmp   %[t0], %[z], lsr %[f]\n\t"       \
+  "bls   " skip                           \
+  "f\n\t"                                 \
+  "lsr   %[t0], %[z], %[f]\n\t"           \
+  "strh  %[t0], [%[ze], %[k]]\n\t"        \
+  "and   %[t0], %[w], %[mask]\n\t"        \
+  "lsr   %[t1], %[t0], #21\n\t"           \
+  "orr   %[t1], %[t1], %[t0], lsr #5\n\t" \
+  "strh  %[t1], [%[ce], %[k]]\n" skip     \
+  ":\n\t"                                 \
+  "add   %[z], %[z], %[dz]\n\t"           \
+  "add   %[w], %[w], %[dw]\n\t" step
+  asm volatile("1:\n\t" FIXSHADE_PACKED_PIXEL("2", "add   %[k], %[k], #2\n\t")
+                   FIXSHADE_PACKED_PIXEL("3", "adds  %[k], %[k], #2\n\t") "bne   1b\n\t"
+               : [k] "+r"(k), [z] "+r"(z), [w] "+r"(w), [t0] "=&r"(t0), [t1] "=&r"(t1)
+               : [ze] "r"(ze), [ce] "r"(ce), [mask] "r"(mask), [dz] "r"(dz), [dw] "r"(dw), [f] "I"(kDepthFrac)
+               : "cc", "memory");
+#undef FIXSHADE_PACKED_PIXEL
+#else
+  for (intptr_t k = -m; k != 0; k += 2) {
+    uint32_t zv = z >> kDepthFrac;
+    if (zv < ze[k]) {
+      ze[k] = static_cast<uint16_t>(zv);
+      ce[k] = PackedColor::pixel(w);
+    }
+    z += dz, w += dw;
+    zv = z >> kDepthFrac;
+    if (zv < ze[k + 1]) {
+      ze[k + 1] = static_cast<uint16_t>(zv);
+      ce[k + 1] = PackedColor::pixel(w);
+    }
+    z += dz, w += dw;
+  }
+#endif
+}
+
 bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width) {
   lo_ = t.row_top > row_begin ? t.row_top : row_begin;
   hi_ = t.row_bottom < row_end ? t.row_bottom : row_end;
@@ -425,7 +513,7 @@ struct Mode {
         for (int i = 0; i < 3; ++i) planes[1 + i] = Plane{u[i], 0, 0, u[i], u[i]};
       }
       if (kPacked && !kFlat && !constant && !g.clamped && !ctx.dither) {
-        PackedShader sh{ctx, g, planes, make_packed_steps(planes[1].dx, planes[2].dx, planes[3].dx)};
+        PackedShader sh{ctx, g, planes, make_packed_steps(planes[0].dx, planes[1].dx, planes[2].dx, planes[3].dx)};
         covered = walk_rows(t, ctx, sh);
       } else {
         WideShader sh{ctx, g, planes, constant ? 4 : kN};

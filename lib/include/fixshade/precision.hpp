@@ -53,7 +53,7 @@ struct Default {
   static constexpr int pow_entries = 64;
   static constexpr bool pow_lerp = true;
   static constexpr bool color_packed = true;
-  static constexpr int color_chunk = 8;
+  static constexpr int color_chunk = 16;
   static constexpr int color_frac_bits = 16;
   static constexpr int depth_frac_bits = 14;
   static constexpr int unit_frac_bits = 14;

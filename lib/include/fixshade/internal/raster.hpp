@@ -147,13 +147,15 @@ inline void span_constant(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uin
   }
 }
 
-// Packed Gouraud: r, g, b (16 fraction bits) at the first pixel, steps per pixel.
+// Packed Gouraud: the per-pixel steps of a triangle.
 struct PackedSteps {
-  uint32_t dw;                         // the packed step: each channel's step rounded to its field
-  uint32_t r_chunk, g_chunk, b_chunk;  // the exact steps over kChunk pixels
+  uint32_t dz;                         // depth per pixel
+  uint32_t dw;                         // the packed colour: each channel's step rounded to its field
+  uint32_t r_chunk, g_chunk, b_chunk;  // the exact colour steps over kChunk pixels
 };
-inline PackedSteps make_packed_steps(int32_t dr, int32_t dg, int32_t db) {
+inline PackedSteps make_packed_steps(int32_t dz, int32_t dr, int32_t dg, int32_t db) {
   PackedSteps s;
+  s.dz = static_cast<uint32_t>(dz);
   s.dw = (static_cast<uint32_t>((dg + (1 << 10)) >> 11) << 21) + (static_cast<uint32_t>((dr + (1 << 9)) >> 10) << 10) +
          static_cast<uint32_t>((db + (1 << 10)) >> 11);
   s.r_chunk = static_cast<uint32_t>(dr) * kChunk;
@@ -162,46 +164,34 @@ inline PackedSteps make_packed_steps(int32_t dr, int32_t dg, int32_t db) {
   return s;
 }
 
-// The packed chunk loop: c pixels from zp/cp on, depth z stepping by dz, packed colour w by dw.
-// Writes the colour and depth of every pixel that passes the depth test (GL_LESS).
-inline void packed_chunk(uint16_t* cp, uint16_t* zp, int32_t c, uint32_t& z, uint32_t dz, uint32_t w, uint32_t dw) {
-  uint16_t* const ze = zp + c;
-  uint16_t* const ce = cp + c;
-  for (intptr_t k = -static_cast<intptr_t>(c); k != 0; ++k) {
-    const uint32_t zv = z >> kDepthFrac;  // z < 2^30, so zv < 2^16
-    if (zv < ze[k]) {
-      ze[k] = static_cast<uint16_t>(zv);
-      ce[k] = PackedColor::pixel(w);
-    }
-    z += dz;
-    w += dw;
-  }
-}
+// The packed pixel loop: n ≥ 1 pixels from zp/cp on with the depth test (GL_LESS), depth z and
+// packed colour w at the first, stepping by s.dz and s.dw. Compiled once, out of line
+// (raster.cpp): the loop then has every register of the core to itself.
+void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w, const PackedSteps& s);
 
-// A packed Gouraud span of n ≥ 1 pixels: r, g, b (16 fraction bits) at the first pixel; the
-// packed word restarts from them every kChunk pixels.
-inline void span_packed(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz, uint32_t r, uint32_t g,
-                        uint32_t b, const PackedSteps& s, bool depth_test) {
-  if (n <= kChunk && (!compiled(feature::kNoDepthTest) || depth_test)) {  // most spans: one chunk
-    packed_chunk(cp, zp, n, z, dz, PackedColor::pack(r, g, b), s.dw);
-    return;
+// A packed Gouraud span of n ≥ 1 pixels: depth z, and r, g, b (16 fraction bits) at the first
+// pixel; the packed word restarts from the exact r, g, b every kChunk pixels.
+inline void span_packed(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, uint32_t g, uint32_t b,
+                        const PackedSteps& s, bool depth_test) {
+  if (!compiled(feature::kNoDepthTest) || depth_test) {
+    for (;;) {
+      const int32_t c = n < kChunk ? n : kChunk;
+      packed_pixels(cp, zp, c, z, PackedColor::pack(r, g, b), s);  // exact restart (truncated = round of k·c)
+      n -= c;
+      if (n <= 0) return;
+      zp += c, cp += c;
+      z += static_cast<uint32_t>(c) * s.dz;
+      r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
+    }
   }
   for (;;) {
     const int32_t c = n < kChunk ? n : kChunk;
-    const uint32_t w = PackedColor::pack(r, g, b);  // exact restart (truncated = round of k·c)
-    if (!compiled(feature::kNoDepthTest) || depth_test) {
-      packed_chunk(cp, zp, c, z, dz, w, s.dw);
-    } else {
-      uint32_t ww = w;
-      for (int32_t k = 0; k < c; ++k, ww += s.dw) cp[k] = PackedColor::pixel(ww);
-    }
+    uint32_t w = PackedColor::pack(r, g, b);
+    for (int32_t k = 0; k < c; ++k, w += s.dw) cp[k] = PackedColor::pixel(w);
     n -= c;
     if (n <= 0) return;
-    zp += c;
     cp += c;
-    r += s.r_chunk;
-    g += s.g_chunk;
-    b += s.b_chunk;
+    r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
   }
 }
 
@@ -294,7 +284,7 @@ struct PackedShader {
     for (int i = 0; i < batch.n; ++i) {
       const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
       if (x0 < x1)
-        span_packed(cp + x0, zp + x0, x1 - x0, vz.at(x0), vz.dx, vr.at(x0), vg.at(x0), vb.at(x0), steps, depth_test);
+        span_packed(cp + x0, zp + x0, x1 - x0, vz.at(x0), vr.at(x0), vg.at(x0), vb.at(x0), steps, depth_test);
       vz.base += vz.dy, vr.base += vr.dy, vg.base += vg.dy, vb.base += vb.dy;
       cp += cs;
       zp += zs;
