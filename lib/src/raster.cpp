@@ -95,6 +95,19 @@ void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w
 #endif
 }
 
+void packed_rows(const PackedTriangle& t, const RowBatch& batch) {
+  uint16_t* cp = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
+  uint16_t* zp = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
+  uint32_t row = static_cast<uint32_t>(batch.row0);
+  for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
+    const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
+    if (x0 >= x1) continue;
+    const uint32_t x = static_cast<uint32_t>(x0);
+    const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
+    span_packed(cp + x0, zp + x0, x1 - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, t.depth_test);
+  }
+}
+
 bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width) {
   lo_ = t.row_top > row_begin ? t.row_top : row_begin;
   hi_ = t.row_bottom < row_end ? t.row_bottom : row_end;
@@ -513,7 +526,7 @@ struct Mode {
         for (int i = 0; i < 3; ++i) planes[1 + i] = Plane{u[i], 0, 0, u[i], u[i]};
       }
       if (kPacked && !kFlat && !constant && !g.clamped && !ctx.dither) {
-        PackedShader sh{ctx, g, planes, make_packed_steps(planes[0].dx, planes[1].dx, planes[2].dx, planes[3].dx)};
+        PackedShader sh(ctx, g, planes);
         covered = walk_rows(t, ctx, sh);
       } else {
         WideShader sh{ctx, g, planes, constant ? 4 : kN};

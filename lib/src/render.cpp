@@ -84,7 +84,7 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, 
     PreparedVertex& v = scratch[i];
     int32_t c[4];
     internal::clip_coords(xf, mesh.positions[i], c);
-    const uint8_t oc = internal::outcode(c, xf.guard);
+    const uint8_t oc = internal::outcode(xf, c);
     v.color = internal::kUnlit;
     if (oc != 0) {
       v.sx = 0;

@@ -15,13 +15,13 @@ constexpr uint32_t uabs(int32_t v) {
   return v < 0 ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
 }
 
-// The largest L such that every row of m (rows × 4, raw Q16.16) maps points with components
-// ≤ L to values below 2^31 − 1: Σ_j |m_ij|·L/2^16 + |t_i| + 1 < 2^31.
-uint32_t row_limit(const int32_t (*m)[4], int rows) {
+// The largest L such that every row maps points with components ≤ L to values below 2^31 − 1:
+// Σ_j |m_ij|·L/2^16 + |t_i| + 1 < 2^31.
+uint32_t row_limit(const TransformRow* rows, int n) {
   uint64_t lim = 0xFFFFFFFFu;
-  for (int i = 0; i < rows; ++i) {
-    const uint64_t sum = uint64_t{uabs(m[i][0])} + uabs(m[i][1]) + uabs(m[i][2]);
-    const uint64_t t = uabs(m[i][3]);
+  for (int i = 0; i < n; ++i) {
+    const uint64_t sum = uint64_t{uabs(rows[i].m[0])} + uabs(rows[i].m[1]) + uabs(rows[i].m[2]);
+    const uint64_t t = uabs(rows[i].t);
     if (t + 2 >= (uint64_t{1} << 31)) return 0;
     if (sum == 0) continue;
     const uint64_t l = (((uint64_t{1} << 31) - 2 - t) << 16) / sum;
@@ -36,16 +36,53 @@ uint32_t max_abs(Vec3q p) {
   return m > c ? m : c;
 }
 
-// Row i of m applied to (p, 1): exact when p is inside the fast limit, else saturating.
-int32_t apply_row(const int32_t row[4], Vec3q p) {
-  return dot3_q16_wrap(row, p.x.raw(), p.y.raw(), p.z.raw(), row[3]);
+void set_row(const Mat4& a, int i, TransformRow* r) {
+  for (int j = 0; j < 3; ++j) {
+    r->m[j] = a.m[i][j].raw();
+    r->hi[j] = static_cast<int16_t>(r->m[j] >> 16);
+    r->lo[j] = static_cast<uint16_t>(static_cast<uint32_t>(r->m[j]) & 0xFFFFu);
+  }
+  r->t = a.m[i][3].raw();
 }
 
-Mat4 to_mat4(const int32_t (*m)[4], int rows) {
+Mat4 to_mat4(const TransformRow* rows, int n) {
   Mat4 r = Mat4::identity();
-  for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < 4; ++j) r.m[i][j] = Q16_16::from_raw(m[i][j]);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < 3; ++j) r.m[i][j] = Q16_16::from_raw(rows[i].m[j]);
+    r.m[i][3] = Q16_16::from_raw(rows[i].t);
+  }
   return r;
+}
+
+// round(Σ_j m_j·p_j / 2^16) + t modulo 2^32 for each of N rows, exact (dot3_q16_wrap). On cores
+// without a long multiply from the halves of the matrix (precomputed) and of the point (split
+// once here): twelve 32-bit multiplies per row, no 64-bit arithmetic.
+template <int N>
+void apply_rows(const TransformRow* rows, Vec3q p, int32_t* out) {
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+  const int32_t xh = p.x.raw() >> 16, yh = p.y.raw() >> 16, zh = p.z.raw() >> 16;
+  const uint32_t xl = static_cast<uint32_t>(p.x.raw()) & 0xFFFFu, yl = static_cast<uint32_t>(p.y.raw()) & 0xFFFFu,
+                 zl = static_cast<uint32_t>(p.z.raw()) & 0xFFFFu;
+  // One product's contribution to bits 16..47: high×high << 16, the two mixed products, and the
+  // top half of low×low (its low half summed apart).
+  const auto term = [](int32_t mh, uint32_t ml, int32_t ph, uint32_t pl, uint32_t& low) {
+    const uint32_t ll = ml * pl;
+    low += ll & 0xFFFFu;
+    return (static_cast<uint32_t>(mh * ph) << 16) + static_cast<uint32_t>(mh * static_cast<int32_t>(pl)) +
+           static_cast<uint32_t>(static_cast<int32_t>(ml) * ph) + (ll >> 16);
+  };
+  for (int i = 0; i < N; ++i) {
+    const TransformRow& r = rows[i];
+    uint32_t low = 0x8000u;
+    uint32_t acc = static_cast<uint32_t>(r.t);
+    acc += term(r.hi[0], r.lo[0], xh, xl, low);
+    acc += term(r.hi[1], r.lo[1], yh, yl, low);
+    acc += term(r.hi[2], r.lo[2], zh, zl, low);
+    out[i] = static_cast<int32_t>(acc + (low >> 16));
+  }
+#else
+  for (int i = 0; i < N; ++i) out[i] = dot3_q16_wrap(rows[i].m, p.x.raw(), p.y.raw(), p.z.raw(), rows[i].t);
+#endif
 }
 
 }  // namespace
@@ -53,10 +90,8 @@ Mat4 to_mat4(const int32_t (*m)[4], int rows) {
 void make_vertex_transform(const Mat4& mv, const Mat4& proj, int32_t width, int32_t height, VertexTransform* out) {
   VertexTransform& t = *out;
   const Mat4 mvp = proj * mv;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) t.mvp[i][j] = mvp.m[i][j].raw();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 4; ++j) t.mv[i][j] = mv.m[i][j].raw();
+  for (int i = 0; i < 4; ++i) set_row(mvp, i, &t.mvp[i]);
+  for (int i = 0; i < 3; ++i) set_row(mv, i, &t.mv[i]);
   const uint32_t a = row_limit(t.mvp, 4), b = row_limit(t.mv, 3);
   t.fast_limit = a < b ? a : b;
 
@@ -75,15 +110,16 @@ void make_vertex_transform(const Mat4& mv, const Mat4& proj, int32_t width, int3
   const int32_t dim = width > height ? width : height;
   t.guard = 8192 / dim - 1;
   if (t.guard < 1) t.guard = 1;
-  // x/w within ±(guard + 1) after clipping: (guard + 2)·2^F ≤ 2^31.
+  t.guard_w_max = INT32_MAX / t.guard;
+  // x/w within ±(guard + 1) after clipping: (guard + 2)·2^F < 2^31.
   int f = 30;
-  while (int64_t{t.guard + 2} << f > (int64_t{1} << 31)) --f;
+  while (int64_t{t.guard + 2} << f >= (int64_t{1} << 31)) --f;
   t.ratio_bits = f;
 }
 
 void clip_coords(const VertexTransform& t, Vec3q p, int32_t c[4]) {
   if (max_abs(p) <= t.fast_limit) {
-    for (int i = 0; i < 4; ++i) c[i] = apply_row(t.mvp[i], p);
+    apply_rows<4>(t.mvp, p, c);
     return;
   }
   const Vec4q q = transform_point(to_mat4(t.mvp, 4), p);  // saturates where the sums leave Q16.16
@@ -91,7 +127,11 @@ void clip_coords(const VertexTransform& t, Vec3q p, int32_t c[4]) {
 }
 
 Vec3q eye_position(const VertexTransform& t, Vec3q p) {
-  if (max_abs(p) <= t.fast_limit) return raw3(apply_row(t.mv[0], p), apply_row(t.mv[1], p), apply_row(t.mv[2], p));
+  if (max_abs(p) <= t.fast_limit) {
+    int32_t e[3];
+    apply_rows<3>(t.mv, p, e);
+    return raw3(e[0], e[1], e[2]);
+  }
   const Vec4q q = transform_point(to_mat4(t.mv, 3), p);
   return {q.x, q.y, q.z};
 }
@@ -133,12 +173,16 @@ bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u*
   return normalize(v[0], v[1], v[2], out);
 }
 
-uint8_t outcode(const int32_t c[4], int32_t guard) {
-  const int64_t x = c[0], y = c[1], z = c[2], w = c[3];
-  const int64_t gw = w * guard;
+uint8_t outcode(const VertexTransform& t, const int32_t c[4]) {
+  const int32_t x = c[0], y = c[1], z = c[2], w = c[3];
   uint8_t oc = 0;
-  if (z < -w || w <= 0) oc |= kClipNear;  // w = 0 with x = y = z = 0 passes every plane test
+  if (w <= 0 || z < -w) oc |= kClipNear;  // w = 0 with x = y = z = 0 passes every plane test
   if (z > w) oc |= kClipFar;
+  // The side planes x ≥ −g·w, x ≤ g·w (likewise y) in 32 bits: where |g·w| > 2^31 − 1 ≥ |x|,
+  // the sign of w decides (inside both, or outside both).
+  if (w > t.guard_w_max) return oc;
+  if (w < -t.guard_w_max) return oc | kClipLeft | kClipRight | kClipBottom | kClipTop;
+  const int32_t gw = w * t.guard;
   if (x < -gw) oc |= kClipLeft;
   if (x > gw) oc |= kClipRight;
   if (y < -gw) oc |= kClipBottom;
@@ -158,12 +202,21 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
     return static_cast<int32_t>((mul64(v, static_cast<int32_t>(y)) + (int64_t{1} << (sh - 1))) >> sh);
   };
   const int32_t rx = ratio(c[0], f), ry = ratio(c[1], f);
-  // screen = (1 ± ratio)·W·S/2, rounded: (W·S·(2^F ± r) + 2^F) / 2^(F+1).
-  constexpr int32_t kS = scanline::kSubpixel;
-  const auto screen = [f](int32_t dim, int32_t r) {
-    const int64_t v = (mul64(dim * kS, r + (int32_t{1} << f)) + (int64_t{1} << f)) >> (f + 1);
-    return static_cast<int32_t>(v < -scanline::kMaxCoord ? -scanline::kMaxCoord
-                                                         : (v > scanline::kMaxCoord ? scanline::kMaxCoord : v));
+  // screen = (1 ± ratio)·W·S/2, rounded: (W·u + 2^(sh−1)) >> sh with u = 2^F ± r (|u| < 2^31)
+  // and sh = F + 1 − subpixel_bits. Where sh ≥ 16, from u's 16-bit halves in 32 bits (W ≤ 2^12,
+  // so W·u_hi and W·u_lo fit; floor(floor(a/2^16)/2^k) = floor(a/2^(16+k)) keeps it exact).
+  const int sh = f + 1 - scanline::kSubpixelBits;
+  const auto screen = [f, sh](int32_t dim, int32_t r) {
+    const int32_t u = r + (int32_t{1} << f);
+    int32_t v;
+    if (sh >= 16) {
+      const int32_t hi = dim * (u >> 16);
+      const uint32_t lo = static_cast<uint32_t>(dim) * (static_cast<uint32_t>(u) & 0xFFFFu) + (1u << (sh - 1));
+      v = (hi + static_cast<int32_t>(lo >> 16)) >> (sh - 16);
+    } else {
+      v = static_cast<int32_t>((mul64(dim, u) + (int64_t{1} << (sh - 1))) >> sh);
+    }
+    return v < -scanline::kMaxCoord ? -scanline::kMaxCoord : (v > scanline::kMaxCoord ? scanline::kMaxCoord : v);
   };
   ScreenVertex out;
   out.x = screen(t.frame_width, rx);

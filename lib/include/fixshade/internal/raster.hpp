@@ -261,38 +261,41 @@ uint32_t walk_rows(const scanline::Triangle& t, const RasterContext& ctx, Shader
   return covered;
 }
 
-// Packed Gouraud: depth and the three colours from their planes; the packed word per span.
-struct PackedShader {
-  const RasterContext& ctx;
-  const TriangleGradients& g;
-  const Plane* planes;  // depth, r, g, b
+// Packed Gouraud: everything the span pass of one triangle reads. A varying's value at pixel
+// (x, row) is a + x·dx + row·dy (modulo 2^32: the plane's value exactly).
+struct PackedTriangle {
+  struct Linear {
+    uint32_t a, dx, dy;
+  } v[4];           // depth, r, g, b (in this order, so a core with load-multiple reads each in one go)
+  uint16_t* color;  // the band's first row
+  uint16_t* depth;
+  intptr_t color_stride, depth_stride;
+  int32_t band_y;  // the frame row of the band's first row
   PackedSteps steps;
-  RowValue z{}, r{}, gg{}, b{};
-  uint16_t* crow = nullptr;
-  uint16_t* zrow = nullptr;
-  void start(int32_t row) {
-    z.start(planes[0], g, row), r.start(planes[1], g, row), gg.start(planes[2], g, row), b.start(planes[3], g, row);
-    crow = ctx.rows.color_row(row);
-    zrow = ctx.rows.depth_row(row);
+  bool depth_test;
+};
+
+// The span pass of a packed Gouraud triangle over one batch of rows. Compiled once, out of line
+// (raster.cpp): everything a row needs is recomputed from the triangle's constants, so the loop
+// keeps nothing in memory between rows, and the pixel loop has the core's registers to itself.
+void packed_rows(const PackedTriangle& t, const RowBatch& batch);
+
+struct PackedShader {
+  PackedTriangle tri;
+  PackedShader(const RasterContext& ctx, const TriangleGradients& g, const Plane* planes) {
+    for (int i = 0; i < 4; ++i)
+      tri.v[i] = {static_cast<uint32_t>(planes[i].at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(planes[i].dx),
+                  static_cast<uint32_t>(planes[i].dy)};
+    tri.color = ctx.rows.color;
+    tri.depth = ctx.rows.depth;
+    tri.band_y = ctx.rows.band_y;
+    tri.color_stride = ctx.rows.color_stride;
+    tri.depth_stride = ctx.rows.depth_stride;
+    tri.steps = make_packed_steps(planes[0].dx, planes[1].dx, planes[2].dx, planes[3].dx);
+    tri.depth_test = ctx.depth_test;
   }
-  void rows(const RowBatch& batch) {
-    const intptr_t cs = ctx.rows.color_stride, zs = ctx.rows.depth_stride;
-    const bool depth_test = ctx.depth_test;
-    RowValue vz = z, vr = r, vg = gg, vb = b;
-    uint16_t* cp = crow;
-    uint16_t* zp = zrow;
-    for (int i = 0; i < batch.n; ++i) {
-      const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
-      if (x0 < x1)
-        span_packed(cp + x0, zp + x0, x1 - x0, vz.at(x0), vr.at(x0), vg.at(x0), vb.at(x0), steps, depth_test);
-      vz.base += vz.dy, vr.base += vr.dy, vg.base += vg.dy, vb.base += vb.dy;
-      cp += cs;
-      zp += zs;
-    }
-    z = vz, r = vr, gg = vg, b = vb;
-    crow = cp;
-    zrow = zp;
-  }
+  void start(int32_t) {}
+  void rows(const RowBatch& batch) { packed_rows(tri, batch); }
 };
 
 }  // namespace fixshade::internal

@@ -24,14 +24,24 @@ namespace fixshade::internal {
 
 inline constexpr uint8_t kClipNear = 1, kClipFar = 2, kClipLeft = 4, kClipRight = 8, kClipBottom = 16, kClipTop = 32;
 
+// A matrix row for the exact wrapping sums: the three linear entries split in 16-bit halves
+// (high signed, low unsigned) for cores without a long multiply, and the translation.
+struct TransformRow {
+  int32_t m[3];    // raw Q16.16
+  int16_t hi[3];   // m >> 16
+  uint16_t lo[3];  // m & 0xFFFF
+  int32_t t;       // translation, raw Q16.16
+};
+
 struct VertexTransform {
-  int32_t mvp[4][4];    // model → clip, raw Q16.16
-  int32_t mv[3][4];     // model → eye, raw Q16.16
+  TransformRow mvp[4];  // model → clip
+  TransformRow mv[3];   // model → eye
   int16_t nm[3][3];     // model → eye for normals: the cofactors of mv's 3×3 scaled so the largest entry is
                         // in [2^13, 2^14) (Q1.14; renormalised after use, only the direction counts)
   bool nm_valid;        // false for a singular model-view (no normal can be transformed)
   uint32_t fast_limit;  // a vertex with every |coordinate| (raw) ≤ this takes the exact wrapping sums
   int32_t guard;        // |x|, |y| ≤ guard·w in clip space keeps the screen within ±4096 px
+  int32_t guard_w_max;  // INT32_MAX / guard: for larger |w|, guard·w passes every int32 coordinate
   int32_t frame_width, frame_height;
   int ratio_bits;  // fraction bits of x/w and y/w in project()
 };
@@ -50,7 +60,7 @@ bool eye_normal(const VertexTransform& t, Vec3u n, Vec3u* out);
 bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u* out);
 
 // Bit per clip plane the point is outside of (a vertex with w ≤ 0 is outside the near plane).
-uint8_t outcode(const int32_t c[4], int32_t guard);
+uint8_t outcode(const VertexTransform& t, const int32_t c[4]);
 
 struct ScreenVertex {
   int32_t x, y;  // subpixels, |x|, |y| ≤ scanline::kMaxCoord
