@@ -2,6 +2,8 @@
 // The per-triangle pipeline (internal/raster.hpp): one instantiation per compiled shading mode.
 #include "fixshade/internal/raster.hpp"
 
+#include <type_traits>
+
 #include "fixshade/internal/clip.hpp"
 #include "fixshade/internal/imath.hpp"
 
@@ -308,104 +310,107 @@ struct ConstantShader {
 
 // Per-pixel colour: the packed path's fallback (slivers, dither) and the wide-colour and
 // perspective-correct builds. Each value is clamped to its vertices' range.
+template <typename L>
 struct WideShader {
   const RasterContext& ctx;
   const TriangleGradients& g;
-  const Plane* planes;  // depth, r, g, b[, q]
-  int n;                // planes in use
-  RowValue e[5] = {};
+  const Slots<Plane>& pl;
+  Slots<RowValue> e{};
   int32_t row = 0;
   void start(int32_t first) {
     row = first;
-    for (int i = 0; i < n; ++i) e[i].start(planes[i], g, first);
+    for (Slot k : L::kSlots) e[k].start(pl[k], g, first);
   }
   void rows(const RowBatch& batch) {
     for (int j = 0; j < batch.n; ++j, ++row) {
       const int32_t x0 = batch.x0[j], x1 = batch.x1[j];
-      uint32_t v[5];
-      for (int i = 0; i < n; ++i) v[i] = e[i].at(x0), e[i].base += e[i].dy;
+      Slots<uint32_t> v;
+      for (Slot k : L::kSlots) v[k] = e[k].at(x0), e[k].base += e[k].dy;
       if (x0 >= x1) continue;
       uint16_t* cp = ctx.rows.color_row(row);
       uint16_t* zp = ctx.rows.depth_row(row);
       for (int32_t x = x0; x < x1; ++x) {
-        const uint16_t zv = static_cast<uint16_t>(planes[0].clamp(static_cast<int32_t>(v[0])) >> kDepthFrac);
+        const uint16_t zv = static_cast<uint16_t>(pl.depth.clamp(static_cast<int32_t>(v.depth)) >> kDepthFrac);
         if (!ctx.depth_test || zv < zp[x]) {
           if (ctx.depth_test) zp[x] = zv;
-          int32_t c[3];
-          for (int i = 0; i < 3; ++i) {
-            int32_t a = static_cast<int32_t>(v[1 + i]);
-            if constexpr (kPerspOn) a = perspective_correct(a, static_cast<int32_t>(v[4]));
-            c[i] = planes[1 + i].clamp(a);
-          }
-          cp[x] = ctx.dither ? pack565_dither<kColorFrac>(c[0], c[1], c[2], x, row)
-                             : pack565_frac<kColorFrac>(c[0], c[1], c[2]);
+          const auto colour = [&](Slot k) {
+            int32_t a = static_cast<int32_t>(v[k]);
+            if constexpr (L::contains(Slot::kQ)) a = perspective_correct(a, static_cast<int32_t>(v.q));
+            return pl[k].clamp(a);
+          };
+          const int32_t r = colour(Slot::kR), gg = colour(Slot::kG), b = colour(Slot::kB);
+          cp[x] = ctx.dither ? pack565_dither<kColorFrac>(r, gg, b, x, row) : pack565_frac<kColorFrac>(r, gg, b);
         }
-        for (int i = 0; i < n; ++i) v[i] += e[i].dx;
+        for (Slot k : L::kSlots) v[k] += e[k].dx;
       }
     }
   }
 };
 
 // Phong shading: normal and eye position interpolated, renormalised and lit per pixel.
+template <typename L>
 struct PhongShader {
   const RasterContext& ctx;
   const TriangleGradients& g;
-  const Plane* planes;  // depth, nx, ny, nz, ex, ey, ez[, q]
-  int n;
+  const Slots<Plane>& pl;
   Vec3u face;
-  RowValue e[8] = {};
+  Slots<RowValue> e{};
   int32_t row = 0;
   void start(int32_t first) {
     row = first;
-    for (int i = 0; i < n; ++i) e[i].start(planes[i], g, first);
+    for (Slot k : L::kSlots) e[k].start(pl[k], g, first);
   }
   void rows(const RowBatch& batch) {
     const LightingSetup& lit = ctx.p->lighting;
     for (int j = 0; j < batch.n; ++j, ++row) {
       const int32_t x0 = batch.x0[j], x1 = batch.x1[j];
-      uint32_t v[8];
-      for (int i = 0; i < n; ++i) v[i] = e[i].at(x0), e[i].base += e[i].dy;
+      Slots<uint32_t> v;
+      for (Slot k : L::kSlots) v[k] = e[k].at(x0), e[k].base += e[k].dy;
       if (x0 >= x1) continue;
       uint16_t* cp = ctx.rows.color_row(row);
       uint16_t* zp = ctx.rows.depth_row(row);
       for (int32_t x = x0; x < x1; ++x) {
-        const int32_t zz = g.clamped ? planes[0].clamp(static_cast<int32_t>(v[0])) : static_cast<int32_t>(v[0]);
+        const int32_t zz = g.clamped ? pl.depth.clamp(static_cast<int32_t>(v.depth)) : static_cast<int32_t>(v.depth);
         const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
         if (!ctx.depth_test || zv < zp[x]) {
           if (ctx.depth_test) zp[x] = zv;
-          int32_t a[7];
-          for (int i = 1; i < 7; ++i) {
-            int32_t tv = static_cast<int32_t>(v[i]);
-            if constexpr (kPerspOn) tv = perspective_correct(tv, static_cast<int32_t>(v[7]));
-            a[i] = g.clamped ? planes[i].clamp(tv) : tv;
-          }
+          const auto value = [&](Slot k) {
+            int32_t a = static_cast<int32_t>(v[k]);
+            if constexpr (L::contains(Slot::kQ)) a = perspective_correct(a, static_cast<int32_t>(v.q));
+            return g.clamped ? pl[k].clamp(a) : a;
+          };
+          const int32_t nx = value(Slot::kNx), ny = value(Slot::kNy), nz = value(Slot::kNz);
           Vec3u nn = face;
           // Interpolated normals shrink; renormalise, falling back to the face normal when the
           // length is below 1/100 of unit (squared < 1e-4).
-          const int64_t l2 = int64_t{a[1] >> 12} * (a[1] >> 12) + int64_t{a[2] >> 12} * (a[2] >> 12) +
-                             int64_t{a[3] >> 12} * (a[3] >> 12);  // unit ↦ 2^32
+          const int64_t l2 = int64_t{nx >> 12} * (nx >> 12) + int64_t{ny >> 12} * (ny >> 12) +
+                             int64_t{nz >> 12} * (nz >> 12);  // unit ↦ 2^32
           if (l2 > (int64_t{1} << 32) / 10000) {
             Vec3u u;
-            if (normalize(a[1], a[2], a[3], &u)) nn = u;
+            if (normalize(nx, ny, nz, &u)) nn = u;
           }
-          const Vec3q pos{Q16_16::from_raw(a[4]), Q16_16::from_raw(a[5]), Q16_16::from_raw(a[6])};
+          const Vec3q pos{Q16_16::from_raw(value(Slot::kEx)), Q16_16::from_raw(value(Slot::kEy)),
+                          Q16_16::from_raw(value(Slot::kEz))};
           const ColorUnits c = to_units(shade(lit, pos, nn));
           cp[x] = ctx.dither ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
         }
-        for (int i = 0; i < n; ++i) v[i] += e[i].dx;
+        for (Slot k : L::kSlots) v[k] += e[k].dx;
       }
     }
   }
 };
 
-// Premultiplies the varyings [1, n) of each vertex by q = 2^28·w_min/w and appends q.
-[[maybe_unused]] void premultiply(int32_t (*a)[8], const int32_t* w, int count, int n) {
+// Premultiplies the perspective-correct slots of list L (all but depth and q) of each vertex by
+// q = 2^28·w_min/w, and sets q.
+template <typename L>
+[[maybe_unused]] void premultiply(Varyings* a, const int32_t* w, int count) {
   int32_t wmin = INT32_MAX;
   for (int k = 0; k < count; ++k) wmin = w[k] < wmin ? w[k] : wmin;
   for (int k = 0; k < count; ++k) {
     const int64_t q = (int64_t{wmin} << kQBits) / w[k];
-    for (int i = 1; i < n; ++i) a[k][i] = static_cast<int32_t>((int64_t{a[k][i]} * q) >> kQBits);
-    a[k][n] = static_cast<int32_t>(q);
+    for (Slot s : L::kSlots)
+      if (s != Slot::kDepth && s != Slot::kQ) a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q) >> kQBits);
+    a[k].q = static_cast<int32_t>(q);
   }
 }
 
@@ -415,15 +420,20 @@ struct Mode {
   static constexpr bool kFlat = M == ShadingMode::kFlat;
   static constexpr bool kGouraud = M == ShadingMode::kGouraud;
   static constexpr bool kPhong = M == ShadingMode::kPhong;
-  // Varyings per vertex: depth; Gouraud r, g, b; Phong nx, ny, nz, ex, ey, ez; then q.
-  static constexpr int kVaryings = kFlat ? 1 : (kGouraud ? 4 : 7);
+  using Base = std::conditional_t<
+      kFlat, SlotList<Slot::kDepth>,
+      std::conditional_t<kGouraud, SlotList<Slot::kDepth, Slot::kR, Slot::kG, Slot::kB>,
+                         SlotList<Slot::kDepth, Slot::kNx, Slot::kNy, Slot::kNz, Slot::kEx, Slot::kEy, Slot::kEz>>>;
+  static constexpr bool kPerspective = kPerspOn && !kFlat;
+  // The slots this mode interpolates.
+  using List = std::conditional_t<kPerspective, typename Base::template Plus<Slot::kQ>, Base>;
 
   // Lighting of one source triangle, before clipping splits it.
   struct Source {
     uint16_t color = 0;       // flat colour, or a constant Gouraud/Phong colour
     bool constant = false;    // one colour for the whole triangle
     ColorUnits flat_units{};  // flat: the units (dithered spans)
-    int32_t var[3][8] = {};   // per source vertex: the varyings after depth (index 1..)
+    Varyings var[3];          // per source vertex: the slots of List (set by light_source, depth by the caller)
     Vec3u face{};
   };
 
@@ -476,9 +486,9 @@ struct Mode {
       }
       for (int k = 0; k < 3; ++k) {
         const ColorUnits u = PackedColor::units(w[k]);
-        s.var[k][1] = u.r >> (16 - kColorFrac);
-        s.var[k][2] = u.g >> (16 - kColorFrac);
-        s.var[k][3] = u.b >> (16 - kColorFrac);
+        s.var[k].r = u.r >> (16 - kColorFrac);
+        s.var[k].g = u.g >> (16 - kColorFrac);
+        s.var[k].b = u.b >> (16 - kColorFrac);
       }
     } else {
       if (!lit.needs_normal && !lit.needs_position) {
@@ -489,47 +499,50 @@ struct Mode {
       s.face = face_normal(p, idx);
       for (int k = 0; k < 3; ++k) {
         const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], s.face) : Vec3u{};
-        s.var[k][1] = n.x.raw() * (1 << 14);
-        s.var[k][2] = n.y.raw() * (1 << 14);
-        s.var[k][3] = n.z.raw() * (1 << 14);
-        if (lit.needs_position) {
-          const Vec3q e = eye_position(p.transform, mesh.positions[idx[k]]);
-          s.var[k][4] = e.x.raw(), s.var[k][5] = e.y.raw(), s.var[k][6] = e.z.raw();
-        }
+        s.var[k].nx = n.x.raw() * (1 << 14);
+        s.var[k].ny = n.y.raw() * (1 << 14);
+        s.var[k].nz = n.z.raw() * (1 << 14);
+        const Vec3q e = lit.needs_position ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+        s.var[k].ex = e.x.raw(), s.var[k].ey = e.y.raw(), s.var[k].ez = e.z.raw();
       }
     }
   }
 
-  // Draws one screen triangle whose vertices carry varyings a[k][0 .. kVaryings) (and q).
-  static void draw(RasterContext& ctx, const Source& s, const ScreenTriangle& st, int32_t (*a)[8]) {
+  // Draws one screen triangle whose vertices carry the slots of List.
+  static void draw(RasterContext& ctx, const Source& s, const ScreenTriangle& st, const Varyings* const a[3]) {
     TriangleGradients g;
     make_gradients(st.x, st.y, st.area2, &g);
     scanline::Triangle t;
     scanline::sort_triangle(st.x, st.y, st.area2, &t);
-    constexpr int kN = kVaryings + (kPerspOn && !kFlat ? 1 : 0);
-    Plane planes[8];
+    Slots<Plane> pl;
     const bool constant = s.constant;
-    const int n = constant ? 1 : kN;
-    for (int i = 0; i < n; ++i) planes[i] = make_plane(g, a[0][i], a[1][i], a[2][i]);
+    if (constant)
+      pl.depth = make_plane(g, a[0]->depth, a[1]->depth, a[2]->depth);
+    else
+      for (Slot k : List::kSlots) pl[k] = make_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k]);
     if (ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
     uint32_t covered = 0;
     if (constant && !ctx.dither) {
-      ConstantShader sh{ctx, g, planes[0], s.color};
+      ConstantShader sh{ctx, g, pl.depth, s.color};
       covered = walk_rows(t, ctx, sh);
     } else if constexpr (kPhong) {
-      PhongShader sh{ctx, g, planes, n, s.face};
+      PhongShader<List> sh{ctx, g, pl, s.face};
       covered = walk_rows(t, ctx, sh);
     } else {
+      using Colour = SlotList<Slot::kDepth, Slot::kR, Slot::kG, Slot::kB>;
+      using Wide = std::conditional_t<kPerspective, Colour::Plus<Slot::kQ>, Colour>;
       if (constant) {  // dithered constant colour: the per-pixel path with constant units
-        const int32_t u[3] = {s.flat_units.r >> (16 - kColorFrac), s.flat_units.g >> (16 - kColorFrac),
-                              s.flat_units.b >> (16 - kColorFrac)};
-        for (int i = 0; i < 3; ++i) planes[1 + i] = Plane{u[i], 0, 0, u[i], u[i]};
-      }
-      if (kPacked && !kFlat && !constant && !g.clamped && !ctx.dither) {
-        PackedShader sh(ctx, g, planes);
+        const auto flat = [](int32_t u) { return Plane{u, 0, 0, u, u}; };
+        pl.r = flat(s.flat_units.r >> (16 - kColorFrac));
+        pl.g = flat(s.flat_units.g >> (16 - kColorFrac));
+        pl.b = flat(s.flat_units.b >> (16 - kColorFrac));
+        WideShader<Colour> sh{ctx, g, pl};
+        covered = walk_rows(t, ctx, sh);
+      } else if (kPacked && !kFlat && !g.clamped && !ctx.dither) {
+        PackedShader sh(ctx, g, pl);
         covered = walk_rows(t, ctx, sh);
       } else {
-        WideShader sh{ctx, g, planes, constant ? 4 : kN};
+        WideShader<Wide> sh{ctx, g, pl};
         covered = walk_rows(t, ctx, sh);
       }
     }
@@ -541,6 +554,7 @@ struct Mode {
 template <ShadingMode M>
 Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
   using Md = Mode<M>;
+  using List = typename Md::List;
   RasterContext ctx{};
   ctx.p = &p;
   ctx.rows = {target.color.data, target.depth.data, target.color.stride, target.depth.stride, target.band_y};
@@ -577,23 +591,23 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
       if (ymax + scanline::kHalf <= band_top || ymin - scanline::kHalf >= band_bottom) continue;
       typename Md::Source s;
       Md::light_source(p, idx, s);
-      int32_t a[3][8];
-      a[0][0] = static_cast<int32_t>(v0.z), a[1][0] = static_cast<int32_t>(v1.z), a[2][0] = static_cast<int32_t>(v2.z);
-      for (int k = 0; k < 3; ++k)
-        for (int i = 1; i < Md::kVaryings; ++i) a[k][i] = s.var[k][i];
-      if constexpr (kPerspOn && !Md::kFlat) {
+      s.var[0].depth = static_cast<int32_t>(v0.z);
+      s.var[1].depth = static_cast<int32_t>(v1.z);
+      s.var[2].depth = static_cast<int32_t>(v2.z);
+      if constexpr (Md::kPerspective) {
         int32_t w[3];
         for (int k = 0; k < 3; ++k) {
           int32_t c[4];
           clip_coords(p.transform, mesh.positions[idx[k]], c);
           w[k] = c[3];
         }
-        premultiply(a, w, 3, Md::kVaryings);
+        premultiply<List>(s.var, w, 3);
       }
       if (p.trace != nullptr) {
         static constexpr int kCorner[3] = {0, 1, 2};
         trace(p, tri, idx, st, nullptr, kCorner);
       }
+      const Varyings* const a[3] = {&s.var[0], &s.var[1], &s.var[2]};
       Md::draw(ctx, s, st, a);
       continue;
     }
@@ -611,14 +625,15 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
     typename Md::Source s;
     bool lit = false;
     // Screen positions and varyings of each polygon vertex.
-    int32_t sx[12], sy[12], a[12][8], w[12];
+    int32_t sx[12], sy[12], w[12];
+    Varyings a[12];
     bool ok = true;
     for (int k = 0; k < n && ok; ++k) {
       if (poly[k].c[3] <= 0)
         ok = false;  // cannot happen after the near clip; be safe
       else {
         const ScreenVertex sv = project(p.transform, poly[k].c);
-        sx[k] = sv.x, sy[k] = sv.y, a[k][0] = static_cast<int32_t>(sv.z), w[k] = poly[k].c[3];
+        sx[k] = sv.x, sy[k] = sv.y, a[k].depth = static_cast<int32_t>(sv.z), w[k] = poly[k].c[3];
       }
     }
     if (!ok) continue;
@@ -630,15 +645,14 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
       if (!lit) {
         Md::light_source(p, idx, s);
         for (int m = 0; m < n; ++m)
-          for (int i = 1; i < Md::kVaryings; ++i)
-            a[m][i] = combine(poly[m].bary, s.var[0][i], s.var[1][i], s.var[2][i]);
-        if constexpr (kPerspOn && !Md::kFlat) premultiply(a, w, n, Md::kVaryings);
+          for (Slot sl : List::kSlots)
+            if (sl != Slot::kDepth && sl != Slot::kQ)
+              a[m][sl] = combine(poly[m].bary, s.var[0][sl], s.var[1][sl], s.var[2][sl]);
+        if constexpr (Md::kPerspective) premultiply<List>(a, w, n);
         lit = true;
       }
       if (p.trace != nullptr) trace(p, tri, idx, st, poly, corner);
-      int32_t a3[3][8];
-      for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 8; ++i) a3[j][i] = a[corner[j]][i];
+      const Varyings* const a3[3] = {&a[corner[0]], &a[corner[1]], &a[corner[2]]};
       Md::draw(ctx, s, st, a3);
     }
   }

@@ -10,15 +10,9 @@
 // across each span. Only the row walkers and span loops are compiled per shading mode
 // (raster_mode<M>); clipping and set-up are shared.
 //
-// Varyings (named per mode below; every one a raw int32 stepped with wrapping arithmetic):
-//   depth   depth·2^F + 2^(F−1) (F = depth_frac_bits, so >> F rounds), in [2^(F−1), 65535.5·2^F]
-//           ⊂ [0, 2^30]: stepping overshoot of a few raw units can never wrap it
-//   colour  (k·c + ½)·2^C for r and b (k = 31), g (k = 63), C = color_frac_bits: LSB units
-//   normal  Q2.14 components ·2^14 (Phong)
-//   eye     Q16.16 eye-space position (Phong)
-//   q       2^28·w_min/w (perspective-correct builds)
-// The packed Gouraud colour word (PackedColor) holds all three channels with their fractions,
-// so a span steps them with one add per pixel.
+// The varyings (their names and formats: varyings.hpp) are raw int32 values stepped with wrapping
+// arithmetic. The packed Gouraud colour word (PackedColor) holds all three colour channels with
+// their fractions, so a span steps them with one add per pixel.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +21,7 @@
 #include "fixshade/internal/lighting.hpp"
 #include "fixshade/internal/scanline.hpp"
 #include "fixshade/internal/setup.hpp"
+#include "fixshade/internal/varyings.hpp"
 #include "fixshade/internal/vertex.hpp"
 #include "fixshade/precision.hpp"
 #include "fixshade/render.hpp"
@@ -282,16 +277,17 @@ void packed_rows(const PackedTriangle& t, const RowBatch& batch);
 
 struct PackedShader {
   PackedTriangle tri;
-  PackedShader(const RasterContext& ctx, const TriangleGradients& g, const Plane* planes) {
+  PackedShader(const RasterContext& ctx, const TriangleGradients& g, const Slots<Plane>& pl) {
+    const Plane* const src[4] = {&pl.depth, &pl.r, &pl.g, &pl.b};
     for (int i = 0; i < 4; ++i)
-      tri.v[i] = {static_cast<uint32_t>(planes[i].at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(planes[i].dx),
-                  static_cast<uint32_t>(planes[i].dy)};
+      tri.v[i] = {static_cast<uint32_t>(src[i]->at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(src[i]->dx),
+                  static_cast<uint32_t>(src[i]->dy)};
     tri.color = ctx.rows.color;
     tri.depth = ctx.rows.depth;
     tri.band_y = ctx.rows.band_y;
     tri.color_stride = ctx.rows.color_stride;
     tri.depth_stride = ctx.rows.depth_stride;
-    tri.steps = make_packed_steps(planes[0].dx, planes[1].dx, planes[2].dx, planes[3].dx);
+    tri.steps = make_packed_steps(pl.depth.dx, pl.r.dx, pl.g.dx, pl.b.dx);
     tri.depth_test = ctx.depth_test;
   }
   void start(int32_t) {}
