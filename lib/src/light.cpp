@@ -3,6 +3,7 @@
 #include "fixshade/light.hpp"
 
 #include "fixshade/internal/math.hpp"
+#include "fixshade/shadow.hpp"
 
 namespace fixshade {
 
@@ -18,10 +19,46 @@ bool unit(Vec3u v) {
   return s >= int64_t{16380} * 16380 && s <= int64_t{16388} * 16388;
 }
 
+// Every component of c + Σ ±e_k inside Q16.16 (strictly below 2^31 raw in magnitude).
+bool corners_fit(Vec3q c, const int64_t extent[3]) {
+  const int64_t v[3] = {c.x.raw(), c.y.raw(), c.z.raw()};
+  for (int i = 0; i < 3; ++i)
+    if ((v[i] < 0 ? -v[i] : v[i]) + extent[i] > INT32_MAX) return false;
+  return true;
+}
+int64_t abs64(Q16_16 v) {
+  return v.raw() < 0 ? -int64_t{v.raw()} : int64_t{v.raw()};
+}
+
+Status validate_area(const Light& l) {
+  if (l.area_diffuse != AreaDiffuse::kExact && l.area_diffuse != AreaDiffuse::kSampled) return Status::kBadLight;
+  if (l.area_specular != AreaSpecular::kRepresentative && l.area_specular != AreaSpecular::kSampled)
+    return Status::kBadLight;
+  if (l.area_samples < 1 || l.area_samples > kMaxAreaSamples) return Status::kBadLight;
+  if (l.type == LightType::kRectangle) {
+    const Vec3q& u = l.edge_u;
+    const Vec3q& v = l.edge_v;
+    const int64_t cx = int64_t{u.y.raw()} * v.z.raw() - int64_t{u.z.raw()} * v.y.raw();
+    const int64_t cy = int64_t{u.z.raw()} * v.x.raw() - int64_t{u.x.raw()} * v.z.raw();
+    const int64_t cz = int64_t{u.x.raw()} * v.y.raw() - int64_t{u.y.raw()} * v.x.raw();
+    if (cx == 0 && cy == 0 && cz == 0) return Status::kBadLight;  // zero area
+    const int64_t ext[3] = {abs64(u.x) + abs64(v.x), abs64(u.y) + abs64(v.y), abs64(u.z) + abs64(v.z)};
+    return corners_fit(l.position, ext) ? Status::kOk : Status::kBadLight;
+  }
+  if (l.radius.raw() <= 0 || !unit(l.spot_direction)) return Status::kBadLight;
+  // The equal-area polygon reaches 1.05·radius (lighting.hpp); 1.25 keeps a margin.
+  const int64_t r = int64_t{l.radius.raw()} * 5 / 4;
+  const int64_t ext[3] = {r, r, r};
+  return corners_fit(l.position, ext) ? Status::kOk : Status::kBadLight;
+}
+
 Status validate_light(const Light& l) {
-  if (l.type != LightType::kDirectional && l.type != LightType::kPoint && l.type != LightType::kSpot)
+  if (l.type != LightType::kDirectional && l.type != LightType::kPoint && l.type != LightType::kSpot &&
+      l.type != LightType::kRectangle && l.type != LightType::kDisc)
     return Status::kBadLight;
   if (!non_negative(l.ambient) || !non_negative(l.diffuse) || !non_negative(l.specular)) return Status::kBadLight;
+  if (l.shadow != nullptr && (l.type == LightType::kPoint || !shadow_map_valid(*l.shadow))) return Status::kBadLight;
+  if (l.type == LightType::kRectangle || l.type == LightType::kDisc) return validate_area(l);
   if (l.type == LightType::kDirectional) return unit(l.direction) ? Status::kOk : Status::kBadLight;
   if (l.kc.raw() < 0 || l.kl.raw() < 0 || l.kq.raw() < 0) return Status::kBadLight;
   if (l.kc.raw() == 0 && l.kl.raw() == 0 && l.kq.raw() == 0) return Status::kBadLight;
@@ -69,6 +106,17 @@ Status to_eye_space(const Light& world, const Mat4& view, Light* eye) {
   Light e = world;
   if (world.type == LightType::kDirectional) {
     if (!move_direction(view, world.direction, &e.direction)) return Status::kBadLight;
+  } else if (world.type == LightType::kRectangle || world.type == LightType::kDisc) {
+    const Vec4q q = transform_point(view, world.position);
+    if (saturated(q.x) || saturated(q.y) || saturated(q.z)) return Status::kOutOfRange;
+    e.position = {q.x, q.y, q.z};
+    if (world.type == LightType::kRectangle) {
+      e.edge_u = transform_dir(view, world.edge_u);
+      e.edge_v = transform_dir(view, world.edge_v);
+    } else if (!move_direction(view, world.spot_direction, &e.spot_direction)) {
+      return Status::kBadLight;
+    }
+    if (validate_area(e) != Status::kOk) return Status::kOutOfRange;  // a corner left Q16.16
   } else {
     const Vec4q q = transform_point(view, world.position);
     if (saturated(q.x) || saturated(q.y) || saturated(q.z)) return Status::kOutOfRange;

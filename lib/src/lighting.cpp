@@ -3,6 +3,7 @@
 #include "fixshade/internal/lighting.hpp"
 
 #include "fixshade/internal/imath.hpp"
+#include "fixshade/shadow.hpp"
 
 namespace fixshade {
 
@@ -28,6 +29,106 @@ constexpr bool kHasLocalViewer = kHasSpecular && compiled(feature::kLocalViewer)
 constexpr bool kHasPositional = compiled(feature::kPointLight);
 constexpr bool kHasSpot = kHasPositional && compiled(feature::kSpotLight);
 constexpr bool kHasAttenuation = kHasPositional && compiled(feature::kAttenuation);
+constexpr bool kHasArea = compiled(feature::kAreaLight);
+constexpr bool kHasShadow = compiled(feature::kShadow);
+
+bool is_area(LightType t) {
+  return t == LightType::kRectangle || t == LightType::kDisc;
+}
+
+int64_t iabs(int64_t v) {
+  return v < 0 ? -v : v;
+}
+
+// |v|² and |v| of an int64 vector as Fl (raw units²; relative error ≤ 2^-28).
+internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
+  int sh = 0;
+  while (iabs(x) >= (int64_t{1} << 30) || iabs(y) >= (int64_t{1} << 30) || iabs(z) >= (int64_t{1} << 30))
+    x >>= 1, y >>= 1, z >>= 1, ++sh;
+  return internal::fl_from_u64(static_cast<uint64_t>(x * x + y * y + z * z), 2 * sh);
+}
+
+// Sample coefficients and area of an area light (lighting.hpp AreaGeometry); false if degenerate.
+bool make_area(const Light& src, AreaGeometry* a) {
+  using namespace internal;
+  a->centre = src.position;
+  a->disc = src.type == LightType::kDisc;
+  a->exact = src.area_diffuse == AreaDiffuse::kExact;
+  a->spec_sampled = src.area_specular == AreaSpecular::kSampled;
+  a->k = src.area_samples;
+  const int k = a->k;
+  if (!a->disc) {
+    a->u = src.edge_u;
+    a->w = src.edge_v;
+    const Vec3q& u = src.edge_u;
+    const Vec3q& v = src.edge_v;
+    int64_t cx = int64_t{u.y.raw()} * v.z.raw() - int64_t{u.z.raw()} * v.y.raw();
+    int64_t cy = int64_t{u.z.raw()} * v.x.raw() - int64_t{u.x.raw()} * v.z.raw();
+    int64_t cz = int64_t{u.x.raw()} * v.y.raw() - int64_t{u.y.raw()} * v.x.raw();
+    const Fl c2 = length_sq(cx, cy, cz);  // |u × v|² in raw⁴
+    if (c2.m == 0) return false;
+    // A = 4·|u × v| = 4·sqrt(c2): sqrt of the mantissa with an even exponent.
+    uint64_t m = c2.m;
+    int e = c2.e;
+    if (e & 1) m <<= 1, e -= 1;
+    a->area = fl_from_u64(uint64_t{isqrt64(m << 30)}, e / 2 - 15 + 2);
+    while (iabs(cx) >= (int64_t{1} << 61) || iabs(cy) >= (int64_t{1} << 61) || iabs(cz) >= (int64_t{1} << 61))
+      cx >>= 1, cy >>= 1, cz >>= 1;
+    if (!normalize64(cx, cy, cz, &a->e)) return false;
+    VecLength lu{}, lw{};
+    if (!normalize_len64(u.x.raw(), u.y.raw(), u.z.raw(), &a->uhat, &lu) ||
+        !normalize_len64(v.x.raw(), v.y.raw(), v.z.raw(), &a->what, &lw))
+      return false;
+    const auto len = [](const VecLength& l) {
+      return static_cast<int64_t>(l.exp >= 0 ? uint64_t{l.mant} << l.exp : uint64_t{l.mant} >> -l.exp);
+    };
+    a->ulen = len(lu) > 0 ? len(lu) : 1;
+    a->wlen = len(lw) > 0 ? len(lw) : 1;
+    for (int i = 0; i < k; ++i) {
+      a->ca[i] = static_cast<int16_t>(div_round(int64_t{2 * i + 1 - k} << 14, k));
+      a->cb[i] = a->ca[i];
+      a->ring[i] = 16384;
+    }
+  } else {
+    a->e = src.spot_direction;
+    // u = R·normalize(e × t) with t the axis least aligned with e; w = e × u (|w| = R).
+    const int32_t ex = a->e.x.raw(), ey = a->e.y.raw(), ez = a->e.z.raw();
+    const int32_t ax = ex < 0 ? -ex : ex, ay = ey < 0 ? -ey : ey, az = ez < 0 ? -ez : ez;
+    int64_t tx = 0, ty = 0, tz = 0;
+    if (ax <= ay && ax <= az)
+      tx = 1;
+    else if (ay <= az)
+      ty = 1;
+    else
+      tz = 1;
+    const int64_t px = ey * tz - ez * ty, py = ez * tx - ex * tz, pz = ex * ty - ey * tx;
+    Vec3u pu{};
+    if (!normalize64(px, py, pz, &pu)) return false;
+    const int64_t r = src.radius.raw();
+    a->ulen = a->wlen = r;
+    a->uhat = pu;
+    a->u = raw3(static_cast<int32_t>((r * pu.x.raw()) >> 14), static_cast<int32_t>((r * pu.y.raw()) >> 14),
+                static_cast<int32_t>((r * pu.z.raw()) >> 14));
+    const int64_t wx = int64_t{ey} * pu.z.raw() - int64_t{ez} * pu.y.raw();
+    const int64_t wy = int64_t{ez} * pu.x.raw() - int64_t{ex} * pu.z.raw();
+    const int64_t wz = int64_t{ex} * pu.y.raw() - int64_t{ey} * pu.x.raw();  // Q.28, |w| = 1
+    a->w = raw3(static_cast<int32_t>((r * wx) >> 28), static_cast<int32_t>((r * wy) >> 28),
+                static_cast<int32_t>((r * wz) >> 28));
+    // A = π·R² (the disc; the exact form's polygon has the same area).
+    a->area = fl_mul(fl_from_u64(static_cast<uint64_t>(r * r)), fl_from_u64(kPiQ30, -30));
+    for (int i = 0; i < k; ++i) {
+      // sqrt((i + ½)/k) in Q.14 = sqrt((2i + 1)·2^27/k).
+      a->ring[i] = static_cast<int16_t>(
+          isqrt64_round((uint64_t{2u * static_cast<uint32_t>(i) + 1u} << 27) / static_cast<uint64_t>(k)));
+      const SinCos sc = sincos_binary(
+          static_cast<uint16_t>((65536u * (2u * static_cast<uint32_t>(i) + 1u)) / (2u * static_cast<uint32_t>(k))));
+      a->ca[i] = static_cast<int16_t>(detail::shift_round(sc.cos_q30, 16));
+      a->cb[i] = static_cast<int16_t>(detail::shift_round(sc.sin_q30, 16));
+    }
+  }
+  a->area_n = fl_mul(a->area, fl_recip(fl_from_u64(static_cast<uint64_t>(k * k))));
+  return true;
+}
 
 }  // namespace
 
@@ -49,6 +150,9 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
 
   FeatureMask fx = 0;
   bool specular = false, positional = false, oriented = false;
+  // The lobe's solid angle 8π/(n + 4) for the representative-point estimate.
+  st.lobe = internal::fl_mul(internal::fl_from_u64(uint64_t{internal::kPiQ30} * 8, -30),
+                             internal::fl_recip(internal::fl_from_u64(uint64_t{material.shininess} + 4)));
   for (int i = 0; i < params.light_count; ++i) {
     const Light& src = params.lights[i];
     PreparedLight L{};
@@ -59,6 +163,27 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
     if (!any(L.amb) && !any(L.dif) && !any(L.spe)) continue;  // contributes exactly 0
     L.diffuse = any(L.dif);
     L.specular = any(L.spe);
+    const bool shadowed = src.shadow != nullptr && (L.diffuse || L.specular);
+    if (is_area(L.type) || shadowed) {
+      if (st.extra_count >= kMaxAreaLights) return Status::kTooManyLights;
+      ExtraLight& X = st.extra[st.extra_count < kExtraSlots ? st.extra_count : 0];
+      X = ExtraLight{};
+      if (shadowed) fx |= feature::kShadow;
+      X.shadow = shadowed ? src.shadow : nullptr;
+      if (is_area(L.type)) {
+        fx |= feature::kAreaLight;
+        // Unattenuated ambient: a constant of the draw.
+        for (int c = 0; c < 3; ++c) st.base[c] = add_sat_u32(st.base[c], L.amb[c]), L.amb[c] = 0;
+        X.area = true;
+        if (kExtraSlots > 1 && !make_area(src, &X.geo)) return Status::kBadLight;
+        X.light = L;
+        oriented = oriented || L.diffuse || L.specular;
+        specular = specular || L.specular;
+        positional = positional || L.diffuse || L.specular;
+        ++st.extra_count;
+        continue;
+      }
+    }
     if (L.type == LightType::kDirectional) {
       // att = spot = 1: the ambient product is a constant of the draw.
       for (int c = 0; c < 3; ++c) st.base[c] = add_sat_u32(st.base[c], L.amb[c]), L.amb[c] = 0;
@@ -89,6 +214,12 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
     }
     oriented = oriented || L.diffuse || L.specular;
     specular = specular || L.specular;
+    if (shadowed) {
+      positional = true;  // the visibility depends on the point
+      st.extra[st.extra_count < kExtraSlots ? st.extra_count : 0].light = L;
+      ++st.extra_count;
+      continue;
+    }
     st.lights[st.count++] = L;
   }
   if (specular) {
@@ -107,12 +238,402 @@ FeatureMask lighting_features(const LightingSetup& setup) {
   return setup.features;
 }
 
+namespace lighting_detail {
+
+namespace {
+
+using internal::Dir;
+using internal::Fl;
+
+// The disc's polygon: kDiscSides vertices at κ·(cos, sin)(2πk/N), Q.30, κ = sqrt(2π/(N·sin(2π/N)))
+// so that the polygon's area is the disc's (κ = 1.0233 for N = 12).
+struct DiscPolygon {
+  int32_t c[kDiscSides], s[kDiscSides];
+};
+constexpr DiscPolygon make_disc_polygon() {
+  DiscPolygon d{};
+  constexpr int N = kDiscSides;
+  const int64_t sin_step = internal::sincos_binary(static_cast<uint16_t>((65536 + N / 2) / N)).sin_q30;
+  const int64_t k2 = (int64_t{2} * internal::kPiQ30 << 30) / (N * sin_step);  // κ² in Q.30
+  const int64_t kappa = internal::isqrt64(static_cast<uint64_t>(k2) << 30);   // κ in Q.30
+  for (int k = 0; k < N; ++k) {
+    const internal::SinCos sc = internal::sincos_binary(static_cast<uint16_t>((65536 * k + N / 2) / N));
+    d.c[k] = static_cast<int32_t>(detail::shift_round(kappa * sc.cos_q30, 30));
+    d.s[k] = static_cast<int32_t>(detail::shift_round(kappa * sc.sin_q30, 30));
+  }
+  return d;
+}
+constexpr DiscPolygon kDiscPolygon = make_disc_polygon();
+
+// (n⊙h)^s (Blinn, h = normalize(l + v)) or (r⊙v)^s (Phong) in Q.16, for n·l > 0 (ndl16 = n·l Q.16).
+uint32_t lobe(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
+  uint32_t t = 1u << 29;
+  if (!kHasPhongSpecular || setup.blinn) {
+    const Vec3i28 lu = unit_q28(l), vu = unit_q28(v);
+    Vec3u h{};
+    if (normalize(lu.x + vu.x, lu.y + vu.y, lu.z + vu.z, &h)) t = dist2(n, h);
+  } else {
+    const int32_t k = static_cast<int32_t>(min_u32(ndl16, 65600));
+    const auto refl = [k](Q2_14 nc, Q2_14 lc) {
+      return static_cast<int16_t>(((k * nc.raw() + (1 << 14)) >> 15) - lc.raw());
+    };
+    t = dist2(raw3u(refl(n.x, l.x), refl(n.y, l.y), refl(n.z, l.z)), v);
+  }
+  return pow_t(setup.shiny, t);
+}
+
+uint32_t q16_of_q28(int32_t c) {
+  return c <= 0 ? 0u : min_u32((static_cast<uint32_t>(c) + (1u << 11)) >> 12, 65536);
+}
+
+int64_t dot_e(const int64_t r[3], Vec3u e) {
+  return r[0] * e.x.raw() + r[1] * e.y.raw() + r[2] * e.z.raw();
+}
+
+// The representative point's specular factor S in Q.28 (light.hpp, lighting.hpp).
+uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry& a, const int64_t rel[3], Vec3u n,
+                                 Vec3u v, Vec3u l_centre) {
+  // r = 2(n·v)n − v, the reflected view direction (Q2.14).
+  const uint32_t ndv16 = q16_of_q28(dot_q28(n, v));
+  const int32_t kk = static_cast<int32_t>(ndv16);
+  const auto refl = [kk](Q2_14 nc, Q2_14 vc) { return int64_t{((kk * nc.raw() + (1 << 14)) >> 15) - vc.raw()}; };
+  const int64_t rr[3] = {refl(n.x, v.x), refl(n.y, v.y), refl(n.z, v.z)};
+  const int64_t re = dot_e(rr, a.e);      // r·e, Q.28
+  const int64_t dist = -dot_e(rel, a.e);  // distance to the plane ·2^14 (raw), > 0
+  int64_t off[3];                         // the ray's point on the plane − centre (raw)
+  if (re < 0) {
+    int64_t t = (dist << 14) / -re;  // raw units along r
+    if (t > (int64_t{1} << 40)) t = int64_t{1} << 40;
+    for (int c = 0; c < 3; ++c) off[c] = ((rr[c] * t) >> 14) - rel[c];
+  } else {
+    // The ray leaves the light's side: the light's edge in r's direction within the plane.
+    for (int c = 0; c < 3; ++c) {
+      const int64_t ec = c == 0 ? a.e.x.raw() : c == 1 ? a.e.y.raw() : a.e.z.raw();
+      off[c] = (rr[c] * 16384 - ((re >> 14) * ec)) << 6;  // ·2^20 of the in-plane part: far outside
+    }
+  }
+  // Clamp to the light (u ⟂ w for a rectangle; the disc to its radius).
+  int64_t pt[3];
+  if (!a.disc) {
+    int64_t su = (off[0] * a.uhat.x.raw() + off[1] * a.uhat.y.raw() + off[2] * a.uhat.z.raw()) / a.ulen;  // Q.14
+    int64_t sw = (off[0] * a.what.x.raw() + off[1] * a.what.y.raw() + off[2] * a.what.z.raw()) / a.wlen;
+    su = su < -16384 ? -16384 : (su > 16384 ? 16384 : su);
+    sw = sw < -16384 ? -16384 : (sw > 16384 ? 16384 : sw);
+    pt[0] = rel[0] + ((su * a.u.x.raw() + sw * a.w.x.raw()) >> 14);
+    pt[1] = rel[1] + ((su * a.u.y.raw() + sw * a.w.y.raw()) >> 14);
+    pt[2] = rel[2] + ((su * a.u.z.raw() + sw * a.w.z.raw()) >> 14);
+  } else {
+    Vec3u od{};
+    VecLength ol{};
+    int64_t o[3] = {off[0], off[1], off[2]};
+    if (normalize_len64(o[0], o[1], o[2], &od, &ol)) {
+      const uint64_t olen = ol.exp >= 0 ? (ol.exp >= 31 ? (uint64_t{1} << 62) : uint64_t{ol.mant} << ol.exp)
+                                        : (ol.exp <= -32 ? 0 : uint64_t{ol.mant} >> -ol.exp);
+      if (olen > static_cast<uint64_t>(a.ulen)) {
+        for (int c = 0; c < 3; ++c) {
+          const int64_t dc = c == 0 ? od.x.raw() : c == 1 ? od.y.raw() : od.z.raw();
+          o[c] = (dc * a.ulen) >> 14;
+        }
+      }
+    }
+    for (int c = 0; c < 3; ++c) pt[c] = rel[c] + o[c];
+  }
+  Vec3u l{};
+  if (!normalize64(pt[0], pt[1], pt[2], &l)) return 0;
+  const uint32_t ndl16 = q16_of_q28(dot_q28(n, l));
+  if (ndl16 == 0) return 0;
+  const uint32_t lb = lobe(setup, n, l, v, ndl16);
+  if (lb == 0) return 0;
+  // Ω_light = A·cosθ_c/(d_c² + A/(2π)), Ω_eff = Ω_light·Ω_lobe/(Ω_light + Ω_lobe).
+  const uint32_t cosc = q16_of_q28(-dot_q28(a.e, l_centre));
+  if (cosc == 0) return 0;
+  const Fl d2 = length_sq(rel[0], rel[1], rel[2]);
+  const Fl inv_two_pi = internal::fl_recip(internal::fl_from_u64(uint64_t{internal::kPiQ30} * 2, -30));
+  const Fl den = internal::fl_add(d2, internal::fl_mul(a.area, inv_two_pi));
+  const Fl om = internal::fl_mul(internal::fl_mul(a.area, internal::fl_from_u64(cosc, -16)), internal::fl_recip(den));
+  const Fl eff =
+      internal::fl_mul(internal::fl_mul(om, setup.lobe), internal::fl_recip(internal::fl_add(om, setup.lobe)));
+  const uint64_t sq = internal::fl_fixed(internal::fl_mul(eff, internal::fl_from_u64(lb, -16)), 28);
+  const uint64_t cap = uint64_t{internal::kPiQ30} >> 1;  // 2π in Q.28
+  return static_cast<uint32_t>(sq > cap ? cap : sq);
+}
+
+}  // namespace
+
+AreaTerms area_terms(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v, bool want_specular) {
+  AreaTerms out;
+  const int64_t rel[3] = {int64_t{a.centre.x.raw()} - p.x.raw(), int64_t{a.centre.y.raw()} - p.y.raw(),
+                          int64_t{a.centre.z.raw()} - p.z.raw()};
+  if (dot_e(rel, a.e) >= 0) return out;  // on the light's plane or behind it
+  out.front = true;
+  normalize64(rel[0], rel[1], rel[2], &out.l_centre);
+  const int64_t u[3] = {a.u.x.raw(), a.u.y.raw(), a.u.z.raw()}, w[3] = {a.w.x.raw(), a.w.y.raw(), a.w.z.raw()};
+  const bool sample_spec = want_specular && a.spec_sampled;
+  uint64_t gsum = 0, ssum = 0;  // Q.30
+  if (a.exact) {
+    Dir d[kDiscSides > 4 ? kDiscSides : 4];
+    int m = 0;
+    if (!a.disc) {
+      // Clockwise around e (u → −w → …): counter-clockwise seen from the lit side.
+      static constexpr int kSu[4] = {1, 1, -1, -1}, kSw[4] = {1, -1, -1, 1};
+      for (int k = 0; k < 4; ++k)
+        d[m++] = internal::to_dir(rel[0] + kSu[k] * u[0] + kSw[k] * w[0], rel[1] + kSu[k] * u[1] + kSw[k] * w[1],
+                                  rel[2] + kSu[k] * u[2] + kSw[k] * w[2]);
+    } else {
+      for (int k = kDiscSides - 1; k >= 0; --k) {
+        const int64_t c = kDiscPolygon.c[k], s = kDiscPolygon.s[k];
+        d[m++] = internal::to_dir(rel[0] + ((c * u[0] + s * w[0]) >> 30), rel[1] + ((c * u[1] + s * w[1]) >> 30),
+                                  rel[2] + ((c * u[2] + s * w[2]) >> 30));
+      }
+    }
+    gsum = internal::polygon_irradiance(d, m, n);
+  }
+  if (!a.exact || sample_spec) {
+    const int k = a.k;
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < k; ++j) {
+        int64_t cu, cw;  // Q.14
+        if (!a.disc) {
+          cu = a.ca[i], cw = a.ca[j];
+        } else {
+          cu = (int64_t{a.ring[i]} * a.ca[j]) >> 14, cw = (int64_t{a.ring[i]} * a.cb[j]) >> 14;
+        }
+        const int64_t rx = rel[0] + ((cu * u[0] + cw * w[0]) >> 14);
+        const int64_t ry = rel[1] + ((cu * u[1] + cw * w[1]) >> 14);
+        const int64_t rz = rel[2] + ((cu * u[2] + cw * w[2]) >> 14);
+        Vec3u l{};
+        VecLength len{};
+        if (!normalize_len64(rx, ry, rz, &l, &len)) continue;
+        const uint32_t cl = q16_of_q28(-dot_q28(a.e, l));
+        const uint32_t cs = q16_of_q28(dot_q28(n, l));
+        if (cl == 0 || cs == 0) continue;
+        const Fl wgt = internal::fl_mul(a.area_n, internal::fl_recip(internal::fl_from_u64(len.sq, len.sq_exp)));
+        uint64_t wq = internal::fl_fixed(wgt, 30);
+        if (wq > (uint64_t{1} << 40)) wq = uint64_t{1} << 40;
+        const uint64_t wl = (wq * cl) >> 16;
+        if (!a.exact) gsum += (wl * cs) >> 16;
+        if (sample_spec) ssum += (wl * lobe(setup, n, l, v, cs)) >> 16;
+      }
+  }
+  out.g = static_cast<uint32_t>(gsum > internal::kPiQ30 ? internal::kPiQ30 : gsum);
+  if (want_specular) {
+    if (sample_spec) {
+      const uint64_t sq = ssum >> 2, cap = uint64_t{internal::kPiQ30} >> 1;
+      out.s = static_cast<uint32_t>(sq > cap ? cap : sq);
+    } else {
+      out.s = representative_specular(setup, a, rel, n, v, out.l_centre);
+    }
+  }
+  return out;
+}
+
+uint32_t shadow_visibility(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
+  const Vec4q q = transform_point(m.eye_to_light, p);
+  const int64_t x = q.x.raw(), y = q.y.raw(), w = -int64_t{q.z.raw()};
+  const int64_t near = m.near.raw(), fn = int64_t{m.far.raw()} - near;
+  if (w < near) return 65536;  // in front of the light's near plane: lit
+  const int64_t W = m.depth.width, H = m.depth.height;
+  const int64_t p00 = m.projection.m[0][0].raw(), p11 = m.projection.m[1][1].raw();
+  int64_t xn, yn;  // NDC, Q16.16
+  if (m.perspective) {
+    xn = p00 * x / w, yn = p11 * y / w;
+  } else {
+    xn = ((p00 * x + 32768) >> 16) + m.projection.m[0][3].raw();
+    yn = ((p11 * y + 32768) >> 16) + m.projection.m[1][3].raw();
+  }
+  const int64_t tx = ((xn + 65536) * W) >> 1, ty = ((65536 - yn) * H) >> 1;  // texels, Q16.16
+  if (tx < 0 || ty < 0 || tx >= (W << 16) || ty >= (H << 16)) return 65536;  // outside the map: lit
+  // Depths in Q.16 of the texels' units: d = 65535·(w − near)/(far − near).
+  constexpr uint64_t kScale = uint64_t{65535} * 65536;
+  const auto depth16 = [&](int64_t scene_raw) {
+    return static_cast<int64_t>((static_cast<uint64_t>(scene_raw) * kScale) / static_cast<uint64_t>(fn));
+  };
+  const int64_t dr = depth16(w - near);
+  // One texel's width (scene raw) at depth w', the larger of x and y.
+  const int64_t px = p00 * W, py = p11 * H;  // Q16.16 · texels
+  const int64_t pmin = px < py ? px : py;
+  const auto texel = [&](int64_t at) {  // raw scene units
+    const int64_t num = (m.perspective ? 2 * at : int64_t{2} << 16) << 16;
+    return pmin > 0 ? num / pmin : int64_t{1} << 30;
+  };
+  // tanθ in Q.16, at most 16.
+  const uint32_t c = ndl16 == 0 ? 1 : ndl16;
+  const uint64_t s2 = (uint64_t{65536} * 65536) - uint64_t{c} * c;
+  uint64_t tan16 = (uint64_t{internal::isqrt64(s2)} << 16) / c;
+  if (tan16 > (uint64_t{16} << 16)) tan16 = uint64_t{16} << 16;
+  const int64_t bias_c = depth16(m.bias_constant.raw());
+  const int64_t tau_d = depth16(texel(w));  // Q.16 depth units per texel
+  const auto bias = [&](int64_t radius16) {
+    const int64_t slope = (((int64_t{m.bias_slope.raw()} * tau_d) >> 16) * static_cast<int64_t>(tan16)) >> 16;
+    return bias_c + ((slope * (65536 + radius16)) >> 16);
+  };
+  // (2k+1)² taps on a grid of radius R (texels, Q16.16); counts the taps whose texel is below thr
+  // (a blocker) and sums their depths.
+  const auto taps = [&](int k, int64_t radius16, int64_t thr, int64_t* blocked_sum) {
+    const int64_t step = k > 0 ? radius16 / k : 0;
+    int blocked = 0;
+    for (int j = -k; j <= k; ++j) {
+      const int64_t sy = (ty + j * step) >> 16;
+      if (sy < 0 || sy >= H) continue;
+      const uint16_t* row = m.depth.row(static_cast<int32_t>(sy));
+      for (int i = -k; i <= k; ++i) {
+        const int64_t sx = (tx + i * step) >> 16;
+        if (sx < 0 || sx >= W) continue;
+        const int64_t t16 = int64_t{row[sx]} << 16;
+        if (t16 < thr) {
+          ++blocked;
+          if (blocked_sum != nullptr) *blocked_sum += row[sx];
+        }
+      }
+    }
+    return blocked;
+  };
+  const int64_t rmax = int64_t{kMaxShadowRadius} << 16;
+  const auto visibility = [&](int k, int64_t radius16) -> uint32_t {
+    const int n = (2 * k + 1) * (2 * k + 1);
+    const int blocked = taps(k, radius16, dr - bias(radius16), nullptr);
+    return static_cast<uint32_t>((static_cast<uint32_t>(n - blocked) * 65536u + static_cast<uint32_t>(n) / 2) /
+                                 static_cast<uint32_t>(n));
+  };
+  const int k0 = m.filter;
+  if (m.light_size.raw() == 0) return visibility(k0, int64_t{k0} << 16);
+  // PCSS: the blocker search, then the penumbra's filter radius.
+  const int k = k0 < 1 ? 1 : k0;
+  const int64_t L = m.light_size.raw();
+  const int64_t tau_near = texel(near);
+  const auto clampr = [&](int64_t r) { return r < (int64_t{k} << 16) ? (int64_t{k} << 16) : (r > rmax ? rmax : r); };
+  const int64_t rs = clampr(
+      static_cast<int64_t>((static_cast<uint64_t>(L) * static_cast<uint64_t>(w - near)) / static_cast<uint64_t>(w)) *
+      65536 / (tau_near > 0 ? tau_near : 1));
+  int64_t sum = 0;
+  const int nb = taps(k, rs, dr - bias(rs), &sum);
+  if (nb == 0) return 65536;
+  // Mean blocker depth (texel units) → its distance w_b (raw).
+  const int64_t wb = near + static_cast<int64_t>((static_cast<uint64_t>(sum) * static_cast<uint64_t>(fn)) /
+                                                 (uint64_t{65535} * static_cast<uint64_t>(nb)));
+  if (wb <= 0) return 0;
+  const int64_t tw = texel(w);
+  const int64_t pen = static_cast<int64_t>((static_cast<uint64_t>(L) * static_cast<uint64_t>(w > wb ? w - wb : 0)) /
+                                           static_cast<uint64_t>(wb));  // raw
+  const int64_t rp = clampr(pen * 32768 / (tw > 0 ? tw : 1));           // half the penumbra, texels Q16.16
+  return visibility(k, rp);
+}
+
+}  // namespace lighting_detail
+
+namespace {
+
+using lighting_detail::add3_acc;
+
+// The terms of one point, spot or directional light at (p, n) seen from v, added to acc: the body
+// of shade()'s loop. kShadowed: the light's diffuse and specular terms are multiplied by its
+// shadow map's visibility (ambient is not).
+template <bool kShadowed>
+[[gnu::always_inline]] inline void light_terms(const LightingSetup& setup, const PreparedLight& L, Vec3q p, Vec3u n,
+                                               Vec3u v, uint64_t acc[3], const ShadowMap* map) {
+  using namespace lighting_detail;
+  Vec3u l = L.l;
+  bool l_valid = true;
+  bool positional = false;
+  uint32_t s = 65536;  // att·spot, Q16.16
+  if constexpr (kHasPositional) {
+    if (L.type != LightType::kDirectional) {
+      positional = true;
+      const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
+      const int64_t dy = int64_t{L.position.y.raw()} - p.y.raw();
+      const int64_t dz = int64_t{L.position.z.raw()} - p.z.raw();
+      const bool need_len = kHasAttenuation && L.attenuated;
+      VecLength len{};
+      l_valid = normalize_len64(dx, dy, dz, &l, need_len ? &len : nullptr);
+      if constexpr (kHasAttenuation) {
+        if (need_len) s = attenuation(L, l_valid ? &len : nullptr);
+      }
+      if constexpr (kHasSpot) {
+        if (L.spot) {
+          const uint32_t ts = l_valid ? sum2(l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
+          const uint32_t spot = ts <= L.spot_tcut ? pow_t(L.spot_pow, ts) : 0;
+          s = mul_q16_small(s, spot);
+        }
+      }
+      if (L.ambient) add3_acc(acc, L.amb, s);
+    }
+  }
+  if (!L.diffuse && !L.specular) return;
+  if (!l_valid) return;
+  const int32_t ndl = dot_q28(n, l);
+  if (ndl <= 0) return;                                                    // f_i = 0: no diffuse, no specular
+  const uint32_t ndl16 = (static_cast<uint32_t>(ndl) + (1u << 11)) >> 12;  // Q.16
+  if constexpr (kShadowed) {
+    const uint32_t vis = lighting_detail::shadow_visibility(*map, p, min_u32(ndl16, 65536));
+    if (vis == 0) return;
+    s = mul_q16_small(s, vis);
+  }
+  if (L.diffuse) add3_acc(acc, L.dif, mul_q16_small(s, min_u32(ndl16, 65536)));
+  if constexpr (kHasSpecular) {
+    if (!L.specular) return;
+    uint32_t t = 1u << 29;  // cos = 0 where h is undefined
+    if (!kHasPhongSpecular || setup.blinn) {
+      if (!positional && !(kHasLocalViewer && setup.local_viewer)) {
+        if (L.h_valid) t = dist2(n, L.h);
+      } else {
+        // l and v are unit only within ~2^-14; h = normalize(l + v) amplifies that by
+        // 1/|l + v|, so both are rescaled to unit length first (first order, in Q.28).
+        const Vec3i28 lu = unit_q28(l), vu = unit_q28(v);
+        Vec3u h{};
+        if (normalize(lu.x + vu.x, lu.y + vu.y, lu.z + vu.z, &h)) t = dist2(n, h);
+      }
+    } else {
+      // r = 2(n·l)n − l: ndl16·n_i ≤ (2^16 + 64)(2^15) < 2^31 (ndl16 ≤ 2^16 + 16 for
+      // near-unit input; the clamp only keeps garbage input defined).
+      const int32_t k = static_cast<int32_t>(min_u32(ndl16, 65600));
+      const auto refl = [k](Q2_14 nc, Q2_14 lc) {
+        return static_cast<int16_t>(((k * nc.raw() + (1 << 14)) >> 15) - lc.raw());
+      };
+      t = dist2(raw3u(refl(n.x, l.x), refl(n.y, l.y), refl(n.z, l.z)), v);
+    }
+    add3_acc(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
+  }
+}
+
+// The second loop: area lights and shadowed lights (out of line: a draw without them only pays
+// shade()'s test of extra_count).
+[[gnu::noinline]] void shade_extra(const LightingSetup& setup, Vec3q p, Vec3u n, Vec3u v, uint64_t acc[3]) {
+  for (int i = 0; i < setup.extra_count && i < kExtraSlots; ++i) {
+    const ExtraLight& X = setup.extra[i];
+    const PreparedLight& L = X.light;
+    if (X.area) {
+      if constexpr (kHasArea) {
+        if (!L.diffuse && !L.specular) continue;
+        const lighting_detail::AreaTerms at =
+            lighting_detail::area_terms(setup, X.geo, p, n, v, kHasSpecular && L.specular);
+        if (!at.front || (at.g == 0 && at.s == 0)) continue;
+        uint32_t vis = 65536;
+        if constexpr (kHasShadow) {
+          if (X.shadow != nullptr) {
+            const int32_t c = lighting_detail::dot_q28(n, at.l_centre);
+            const uint32_t c16 = c <= 0 ? 1u : (static_cast<uint32_t>(c) + (1u << 11)) >> 12;
+            vis = lighting_detail::shadow_visibility(*X.shadow, p, min_u32(c16, 65536));
+            if (vis == 0) continue;
+          }
+        }
+        const uint64_t g = (uint64_t{at.g} * vis) >> 16;   // Q.30
+        const uint64_t sp = (uint64_t{at.s} * vis) >> 16;  // Q.28
+        for (int c = 0; c < 3; ++c) {
+          if (L.diffuse) acc[c] += (uint64_t{L.dif[c]} * g + (uint64_t{1} << 29)) >> 30;
+          if (L.specular) acc[c] += (uint64_t{L.spe[c]} * sp + (uint64_t{1} << 27)) >> 28;
+        }
+      }
+    } else if constexpr (kHasShadow) {
+      light_terms<true>(setup, L, p, n, v, acc, X.shadow);
+    }
+  }
+}
+
+}  // namespace
+
 Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
   using namespace lighting_detail;
-  uint64_t r = setup.base[0], g = setup.base[1], b = setup.base[2];  // terms < 2^48 each: no overflow
-  const auto add3 = [&r, &g, &b](const uint32_t c[3], uint32_t k) {
-    r += mul_q16_wide(c[0], k), g += mul_q16_wide(c[1], k), b += mul_q16_wide(c[2], k);
-  };
+  uint64_t acc[3] = {setup.base[0], setup.base[1], setup.base[2]};  // terms < 2^48 each: no overflow
   Vec3u v = raw3u(0, 0, 16384);
   if constexpr (kHasLocalViewer) {
     if (setup.local_viewer) {
@@ -121,67 +642,12 @@ Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
     }
   }
   const int count = setup.count;
-  for (int i = 0; i < count; ++i) {
-    const PreparedLight& L = setup.lights[i];
-    Vec3u l = L.l;
-    bool l_valid = true;
-    bool positional = false;
-    uint32_t s = 65536;  // att·spot, Q16.16
-    if constexpr (kHasPositional) {
-      if (L.type != LightType::kDirectional) {
-        positional = true;
-        const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
-        const int64_t dy = int64_t{L.position.y.raw()} - p.y.raw();
-        const int64_t dz = int64_t{L.position.z.raw()} - p.z.raw();
-        const bool need_len = kHasAttenuation && L.attenuated;
-        VecLength len{};
-        l_valid = normalize_len64(dx, dy, dz, &l, need_len ? &len : nullptr);
-        if constexpr (kHasAttenuation) {
-          if (need_len) s = attenuation(L, l_valid ? &len : nullptr);
-        }
-        if constexpr (kHasSpot) {
-          if (L.spot) {
-            const uint32_t ts = l_valid ? sum2(l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
-            const uint32_t spot = ts <= L.spot_tcut ? pow_t(L.spot_pow, ts) : 0;
-            s = mul_q16_small(s, spot);
-          }
-        }
-        if (L.ambient) add3(L.amb, s);
-      }
-    }
-    if (!L.diffuse && !L.specular) continue;
-    if (!l_valid) continue;
-    const int32_t ndl = dot_q28(n, l);
-    if (ndl <= 0) continue;                                                  // f_i = 0: no diffuse, no specular
-    const uint32_t ndl16 = (static_cast<uint32_t>(ndl) + (1u << 11)) >> 12;  // Q.16
-    if (L.diffuse) add3(L.dif, mul_q16_small(s, min_u32(ndl16, 65536)));
-    if constexpr (kHasSpecular) {
-      if (!L.specular) continue;
-      uint32_t t = 1u << 29;  // cos = 0 where h is undefined
-      if (!kHasPhongSpecular || setup.blinn) {
-        if (!positional && !(kHasLocalViewer && setup.local_viewer)) {
-          if (L.h_valid) t = dist2(n, L.h);
-        } else {
-          // l and v are unit only within ~2^-14; h = normalize(l + v) amplifies that by
-          // 1/|l + v|, so both are rescaled to unit length first (first order, in Q.28).
-          const Vec3i28 lu = unit_q28(l), vu = unit_q28(v);
-          Vec3u h{};
-          if (normalize(lu.x + vu.x, lu.y + vu.y, lu.z + vu.z, &h)) t = dist2(n, h);
-        }
-      } else {
-        // r = 2(n·l)n − l: ndl16·n_i ≤ (2^16 + 64)(2^15) < 2^31 (ndl16 ≤ 2^16 + 16 for
-        // near-unit input; the clamp only keeps garbage input defined).
-        const int32_t k = static_cast<int32_t>(min_u32(ndl16, 65600));
-        const auto refl = [k](Q2_14 nc, Q2_14 lc) {
-          return static_cast<int16_t>(((k * nc.raw() + (1 << 14)) >> 15) - lc.raw());
-        };
-        t = dist2(raw3u(refl(n.x, l.x), refl(n.y, l.y), refl(n.z, l.z)), v);
-      }
-      add3(L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
-    }
+  for (int i = 0; i < count; ++i) light_terms<false>(setup, setup.lights[i], p, n, v, acc, nullptr);
+  if constexpr (kHasArea || kHasShadow) {
+    if (setup.extra_count != 0) shade_extra(setup, p, n, v, acc);
   }
   const auto out = [](uint64_t a) { return Q16_16::from_raw(static_cast<int32_t>(a > 65536 ? 65536 : a)); };
-  return {out(r), out(g), out(b)};
+  return {out(acc[0]), out(acc[1]), out(acc[2])};
 }
 
 }  // namespace fixshade

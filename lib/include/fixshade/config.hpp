@@ -49,6 +49,10 @@ namespace fixshade {
 inline constexpr int kMaxLights = 8;             // lights per draw
 inline constexpr int kMaxShininess = 2048;       // n_shiny range is [0, kMaxShininess]
 inline constexpr int kMaxSpotExponent = 128;     // spot exponent range [0, 128]
+inline constexpr int kMaxAreaLights = 4;         // area lights plus shadowed lights per draw (within kMaxLights)
+inline constexpr int kMaxAreaSamples = 8;        // sampled area lights: up to 8² = 64 points
+inline constexpr int kDiscSides = 12;            // the exact form draws a disc light as this regular polygon
+inline constexpr int kMaxShadowFilter = 3;       // PCF radius: up to (2·3 + 1)² = 49 taps
 inline constexpr int kMaxBufferDim = 4096;       // width and height of a colour/depth view
 inline constexpr uint32_t kMaxVertices = 65535;  // uint16 indices
 

@@ -20,6 +20,8 @@
 //   kPointLight         point and spot lights (positional: l per point)
 //   kSpotLight          spot cones and exponents
 //   kAttenuation        1/(kc + kl·d + kq·d²) for positional lights with (kc, kl, kq) ≠ (1, 0, 0)
+//   kAreaLight          rectangle and disc lights (LightType::kRectangle, kDisc; light.hpp)
+//   kShadow             shadow-map lookups (Light::shadow; shadow.hpp) and rendering shadow maps
 #pragma once
 
 // First: the toolchain check (requirements.hpp) before any other header is parsed.
@@ -43,7 +45,9 @@ inline constexpr FeatureMask kLocalViewer = 1u << 7;
 inline constexpr FeatureMask kPointLight = 1u << 8;
 inline constexpr FeatureMask kSpotLight = 1u << 9;
 inline constexpr FeatureMask kAttenuation = 1u << 10;
-inline constexpr int kCount = 11;
+inline constexpr FeatureMask kAreaLight = 1u << 11;
+inline constexpr FeatureMask kShadow = 1u << 12;
+inline constexpr int kCount = 13;
 inline constexpr FeatureMask kAll = (1u << kCount) - 1;
 }  // namespace feature
 
@@ -87,6 +91,10 @@ constexpr const char* feature_name(FeatureMask single) {
       return "spot_light";
     case feature::kAttenuation:
       return "attenuation";
+    case feature::kAreaLight:
+      return "area_light";
+    case feature::kShadow:
+      return "shadow";
     default:
       return "unknown";
   }

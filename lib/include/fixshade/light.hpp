@@ -11,6 +11,19 @@
 // Units: colours and coefficients are linear intensities in Q16.16, ≥ 0 (a light may be
 // brighter than 1; the sum is clamped at the end). Positions in scene units, Q16.16.
 // Directions are unit vectors in Q2.14 (|v| within 2^-12 of 1, else kBadLight).
+//
+// Area lights (kRectangle, kDisc; feature area_light) are Lambertian emitters of radiance L_d
+// (diffuse) and L_s (specular) on one side; their terms replace the point light's n⊙l·att and
+// (n⊙h)^s·att by integrals over the light's surface A, seen from the point:
+//   diffuse  d_m·L_d·G,  G = ∫_A cosθ_s·cosθ_l / r² dA  ∈ [0, π]   (θ_s at the surface, θ_l at the light)
+//   specular s_m·L_s·S,  S = ∫_A f·(n⊙h)^s·cosθ_l / r² dA         (f = 1 iff n·l > 0 at that point)
+// plus a_m·a_i, unattenuated (kc, kl, kq and the spot terms do not apply). A light of area A
+// seen from far away (distance d, facing the point) tends to the point light of colour A·L and
+// attenuation 1/d² (kc = kl = 0, kq = 1). A point on the light's plane or behind it receives
+// nothing. docs/lighting.md has the estimates (exact, sampled, representative point).
+//
+// Shadows (feature shadow): a light with a shadow map (shadow.hpp) has its diffuse and
+// specular terms multiplied by the map's visibility at the point, in [0, 1].
 #pragma once
 
 // First: the toolchain check (requirements.hpp) before any other header is parsed.
@@ -36,7 +49,24 @@ enum class LightType : uint8_t {
   kDirectional,  // at infinity: direction only, att = 1
   kPoint,        // at position, attenuated by 1/(kc + kl·d + kq·d²)
   kSpot,         // a point light with a cone: spot_direction, cos_cutoff, spot_exponent
+  kRectangle,    // area light: the parallelogram position ± edge_u ± edge_v, emitting along edge_u × edge_v
+  kDisc,         // area light: the disc of `radius` about position, emitting along spot_direction
 };
+
+// How an area light's diffuse term G is evaluated, per light (lighting.hpp states the bounds).
+enum class AreaDiffuse : uint8_t {
+  kExact,    // closed form: the polygon (a disc as a kDiscSides-gon) clipped to the surface's upper
+             // hemisphere, G = ½·Σ_edges θ_e·(n·γ_e) (Lambert's formula)
+  kSampled,  // area_samples² stratified points, each a point light of colour L·A/N
+};
+// How an area light's specular term S is evaluated, per light.
+enum class AreaSpecular : uint8_t {
+  kRepresentative,  // the light's point closest to the reflected ray, its lobe value times an
+                    // effective solid angle (the light's, limited by the lobe's)
+  kSampled,         // the same area_samples² points as kSampled diffuse
+};
+
+struct ShadowMap;  // shadow.hpp
 
 struct Light {
   LightType type = LightType::kDirectional;
@@ -53,6 +83,16 @@ struct Light {
   // A point is inside the cone when −l·spot_direction ≥ cos_cutoff.
   Q2_14 cos_cutoff = Q2_14::zero();
   uint8_t spot_exponent = 0;  // [0, kMaxSpotExponent]
+  // Area lights. kRectangle: half-edge vectors (scene units; |edge_u × edge_v| > 0, every corner
+  // representable); kDisc: radius > 0 and the emitting side's unit normal in spot_direction.
+  Vec3q edge_u{}, edge_v{};
+  Q16_16 radius{};
+  AreaDiffuse area_diffuse = AreaDiffuse::kExact;
+  AreaSpecular area_specular = AreaSpecular::kRepresentative;
+  uint8_t area_samples = 4;  // sampled estimates use area_samples² points, [1, kMaxAreaSamples]
+  // kDirectional, kSpot, kRectangle, kDisc: the light's shadow map (shadow.hpp: rendered and bound
+  // to the camera before the draw), or none. A kPoint light casts no shadow (kBadLight).
+  const ShadowMap* shadow = nullptr;
 };
 
 struct Material {
@@ -76,7 +116,8 @@ struct LightingParams {
 
 // The light moved from world to eye space by the view matrix: positions are transformed
 // as points, directions by the view's rotation (the view matrix from look_at is
-// orthonormal, so no normal matrix is needed) and renormalised.
+// orthonormal, so no normal matrix is needed) and renormalised; an area light's half-edges
+// are transformed as directions and keep their length (not renormalised).
 [[nodiscard]] Status to_eye_space(const Light& world, const Mat4& view, Light* eye);
 
 // kOk, kTooManyLights, kBadLight or kBadMaterial: checks every range stated above.

@@ -27,11 +27,14 @@
 #pragma once
 
 #include "fixshade/features.hpp"
+#include "fixshade/internal/area.hpp"
 #include "fixshade/internal/math.hpp"
 #include "fixshade/internal/pow.hpp"
 #include "fixshade/light.hpp"
 
 namespace fixshade {
+
+struct ShadowMap;
 
 // One light as shade() reads it. Colours are raw Q16.16 products, unsigned.
 struct PreparedLight {
@@ -54,6 +57,36 @@ struct PreparedLight {
   uint32_t spe[3] = {0, 0, 0};          // s_m·s_i
 };
 
+// An area light's geometry in eye space, as shade() reads it (area lights: light.hpp).
+struct AreaGeometry {
+  Vec3q centre{};
+  Vec3q u{}, w{};              // rectangle: the half-edges; disc: orthogonal radius vectors, w = e × u
+  Vec3u e{};                   // unit emitting normal
+  Vec3u uhat{}, what{};        // u/|u|, w/|w|
+  int64_t ulen = 1, wlen = 1;  // |u|, |w| (raw; a disc's radius)
+  bool disc = false;
+  bool exact = true;          // AreaDiffuse::kExact, else sampled
+  bool spec_sampled = false;  // AreaSpecular::kSampled, else the representative point
+  uint8_t k = 4;              // sampled: k² points
+  internal::Fl area{};        // A in raw Q16.16² units (2^32 per square scene unit)
+  internal::Fl area_n{};      // A / k²
+  // Sample coefficients, Q.14: a rectangle's point (i, j) is centre + ca[i]·u + ca[j]·w
+  // (ca[i] = (2i + 1 − k)/k); a disc's centre + ring[i]·(ca[j]·u + cb[j]·w) (ring[i] =
+  // sqrt((i + ½)/k), (ca, cb)[j] = (cos, sin)(2π(j + ½)/k)): the centres of k² equal-area strata.
+  int16_t ring[kMaxAreaSamples]{}, ca[kMaxAreaSamples]{}, cb[kMaxAreaSamples]{};
+};
+
+// A light shade() evaluates in its second loop: an area light, or a light with a shadow map.
+struct ExtraLight {
+  PreparedLight light{};              // colour products and flags; point/spot/directional fields
+  const ShadowMap* shadow = nullptr;  // null: unshadowed (an area light)
+  bool area = false;
+  AreaGeometry geo{};
+};
+inline constexpr bool kAreaCompiled = compiled(feature::kAreaLight);
+inline constexpr bool kShadowCompiled = compiled(feature::kShadow);
+inline constexpr int kExtraSlots = (kAreaCompiled || kShadowCompiled) ? kMaxAreaLights : 1;
+
 // Per-draw precomputed lighting state. params and material are copies of the inputs
 // (params.lights still points at the caller's array; shade() never reads it).
 struct LightingSetup {
@@ -70,16 +103,23 @@ struct LightingSetup {
   bool needs_position = false;
   SpecularPow shiny{};       // n_shiny: PowN, or the uniform table (precision::pow_method)
   FeatureMask features = 0;  // lighting_features()
+  // Area lights and shadowed lights (at most kMaxAreaLights, else kTooManyLights): shade()'s
+  // second loop, which a draw without them never enters.
+  ExtraLight extra[kExtraSlots]{};
+  uint8_t extra_count = 0;
+  internal::Fl lobe{};  // the specular lobe's solid angle 8π/(n_shiny + 4) (area lights' representative point)
 };
 
 // Validates params and material and fills *out. kTooManyLights, kBadLight, kBadMaterial
 // (then *out is untouched). A light whose three products with the material are all zero
-// contributes exactly nothing and is dropped.
+// contributes exactly nothing and is dropped; so is the shadow map of a light whose diffuse
+// and specular products are zero (it could darken nothing).
 [[nodiscard]] Status prepare_lighting(const LightingParams& params, const Material& material, LightingSetup* out);
 
 // The lighting features (features.hpp) this setup uses: kSpecular if some light's specular
 // product is non-zero, and then kPhongSpecular (r·v model) and kLocalViewer from the
-// parameters; kPointLight, kSpotLight, kAttenuation per light that contributes.
+// parameters; kPointLight, kSpotLight, kAttenuation per light that contributes; kAreaLight
+// per contributing area light, kShadow per light whose shadow map is kept.
 FeatureMask lighting_features(const LightingSetup& setup);
 
 namespace lighting_detail {
@@ -107,6 +147,11 @@ inline uint32_t attenuation(const PreparedLight& L, const VecLength* len) {
   Mant m = recip(d32 == 0 ? UINT32_MAX : d32);
   m.shift += r;
   return mant_to_fixed(m, 32);
+}
+
+// acc[c] += round(col[c]·k / 2^16) for the three channels.
+[[gnu::always_inline]] inline void add3_acc(uint64_t acc[3], const uint32_t col[3], uint32_t k) {
+  acc[0] += mul_q16_wide(col[0], k), acc[1] += mul_q16_wide(col[1], k), acc[2] += mul_q16_wide(col[2], k);
 }
 
 // Squares in uint32 wrap (never undefined behaviour); for the near-unit vectors shade()
@@ -147,6 +192,21 @@ constexpr Vec3i28 unit_q28(Vec3u u) {
     return {c(x), c(y), c(z)};
   }
 }
+
+// The visibility of eye-space point p in the light's shadow map, Q.16 in [0, 65536], with
+// ndl16 = cos(n, l) in Q.16 (the slope of the bias; shadow.hpp states the lookup).
+uint32_t shadow_visibility(const ShadowMap& map, Vec3q p, uint32_t ndl16);
+
+// An area light's diffuse factor G (Q.30, [0, π]) and specular factor S (Q.28, [0, 2π]) at p with
+// normal n, viewer direction v; s_shiny is the setup's specular exponent (S is 0 unless
+// want_specular). G by the light's estimate (exact or sampled), S likewise.
+struct AreaTerms {
+  uint32_t g = 0;      // Q.30
+  uint32_t s = 0;      // Q.28
+  Vec3u l_centre{};    // unit vector towards the light's centre (the shadow bias's slope)
+  bool front = false;  // p strictly on the emitting side
+};
+AreaTerms area_terms(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v, bool want_specular);
 
 }  // namespace lighting_detail
 
