@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "fixshade/shadow.hpp"
 #include "host_math.hpp"
 
 namespace fixshade::host {
@@ -44,6 +45,114 @@ bool unit(V3 v, fixshade::Vec3u* out) {
 }
 
 }  // namespace
+
+namespace {
+
+// The world-space light the library fits its shadow map to, quantised (a view-space light is moved
+// back to world space by the inverse of the double view matrix).
+bool world_light(const LightD& L, const M4& view, fixshade::Light* q) {
+  M4 inv{};  // rigid view: [Rᵀ | −Rᵀt]
+  for (size_t i = 0; i < 3; ++i) {
+    for (size_t j = 0; j < 3; ++j) inv[i][j] = view[j][i];
+    inv[i][3] = -(view[0][i] * view[0][3] + view[1][i] * view[1][3] + view[2][i] * view[2][3]);
+  }
+  inv[3] = {0, 0, 0, 1};
+  const auto pt = [&](V3 v) { return L.view_space ? transform_point(inv, v) : v; };
+  const auto dir = [&](V3 v) { return L.view_space ? transform_dir(inv, v) : v; };
+  *q = fixshade::Light{};
+  q->diffuse = q->specular = {Q16_16::one(), Q16_16::one(), Q16_16::one()};
+  switch (L.kind) {
+    case LightKind::kDirectional:
+      q->type = fixshade::LightType::kDirectional;
+      return unit(dir(L.direction), &q->direction);
+    case LightKind::kSpot:
+    case LightKind::kPoint:
+      q->type = L.kind == LightKind::kSpot && L.spot_cutoff_deg <= 90 ? fixshade::LightType::kSpot
+                                                                      : fixshade::LightType::kPoint;
+      return q3(pt(L.position), &q->position) && unit(dir(L.spot_direction), &q->spot_direction) &&
+             to_q14(std::cos(std::min(L.spot_cutoff_deg, 90.0) * kPi / 180.0), &q->cos_cutoff);
+    case LightKind::kRectangle:
+      q->type = fixshade::LightType::kRectangle;
+      return q3(pt(L.position), &q->position) && q3(dir(L.edge_u), &q->edge_u) && q3(dir(L.edge_v), &q->edge_v);
+    case LightKind::kDisc:
+      q->type = fixshade::LightType::kDisc;
+      return q3(pt(L.position), &q->position) && to_q16(L.radius, &q->radius) &&
+             unit(dir(L.spot_direction), &q->spot_direction);
+  }
+  return false;
+}
+
+}  // namespace
+
+bool make_shadow_maps(const SceneD& scene, const M4& view, FixedScene* out, std::string* error) {
+  FixedScene& f = *out;
+  f.shadow_maps.clear();
+  f.shadow_texels.clear();
+  f.shadow_lookups.clear();
+  f.shadow_maps.reserve(scene.lights.size());
+  f.shadow_texels.reserve(scene.lights.size());
+  f.shadow_lookups.reserve(scene.lights.size());
+  // The bounding sphere of every mesh in world space (double), quantised.
+  V3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const MeshD& m : f.snapped.meshes)
+    for (const V3& p : m.positions) {
+      const V3 w = transform_point(m.model, p);
+      lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
+      hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
+    }
+  const V3 centre = 0.5 * (lo + hi);
+  const double radius = 0.5 * length(hi - lo) * 1.02 + 1e-3;
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const LightD& L = scene.lights[i];
+    if (!L.shadow.enabled) continue;
+    const std::string who = "lights[" + std::to_string(i) + "]: shadow: ";
+    fixshade::Light wl{};
+    fixshade::Vec3q cq;
+    Q16_16 rq;
+    if (!world_light(L, view, &wl) || !q3(centre, &cq) || !to_q16(radius, &rq)) {
+      *error = nm(who + "a value the fixed formats cannot hold");
+      return false;
+    }
+    f.shadow_texels.emplace_back(static_cast<size_t>(L.shadow.width) * static_cast<size_t>(L.shadow.height), 0);
+    f.shadow_maps.emplace_back();
+    fixshade::ShadowMap& m = f.shadow_maps.back();
+    m.depth = {f.shadow_texels.back().data(), L.shadow.width, L.shadow.height, L.shadow.width};
+    if (!to_q16(L.shadow.bias_constant, &m.bias_constant) || !to_q16(L.shadow.bias_slope, &m.bias_slope) ||
+        L.shadow.filter < 0 || L.shadow.filter > fixshade::kMaxShadowFilter) {
+      *error = nm(who + "bias or filter outside the fixed ranges");
+      return false;
+    }
+    m.filter = static_cast<uint8_t>(L.shadow.filter);
+    fixshade::Status st = fixshade::fit_shadow_map(wl, cq, rq, &m);
+    if (st == fixshade::Status::kOk) {
+      fixshade::clear_shadow_map(m);
+      for (size_t k = 0; k < f.draws.size() && st == fixshade::Status::kOk; ++k)
+        st = fixshade::render_shadow_map(m, *f.draws[k].mesh, f.draws[k].model);
+    }
+    if (st == fixshade::Status::kOk) st = fixshade::bind_shadow_camera(&m, f.camera.view);
+    if (st != fixshade::Status::kOk) {
+      *error = nm(who + fixshade::to_string(st));
+      return false;
+    }
+    f.lights[i].shadow = &m;
+    ShadowLookupD d;
+    d.width = m.depth.width;
+    d.height = m.depth.height;
+    d.texels = f.shadow_texels.back();
+    d.eye_to_light = to_m4(m.eye_to_light);
+    d.projection = to_m4(m.projection);
+    d.perspective = m.perspective;
+    d.near = to_double(m.near);
+    d.far = to_double(m.far);
+    d.light_size = to_double(m.light_size);
+    d.bias_constant = to_double(m.bias_constant);
+    d.bias_slope = to_double(m.bias_slope);
+    d.filter = m.filter;
+    f.shadow_lookups.push_back(std::move(d));
+    f.snapped.lights[i].shadow_lookup = &f.shadow_lookups.back();
+  }
+  return true;
+}
 
 bool to_q16(double v, Q16_16* out) {
   if (!std::isfinite(v)) return false;
@@ -153,6 +262,23 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) 
         q.type = fixshade::LightType::kDirectional;
         ok = ok && unit(L.view_space ? L.direction : transform_dir(view, L.direction), &q.direction);
         break;
+      case LightKind::kRectangle:
+      case LightKind::kDisc:
+        q.type = L.kind == LightKind::kRectangle ? fixshade::LightType::kRectangle : fixshade::LightType::kDisc;
+        ok = ok && q3(L.view_space ? L.position : transform_point(view, L.position), &q.position);
+        if (L.kind == LightKind::kRectangle) {
+          ok = ok && q3(L.view_space ? L.edge_u : transform_dir(view, L.edge_u), &q.edge_u) &&
+               q3(L.view_space ? L.edge_v : transform_dir(view, L.edge_v), &q.edge_v);
+        } else {
+          ok = ok && to_q16(L.radius, &q.radius) &&
+               unit(L.view_space ? L.spot_direction : transform_dir(view, L.spot_direction), &q.spot_direction);
+        }
+        q.area_diffuse = L.area_exact ? fixshade::AreaDiffuse::kExact : fixshade::AreaDiffuse::kSampled;
+        q.area_specular =
+            L.area_spec_sampled ? fixshade::AreaSpecular::kSampled : fixshade::AreaSpecular::kRepresentative;
+        ok = ok && L.area_samples >= 1 && L.area_samples <= fixshade::kMaxAreaSamples;
+        q.area_samples = static_cast<uint8_t>(ok ? L.area_samples : 1);
+        break;
       case LightKind::kPoint:
       case LightKind::kSpot:
         q.type = L.kind == LightKind::kSpot && L.spot_cutoff_deg <= 90 ? fixshade::LightType::kSpot
@@ -181,6 +307,9 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) 
     S.position = d3(q.position);
     S.direction = d3(q.direction);
     S.spot_direction = d3(q.spot_direction);
+    S.edge_u = d3(q.edge_u);
+    S.edge_v = d3(q.edge_v);
+    S.radius = to_double(q.radius);
     if (q.type == fixshade::LightType::kSpot) {
       const double c = to_double(q.cos_cutoff);
       S.spot_cutoff_deg = std::acos(c < -1 ? -1 : c > 1 ? 1 : c) * 180.0 / kPi;
@@ -261,6 +390,7 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) 
     dc.options.dither = scene.dither;
     f.draws.push_back(dc);
   }
+  if (!make_shadow_maps(scene, view, &f, error)) return false;
   for (fixshade::DrawCall& dc : f.draws) dc.lighting.lights = f.lights.empty() ? nullptr : f.lights.data();
   return true;
 }

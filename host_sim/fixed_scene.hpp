@@ -28,6 +28,7 @@
 #include "fixshade/light.hpp"
 #include "fixshade/mesh.hpp"
 #include "fixshade/render.hpp"
+#include "fixshade/shadow.hpp"
 #include "scene.hpp"
 
 namespace fixshade::host {
@@ -57,12 +58,23 @@ struct FixedScene {
   std::vector<fixshade::DrawCall> draws;  // one per mesh, same order as SceneD::meshes
   SceneD snapped;
   M4 view_d{}, projection_d{};  // camera.view / camera.projection decoded to double exactly
+  // Shadowed lights: the library's maps (rendered from every mesh, bound to the camera; lights[i].
+  // shadow points here), their texels, and their double images (snapped.lights[i].shadow_lookup).
+  // Reserved once, so the pointers stay valid.
+  std::vector<fixshade::ShadowMap> shadow_maps;
+  std::vector<std::vector<uint16_t>> shadow_texels;
+  std::vector<ShadowLookupD> shadow_lookups;
 };
 
 // Quantises scene into *out (whatever *out held is replaced). False with *error naming the
 // value on anything the fixed formats cannot hold or the library rejects (the loader has
 // already checked files it loaded; this guards hand-built SceneD values).
 bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error);
+
+// Fits, renders and binds the shadow map of every light with shadow.enabled (make_fixed_scene's
+// last step; view is the double view matrix the lights were moved with). The fit's sphere bounds
+// every mesh vertex in world space.
+bool make_shadow_maps(const SceneD& scene, const M4& view, FixedScene* out, std::string* error);
 
 // Exact decodings of fixed values.
 inline double to_double(fixshade::Q16_16 v) {

@@ -22,13 +22,24 @@
 
 namespace fixshade::host {
 
+// The scene's triangles in eye space for exact visibility (raycast.hpp): the ideal reference's shadows.
+class Occluders;
+
 struct RefLighting {
   MaterialD material{};
   std::vector<LightD> lights;  // eye space
   V3 global_ambient{};
   bool blinn = true;
   bool local_viewer = false;
+  // false: the same algorithm as the library (area lights by the light's own estimate, shadows by
+  // the library's map through LightD::shadow_lookup). true: the ideal model — area lights
+  // integrated densely (kIdealSamples² points), shadows by exact ray casts against `occluders`
+  // (none: unshadowed).
+  bool ideal = false;
+  const Occluders* occluders = nullptr;
 };
+
+inline constexpr int kIdealSamples = 48;  // per axis: 2304 points per area light
 
 // The lighting of one draw: the scene's global ambient, specular model and viewer, the lights
 // already moved to eye space, and the draw's material.
@@ -38,6 +49,15 @@ RefLighting ref_lighting(const SceneD& scene, const std::vector<LightD>& eye_lig
 V3 ref_shade(const RefLighting& lighting, V3 p_eye, V3 n_unit);
 // The sum before the clamp (for tests of single terms).
 V3 ref_shade_unclamped(const RefLighting& lighting, V3 p_eye, V3 n_unit);
+
+// An area light's G = ∫ cosθ_s·cosθ_l/r² dA and S = ∫ f·lobe·cosθ_l/r² dA at p (eye space) by the
+// light's estimate (ideal: false) or dense integration (ideal: true), visibility not included.
+struct AreaFactors {
+  double g = 0, s = 0;
+};
+AreaFactors ref_area_factors(const RefLighting& lighting, const LightD& light, V3 p, V3 n, bool ideal);
+// The library's shadow-map lookup (shadow.hpp) in double: visibility in [0, 1].
+double ref_shadow_visibility(const ShadowLookupD& map, V3 p_eye, double cos_nl);
 
 // The lighting features (features.hpp) the model uses for this material and these lights, by
 // the library's rule (lighting_features) on the double products m·l, a product being "zero"

@@ -22,7 +22,26 @@ struct MaterialD {
   double shininess = 0;  // n_shiny, [0, 2048]
 };
 
-enum class LightKind : uint8_t { kDirectional, kPoint, kSpot };
+enum class LightKind : uint8_t { kDirectional, kPoint, kSpot, kRectangle, kDisc };
+
+// A light's shadow map as the scene asks for it (docs/scene-format.md; shadow.hpp).
+struct ShadowD {
+  bool enabled = false;
+  int width = 64, height = 64;  // texels
+  double bias_constant = 1.0 / 64, bias_slope = 1.5;
+  int filter = 1;  // PCF radius k: (2k+1)² taps
+};
+
+// The double-precision image of a library shadow map, for the same-algorithm reference: the
+// library's texels (decoded exactly) and its matrices and range.
+struct ShadowLookupD {
+  int width = 0, height = 0;
+  std::vector<uint16_t> texels;
+  std::array<std::array<double, 4>, 4> eye_to_light{}, projection{};
+  bool perspective = false;
+  double near = 1, far = 2, light_size = 0, bias_constant = 0, bias_slope = 0;
+  int filter = 0;
+};
 
 struct LightD {
   LightKind kind = LightKind::kDirectional;
@@ -34,6 +53,15 @@ struct LightD {
   double kc = 1, kl = 0, kq = 0;
   double spot_cutoff_deg = 180;  // spot: [0, 90]
   double spot_exponent = 0;      // spot: [0, 128]
+  // Area lights: a rectangle's half-edges (it emits along edge_u × edge_v); a disc's radius (it
+  // emits along spot_direction). The estimates (light.hpp AreaDiffuse, AreaSpecular).
+  V3 edge_u{}, edge_v{};
+  double radius = 0;
+  bool area_exact = true;          // false: sampled diffuse
+  bool area_spec_sampled = false;  // false: the representative point
+  int area_samples = 4;            // k: k² points
+  ShadowD shadow{};
+  const ShadowLookupD* shadow_lookup = nullptr;  // set by the reference for the light's map
 };
 
 using M4 = std::array<std::array<double, 4>, 4>;  // row-major, column vectors

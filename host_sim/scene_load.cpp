@@ -366,6 +366,9 @@ bool parse_light(const Ctx& c, const json& o, const std::string& p, LightD* L) {
                   {"type", "space", "position", "spot_direction", "cutoff_deg", "exponent", "ambient", "diffuse",
                    "specular", "kc", "kl", "kq"});
       break;
+    case LightKind::kRectangle:
+    case LightKind::kDisc:
+      break;  // not a choice above (yet)
   }
   if (!ok) return false;
   int space = 0;
