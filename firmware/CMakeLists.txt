@@ -246,12 +246,19 @@ if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
                        PROPERTIES LABELS "firmware;consumer")
 endif()
 
-# Effect sets limited at compile time (docs/effects.md), once, on the M0+ build: firmware/effects
-# built with the diffuse-only set alone refuses other draws and carries no specular code.
-if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/effects/effects_test.cmake)
-  add_test(NAME ${FIXSHADE_FW_TARGET}.effects
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/.. -DWORK=${CMAKE_BINARY_DIR}/effects
+# Features compiled out (FIXSHADE_FEATURES, docs/features.md), once, on the M0+ build:
+# firmware/features built with gouraud_shading alone renders what it has compiled as the host's
+# full build does, refuses every other draw naming the missing features, and carries no pow
+# tables, other shading modes or attenuation code (firmware/features/features_test.cmake).
+# This build's archive is the full library it compares with, unless it was itself restricted.
+if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
+  set(fw_full_archive "")
+  if(NOT FIXSHADE_FEATURES)
+    set(fw_full_archive -DFULL_ARCHIVE=$<TARGET_FILE:fixshade>)
+  endif()
+  add_test(NAME ${FIXSHADE_FW_TARGET}.features
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/.. -DWORK=${CMAKE_BINARY_DIR}/features
                    -DTOOLCHAIN=${CMAKE_CURRENT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCPU=${FIXSHADE_FW_CPU}
-                   -DDEFAULT_ARCHIVE=$<TARGET_FILE:fixshade> -P ${CMAKE_CURRENT_SOURCE_DIR}/effects/effects_test.cmake)
-  set_tests_properties(${FIXSHADE_FW_TARGET}.effects PROPERTIES LABELS "firmware;effects")
+                   ${fw_full_archive} -P ${CMAKE_CURRENT_SOURCE_DIR}/features/features_test.cmake)
+  set_tests_properties(${FIXSHADE_FW_TARGET}.features PROPERTIES LABELS "firmware;features")
 endif()

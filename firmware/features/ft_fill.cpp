@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The fill target of docs/effects.md (ambient-only spans within 1.2× of a plain fill): the
-// spans of an ambient-only (constant-colour) scene against a plain depth-tested fill of the
-// same pixels.
+// The constant-colour target of docs/features.md (ambient-only spans within 1.2× of a plain
+// fill): the spans of an ambient-only scene, where no lighting term varies and every pixel of a
+// triangle gets one colour, against a plain depth-tested fill of the same pixels.
 //
 // The reference fill walks the very screen triangles the library rasterised (captured with a
 // TriangleSink in an unmeasured pass) with the library's edge walker (scanline::for_each_span)
@@ -10,16 +10,17 @@
 //   - two quads over the same 160 rows, 80 and 240 px wide (as programs/span.cpp): the
 //     difference divided by the pixel difference is the marginal instructions per pixel, i.e.
 //     the span loop alone (per-triangle and per-row work cancels);
-//   - the ambient-only benchmark sphere (fx_variants.hpp kAmbient): the whole draw call
+//   - the ambient-only benchmark sphere (ft_calls.hpp kAmbient): the whole draw call
 //     (prepare + raster) against edge walk + fill of its triangles.
-// per shading mode. Prints "<what> x100" figures; fails if the library and the reference
-// fill cover different pixel counts.
+// per shading mode the library was built with. Prints "<mode> <what>" figures (per-pixel ones
+// ×100) and the features the draw used; fails if the library and the reference fill cover
+// different pixel counts.
 #include <cstdint>
 
 #include "fixshade/internal/scanline.hpp"
 #include "fixshade/render.hpp"
+#include "ft_calls.hpp"
 #include "fw.hpp"
-#include "fx_variants.hpp"
 
 namespace fs = fixshade;
 
@@ -130,10 +131,6 @@ uint32_t x100(uint32_t a, uint32_t b) {
   return b == 0 ? 0 : static_cast<uint32_t>(uint64_t{a} * 100 / b);
 }
 
-const char* mode_name(fs::ShadingMode m) {
-  return m == fs::ShadingMode::kFlat ? "flat" : m == fs::ShadingMode::kGouraud ? "gouraud" : "phong";
-}
-
 void label(const char* mode, const char* what) {
   fw::print(mode);
   fw::print(" ");
@@ -153,13 +150,18 @@ int fw_main() {
 
   fs::Camera camera;
   fs::DrawCall sphere;
-  if (fx::make_call(fx::Variant::kAmbient, &camera, &sphere) != fs::Status::kOk) return 1;
-  const fs::Mesh narrow_mesh = {kNarrow, kNormals, kIndices, 4, 2, fx::kMatteMesh.material};
-  const fs::Mesh wide_mesh = {kWide, kNormals, kIndices, 4, 2, fx::kMatteMesh.material};
+  if (ft::make_call(ft::Base::kAmbient, &camera, &sphere) != fs::Status::kOk) return 1;
+  const fs::Mesh narrow_mesh = {kNarrow, kNormals, kIndices, 4, 2, ft::kMatteMesh.material};
+  const fs::Mesh wide_mesh = {kWide, kNormals, kIndices, 4, 2, ft::kMatteMesh.material};
 
+  // The shading modes this build compiled in (features.hpp), Gouraud first.
   const fs::ShadingMode modes[3] = {fs::ShadingMode::kGouraud, fs::ShadingMode::kFlat, fs::ShadingMode::kPhong};
-  for (fs::ShadingMode mode : modes) {
-    const char* m = mode_name(mode);
+  const fs::FeatureMask mode_features[3] = {fs::feature::kGouraudShading, fs::feature::kFlatShading,
+                                            fs::feature::kPhongShading};
+  for (int k = 0; k < 3; ++k) {
+    if ((mode_features[k] & ~fs::kCompiledFeatures) != 0) continue;
+    const fs::ShadingMode mode = modes[k];
+    const char* m = ft::mode_name(mode);
     fs::DrawCall call = sphere;
     call.options.shading = mode;
     Cost lib_n, lib_w, ref_n, ref_w, lib_s, ref_s;
@@ -171,11 +173,11 @@ int fw_main() {
     if (!library(call, overhead, &lib_s) || !reference(overhead, &ref_s)) return 1;
     if (lib_n.pixels != ref_n.pixels || lib_w.pixels != ref_w.pixels || lib_s.pixels != ref_s.pixels ||
         lib_w.pixels <= lib_n.pixels) {
-      fw::print("fx_fill: the library and the reference fill cover different pixels\n");
+      fw::print("ft_fill: the library and the reference fill cover different pixels\n");
       return 1;
     }
-    fw::print_value("derived mask", g_prepared.derived_mask);
-    fw::print_value("dispatched mask", g_prepared.mask);
+    label(m, "features");
+    fw::print_value("", g_prepared.features);
     const uint32_t dpx = lib_w.pixels - lib_n.pixels;
     const uint32_t lib_pp = x100(lib_w.instructions - lib_n.instructions, dpx);
     const uint32_t ref_pp = x100(ref_w.instructions - ref_n.instructions, dpx);
