@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // host_sim/render_host.hpp — renders a list of draw calls with the fixed-point library
 // into a full frame on the host, collecting the diagnostics the reference and the report
-// need: the traced triangles, per-mesh coverage counts, draw statistics and the effect set
-// each draw was dispatched to.
+// need: the traced triangles, per-mesh coverage counts, draw statistics and the features
+// each draw used.
 #pragma once
 
 #include <cstdint>

@@ -10,7 +10,7 @@
 # 4. checks that a project built for Cortex-M4F (hard-float ABI) is refused the M0+ package at
 #    configure time, with both targets named;
 # 5. builds tests/consumer with add_subdirectory(<fixshade>), so the library is compiled with
-#    the consumer's flags and every default effect set, at -O2 and at -O3 with -Wall -Wextra,
+#    the consumer's flags and every feature, at -O2 and at -O3 with -Wall -Wextra,
 #    and runs both. -O2 must be
 #    free of warnings (-Werror); at -O3 every warning is listed and the test fails on any from
 #    a file outside the tolerated list below.
@@ -23,10 +23,13 @@ file(MAKE_DIRECTORY "${WORK}")
 # list once that lands; then -O3 is held to no warning at all, as -O2 is.
 set(tolerated_o3 "fixshade/internal/pipeline.hpp")
 
-# The installed package has one effect set only (the benchmark's, the one consumer.cpp draws
-# with), as a product limiting its build would; the add_subdirectory builds compile every
-# default set, so that the warning checks see all of the pipeline's instantiations.
-set(sets "-DFIXSHADE_EFFECT_SETS=kShadeGouraud|kDepthTest|kCullBack|kAmbient|kDiffuse|kSpecular|kBlinn|kVaryingColor")
+# The installed package has the benchmark's features only (those consumer.cpp draws with), as a
+# product limiting its build would (FIXSHADE_FEATURES, features.hpp: the package exports the
+# set to its consumers); the add_subdirectory builds compile every feature, so that the warning
+# checks see all of the pipeline's code. The list goes in a cache preload file (-C): on a command
+# line passed through step() its semicolon would split it.
+file(WRITE ${WORK}/features.cmake "set(FIXSHADE_FEATURES \"gouraud_shading;specular\" CACHE STRING \"\")\n")
+set(sets -C ${WORK}/features.cmake)
 set(common -G Ninja -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN} -DFIXSHADE_FW_CPU=${CPU})
 set(strict_o2 -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG -Wall -Wextra -Werror")
 set(warn_o3 -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O3 -DNDEBUG -Wall -Wextra")

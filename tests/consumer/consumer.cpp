@@ -10,8 +10,8 @@ namespace {
 namespace fs = fixshade;
 
 // One triangle facing the viewer, lit head-on by a white directional light with the benchmark's
-// effects (ambient, Lambert diffuse, Blinn-Phong specular, Gouraud): the effect set the consumer
-// test compiles alone.
+// lighting (ambient, Lambert diffuse, Blinn-Phong specular, Gouraud): the features
+// gouraud_shading and specular, which the consumer test's installed package has alone.
 constexpr fs::Vec3q kPositions[] = {fs::raw3(-65536, -65536, 0), fs::raw3(65536, -65536, 0), fs::raw3(0, 65536, 0)};
 constexpr fs::Vec3u kNormals[] = {fs::raw3u(0, 0, 16384), fs::raw3u(0, 0, 16384), fs::raw3u(0, 0, 16384)};
 constexpr uint16_t kIndices[] = {0, 1, 2};
