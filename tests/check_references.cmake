@@ -2,7 +2,7 @@
 # The repository stands alone: every reference in it resolves inside it.
 #   cmake -DROOT=<fixshade> -P check_references.cmake
 # Fails, listing file:line, on
-#   - a pointer into the issue tracker ("issue 4", "issue 2 §6", "Issue 6's targets");
+#   - a pointer into the issue tracker ("[i]ssue 4", "[I]ssue 6's targets"; bracketed here so as not to match);
 #   - a pointer to course material (a talk or its numbered slides);
 #   - a path into the workplace's shared folder, which is not part of the repository;
 #   - a relative Markdown link whose target does not exist or lies outside the repository.
