@@ -25,7 +25,7 @@ set(FIXSHADE_FEATURES "" CACHE STRING
     "Features to compile (features.hpp names without the k, e.g. gouraud_shading;specular); empty: all")
 if(FIXSHADE_FEATURES)
   set(fixshade_feature_names flat_shading gouraud_shading phong_shading no_depth_test dither specular
-      phong_specular local_viewer point_light spot_light attenuation)
+      phong_specular local_viewer point_light spot_light attenuation texture texture_bilinear texture_formats mipmap)
   set(fixshade_feature_expr "")
   foreach(f ${FIXSHADE_FEATURES})
     list(FIND fixshade_feature_names ${f} fixshade_feature_index)

@@ -28,7 +28,9 @@ void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w
   // Two pixels per iteration, from the end pointers at a negative offset counting up to 0.
   uint16_t* const ze = zp + m;
   uint16_t* const ce = cp + m;
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+// GCC reserves r8–r11 on Thumb-1 when optimising for size, and the Armv6-M body needs two of
+// them: at -Os the C loop is compiled instead.
+#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && !defined(__OPTIMIZE_SIZE__)
   intptr_t k = -2 * m;  // bytes
   uint32_t mask = PackedColor::kMask, t0, t1;
 #define FIXSHADE_PACKED_PIXEL(skip)   \
@@ -308,6 +310,90 @@ struct ConstantShader {
   }
 };
 
+// ---- textures ---------------------------------------------------------------------------------
+
+// The lit colour as TexColor (shade() clamps each channel to [0, 1]).
+TexColor tex_color_of(Rgb c) {
+  const auto u = [](Q16_16 v) { return static_cast<uint32_t>(v.raw() < 0 ? 0 : (v.raw() > 65536 ? 65536 : v.raw())); };
+  return {u(c.r), u(c.g), u(c.b)};
+}
+// The vertex cache's form of a TexColor: c·1023 rounded, 10 bits per channel; and back, within
+// 2^-11 of c (1023 ↦ 65536 exactly, 0 ↦ 0).
+uint32_t encode_tex_color(TexColor c) {
+  const auto e = [](uint32_t v) { return (v * 1023 + 32768) >> 16; };
+  return (e(c.r) << 20) | (e(c.g) << 10) | e(c.b);
+}
+TexColor decode_tex_color(uint32_t w) {
+  const auto d = [](uint32_t v) { return (v * 65600 + 512) >> 10; };
+  return {d((w >> 20) & 0x3FFu), d((w >> 10) & 0x3FFu), d(w & 0x3FFu)};
+}
+
+// One textured pixel shaded per pixel (Phong): the texel at (x, row) with lit colour c.
+uint16_t textured_pixel(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row, TexColor c) {
+  const TexPoint tp = textured_point(t, lv, x, row);
+  const uint32_t f = sample(*t.tex, lv, tp.u, tp.v);
+  if (compiled(feature::kDither) && t.dither) {
+    const ModulatedUnits m = modulate_units(f, c);
+    return pack565_dither<16>(m.r, m.g, m.b, x, row);
+  }
+  return modulate(f, c);
+}
+
+// The texture coordinates of a source triangle's vertices (the u, v slots): level-0 texels, on
+// repeat axes shifted by the whole periods below the smallest coordinate.
+void source_texcoords(const Prepared& p, const uint16_t idx[3], Varyings* var) {
+  const TextureSetup& tex = p.texture;
+  const TexCoord* tc = p.mesh->texcoords;
+  const bool rep_s = tex.levels[0].s.wrap == Wrap::kRepeat, rep_t = tex.levels[0].t.wrap == Wrap::kRepeat;
+  int32_t ks = INT32_MAX, kt = INT32_MAX;
+  for (int k = 0; k < 3; ++k) {
+    const int32_t fs = tc[idx[k]].s.raw() >> 16, ft = tc[idx[k]].t.raw() >> 16;  // floor
+    ks = fs < ks ? fs : ks;
+    kt = ft < kt ? ft : kt;
+  }
+  if (!rep_s) ks = 0;
+  if (!rep_t) kt = 0;
+  // (s − k)·size in Q16.16 texels → Q.12, rounded and saturated.
+  const auto texels = [](int32_t raw, int32_t k, int32_t size) {
+    const int64_t v = ((int64_t{raw} - (int64_t{k} << 16)) * size + (1 << 3)) >> (16 - kTexFrac);
+    return static_cast<int32_t>(v > kTexLimit ? kTexLimit : (v < -kTexLimit ? -kTexLimit : v));
+  };
+  for (int k = 0; k < 3; ++k) {
+    var[k].u = texels(tc[idx[k]].s.raw(), ks, tex.width0);
+    var[k].v = texels(tc[idx[k]].t.raw(), kt, tex.height0);
+  }
+}
+
+// Premultiplies the perspective-correct slots of a textured list: u, v (texture_perspective) and
+// the colours (perspective) by q/2^kTexQShift, normals and eye positions (perspective) by q/2^28;
+// sets q = 2^28·w_min/w.
+template <typename L>
+[[maybe_unused]] void premultiply_textured(Varyings* a, const int32_t* w, int count) {
+  constexpr bool kTexPerspOn = kTexPersp != precision::Perspective::kAffine;
+  int32_t wmin = INT32_MAX;
+  for (int k = 0; k < count; ++k) wmin = w[k] < wmin ? w[k] : wmin;
+  for (int k = 0; k < count; ++k) {
+    const int64_t q = (int64_t{wmin} << kQBits) / w[k];
+    for (Slot s : L::kSlots) {
+      const bool tex_slot = s == Slot::kU || s == Slot::kV;
+      const bool colour = s == Slot::kR || s == Slot::kG || s == Slot::kB;
+      if ((tex_slot && kTexPerspOn) || (colour && kPerspOn))
+        a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q) >> kTexQShift);
+      else if (s != Slot::kDepth && s != Slot::kQ && !tex_slot && !colour && kPerspOn)
+        a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q) >> kQBits);
+    }
+    a[k].q = static_cast<int32_t>(q);
+  }
+}
+
+// The span pass of a textured triangle with loop L.
+template <TexLoop L>
+struct TexturedShader {
+  const TexturedTriangle& tri;
+  void start(int32_t) {}
+  void rows(const RowBatch& batch) { textured_rows<L>(tri, batch); }
+};
+
 // Per-pixel colour: the packed path's fallback (slivers, dither) and the wide-colour and
 // perspective-correct builds. Each value is clamped to its vertices' range.
 template <typename L>
@@ -354,6 +440,9 @@ struct PhongShader {
   const TriangleGradients& g;
   const Slots<Plane>& pl;
   Vec3u face;
+  const TexturedTriangle* tex = nullptr;  // textured draws: texture coordinates and level
+  bool shaded = true;                     // false: the textured colour is tex_color everywhere
+  TexColor tex_color{};
   Slots<RowValue> e{};
   int32_t row = 0;
   void start(int32_t first) {
@@ -369,11 +458,18 @@ struct PhongShader {
       if (x0 >= x1) continue;
       uint16_t* cp = ctx.rows.color_row(row);
       uint16_t* zp = ctx.rows.depth_row(row);
+      const TexLevel* lv = nullptr;
+      if (tex != nullptr) lv = &tex->tex->levels[tex->level >= 0 ? tex->level : textured_span_level(*tex, x0, row)];
       for (int32_t x = x0; x < x1; ++x) {
         const int32_t zz = g.clamped ? pl.depth.clamp(static_cast<int32_t>(v.depth)) : static_cast<int32_t>(v.depth);
         const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
         if (!ctx.depth_test || zv < zp[x]) {
           if (ctx.depth_test) zp[x] = zv;
+          if (tex != nullptr && !shaded) {
+            cp[x] = textured_pixel(*tex, *lv, x, row, tex_color);
+            for (Slot k : L::kSlots) v[k] += e[k].dx;
+            continue;
+          }
           const auto value = [&](Slot k) {
             int32_t a = static_cast<int32_t>(v[k]);
             if constexpr (L::contains(Slot::kQ)) a = perspective_correct(a, static_cast<int32_t>(v.q));
@@ -391,8 +487,12 @@ struct PhongShader {
           }
           const Vec3q pos{Q16_16::from_raw(value(Slot::kEx)), Q16_16::from_raw(value(Slot::kEy)),
                           Q16_16::from_raw(value(Slot::kEz))};
-          const ColorUnits c = to_units(shade(lit, pos, nn));
-          cp[x] = ctx.dither ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
+          if (tex != nullptr) {
+            cp[x] = textured_pixel(*tex, *lv, x, row, tex_color_of(shade(lit, pos, nn)));
+          } else {
+            const ColorUnits c = to_units(shade(lit, pos, nn));
+            cp[x] = ctx.dither ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
+          }
         }
         for (Slot k : L::kSlots) v[k] += e[k].dx;
       }
@@ -415,7 +515,7 @@ template <typename L>
 }
 
 // The shading mode's part of the pipeline.
-template <ShadingMode M>
+template <ShadingMode M, bool kTextured>
 struct Mode {
   static constexpr bool kFlat = M == ShadingMode::kFlat;
   static constexpr bool kGouraud = M == ShadingMode::kGouraud;
@@ -424,9 +524,21 @@ struct Mode {
       kFlat, SlotList<Slot::kDepth>,
       std::conditional_t<kGouraud, SlotList<Slot::kDepth, Slot::kR, Slot::kG, Slot::kB>,
                          SlotList<Slot::kDepth, Slot::kNx, Slot::kNy, Slot::kNz, Slot::kEx, Slot::kEy, Slot::kEz>>>;
-  static constexpr bool kPerspective = kPerspOn && !kFlat;
+  // Textured: Phong's slots and u, v; otherwise the lit colour (constant for flat) and u, v.
+  using TexBase = std::conditional_t<kPhong, typename Base::template Plus<Slot::kU, Slot::kV>,
+                                     SlotList<Slot::kDepth, Slot::kR, Slot::kG, Slot::kB, Slot::kU, Slot::kV>>;
+  static constexpr bool kPerspective =
+      kTextured ? (kTexPersp != precision::Perspective::kAffine || kPerspOn) : kPerspOn && !kFlat;
+  using Slots0 = std::conditional_t<kTextured, TexBase, Base>;
   // The slots this mode interpolates.
-  using List = std::conditional_t<kPerspective, typename Base::template Plus<Slot::kQ>, Base>;
+  using List = std::conditional_t<kPerspective, typename Slots0::template Plus<Slot::kQ>, Slots0>;
+
+  static void premultiply_list(Varyings* a, const int32_t* w, int count) {
+    if constexpr (kTextured)
+      premultiply_textured<List>(a, w, count);
+    else
+      premultiply<List>(a, w, count);
+  }
 
   // Lighting of one source triangle, before clipping splits it.
   struct Source {
@@ -435,26 +547,85 @@ struct Mode {
     ColorUnits flat_units{};  // flat: the units (dithered spans)
     Varyings var[3];          // per source vertex: the slots of List (set by light_source, depth by the caller)
     Vec3u face{};
+    bool shaded = true;    // textured Phong: lit per pixel (else tex_color everywhere)
+    TexColor tex_color{};  // textured: the constant lit colour
   };
 
   static void light_source(const Prepared& p, const uint16_t idx[3], Source& s) {
+    if constexpr (kTextured)
+      light_textured(p, idx, s);
+    else
+      light_untextured(p, idx, s);
+  }
+
+  // Textured: the texture coordinates, and the lit colour as TexColor (1 for replace).
+  static void light_textured(const Prepared& p, const uint16_t idx[3], Source& s) {
+    source_texcoords(p, idx, s.var);
+    const LightingSetup& lit = p.lighting;
+    const bool modulate = p.texture.function == TextureFunction::kModulate;
+    const bool varies = modulate && (lit.needs_normal || lit.needs_position);
+    s.constant = false;
+    if (!modulate)
+      s.tex_color = {65536, 65536, 65536};
+    else if (!varies)
+      s.tex_color = tex_color_of(shade(lit, {}, {}));
+    if constexpr (kPhong) {
+      s.shaded = varies;
+      if (varies) light_untextured(p, idx, s);  // normals and eye positions
+      s.constant = false;
+    } else {
+      TexColor c[3] = {s.tex_color, s.tex_color, s.tex_color};
+      if (varies && kFlat) {
+        c[0] = c[1] = c[2] = tex_color_of(flat_rgb(p, idx));
+      } else if (varies) {
+        const Mesh& mesh = *p.mesh;
+        const bool per_face = mesh.normals == nullptr && lit.needs_normal;
+        Vec3u face{};
+        if (per_face) face = face_normal(p, idx);
+        for (int k = 0; k < 3; ++k) {
+          PreparedVertex& v = p.vertices[idx[k]];
+          if (!per_face && v.color != kUnlit) {
+            c[k] = decode_tex_color(v.color);
+            continue;
+          }
+          const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
+          const Vec3q e = lit.needs_position ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+          const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
+          if (!per_face) v.color = w;
+          c[k] = decode_tex_color(w);
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        s.var[k].r = static_cast<int32_t>(c[k].r);
+        s.var[k].g = static_cast<int32_t>(c[k].g);
+        s.var[k].b = static_cast<int32_t>(c[k].b);
+      }
+    }
+  }
+
+  // The flat lit colour of a source triangle: at its centroid, with the face normal.
+  static Rgb flat_rgb(const Prepared& p, const uint16_t idx[3]) {
+    const LightingSetup& lit = p.lighting;
+    Vec3u n{};
+    if (lit.needs_normal) n = face_normal(p, idx);
+    Vec3q centre{};
+    if (lit.needs_position) {
+      const Vec3q* pos = p.mesh->positions;
+      auto avg = [](Q16_16 a, Q16_16 b, Q16_16 c) {
+        return Q16_16::from_raw(static_cast<int32_t>(div_round(int64_t{a.raw()} + b.raw() + c.raw(), 3)));
+      };
+      const Vec3q mc{avg(pos[idx[0]].x, pos[idx[1]].x, pos[idx[2]].x), avg(pos[idx[0]].y, pos[idx[1]].y, pos[idx[2]].y),
+                     avg(pos[idx[0]].z, pos[idx[1]].z, pos[idx[2]].z)};
+      centre = eye_position(p.transform, mc);
+    }
+    return shade(lit, centre, n);
+  }
+
+  static void light_untextured(const Prepared& p, const uint16_t idx[3], Source& s) {
     const LightingSetup& lit = p.lighting;
     const Mesh& mesh = *p.mesh;
     if constexpr (kFlat) {
-      Vec3u n{};
-      if (lit.needs_normal) n = face_normal(p, idx);
-      Vec3q centre{};
-      if (lit.needs_position) {
-        const Vec3q* pos = mesh.positions;
-        auto avg = [](Q16_16 a, Q16_16 b, Q16_16 c) {
-          return Q16_16::from_raw(static_cast<int32_t>(div_round(int64_t{a.raw()} + b.raw() + c.raw(), 3)));
-        };
-        const Vec3q mc{avg(pos[idx[0]].x, pos[idx[1]].x, pos[idx[2]].x),
-                       avg(pos[idx[0]].y, pos[idx[1]].y, pos[idx[2]].y),
-                       avg(pos[idx[0]].z, pos[idx[1]].z, pos[idx[2]].z)};
-        centre = eye_position(p.transform, mc);
-      }
-      s.flat_units = to_units(shade(lit, centre, n));
+      s.flat_units = to_units(flat_rgb(p, idx));
       s.color = pack565(s.flat_units);
       s.constant = true;
     } else if constexpr (kGouraud) {
@@ -508,8 +679,80 @@ struct Mode {
     }
   }
 
+  // A textured screen triangle.
+  static void draw_textured(RasterContext& ctx, const Source& s, const ScreenTriangle& st, const Varyings* const a[3]) {
+    const Prepared& p = *ctx.p;
+    TriangleGradients g;
+    make_gradients(st.x, st.y, st.area2, &g);
+    scanline::Triangle t;
+    scanline::sort_triangle(st.x, st.y, st.area2, &t);
+    Slots<Plane> pl;
+    for (Slot k : List::kSlots) pl[k] = make_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k]);
+    if (p.coverage_counts != nullptr) count_coverage(ctx, t);
+    const TextureSetup& tex = p.texture;
+    TexturedTriangle tri{};
+    const auto lin = [&g](const Plane& q) {
+      return TexturedTriangle::Linear{static_cast<uint32_t>(q.at(0, 0, g.px_ref, g.py_ref)),
+                                      static_cast<uint32_t>(q.dx), static_cast<uint32_t>(q.dy)};
+    };
+    tri.z = lin(pl.depth);
+    tri.u = lin(pl.u);
+    tri.v = lin(pl.v);
+    if constexpr (!kPhong) tri.r = lin(pl.r), tri.g = lin(pl.g), tri.b = lin(pl.b);
+    if constexpr (kPerspective) tri.q = lin(pl.q);
+    tri.ru = {pl.u.lo, pl.u.hi};
+    tri.rv = {pl.v.lo, pl.v.hi};
+    tri.color = ctx.rows.color;
+    tri.depth = ctx.rows.depth;
+    tri.color_stride = ctx.rows.color_stride;
+    tri.depth_stride = ctx.rows.depth_stride;
+    tri.band_y = ctx.rows.band_y;
+    tri.tex = &tex;
+    tri.perspective = kPerspective && kTexPersp != precision::Perspective::kAffine;
+    tri.color_perspective = kPerspective && kPerspOn && !kPhong;
+    tri.depth_test = ctx.depth_test;
+    tri.dither = ctx.dither;
+    tri.clamped = g.clamped;
+    if (tex.level_count == 1) {
+      tri.level = 0;
+    } else if (!tri.perspective) {  // screen-linear coordinates: one level for the triangle
+      uint32_t rho = 0;
+      const int32_t steps[4] = {pl.u.dx, pl.u.dy, pl.v.dx, pl.v.dy};
+      for (const int32_t d : steps) {
+        const uint32_t m = d < 0 ? 0u - static_cast<uint32_t>(d) : static_cast<uint32_t>(d);
+        rho = m > rho ? m : rho;
+      }
+      tri.level = mip_level(rho, tex.level_count);
+    } else {
+      tri.level = -1;
+    }
+    uint32_t covered = 0;
+    if constexpr (kPhong) {
+      PhongShader<List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
+      covered = walk_rows(t, ctx, sh);
+    } else {
+      const bool fast = tex.fast && !ctx.dither && !g.clamped;
+      if (fast && tex.filter == TextureFilter::kNearest) {
+        TexturedShader<TexLoop::kFastNearest> sh{tri};
+        covered = walk_rows(t, ctx, sh);
+      } else if (fast && compiled(feature::kTextureBilinear)) {
+        TexturedShader<TexLoop::kFastBilinear> sh{tri};
+        covered = walk_rows(t, ctx, sh);
+      } else {
+        TexturedShader<TexLoop::kGeneric> sh{tri};
+        covered = walk_rows(t, ctx, sh);
+      }
+    }
+    ctx.covered += covered;
+    ++ctx.drawn;
+  }
+
   // Draws one screen triangle whose vertices carry the slots of List.
   static void draw(RasterContext& ctx, const Source& s, const ScreenTriangle& st, const Varyings* const a[3]) {
+    if constexpr (kTextured) {
+      draw_textured(ctx, s, st, a);
+      return;
+    }
     TriangleGradients g;
     make_gradients(st.x, st.y, st.area2, &g);
     scanline::Triangle t;
@@ -551,9 +794,9 @@ struct Mode {
   }
 };
 
-template <ShadingMode M>
+template <ShadingMode M, bool kTextured>
 Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
-  using Md = Mode<M>;
+  using Md = Mode<M, kTextured>;
   using List = typename Md::List;
   RasterContext ctx{};
   ctx.p = &p;
@@ -601,7 +844,7 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
           clip_coords(p.transform, mesh.positions[idx[k]], c);
           w[k] = c[3];
         }
-        premultiply<List>(s.var, w, 3);
+        Md::premultiply_list(s.var, w, 3);
       }
       if (p.trace != nullptr) {
         static constexpr int kCorner[3] = {0, 1, 2};
@@ -648,7 +891,7 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
           for (Slot sl : List::kSlots)
             if (sl != Slot::kDepth && sl != Slot::kQ)
               a[m][sl] = combine(poly[m].bary, s.var[0][sl], s.var[1][sl], s.var[2][sl]);
-        if constexpr (Md::kPerspective) premultiply<List>(a, w, n);
+        if constexpr (Md::kPerspective) Md::premultiply_list(a, w, n);
         lit = true;
       }
       if (p.trace != nullptr) trace(p, tri, idx, st, poly, corner);
@@ -668,16 +911,29 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
 
 }  // namespace
 
-RasterFn raster_fn(ShadingMode mode) {
+RasterFn raster_fn(ShadingMode mode, bool textured) {
+  constexpr bool kTex = compiled(feature::kTexture);
   switch (mode) {
     case ShadingMode::kFlat:
-      if constexpr (compiled(feature::kFlatShading)) return &raster_mode<ShadingMode::kFlat>;
+      if constexpr (compiled(feature::kFlatShading)) {
+        if constexpr (kTex)
+          if (textured) return &raster_mode<ShadingMode::kFlat, true>;
+        return &raster_mode<ShadingMode::kFlat, false>;
+      }
       break;
     case ShadingMode::kGouraud:
-      if constexpr (compiled(feature::kGouraudShading)) return &raster_mode<ShadingMode::kGouraud>;
+      if constexpr (compiled(feature::kGouraudShading)) {
+        if constexpr (kTex)
+          if (textured) return &raster_mode<ShadingMode::kGouraud, true>;
+        return &raster_mode<ShadingMode::kGouraud, false>;
+      }
       break;
     case ShadingMode::kPhong:
-      if constexpr (compiled(feature::kPhongShading)) return &raster_mode<ShadingMode::kPhong>;
+      if constexpr (compiled(feature::kPhongShading)) {
+        if constexpr (kTex)
+          if (textured) return &raster_mode<ShadingMode::kPhong, true>;
+        return &raster_mode<ShadingMode::kPhong, false>;
+      }
       break;
   }
   return nullptr;

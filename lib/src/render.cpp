@@ -8,7 +8,7 @@
 namespace fixshade {
 
 namespace internal {
-RasterFn raster_fn(ShadingMode mode);
+RasterFn raster_fn(ShadingMode mode, bool textured);
 }  // namespace internal
 
 namespace {
@@ -31,6 +31,29 @@ FeatureMask option_features(const DrawOptions& o) {
   return f;
 }
 
+// The texture features of a validated stage.
+FeatureMask texture_features(const TextureStage& t) {
+  if (t.texture == nullptr) return 0;
+  FeatureMask f = feature::kTexture;
+  if (t.texture->filter == TextureFilter::kBilinear) f |= feature::kTextureBilinear;
+  if (t.texture->format != TexelFormat::kRgb565) f |= feature::kTextureFormats;
+  if (t.texture->level_count > 1) f |= feature::kMipmap;
+  return f;
+}
+
+Status validate_stage(const TextureStage& t, const Mesh& mesh) {
+  if (t.texture == nullptr) return Status::kOk;
+  if (t.function != TextureFunction::kModulate && t.function != TextureFunction::kReplace) return Status::kBadTexture;
+  if (const Status s = t.texture->validate(); s != Status::kOk) return s;
+  if (mesh.texcoords == nullptr) return Status::kBadMesh;
+  return Status::kOk;
+}
+
+// A texture that replaces the lit colour needs no lighting.
+bool lit(const TextureStage& t) {
+  return t.texture == nullptr || t.function == TextureFunction::kModulate;
+}
+
 bool valid_shading(ShadingMode m) {
   return m == ShadingMode::kFlat || m == ShadingMode::kGouraud || m == ShadingMode::kPhong;
 }
@@ -39,9 +62,11 @@ bool valid_shading(ShadingMode m) {
 
 FeatureMask required_features(const DrawCall& call) {
   if (call.mesh == nullptr || call.camera == nullptr || !valid_shading(call.options.shading)) return 0;
-  LightingSetup lit;
-  if (prepare_lighting(call.lighting, call.mesh->material, &lit) != Status::kOk) return 0;
-  return option_features(call.options) | lighting_features(lit);
+  LightingSetup setup;
+  if (prepare_lighting(call.lighting, call.mesh->material, &setup) != Status::kOk) return 0;
+  if (validate_stage(call.texture, *call.mesh) != Status::kOk) return 0;
+  return option_features(call.options) | (lit(call.texture) ? lighting_features(setup) : 0) |
+         texture_features(call.texture);
 }
 
 Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, PreparedVertex* scratch,
@@ -59,13 +84,17 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, 
   Prepared& p = *out;
   p = Prepared{};
   if (const Status s = prepare_lighting(call.lighting, mesh.material, &p.lighting); s != Status::kOk) return s;
-  p.features = option_features(call.options) | lighting_features(p.lighting);
+  if (const Status s = validate_stage(call.texture, mesh); s != Status::kOk) return s;
+  p.features = option_features(call.options) | (lit(call.texture) ? lighting_features(p.lighting) : 0) |
+               texture_features(call.texture);
   if ((p.features & ~kCompiledFeatures) != 0) {
     p.fn = nullptr;
     return Status::kFeatureNotCompiled;
   }
   p.mesh = call.mesh;
   p.vertices = scratch;
+  p.textured = call.texture.texture != nullptr;
+  if (p.textured) internal::prepare_texture(call.texture, &p.texture);
   p.frame_width = frame_width;
   p.frame_height = frame_height;
   p.shading = call.options.shading;
@@ -97,7 +126,7 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, 
     v.sy = sv.y;
     v.z = sv.z;
   }
-  p.fn = internal::raster_fn(p.shading);
+  p.fn = internal::raster_fn(p.shading, p.textured);
   if (p.fn == nullptr) return Status::kFeatureNotCompiled;  // (the feature check above already refuses it)
   return Status::kOk;
 }

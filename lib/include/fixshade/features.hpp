@@ -20,6 +20,11 @@
 //   kPointLight         point and spot lights (positional: l per point)
 //   kSpotLight          spot cones and exponents
 //   kAttenuation        1/(kc + kl·d + kq·d²) for positional lights with (kc, kl, kq) ≠ (1, 0, 0)
+//   kTexture            textured draws (texture.hpp): RGB565 texels, nearest filtering, any size
+//                       and wrap, modulate and replace
+//   kTextureBilinear    bilinear filtering (TextureFilter::kBilinear)
+//   kTextureFormats     the kIndexed8 and kGrey4 texel formats
+//   kMipmap             textures with more than one level
 #pragma once
 
 // First: the toolchain check (requirements.hpp) before any other header is parsed.
@@ -43,7 +48,11 @@ inline constexpr FeatureMask kLocalViewer = 1u << 7;
 inline constexpr FeatureMask kPointLight = 1u << 8;
 inline constexpr FeatureMask kSpotLight = 1u << 9;
 inline constexpr FeatureMask kAttenuation = 1u << 10;
-inline constexpr int kCount = 11;
+inline constexpr FeatureMask kTexture = 1u << 11;
+inline constexpr FeatureMask kTextureBilinear = 1u << 12;
+inline constexpr FeatureMask kTextureFormats = 1u << 13;
+inline constexpr FeatureMask kMipmap = 1u << 14;
+inline constexpr int kCount = 15;
 inline constexpr FeatureMask kAll = (1u << kCount) - 1;
 }  // namespace feature
 
@@ -87,6 +96,14 @@ constexpr const char* feature_name(FeatureMask single) {
       return "spot_light";
     case feature::kAttenuation:
       return "attenuation";
+    case feature::kTexture:
+      return "texture";
+    case feature::kTextureBilinear:
+      return "texture_bilinear";
+    case feature::kTextureFormats:
+      return "texture_formats";
+    case feature::kMipmap:
+      return "mipmap";
     default:
       return "unknown";
   }

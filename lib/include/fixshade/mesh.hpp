@@ -2,8 +2,9 @@
 // fixshade/mesh.hpp — meshes readable from flash, and per-vertex normal estimation.
 //
 // A Mesh only points at const arrays (which a firmware build keeps in flash): positions
-// in model space (Q16.16), optional per-vertex unit normals (Q2.14), and uint16 indices,
-// three per triangle, counter-clockwise seen from the front. One material per mesh.
+// in model space (Q16.16), optional per-vertex unit normals (Q2.14) and texture coordinates
+// (texture.hpp), and uint16 indices, three per triangle, counter-clockwise seen from the front.
+// One material per mesh.
 #pragma once
 
 // First: the toolchain check (requirements.hpp) before any other header is parsed.
@@ -12,6 +13,7 @@
 #include "fixshade/config.hpp"
 #include "fixshade/light.hpp"
 #include "fixshade/status.hpp"
+#include "fixshade/texture.hpp"
 #include "fixshade/vec.hpp"
 
 namespace fixshade {
@@ -23,6 +25,7 @@ struct Mesh {
   uint16_t vertex_count = 0;
   uint16_t triangle_count = 0;
   Material material{};
+  const TexCoord* texcoords = nullptr;  // per vertex; needed by textured draws only
 
   // kBadMesh for null arrays (normals may be null), zero counts, or an index ≥ vertex_count.
   // Reads every index once: call it when the mesh is created, not per frame.

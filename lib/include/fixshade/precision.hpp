@@ -33,7 +33,11 @@
 //   subpixel_bits                       vertex snapping precision (0..8)
 //   perspective, perspective_span       attribute interpolation: affine (screen-linear, as GL
 //                                       allows), exact perspective-correct per pixel, or corrected
-//                                       every perspective_span pixels (2..64)
+//                                       every perspective_span pixels (2..64), for colours and
+//                                       Phong's normals and eye positions
+//   texture_perspective,                the same choice for texture coordinates (and the colours of
+//   texture_perspective_span            textured draws): exact, every N pixels (N a power of two,
+//                                       2..64; linear in between) or affine
 #pragma once
 
 // First: the toolchain check (requirements.hpp) before any other header is parsed.
@@ -62,6 +66,8 @@ struct Default {
   static constexpr int subpixel_bits = 8;
   static constexpr Perspective perspective = Perspective::kAffine;
   static constexpr int perspective_span = 16;
+  static constexpr Perspective texture_perspective = Perspective::kEveryN;
+  static constexpr int texture_perspective_span = 16;
 };
 
 constexpr bool is_pow2(int n) {
@@ -87,6 +93,9 @@ constexpr bool check() {
   static_assert(P::subpixel_bits >= 0 && P::subpixel_bits <= 8,
                 "subpixel_bits in [0, 8] (edge set-up stays in 32 bits up to 8)");
   static_assert(P::perspective_span >= 2 && P::perspective_span <= 64, "perspective_span in [2, 64]");
+  static_assert(
+      is_pow2(P::texture_perspective_span) && P::texture_perspective_span >= 2 && P::texture_perspective_span <= 64,
+      "texture_perspective_span: a power of two in [2, 64]");
   static_assert(!(P::color_packed && P::perspective != Perspective::kAffine),
                 "perspective-correct colour needs the wide colour path (color_packed = false)");
   return true;

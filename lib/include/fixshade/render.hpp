@@ -28,6 +28,7 @@
 #include "fixshade/light.hpp"
 #include "fixshade/mesh.hpp"
 #include "fixshade/status.hpp"
+#include "fixshade/texture.hpp"
 
 namespace fixshade {
 
@@ -74,6 +75,7 @@ struct DrawCall {
   Mat4 model = Mat4::identity();
   const Camera* camera = nullptr;
   LightingParams lighting{};  // lights in eye space (to_eye_space)
+  TextureStage texture{};     // none by default; a texture needs mesh->texcoords
   DrawOptions options{};
 };
 
@@ -92,9 +94,10 @@ struct DrawStats {
 namespace fixshade {
 
 // The features (features.hpp) a draw uses: its shading mode, no_depth_test and dither from
-// its options, and the lighting features its lights and material call for (a light whose
-// products with the material are all zero calls for nothing). 0 when the call cannot be
-// prepared (null mesh or camera, invalid lighting).
+// its options, the lighting features its lights and material call for (a light whose
+// products with the material are all zero calls for nothing; none for a texture that replaces
+// the lit colour), and texture, texture_bilinear, texture_formats and mipmap from its texture.
+// 0 when the call cannot be prepared (null mesh or camera, invalid lighting or texture).
 FeatureMask required_features(const DrawCall& call);
 // required_features(call) that this build left out (0: the draw can be prepared).
 inline FeatureMask missing_features(const DrawCall& call) {
@@ -102,8 +105,9 @@ inline FeatureMask missing_features(const DrawCall& call) {
 }
 
 // Transform mesh vertices into scratch[0 .. mesh->vertex_count) (lighting happens later, for
-// vertices of triangles that survive culling). Statuses: kBadMesh, kBadCamera, kBadBuffer
-// (frame size), kTooManyLights, kBadLight, kBadMaterial, kScratchTooSmall,
+// vertices of triangles that survive culling). Statuses: kBadMesh (also: a texture and no
+// texcoords), kBadCamera, kBadBuffer (frame size), kTooManyLights, kBadLight, kBadMaterial,
+// kBadTexture (Texture::validate), kScratchTooSmall,
 // kFeatureNotCompiled (missing_features names which). On error *out is unusable and nothing
 // was drawn.
 [[nodiscard]] Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, PreparedVertex* scratch,

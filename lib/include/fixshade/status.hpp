@@ -32,6 +32,7 @@ enum class Status : uint8_t {
   kBadArgument,         // a null output pointer
   kBadBand,             // the band's rows lie outside the frame, or its width is not the frame's
   kSinkFailed,          // a band sink (stream.hpp) could not send a band to the display
+  kBadTexture,          // null texels or palette, a level of the wrong size, an unknown mode (texture.hpp)
 };
 
 constexpr const char* to_string(Status s) {
@@ -68,6 +69,8 @@ constexpr const char* to_string(Status s) {
       return "band outside the frame (rows past its height, or not as wide as the frame)";
     case Status::kSinkFailed:
       return "the band sink could not send a band";
+    case Status::kBadTexture:
+      return "bad texture (null texels or palette, wrong level size or unknown mode)";
   }
   return "unknown status";
 }

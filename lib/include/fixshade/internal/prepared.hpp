@@ -8,6 +8,7 @@
 
 #include "fixshade/features.hpp"
 #include "fixshade/internal/lighting.hpp"
+#include "fixshade/internal/texture.hpp"
 #include "fixshade/internal/vertex.hpp"
 #include "fixshade/mesh.hpp"
 
@@ -23,8 +24,9 @@ struct PreparedVertex {
   int32_t sx, sy;  // screen position in subpixels; sy ≤ kOutside marks a vertex outside the clip
                    // volume, with its outcode in the low bits
   uint32_t z;      // depth·2^F + 2^(F−1) (vertex.hpp ScreenVertex)
-  uint32_t color;  // Gouraud: the lit colour as a packed word (internal/raster.hpp), kUnlit until
-                   // a triangle that survives culling first needs it
+  uint32_t color;  // Gouraud: the lit colour, kUnlit until a triangle that survives culling first
+                   // needs it: a packed word (internal/raster.hpp), or for textured draws three
+                   // 10-bit channels c·1023 (r in bits 20..29, g 10..19, b 0..9)
 };
 static_assert(sizeof(PreparedVertex) == 16, "PreparedVertex is 16 bytes");
 
@@ -39,6 +41,8 @@ struct Prepared {
   PreparedVertex* vertices = nullptr;  // the caller's scratch
   internal::VertexTransform transform{};
   LightingSetup lighting{};
+  bool textured = false;
+  internal::TextureSetup texture{};  // when textured
   int32_t frame_width = 0;
   int32_t frame_height = 0;
   ShadingMode shading{};

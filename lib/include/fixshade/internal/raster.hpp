@@ -21,6 +21,7 @@
 #include "fixshade/internal/lighting.hpp"
 #include "fixshade/internal/scanline.hpp"
 #include "fixshade/internal/setup.hpp"
+#include "fixshade/internal/texture.hpp"
 #include "fixshade/internal/varyings.hpp"
 #include "fixshade/internal/vertex.hpp"
 #include "fixshade/precision.hpp"
@@ -293,5 +294,60 @@ struct PackedShader {
   void start(int32_t) {}
   void rows(const RowBatch& batch) { packed_rows(tri, batch); }
 };
+
+// ---- textured spans ------------------------------------------------------------------------------
+
+inline constexpr precision::Perspective kTexPersp = BuildPrecision::texture_perspective;
+// Pixels between two exactly computed texture coordinates (linear in between).
+inline constexpr int kTexSegment =
+    kTexPersp == precision::Perspective::kExact ? 1 : BuildPrecision::texture_perspective_span;
+
+// Everything the span pass of a textured triangle reads. A value at pixel (x, row) is
+// a + x·dx + row·dy (modulo 2^32). u, v: texture coordinates (varyings.hpp), premultiplied by
+// q/2^kTexQShift when `perspective`; r, g, b: the lit colour, TexColor units, premultiplied the same
+// way when `color_perspective`.
+struct TexturedTriangle {
+  using Linear = PackedTriangle::Linear;
+  struct Range {
+    int32_t lo, hi;
+  };
+  Linear z, u, v, q, r, g, b;
+  Range ru, rv;  // the vertices' u, v: a covered pixel's exact value lies inside (slivers clamp to it)
+  uint16_t* color;
+  uint16_t* depth;
+  intptr_t color_stride, depth_stride;
+  int32_t band_y;
+  const TextureSetup* tex;
+  int level;  // the mipmap level of the whole triangle, or −1: chosen per span
+  bool perspective, color_perspective;
+  bool depth_test, dither, clamped;
+};
+
+// The span loops: RGB565 powers of two repeating on both axes, nearest or bilinear (no dither, no
+// slivers), and one loop for everything else. Compiled once each, out of line (texture_spans.cpp).
+enum class TexLoop : uint8_t { kFastNearest, kFastBilinear, kGeneric };
+template <TexLoop L>
+void textured_rows(const TexturedTriangle& t, const RowBatch& batch);
+
+// The values a textured span interpolates, at one pixel: u, v in the level's texels ·2^kTexFrac
+// (moved by −½ texel for bilinear), the lit colour in TexColor units (0 .. 65536).
+struct TexPoint {
+  int32_t u, v;
+  int32_t r, g, b;
+};
+// The exact point at pixel (x, row) on level lv (for per-pixel shading: Phong).
+TexPoint textured_point(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row);
+// The mipmap level of the span starting at pixel (x, row), from the derivatives there.
+int textured_span_level(const TexturedTriangle& t, int32_t x, int32_t row);
+
+// The mipmap level for derivatives rho (level-0 texels per pixel ·2^kTexFrac, ≥ 0): 0 for
+// ρ ≤ √2, else ceil(log2 ρ + ½) − 1 (texture.hpp), at most count − 1. Exact (integer compare of ρ²).
+inline int mip_level(uint32_t rho, int count) {
+  if (rho <= (1u << kTexFrac)) return 0;
+  const int m = 31 - math_detail::clz32(rho);  // 2^m ≤ ρ < 2^(m+1)
+  int d = m - kTexFrac;
+  if (uint64_t{rho} * rho > (uint64_t{1} << (2 * m + 1))) ++d;
+  return d < count - 1 ? d : count - 1;
+}
 
 }  // namespace fixshade::internal
