@@ -20,6 +20,11 @@
 //   kPointLight         point and spot lights (positional: l per point)
 //   kSpotLight          spot cones and exponents
 //   kAttenuation        1/(kc + kl·d + kq·d²) for positional lights with (kc, kl, kq) ≠ (1, 0, 0)
+//   kTexture            textured draws (texture.hpp): RGB565 texels, nearest filtering, any size
+//                       and wrap, modulate and replace
+//   kTextureBilinear    bilinear filtering (TextureFilter::kBilinear)
+//   kTextureFormats     the kIndexed8 and kGrey4 texel formats
+//   kMipmap             textures with more than one level
 //   kAreaLight          rectangle and disc lights (LightType::kRectangle, kDisc; light.hpp)
 //   kShadow             shadow-map lookups (Light::shadow; shadow.hpp) and rendering shadow maps
 #pragma once
@@ -45,9 +50,13 @@ inline constexpr FeatureMask kLocalViewer = 1u << 7;
 inline constexpr FeatureMask kPointLight = 1u << 8;
 inline constexpr FeatureMask kSpotLight = 1u << 9;
 inline constexpr FeatureMask kAttenuation = 1u << 10;
-inline constexpr FeatureMask kAreaLight = 1u << 11;
-inline constexpr FeatureMask kShadow = 1u << 12;
-inline constexpr int kCount = 13;
+inline constexpr FeatureMask kTexture = 1u << 11;
+inline constexpr FeatureMask kTextureBilinear = 1u << 12;
+inline constexpr FeatureMask kTextureFormats = 1u << 13;
+inline constexpr FeatureMask kMipmap = 1u << 14;
+inline constexpr FeatureMask kAreaLight = 1u << 15;
+inline constexpr FeatureMask kShadow = 1u << 16;
+inline constexpr int kCount = 17;
 inline constexpr FeatureMask kAll = (1u << kCount) - 1;
 }  // namespace feature
 
@@ -91,6 +100,14 @@ constexpr const char* feature_name(FeatureMask single) {
       return "spot_light";
     case feature::kAttenuation:
       return "attenuation";
+    case feature::kTexture:
+      return "texture";
+    case feature::kTextureBilinear:
+      return "texture_bilinear";
+    case feature::kTextureFormats:
+      return "texture_formats";
+    case feature::kMipmap:
+      return "mipmap";
     case feature::kAreaLight:
       return "area_light";
     case feature::kShadow:
