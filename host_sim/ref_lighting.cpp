@@ -114,7 +114,7 @@ double representative_s(const RefLighting& lit, const LightD& li, const AreaFram
   if (re < 0) {
     off = (dist / -re) * r - rel;
   } else {
-    off = 1e6 * (r - re * f.e);
+    off = 262144.0 * (r - re * f.e);  // the library's 2^18: far outside, in r's in-plane direction
   }
   V3 pt;
   if (li.kind == LightKind::kRectangle) {

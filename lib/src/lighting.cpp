@@ -293,9 +293,9 @@ int64_t dot_e(const int64_t r[3], Vec3u e) {
 // The representative point's specular factor S in Q.28 (light.hpp, lighting.hpp).
 uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry& a, const int64_t rel[3], Vec3u n,
                                  Vec3u v, Vec3u l_centre) {
-  // r = 2(n·v)n − v, the reflected view direction (Q2.14).
-  const uint32_t ndv16 = q16_of_q28(dot_q28(n, v));
-  const int32_t kk = static_cast<int32_t>(ndv16);
+  // r = 2(n·v)n − v, the reflected view direction (Q2.14), n·v signed in Q.16.
+  const int32_t ndv = dot_q28(n, v);
+  const int32_t kk = (ndv >= 0 ? (ndv + (1 << 11)) : (ndv - (1 << 11)) + 1) / 4096;
   const auto refl = [kk](Q2_14 nc, Q2_14 vc) { return int64_t{((kk * nc.raw() + (1 << 14)) >> 15) - vc.raw()}; };
   const int64_t rr[3] = {refl(n.x, v.x), refl(n.y, v.y), refl(n.z, v.z)};
   const int64_t re = dot_e(rr, a.e);      // r·e, Q.28
@@ -309,7 +309,7 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
     // The ray leaves the light's side: the light's edge in r's direction within the plane.
     for (int c = 0; c < 3; ++c) {
       const int64_t ec = c == 0 ? a.e.x.raw() : c == 1 ? a.e.y.raw() : a.e.z.raw();
-      off[c] = (rr[c] * 16384 - ((re >> 14) * ec)) << 6;  // ·2^20 of the in-plane part: far outside
+      off[c] = (rr[c] * 16384 - ((re >> 14) * ec)) << 6;  // 2^18·(r − (r·e)e) scene units: far outside
     }
   }
   // Clamp to the light (u ⟂ w for a rectangle; the disc to its radius).

@@ -23,7 +23,7 @@ namespace area_detail {
 // atan(x) in Q.30 for x in [0, 2^30] (Q.30, x ≤ 1), built at compile time in int64 only:
 // atan(x) = π/4 − atan((1 − x)/(1 + x)) for x > tan(π/8), then the series u − u³/3 + u⁵/5 − …
 // for u ≤ tan(π/8) (u² ≤ 0.172: 24 terms leave < 2^-60). Each step rounds to 2^-30, so an
-// entry is within 2^-26 of exact (the test measures 2^-29).
+// entry is within 2^-26 of exact (the test checks 2^-28).
 constexpr int64_t atan_series_q30(int64_t x) {
   const int64_t one = int64_t{1} << 30;
   bool reflect = false;
@@ -57,8 +57,9 @@ static_assert(kAtan.v[0] == 0 && kAtan.v[64] >= 843314850 && kAtan.v[64] <= 8433
 }  // namespace area_detail
 
 // atan(t) in Q.30 for t in Q.32, t ≤ 2^32 (t ≤ 1): the 65-entry table with linear interpolation.
-// Error ≤ 2.0e-5 rad (interpolation: max|atan''|/8·(1/64)² = 1.98e-5, entries 2^-29), and below
-// 6.2e-5·t for small t (atan'' vanishes at 0); tests/test_area.cpp sweeps it.
+// Error ≤ 2.0e-5 rad (interpolation: max|atan''|/8·(1/64)² = 1.98e-5, entries 2^-28), and below
+// 8.2e-5·t + 2^-30 for t < 1/64 (the chord of the first interval; atan'' vanishes at 0), so small
+// angles keep their relative precision; tests/test_area.cpp sweeps it.
 constexpr uint32_t atan_unit(uint64_t t_q32) {
   const uint32_t i = static_cast<uint32_t>(t_q32 >> (32 - area_detail::kAtanBits));
   if (i >= (1u << area_detail::kAtanBits)) return area_detail::kAtan.v[1 << area_detail::kAtanBits];
