@@ -229,7 +229,7 @@ AreaFactors ref_area_factors(const RefLighting& lit, const LightD& li, V3 p, V3 
 double ref_shadow_visibility(const ShadowLookupD& m, V3 p_eye, double cos_nl) {
   const V3 q = transform_point(m.eye_to_light, p_eye);
   const double w = -q.z;
-  if (w < m.near) return 1;
+  if (w < m.near || w > m.far) return 1;
   const double p00 = m.projection[0][0], p11 = m.projection[1][1];
   const double xn = m.perspective ? p00 * q.x / w : p00 * q.x + m.projection[0][3];
   const double yn = m.perspective ? p11 * q.y / w : p11 * q.y + m.projection[1][3];

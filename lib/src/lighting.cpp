@@ -431,7 +431,7 @@ uint32_t shadow_visibility(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
   const Vec4q q = transform_point(m.eye_to_light, p);
   const int64_t x = q.x.raw(), y = q.y.raw(), w = -int64_t{q.z.raw()};
   const int64_t near = m.near.raw(), fn = int64_t{m.far.raw()} - near;
-  if (w < near) return 65536;  // in front of the light's near plane: lit
+  if (w < near || w > int64_t{m.far.raw()}) return 65536;  // outside the map's depth range: lit
   const int64_t W = m.depth.width, H = m.depth.height;
   const int64_t p00 = m.projection.m[0][0].raw(), p11 = m.projection.m[1][1].raw();
   int64_t xn, yn;  // NDC, Q16.16

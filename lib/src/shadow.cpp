@@ -6,6 +6,7 @@
 #include "fixshade/shadow.hpp"
 
 #include "fixshade/camera.hpp"
+#include "fixshade/internal/area.hpp"
 #include "fixshade/internal/clip.hpp"
 #include "fixshade/internal/imath.hpp"
 #include "fixshade/internal/raster.hpp"
@@ -114,15 +115,16 @@ Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* ma
   uint32_t half;  // half the field of view, binary units
   if (L.type == LightType::kSpot) {
     half = acos_units(int64_t{L.cos_cutoff.raw()} << 16);
-  } else if (dist <= r) {
-    half = 16384;  // inside the sphere: as wide as allowed
   } else {
-    // The angle between the axis and the centre, plus the sphere's angular radius asin(r/dist).
-    const int64_t cosa =
-        ((dx * axis.x.raw() + dy * axis.y.raw() + dz * axis.z.raw()) << 2) / (dist >> 14 > 0 ? dist >> 14 : 1);
-    const uint32_t a = acos_units(cosa > (int64_t{1} << 30) ? (int64_t{1} << 30) : cosa);
-    const uint32_t b = 16384u - acos_units((r << 30) / dist);
-    half = a + b;
+    // The sphere seen from the light: its centre's offset along the axis (a) and across it (b);
+    // the half-angle atan2(b + r, a), a at least r/4 (a light inside the sphere looks at the
+    // part of it ahead).
+    const int64_t a = (dx * axis.x.raw() + dy * axis.y.raw() + dz * axis.z.raw()) >> 14;
+    const int64_t b2 = dist * dist - a * a;
+    const int64_t b = b2 > 0 ? static_cast<int64_t>(internal::isqrt64(static_cast<uint64_t>(b2))) : 0;
+    const int64_t ahead = a > r / 4 ? a : r / 4;
+    const uint32_t ang = internal::atan2_q30(static_cast<uint64_t>(b + r), ahead);  // radians, Q.30
+    half = static_cast<uint32_t>((uint64_t{ang} * 65536) / (uint64_t{internal::kPiQ30} * 2));
   }
   const uint32_t kMin = 910, kMax = 14564;  // 5°, 80°
   half = half < kMin ? kMin : (half > kMax ? kMax : half);

@@ -18,8 +18,8 @@
 //
 // The lookup at an eye-space point p with normal n and light direction l (lighting.hpp):
 //   p is moved to light space (eye_to_light), projected to texel coordinates (tx, ty) and its
-//   depth w; outside the map's view (tx, ty outside [0, width) × [0, height), or w < near) the
-//   point is lit. Bias (scene units):  b = bias_constant + bias_slope·τ·min(tanθ, 16)·(1 + R)
+//   depth w; outside the map's view (tx, ty outside [0, width) × [0, height), w < near or
+//   w > far) the point is lit. Bias (scene units):  b = bias_constant + bias_slope·τ·min(tanθ, 16)·(1 + R)
 //   with θ the angle between n and l, τ one texel's width at depth w, R the filter radius in
 //   texels; a tap is lit when its texel's depth ≥ the receiver's depth − b.
 //   PCF: (2k+1)² taps on a square grid of radius R texels (k = filter), each the nearest texel
@@ -71,9 +71,10 @@ bool shadow_map_valid(const ShadowMap& map);
 //                 sphere's square as the view, near = radius/2, far = 3.5·radius;
 //   kSpot         perspective from the light along spot_direction, field of view twice the cut-off
 //                 (at least 10°, at most 160°);
-//   kRectangle, kDisc  perspective from the light's centre along its emitting normal, the field of
-//                 view covering the sphere (at most 160°); light_size = |edge_u| + |edge_v|, resp.
-//                 2·radius.
+//   kRectangle, kDisc  perspective from the light's centre along its emitting normal, half the
+//                 field of view atan2(b + radius, max(a, radius/4)) for the sphere's centre a ahead
+//                 of the light and b off its axis (in [5°, 80°]); light_size = |edge_u| + |edge_v|,
+//                 resp. 2·radius.
 // near/far bracket the sphere's distances (near ≥ radius/256). kBadLight for a point light or an
 // invalid light, kOutOfRange for a sphere the formats cannot hold.
 [[nodiscard]] Status fit_shadow_map(const Light& world_light, Vec3q centre, Q16_16 radius, ShadowMap* map);
