@@ -214,7 +214,7 @@ AreaFactors ref_area_factors(const RefLighting& lit, const LightD& li, V3 p, V3 
         const V3 l = (1 / std::sqrt(r2)) * d;
         const double cl = -dot(f.e, l), cs = dot(n, l);
         if (cl <= 0 || cs <= 0) continue;
-        if (ideal && !visible(lit, p, q)) continue;
+        if (ideal && li.shadow.enabled && !visible(lit, p, q)) continue;
         const double w = wa * cl / r2;
         if (sample_g) out.g += w * cs;
         if (sample_s) out.s += w * lobe(lit, n, l, v);
@@ -383,7 +383,25 @@ bool ref_near_lighting_edge(const RefLighting& lit, V3 p, V3 n, double tol) {
   const MaterialD& m = lit.material;
   const V3 v = viewer(lit, p);
   for (const LightD& li : lit.lights) {
-    if (!contributes(m, li) || is_area(li)) continue;  // an area light's terms are continuous off its plane
+    if (!contributes(m, li)) continue;
+    if (li.shadow.enabled && li.shadow_lookup != nullptr &&
+        (nonzero(mul(m.diffuse, li.diffuse)) || nonzero(mul(m.specular, li.specular)))) {
+      // A shadow lookup is a step function of the point (a tap crossing a texel edge or its depth
+      // threshold): near a step when moving p by tol·(its distance) or cos(n, l) by tol changes it.
+      const V3 toward = li.kind == LightKind::kDirectional ? normalize(li.direction) : normalize(li.position - p);
+      const double c = dot(n, toward);
+      if (c > 0) {
+        const double base = ref_shadow_visibility(*li.shadow_lookup, p, c);
+        const double d = tol * std::max(length(p), 1.0) / 64;
+        const V3 offs[6] = {{d, 0, 0}, {-d, 0, 0}, {0, d, 0}, {0, -d, 0}, {0, 0, d}, {0, 0, -d}};
+        for (const V3& o : offs)
+          if (ref_shadow_visibility(*li.shadow_lookup, p + o, c) != base) return true;
+        if (ref_shadow_visibility(*li.shadow_lookup, p, c + tol) != base ||
+            ref_shadow_visibility(*li.shadow_lookup, p, std::max(c - tol, 1e-6)) != base)
+          return true;
+      }
+    }
+    if (is_area(li)) continue;  // an area light's own terms are continuous off its plane
     const V3 spe = mul(m.specular, li.specular);
     const bool cone = has_cone(li);
     if (!nonzero(spe) && !cone) continue;  // neither the n·l switch nor a cone edge can jump

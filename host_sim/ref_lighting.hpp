@@ -74,7 +74,8 @@ bool ref_needs_position(const RefLighting& lighting);
 
 // True when (p, n) lies within tol of a discontinuity of the model, for some light, whose jump
 // there exceeds ½ LSB of the 6-bit channel: n·l = 0 (the specular switch f_i), or
-// −l·s = cos(cutoff) at a spot cone's edge.
+// −l·s = cos(cutoff) at a spot cone's edge; or, for a shadowed light, when moving p by
+// tol·max(|p|, 1)/64 along an axis or cos(n, l) by tol changes its shadow-map visibility.
 bool ref_near_lighting_edge(const RefLighting& lighting, V3 p_eye, V3 n_unit, double tol);
 
 }  // namespace fixshade::host

@@ -140,7 +140,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
     const bool want_normals = ref_needs_normal(lit);
     const bool want_position = ref_needs_position(lit);
     const bool constant = !want_normals && !want_position;  // one colour for the whole mesh
-    const bool want_edges = (lit_features & (feature::kSpecular | feature::kSpotLight)) != 0;
+    const bool want_edges = (lit_features & (feature::kSpecular | feature::kSpotLight | feature::kShadow)) != 0;
     const Shading mode = scene.shading;
     f.features[mi] = lit_features;
     f.formed_normals[mi] = want_normals;

@@ -169,6 +169,17 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
                            r.ref.exact.data());
   r.error_all = compare_rgb565(r.fixed.color.data(), r.ref.color.data(), r.compared.data(), r.fixed.width,
                                r.fixed.height, r.ref.exact.data());
+  if ((r.features & (feature::kAreaLight | feature::kShadow)) != 0) {
+    if (!render_ideal(fs.snapped, r.fixed.traces, &r.ideal, error, ro)) return false;
+    r.has_ideal = true;
+    std::vector<uint8_t> both(npix, 0);
+    for (size_t p = 0; p < npix; ++p)
+      both[p] = (r.fixed.depth[p] != fixshade::kDepthClear && r.ideal.written[p]) ? 1 : 0;
+    r.model_error = compare_rgb565(r.fixed.color.data(), r.ideal.color.data(), both.data(), r.fixed.width,
+                                   r.fixed.height, r.ideal.exact.data());
+    r.ideal_vs_reference = compare_rgb565(r.ref.color_undithered.data(), r.ideal.color.data(), both.data(),
+                                          r.fixed.width, r.fixed.height, r.ideal.exact.data());
+  }
   return true;
 }
 
@@ -246,6 +257,10 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
                              {"normals", ref_normals},
                              {"positions", ref_positions}};
   j["error"] = error_json(run.error);
+  if (run.has_ideal) {
+    j["model_error"] = error_json(run.model_error);
+    j["reference_model_error"] = error_json(run.ideal_vs_reference);
+  }
   j["error_all_pixels"] = error_json(run.error_all);
   j["ill_conditioned"] = {{"pixels", run.ill_conditioned_pixels},
                           {"depth_tie_pixels", run.ref.depth_tie_pixels},

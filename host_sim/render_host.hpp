@@ -13,6 +13,7 @@
 #include "fixed_scene.hpp"
 #include "fixshade/precision.hpp"
 #include "fixshade/render.hpp"
+#include "ideal.hpp"
 #include "metrics.hpp"
 #include "reference.hpp"
 
@@ -86,6 +87,12 @@ struct SceneRun {
   std::vector<uint8_t> mismatch;  // per pixel: 1 where coverage or written state differs
   std::vector<uint8_t> compared;  // per pixel: 1 where either renderer wrote
   FeatureMask features = 0;       // union over draws of the features they used
+  // Scenes with area lights or shadows: the ideal reference (ideal.hpp: dense integration of the
+  // lights, exact ray-cast visibility) and the library's frame against it over the pixels both
+  // wrote — the model error (ideal_vs: the same-algorithm reference against it).
+  bool has_ideal = false;
+  IdealFrame ideal;
+  ImageError model_error, ideal_vs_reference;
 };
 
 // Quantises scene, renders it with the library and (options.reference) with the double

@@ -20,6 +20,7 @@
 #include "primitives.hpp"
 #include "raycast.hpp"
 #include "ref_lighting.hpp"
+#include "render_host.hpp"
 
 using namespace fixshade;
 using namespace fixshade::host;
@@ -330,4 +331,23 @@ TEST_CASE("hard case: an area light inside the scene's bounds — the map agrees
   // measured per scene by the ideal reference; the mean stays small.
   CHECK(hidden > 10);
   CHECK(diff / total <= 0.05);
+}
+
+TEST_CASE("run_scene: shadowed scenes within the bound of the same-algorithm reference; the model error reported") {
+  for (LightKind kind : {LightKind::kDirectional, LightKind::kSpot, LightKind::kRectangle})
+    for (Shading mode : {Shading::kGouraud, Shading::kPhong}) {
+      SceneD s = shadow_scene(kind);
+      s.shading = mode;
+      s.source_path = "shadow_test";
+      SceneRun run;
+      std::string err;
+      REQUIRE_MESSAGE(run_scene(s, RunOptions{}, &run, &err), err);
+      std::string why;
+      CHECK_MESSAGE(within_bounds(run, &why), why);
+      REQUIRE(run.has_ideal);
+      MESSAGE("kind ", int(kind), " ", std::string(shading_name(mode)), ": max error ", run.error.max_abs, " LSB (",
+              run.ill_conditioned_pixels, " ill-conditioned), model error max ", run.model_error.max_abs, " mean ",
+              run.model_error.channel[1].mean_abs, " (g)");
+      CHECK(run.ill_conditioned_pixels * 20 < run.error.pixels_compared);
+    }
 }
