@@ -25,6 +25,9 @@ fw_program(band_16k_small SOURCES band_16k.cpp OUTPUTS frame.rgb565 BOARDS micro
            STACK_SIZE 4608 DEFINITIONS BAND_SLICES=16 BAND_STACKS=8)
 fw_program(band_16k SOURCES band_16k.cpp OUTPUTS frame.rgb565 REFERENCE frame BOARDS microbit RAM_SIZE 0x4000
            STACK_SIZE 4608 DEFINITIONS BAND_SLICES=32 BAND_STACKS=16 FIRMWARE_ONLY)
+# An area light with soft shadows (a 64×64 shadow map, PCSS) over a floor and two spheres,
+# 320×240 in 320×16 bands inside a linker-enforced 64 KiB of RAM: must equal the host's.
+fw_program(area SOURCES area.cpp OUTPUTS frame.rgb565 RAM_SIZE 0x10000 STACK_SIZE 8192)
 # Marginal instructions per pixel of the Gouraud + depth span loop (two quads, same rows).
 fw_program(span SOURCES span.cpp OUTPUTS span.rgb565)
 # The bundled scenes (scenes/*.json) from tools/scene2header headers, in three shading modes.
