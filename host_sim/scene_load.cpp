@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "fixshade/shadow.hpp"
 #include "host_math.hpp"
 #include "obj_load.hpp"
 #include "primitives.hpp"
@@ -348,15 +349,41 @@ bool parse_camera(const Ctx& c, const json& o, CameraD* cam) {
   return true;
 }
 
+// A light's shadow map: {"size": texels (square, 1..1024) or [width, height], "bias": scene units,
+// "slope_bias": texel widths per unit of tanθ, "filter": PCF radius 0..3} (shadow.hpp).
+bool parse_shadow(const Ctx& c, const json& o, const std::string& p, ShadowD* s) {
+  if (!o.is_object()) return c.fail(p, "shadow must be an object");
+  if (!c.keys(o, p, {"size", "bias", "slope_bias", "filter"})) return false;
+  s->enabled = true;
+  if (o.contains("size")) {
+    const json& v = o["size"];
+    if (v.is_array()) {
+      if (v.size() != 2) return c.fail(child(p, "size"), "size must be a number or [width, height]");
+      double w = 0, h = 0;
+      if (!c.number_value(v[0], child(p, "size"), Range{1, 1024}, &w) ||
+          !c.number_value(v[1], child(p, "size"), Range{1, 1024}, &h))
+        return false;
+      if (w != std::floor(w) || h != std::floor(h)) return c.fail(child(p, "size"), "sizes must be whole texels");
+      s->width = static_cast<int>(w), s->height = static_cast<int>(h);
+    } else {
+      if (!c.integer(o, p, "size", 1, 1024, &s->width)) return false;
+      s->height = s->width;
+    }
+  }
+  return c.number(o, p, "bias", Range{0, 1}, &s->bias_constant) &&
+         c.number(o, p, "slope_bias", Range{0, 16}, &s->bias_slope) &&
+         c.integer(o, p, "filter", 0, fixshade::kMaxShadowFilter, &s->filter);
+}
+
 bool parse_light(const Ctx& c, const json& o, const std::string& p, LightD* L) {
   if (!o.is_object()) return c.fail(p, "a light must be an object");
   int type = -1;
-  if (!c.choice(o, p, "type", {"directional", "point", "spot"}, &type, true)) return false;
+  if (!c.choice(o, p, "type", {"directional", "point", "spot", "rectangle", "disc"}, &type, true)) return false;
   L->kind = static_cast<LightKind>(type);
   bool ok = false;
   switch (L->kind) {
     case LightKind::kDirectional:
-      ok = c.keys(o, p, {"type", "space", "direction", "ambient", "diffuse", "specular"});
+      ok = c.keys(o, p, {"type", "space", "direction", "ambient", "diffuse", "specular", "shadow"});
       break;
     case LightKind::kPoint:
       ok = c.keys(o, p, {"type", "space", "position", "ambient", "diffuse", "specular", "kc", "kl", "kq"});
@@ -364,11 +391,18 @@ bool parse_light(const Ctx& c, const json& o, const std::string& p, LightD* L) {
     case LightKind::kSpot:
       ok = c.keys(o, p,
                   {"type", "space", "position", "spot_direction", "cutoff_deg", "exponent", "ambient", "diffuse",
-                   "specular", "kc", "kl", "kq"});
+                   "specular", "kc", "kl", "kq", "shadow"});
       break;
     case LightKind::kRectangle:
+      ok = c.keys(o, p,
+                  {"type", "space", "position", "edge_u", "edge_v", "ambient", "diffuse", "specular",
+                   "diffuse_estimate", "specular_estimate", "samples", "shadow"});
+      break;
     case LightKind::kDisc:
-      break;  // not a choice above (yet)
+      ok = c.keys(o, p,
+                  {"type", "space", "position", "normal", "radius", "ambient", "diffuse", "specular",
+                   "diffuse_estimate", "specular_estimate", "samples", "shadow"});
+      break;
   }
   if (!ok) return false;
   int space = 0;
@@ -377,8 +411,28 @@ bool parse_light(const Ctx& c, const json& o, const std::string& p, LightD* L) {
   if (!c.colour(o, p, "ambient", &L->ambient) || !c.colour(o, p, "diffuse", &L->diffuse) ||
       !c.colour(o, p, "specular", &L->specular))
     return false;
+  if (o.contains("shadow") && !parse_shadow(c, o["shadow"], child(p, "shadow"), &L->shadow)) return false;
   if (L->kind == LightKind::kDirectional) return c.direction(o, p, "direction", &L->direction, true);
   if (!c.vec3(o, p, "position", kAnyCoord, &L->position, true)) return false;
+  if (L->kind == LightKind::kRectangle || L->kind == LightKind::kDisc) {
+    int dif = 0, spe = 0;
+    if (!c.choice(o, p, "diffuse_estimate", {"exact", "sampled"}, &dif) ||
+        !c.choice(o, p, "specular_estimate", {"representative", "sampled"}, &spe) ||
+        !c.integer(o, p, "samples", 1, fixshade::kMaxAreaSamples, &L->area_samples))
+      return false;
+    L->area_exact = dif == 0;
+    L->area_spec_sampled = spe == 1;
+    if (L->kind == LightKind::kRectangle) {
+      if (!c.vec3(o, p, "edge_u", kAnyCoord, &L->edge_u, true) || !c.vec3(o, p, "edge_v", kAnyCoord, &L->edge_v, true))
+        return false;
+      if (!(length(cross(L->edge_u, L->edge_v)) > 1e-9))
+        return c.fail(child(p, "edge_v"), "edge_u and edge_v must span a rectangle (their cross product is zero)");
+      return true;
+    }
+    if (!c.direction(o, p, "normal", &L->spot_direction, true)) return false;
+    if (!o.contains("radius")) return c.fail(p, "missing key 'radius'");
+    return c.number(o, p, "radius", Range{1.0 / 4096, 16384, false, true}, &L->radius);
+  }
   const Range att{0, 32767};
   if (!c.number(o, p, "kc", att, &L->kc) || !c.number(o, p, "kl", att, &L->kl) || !c.number(o, p, "kq", att, &L->kq))
     return false;
@@ -663,6 +717,12 @@ bool load_impl(const std::string& text, const std::string& path, SceneD* out, st
       if (!parse_light(c, ls[i], elem("lights", i), &L)) return false;
       s.lights.push_back(L);
     }
+    const auto special = std::count_if(s.lights.begin(), s.lights.end(), [](const LightD& l) {
+      return l.shadow.enabled || l.kind == LightKind::kRectangle || l.kind == LightKind::kDisc;
+    });
+    if (special > fixshade::kMaxAreaLights)
+      return c.fail("lights", std::to_string(special) + " area or shadowed lights, at most " +
+                                  std::to_string(fixshade::kMaxAreaLights));
   }
   if (!root.contains("meshes")) return c.fail("", "missing key 'meshes'");
   const json& ms = root["meshes"];
