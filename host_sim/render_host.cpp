@@ -169,7 +169,7 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
                            r.ref.exact.data());
   r.error_all = compare_rgb565(r.fixed.color.data(), r.ref.color.data(), r.compared.data(), r.fixed.width,
                                r.fixed.height, r.ref.exact.data());
-  if ((r.features & (feature::kAreaLight | feature::kShadow)) != 0) {
+  if (options.ideal && (r.features & (feature::kAreaLight | feature::kShadow)) != 0) {
     if (!render_ideal(fs.snapped, r.fixed.traces, &r.ideal, error, ro)) return false;
     r.has_ideal = true;
     std::vector<uint8_t> both(npix, 0);

@@ -61,6 +61,8 @@ struct RunOptions {
   // The reference interpolates perspective-correctly exactly when this build of the library
   // does (precision.hpp); every-N correction is then counted as arithmetic error.
   bool perspective_correct = fixshade::BuildPrecision::perspective != fixshade::precision::Perspective::kAffine;
+  // Scenes with area lights or shadows: also the ideal reference (ideal.hpp) and the model error.
+  bool ideal = true;
 };
 
 struct SceneRun {

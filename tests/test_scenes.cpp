@@ -38,7 +38,9 @@ TEST_CASE("scenes: every bundled scene in every shading mode stays within the er
       SceneD s = scene;
       s.shading = mode;
       SceneRun run;
-      REQUIRE_MESSAGE(run_scene(s, RunOptions{}, &run, &err), err);
+      RunOptions ro;
+      ro.ideal = false;  // the model error is the demo's and the sweep's (test_area, test_shadow bound it)
+      REQUIRE_MESSAGE(run_scene(s, ro, &run, &err), err);
       INFO(path.filename().string() << " " << std::string(shading_name(mode)) << ": max "
                                     << run.error.channel[0].max_abs << "/" << run.error.channel[1].max_abs << "/"
                                     << run.error.channel[2].max_abs << " LSB, coverage mismatches "
