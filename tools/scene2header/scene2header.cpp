@@ -231,7 +231,12 @@ std::string header(const FixedScene& f, const SceneD& scene, const std::string& 
     for (const fixshade::Light& l : f.lights) {
       const char* type = l.type == fixshade::LightType::kDirectional ? "kDirectional"
                          : l.type == fixshade::LightType::kPoint     ? "kPoint"
-                                                                     : "kSpot";
+                         : l.type == fixshade::LightType::kSpot      ? "kSpot"
+                         : l.type == fixshade::LightType::kRectangle ? "kRectangle"
+                                                                     : "kDisc";
+      if (l.shadow != nullptr)
+        o << "    // This light has a shadow map in the scene file: a header carries no map (render one at run\n"
+          << "    // time, shadow.hpp, and set l.shadow), so here it is unshadowed.\n";
       o << "    [] {\n"
         << "      fixshade::Light l{};\n"
         << "      l.type = fixshade::LightType::" << type << ";\n"
@@ -246,6 +251,14 @@ std::string header(const FixedScene& f, const SceneD& scene, const std::string& 
         << "      l.kq = " << q(l.kq) << ";\n"
         << "      l.cos_cutoff = " << u(l.cos_cutoff) << ";\n"
         << "      l.spot_exponent = " << int{l.spot_exponent} << ";\n"
+        << "      l.edge_u = " << v3q(l.edge_u) << ";\n"
+        << "      l.edge_v = " << v3q(l.edge_v) << ";\n"
+        << "      l.radius = " << q(l.radius) << ";\n"
+        << "      l.area_diffuse = fixshade::AreaDiffuse::"
+        << (l.area_diffuse == fixshade::AreaDiffuse::kExact ? "kExact" : "kSampled") << ";\n"
+        << "      l.area_specular = fixshade::AreaSpecular::"
+        << (l.area_specular == fixshade::AreaSpecular::kSampled ? "kSampled" : "kRepresentative") << ";\n"
+        << "      l.area_samples = " << int{l.area_samples} << ";\n"
         << "      return l;\n"
         << "    }(),\n";
     }
