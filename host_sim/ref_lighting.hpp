@@ -39,7 +39,7 @@ struct RefLighting {
   const Occluders* occluders = nullptr;
 };
 
-inline constexpr int kIdealSamples = 24;  // per axis: 576 points per area light
+inline constexpr int kIdealSamples = 16;  // per axis: 256 points per area light
 
 // The lighting of one draw: the scene's global ambient, specular model and viewer, the lights
 // already moved to eye space, and the draw's material.

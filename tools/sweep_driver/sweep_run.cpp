@@ -18,7 +18,11 @@
 //       renders the scene's draw calls once into a full frame (for callgrind: tools/sweep
 //       counts the instructions of fixshade::draw) and prints the covered pixels.
 //   --shading flat|gouraud|phong, --dither on|off (either form) override every scene's
-//       setting: the sweep's run-time configurations.
+//       setting: the sweep's run-time configurations; so do, for every area light, --area-diffuse
+//       exact|sampled, --area-specular representative|sampled, --area-samples K, and for every
+//       shadow map --shadow-size N, --shadow-bias B, --shadow-slope S, --shadow-filter K.
+// Scenes with area lights or shadows take their ideal from host_sim/ideal.hpp (dense integration
+// of the lights, exact ray-cast visibility) instead of the per-pixel same-model reference.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +36,8 @@
 #include "fixed_scene.hpp"
 #include "fixshade/precision.hpp"
 #include "fixshade/render.hpp"
+#include "fixshade/shadow.hpp"
+#include "ideal.hpp"
 #include "image.hpp"
 #include "metrics.hpp"
 #include "reference.hpp"
@@ -48,12 +54,25 @@ namespace fsys = std::filesystem;
 struct Overrides {
   bool shading_set = false;
   Shading shading = Shading::kGouraud;
-  int dither = -1;  // −1: the scene's own
+  int dither = -1;                                                 // −1: the scene's own
+  int area_exact = -1, area_spec_sampled = -1, area_samples = -1;  // −1: each light's own
+  int shadow_size = -1, shadow_filter = -1;
+  double shadow_bias = -1, shadow_slope = -1;
 };
 
 void apply(const Overrides& o, SceneD* scene) {
   if (o.shading_set) scene->shading = o.shading;
   if (o.dither >= 0) scene->dither = o.dither != 0;
+  for (LightD& l : scene->lights) {
+    if (o.area_exact >= 0) l.area_exact = o.area_exact != 0;
+    if (o.area_spec_sampled >= 0) l.area_spec_sampled = o.area_spec_sampled != 0;
+    if (o.area_samples > 0) l.area_samples = o.area_samples;
+    if (!l.shadow.enabled) continue;
+    if (o.shadow_size > 0) l.shadow.width = l.shadow.height = o.shadow_size;
+    if (o.shadow_filter >= 0) l.shadow.filter = o.shadow_filter;
+    if (o.shadow_bias >= 0) l.shadow.bias_constant = o.shadow_bias;
+    if (o.shadow_slope >= 0) l.shadow.bias_slope = o.shadow_slope;
+  }
 }
 
 int bench(const std::string& path, const Overrides& o) {
@@ -218,7 +237,9 @@ int run(const Args& a) {
     apply(a.overrides, &scene);
     const std::string stem = fsys::path(path).stem().string();
     SceneRun run;
-    if (!run_scene(scene, RunOptions{}, &run, &err)) {
+    RunOptions ro;
+    ro.ideal = false;  // the sweep's ideal is its own (below), rendered once
+    if (!run_scene(scene, ro, &run, &err)) {
       std::fprintf(stderr, "fixshade_sweep_run: %s: %s\n", stem.c_str(), err.c_str());
       return 2;
     }
@@ -230,14 +251,24 @@ int run(const Args& a) {
     if (a.write_ideal) {
       SceneD phong = scene;
       phong.shading = Shading::kPhong;
-      ReferenceFrame rf;
       ReferenceOptions opt;
       opt.perspective_correct = true;
-      if (!render_reference(phong, run.fixed.traces, &rf, &err, opt)) {
+      bool ok;
+      if ((run.features & (fixshade::feature::kAreaLight | fixshade::feature::kShadow)) != 0) {
+        FixedScene fsn;
+        IdealFrame idf;
+        ok = make_fixed_scene(scene, &fsn, &err) && render_ideal(fsn.snapped, run.fixed.traces, &idf, &err, opt);
+        ideal.color = idf.color, ideal.written = idf.written;
+      } else {
+        ReferenceFrame rf;
+        ok = render_reference(phong, run.fixed.traces, &rf, &err, opt);
+        ideal.color = rf.color, ideal.written = rf.written;
+      }
+      if (!ok) {
         std::fprintf(stderr, "fixshade_sweep_run: %s: ideal: %s\n", stem.c_str(), err.c_str());
         return 2;
       }
-      ideal.width = w, ideal.height = h, ideal.color = rf.color, ideal.written = rf.written;
+      ideal.width = w, ideal.height = h;
       if (!ideal_path.empty() && !save_ideal(ideal_path, ideal)) {
         std::fprintf(stderr, "fixshade_sweep_run: %s: cannot write\n", ideal_path.c_str());
         return 2;
@@ -318,7 +349,9 @@ int main(int argc, char** argv) {
   try {
     const char* usage =
         "usage: fixshade_sweep_run [--shading flat|gouraud|phong] [--dither on|off] [--write-ideal] [--ideal DIR]\n"
-        "                          [--out DIR] [--label L] SCENE...\n"
+        "                          [--area-diffuse exact|sampled] [--area-specular representative|sampled]\n"
+        "                          [--area-samples K] [--shadow-size N] [--shadow-bias B] [--shadow-slope S]\n"
+        "                          [--shadow-filter K] [--out DIR] [--label L] SCENE...\n"
         "       fixshade_sweep_run [--shading M] [--dither on|off] --bench SCENE\n";
     Args a;
     std::string bench_scene;
@@ -356,6 +389,44 @@ int main(int argc, char** argv) {
           return 1;
         }
         a.overrides.dither = v == "on" ? 1 : 0;
+      } else if (s == "--area-diffuse" && has_value) {
+        const std::string v = argv[++i];
+        if (v != "exact" && v != "sampled") {
+          std::fprintf(stderr, "fixshade_sweep_run: --area-diffuse %s: expected exact or sampled\n%s", v.c_str(),
+                       usage);
+          return 1;
+        }
+        a.overrides.area_exact = v == "exact";
+      } else if (s == "--area-specular" && has_value) {
+        const std::string v = argv[++i];
+        if (v != "representative" && v != "sampled") {
+          std::fprintf(stderr, "fixshade_sweep_run: --area-specular %s: expected representative or sampled\n%s",
+                       v.c_str(), usage);
+          return 1;
+        }
+        a.overrides.area_spec_sampled = v == "sampled";
+      } else if ((s == "--area-samples" || s == "--shadow-size" || s == "--shadow-filter" || s == "--shadow-bias" ||
+                  s == "--shadow-slope") &&
+                 has_value) {
+        char* end = nullptr;
+        const double v = std::strtod(argv[++i], &end);
+        const bool integer = s != "--shadow-bias" && s != "--shadow-slope";
+        const double lo = s == "--area-samples" || s == "--shadow-size" ? 1 : 0;
+        const double hi = s == "--area-samples"    ? fixshade::kMaxAreaSamples
+                          : s == "--shadow-size"   ? 1024
+                          : s == "--shadow-filter" ? fixshade::kMaxShadowFilter
+                          : s == "--shadow-bias"   ? 1
+                                                   : 16;
+        if (end == argv[i] || *end != '\0' || !(v >= lo && v <= hi) || (integer && v != std::floor(v))) {
+          std::fprintf(stderr, "fixshade_sweep_run: %s %s: expected a%s number in [%g, %g]\n%s", s.c_str(), argv[i],
+                       integer ? "n integer" : "", lo, hi, usage);
+          return 1;
+        }
+        if (s == "--area-samples") a.overrides.area_samples = static_cast<int>(v);
+        if (s == "--shadow-size") a.overrides.shadow_size = static_cast<int>(v);
+        if (s == "--shadow-filter") a.overrides.shadow_filter = static_cast<int>(v);
+        if (s == "--shadow-bias") a.overrides.shadow_bias = v;
+        if (s == "--shadow-slope") a.overrides.shadow_slope = v;
       } else if (!s.empty() && s[0] == '-') {
         std::fprintf(stderr, "fixshade_sweep_run: unknown or incomplete option %s\n%s", s.c_str(), usage);
         return 1;
