@@ -27,6 +27,8 @@ fw_program(band_16k SOURCES band_16k.cpp OUTPUTS frame.rgb565 REFERENCE frame BO
            STACK_SIZE 4608 DEFINITIONS BAND_SLICES=32 BAND_STACKS=16 FIRMWARE_ONLY)
 # Marginal instructions per pixel of the Gouraud + depth span loop (two quads, same rows).
 fw_program(span SOURCES span.cpp OUTPUTS span.rgb565)
+# The same for the textured span loops (nearest, bilinear; the fast and the general loop).
+fw_program(tex_span SOURCES tex_span.cpp OUTPUTS tex_span.rgb565)
 # The bundled scenes (scenes/*.json) from tools/scene2header headers, in three shading modes.
 include(${CMAKE_CURRENT_LIST_DIR}/scenes.cmake)
 # A display that runs: a bundled scene, streamed in bands to the LM3S6965EVB's SSD0323 OLED

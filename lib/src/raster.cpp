@@ -731,7 +731,7 @@ struct Mode {
       PhongShader<List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
       covered = walk_rows(t, ctx, sh);
     } else {
-      const bool fast = tex.fast && !ctx.dither && !g.clamped;
+      const bool fast = tex.fast && ctx.depth_test && !ctx.dither && !g.clamped;
       if (fast && tex.filter == TextureFilter::kNearest) {
         TexturedShader<TexLoop::kFastNearest> sh{tri};
         covered = walk_rows(t, ctx, sh);

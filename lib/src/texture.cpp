@@ -88,6 +88,7 @@ void prepare_texture(const TextureStage& stage, TextureSetup* out) {
     d.scale_s30 = scale30(l.width, s.width0);
     d.scale_t30 = scale30(l.height, s.height0);
     d.log2_width = static_cast<uint8_t>(31 - math_detail::clz32(l.width));
+    d.index = static_cast<uint8_t>(k);
   }
   s.fast = t.format == TexelFormat::kRgb565 && t.wrap_s == Wrap::kRepeat && t.wrap_t == Wrap::kRepeat;
   for (int k = 0; k < t.level_count; ++k) s.fast = s.fast && s.levels[k].s.pow2 && s.levels[k].t.pow2;

@@ -20,21 +20,30 @@ inline int32_t clamp_range(int32_t v, TexturedTriangle::Range r) {
 }
 
 // The exact point at pixel (x, row) of level lv.
+template <bool kFast>
 TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row) {
   const uint32_t ux = static_cast<uint32_t>(x), ur = static_cast<uint32_t>(row);
   int32_t u = static_cast<int32_t>(at(t.u, ux, ur)), v = static_cast<int32_t>(at(t.v, ux, ur));
   int32_t r = static_cast<int32_t>(at(t.r, ux, ur)), g = static_cast<int32_t>(at(t.g, ux, ur)),
           b = static_cast<int32_t>(at(t.b, ux, ur));
-  if (t.perspective) {
+  if (kTexPersp != precision::Perspective::kAffine && t.perspective) {
     const QRecip rq = q_recip(static_cast<int32_t>(at(t.q, ux, ur)));
     u = q_correct(u, rq);
     v = q_correct(v, rq);
-    if (t.color_perspective) r = q_correct(r, rq), g = q_correct(g, rq), b = q_correct(b, rq);
+    if (kPerspOn && t.color_perspective) r = q_correct(r, rq), g = q_correct(g, rq), b = q_correct(b, rq);
   }
-  if (t.clamped) u = clamp_range(u, t.ru), v = clamp_range(v, t.rv);
+  if (!kFast && t.clamped) u = clamp_range(u, t.ru), v = clamp_range(v, t.rv);
   const auto unit = [](int32_t c) { return c < 0 ? 0 : (c > 65536 ? 65536 : c); };
   const bool bil = t.tex->filter == TextureFilter::kBilinear;
-  return {to_level(u, lv.scale_s30, bil), to_level(v, lv.scale_t30, bil), unit(r), unit(g), unit(b)};
+  if constexpr (kFast) {
+    // Powers of two: level k's scale is exactly 2^-k, so to_level is a rounding shift.
+    const int k = lv.index;
+    const int32_t half = bil ? 1 << (kTexFrac - 1) : 0;
+    const auto down = [k, half](int32_t a) { return (k == 0 ? a : (a + (1 << (k - 1))) >> k) - half; };
+    return {down(u), down(v), unit(r), unit(g), unit(b)};
+  } else {
+    return {to_level(u, lv.scale_s30, bil), to_level(v, lv.scale_t30, bil), unit(r), unit(g), unit(b)};
+  }
 }
 
 // |∂a/∂x| for a premultiplied slot A (value a = A·2^kTexQShift/q) with steps dA, dq: exactly
@@ -72,44 +81,97 @@ struct Steps {
   uint32_t dz;
 };
 
-// n pixels from (cp, zp) on: depth z, the point p, stepping by s.
-template <TexLoop L>
-void pixels(const TexturedTriangle& t, const TexLevel& lv, uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z,
-            TexPoint p, const Steps& s, int32_t x, int32_t row) {
+// n pixels from (cp, zp) on, the general loop: depth z, the point p, stepping by s.
+void generic_pixels(const TexturedTriangle& t, const TexLevel& lv, uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z,
+                    TexPoint p, const Steps& s, int32_t x, int32_t row) {
   const bool depth_test = !compiled(feature::kNoDepthTest) || t.depth_test;
+  const bool dither = compiled(feature::kDither) && t.dither;
   for (int32_t k = 0; k < n; ++k) {
     const uint32_t zv = z >> kDepthFrac;
     if (!depth_test || zv < zp[k]) {
       if (depth_test) zp[k] = static_cast<uint16_t>(zv);
       const TexColor c{static_cast<uint32_t>(p.r), static_cast<uint32_t>(p.g), static_cast<uint32_t>(p.b)};
-      if constexpr (L == TexLoop::kGeneric) {
-        const uint32_t f = sample(*t.tex, lv, p.u, p.v);
-        if (compiled(feature::kDither) && t.dither) {
-          const ModulatedUnits m = modulate_units(f, c);
-          cp[k] = pack565_dither<16>(m.r, m.g, m.b, x + k, row);
-        } else {
-          cp[k] = modulate(f, c);
-        }
+      const uint32_t f = sample(*t.tex, lv, p.u, p.v);
+      if (dither) {
+        const ModulatedUnits m = modulate_units(f, c);
+        cp[k] = pack565_dither<16>(m.r, m.g, m.b, x + k, row);
       } else {
-        const uint16_t* tex = reinterpret_cast<const uint16_t*>(lv.texels);
-        const uint32_t wm = lv.s.mask, hm = lv.t.mask;
-        const int lw = lv.log2_width;
-        const uint32_t iu = static_cast<uint32_t>(p.u >> kTexFrac), iv = static_cast<uint32_t>(p.v >> kTexFrac);
-        if constexpr (L == TexLoop::kFastNearest) {
-          cp[k] = modulate(nearest_spread(tex[((iv & hm) << lw) + (iu & wm)]), c);
-        } else {
-          const uint32_t uf = static_cast<uint32_t>(p.u >> (kTexFrac - kWeight)) & (kWeightOne - 1);
-          const uint32_t vf = static_cast<uint32_t>(p.v >> (kTexFrac - kWeight)) & (kWeightOne - 1);
-          const uint16_t* r0 = tex + ((iv & hm) << lw);
-          const uint16_t* r1 = tex + (((iv + 1) & hm) << lw);
-          const uint32_t x0 = iu & wm, x1 = (iu + 1) & wm;
-          cp[k] = modulate(bilinear(r0[x0], r0[x1], r1[x0], r1[x1], uf, vf), c);
-        }
+        cp[k] = modulate(f, c);
       }
     }
     z += s.dz;
     p.u += s.du, p.v += s.dv, p.r += s.dr, p.g += s.dg, p.b += s.db;
   }
+}
+
+// What the fast loops read of a level: RGB565, both sizes powers of two, repeat on both axes.
+struct FastLevel {
+  const uint16_t* texels;
+  uint32_t wm, hm;  // size − 1
+  uint32_t lw;      // log2 width
+};
+
+// How the lit colour enters the fast loops: stepped per pixel (Gouraud, modulate), one colour
+// for the segment (flat, or lighting that does not vary), or 1 (replace: the texel itself).
+enum class Lit : uint8_t { kVarying, kConstant, kOne };
+
+// n pixels with the depth test, the fast loops: the same values as generic_pixels.
+template <bool kBilinear, Lit kLit>
+void fast_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz, const TexPoint& p, const Steps& s,
+                 FastLevel fl) {
+  const uint16_t* const tex = fl.texels;
+  const uint32_t wm = fl.wm, hm = fl.hm, lw = fl.lw;
+  uint32_t u = static_cast<uint32_t>(p.u), v = static_cast<uint32_t>(p.v);
+  const uint32_t du = static_cast<uint32_t>(s.du), dv = static_cast<uint32_t>(s.dv);
+  uint32_t cr = static_cast<uint32_t>(p.r), cg = static_cast<uint32_t>(p.g), cb = static_cast<uint32_t>(p.b);
+  const uint32_t dr = static_cast<uint32_t>(s.dr), dg = static_cast<uint32_t>(s.dg), db = static_cast<uint32_t>(s.db);
+  for (int32_t k = 0; k < n; ++k) {
+    const uint32_t zv = z >> kDepthFrac;
+    if (zv < zp[k]) {
+      zp[k] = static_cast<uint16_t>(zv);
+      // Arithmetic shifts of the (possibly negative) coordinates, then the masks: floor, wrapped.
+      const uint32_t iu = static_cast<uint32_t>(static_cast<int32_t>(u) >> kTexFrac);
+      const uint32_t iv = static_cast<uint32_t>(static_cast<int32_t>(v) >> kTexFrac);
+      if constexpr (!kBilinear) {
+        const uint32_t t = tex[((iv & hm) << lw) + (iu & wm)];
+        if constexpr (kLit == Lit::kOne) {
+          cp[k] = static_cast<uint16_t>(t);
+        } else {
+          constexpr uint32_t kHalf = 1u << 15;
+          const uint32_t r = ((t >> 11) * cr + kHalf) >> 16, g = (((t >> 5) & 63) * cg + kHalf) >> 16,
+                         b = ((t & 31) * cb + kHalf) >> 16;
+          cp[k] = static_cast<uint16_t>((r << 11) | (g << 5) | b);
+        }
+      } else {
+        const uint32_t uf = (u >> (kTexFrac - kWeight)) & (kWeightOne - 1);
+        const uint32_t vf = (v >> (kTexFrac - kWeight)) & (kWeightOne - 1);
+        const uint16_t* r0 = tex + ((iv & hm) << lw);
+        const uint16_t* r1 = tex + (((iv + 1) & hm) << lw);
+        const uint32_t x0 = iu & wm, x1 = (iu + 1) & wm;
+        const uint32_t f = bilinear(r0[x0], r0[x1], r1[x0], r1[x1], uf, vf);
+        if constexpr (kLit == Lit::kOne) {
+          const uint32_t q = ((f + Spread565::kHalf) >> kWeight) & Spread565::kMask;  // round(field/32)
+          cp[k] = static_cast<uint16_t>(q | (q >> 16));
+        } else {
+          cp[k] = modulate(f, {cr, cg, cb});
+        }
+      }
+    }
+    z += dz;
+    u += du, v += dv;
+    if constexpr (kLit == Lit::kVarying) cr += dr, cg += dg, cb += db;
+  }
+}
+
+template <bool kBilinear>
+void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz, const TexPoint& p, const Steps& s,
+                  FastLevel fl) {
+  if (s.dr != 0 || s.dg != 0 || s.db != 0)
+    fast_pixels<kBilinear, Lit::kVarying>(cp, zp, n, z, dz, p, s, fl);
+  else if (p.r == 65536 && p.g == 65536 && p.b == 65536)
+    fast_pixels<kBilinear, Lit::kOne>(cp, zp, n, z, dz, p, s, fl);
+  else
+    fast_pixels<kBilinear, Lit::kConstant>(cp, zp, n, z, dz, p, s, fl);
 }
 
 }  // namespace
@@ -124,17 +186,22 @@ void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
     if (x0 >= x1) continue;
     const TexLevel& lv = t.tex->levels[t.level >= 0 ? t.level : span_level_of(t, x0, row)];
     uint32_t z = at(t.z, static_cast<uint32_t>(x0), static_cast<uint32_t>(row));
-    TexPoint a = endpoint_of(t, lv, x0, row);
+    constexpr bool kFast = L != TexLoop::kGeneric;
+    TexPoint a = endpoint_of<kFast>(t, lv, x0, row);
+    const FastLevel fl{reinterpret_cast<const uint16_t*>(lv.texels), lv.s.mask, lv.t.mask, lv.log2_width};
     for (int32_t x = x0; x < x1;) {
       const int32_t n = x1 - x < kTexSegment ? x1 - x : kTexSegment;
       Steps s{0, 0, 0, 0, 0, t.z.dx};
       TexPoint b = a;
       if (n > 1 || kTexSegment == 1) {
-        b = endpoint_of(t, lv, x + n, row);
+        b = endpoint_of<kFast>(t, lv, x + n, row);
         s.du = step_of(a.u, b.u, n), s.dv = step_of(a.v, b.v, n);
         s.dr = step_of(a.r, b.r, n), s.dg = step_of(a.g, b.g, n), s.db = step_of(a.b, b.b, n);
       }
-      pixels<L>(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
+      if constexpr (L == TexLoop::kGeneric)
+        generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
+      else
+        fast_segment<L == TexLoop::kFastBilinear>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
       z += static_cast<uint32_t>(n) * t.z.dx;
       a = b;
       x += n;
@@ -143,7 +210,7 @@ void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
 }
 
 TexPoint textured_point(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row) {
-  return endpoint_of(t, lv, x, row);
+  return endpoint_of<false>(t, lv, x, row);
 }
 int textured_span_level(const TexturedTriangle& t, int32_t x, int32_t row) {
   return span_level_of(t, x, row);

@@ -45,6 +45,7 @@ struct TexLevel {
   int32_t scale_s30;  // width_k·2^30/width_0, rounded: level-0 coordinates to this level's
   int32_t scale_t30;
   uint8_t log2_width;  // power-of-two widths (the fast loops): row of texel y at y << log2_width
+  uint8_t index;       // k, this level's place in the chain
 };
 
 struct TextureSetup {
