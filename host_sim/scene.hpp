@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "fixshade/texture.hpp"
+
 namespace fixshade::host {
 
 struct V3 {
@@ -38,6 +40,23 @@ struct LightD {
 
 using M4 = std::array<std::array<double, 4>, 4>;  // row-major, column vectors
 
+// A texture as both renderers sample it (texture.hpp conventions: t = 0 is row 0; image files
+// are loaded bottom row first, so an image's bottom edge is t = 0, as OBJ's v expects).
+struct TextureD {
+  std::string source;  // the file, or a description of a procedural texture, for messages
+  fixshade::TexelFormat format = fixshade::TexelFormat::kRgb565;
+  fixshade::Wrap wrap_s = fixshade::Wrap::kRepeat, wrap_t = fixshade::Wrap::kRepeat;
+  fixshade::TextureFilter filter = fixshade::TextureFilter::kBilinear;
+  struct Level {
+    int width = 0, height = 0;
+    std::vector<uint8_t> bytes;    // kIndexed8, kGrey4: the texels as the library stores them
+    std::vector<uint16_t> rgb565;  // every texel's colour, row-major: what both renderers read (and
+                                   // kRgb565's stored texels)
+  };
+  std::vector<Level> levels;      // level 0 first; more than one: a mipmap chain
+  std::vector<uint16_t> palette;  // kIndexed8: 256 entries
+};
+
 struct MeshD {
   std::string name;           // for messages
   std::vector<V3> positions;  // model space
@@ -45,7 +64,10 @@ struct MeshD {
   bool normals_estimated = false;
   std::vector<uint32_t> indices;  // 3 per triangle, counter-clockwise = front
   MaterialD material{};
-  M4 model{};  // model → world
+  M4 model{};                                    // model → world
+  std::vector<std::array<double, 2>> texcoords;  // per vertex (s, t); empty without a texture
+  int texture = -1;                              // index into SceneD::textures, or −1
+  fixshade::TextureFunction texture_function = fixshade::TextureFunction::kModulate;
 };
 
 enum class Shading : uint8_t { kFlat, kGouraud, kPhong };
@@ -66,6 +88,7 @@ struct SceneD {
   V3 global_ambient{0.2, 0.2, 0.2};
   std::vector<LightD> lights;  // at most 8
   std::vector<MeshD> meshes;
+  std::vector<TextureD> textures;
   Shading shading = Shading::kGouraud;
   bool blinn = true;  // false: Phong r·v
   bool local_viewer = false;
