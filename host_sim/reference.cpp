@@ -7,6 +7,7 @@
 
 #include "host_math.hpp"
 #include "ref_lighting.hpp"
+#include "ref_texture.hpp"
 
 namespace fixshade::host {
 
@@ -125,6 +126,9 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
     f.exact[3 * i + 2] = (scene.clear_color & 31) / 31.0;
   }
   f.coverage.resize(scene.meshes.size());
+  if (options.ideal_textures)
+    for (const MeshD& m : scene.meshes)
+      if (m.texture >= 0) f.ideal_color.assign(npix, scene.clear_color);
 
   double geom_sum = 0;
   f.features.assign(scene.meshes.size(), 0);
@@ -139,13 +143,21 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
     const FeatureMask lit_features = ref_lighting_features(lit);
     const bool want_normals = ref_needs_normal(lit);
     const bool want_position = ref_needs_position(lit);
-    const bool constant = !want_normals && !want_position;  // one colour for the whole mesh
+    const TextureD* tex = nullptr;
+    if (mesh.texture >= 0) {
+      if (static_cast<size_t>(mesh.texture) >= scene.textures.size() || mesh.texcoords.size() != mesh.positions.size())
+        return fail("mesh " + mesh.name + " names a missing texture or lacks texture coordinates");
+      tex = &scene.textures[static_cast<size_t>(mesh.texture)];
+    }
+    const bool replace = tex != nullptr && mesh.texture_function == fixshade::TextureFunction::kReplace;
+    const bool constant = replace || (!want_normals && !want_position);  // one lit colour for the mesh
     const bool want_edges = (lit_features & (feature::kSpecular | feature::kSpotLight)) != 0;
     const Shading mode = scene.shading;
     f.features[mi] = lit_features;
     f.formed_normals[mi] = want_normals;
     f.formed_positions[mi] = want_position;
-    const Rgbd constant_colour = constant ? to_rgbd(ref_shade(lit, {}, {})) : Rgbd{};
+    const Rgbd constant_colour = replace ? Rgbd{1, 1, 1} : constant ? to_rgbd(ref_shade(lit, {}, {})) : Rgbd{};
+
     const M4 mv = view * mesh.model;
     const size_t nv = mesh.positions.size();
     const bool has_normals = mesh.normals.size() == nv && nv > 0;
@@ -185,7 +197,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
       Rgbd flat{}, col_src[3]{};
       bool tri_edge = false;  // a per-face or per-vertex evaluation near a lighting discontinuity
       if (mode == Shading::kFlat) {
-        if (constant) {
+        if (constant) {  // (replace included: the texel is the colour)
           flat = constant_colour;
         } else {
           const V3 centre = (1.0 / 3.0) * (pe[s[0]] + pe[s[1]] + pe[s[2]]);
@@ -199,7 +211,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         }
       }
       // The traced vertices, rebuilt in double from the source vertices and the Q2.30 weights.
-      double depth_k[3], inv_w[3];
+      double depth_k[3], inv_w[3], st_k[3][2] = {};
       V3 pos_k[3], nrm_k[3];
       Rgbd col_k[3];
       int64_t xs[3], ys[3];
@@ -213,6 +225,8 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
           if (lerp_position) p = p + wgt * pe[s[j]];
           if (lerp_normal) n = n + wgt * nsrc[j];
           if (lerp_colour) c = c + wgt * col_src[j];
+          if (tex != nullptr)
+            for (int q = 0; q < 2; ++q) st_k[k][q] += wgt * mesh.texcoords[s[j]][static_cast<size_t>(q)];
         }
         pos_k[k] = p;
         nrm_k[k] = n;
@@ -229,13 +243,69 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         ys[k] = t.y[k];
       }
       const bool per_pixel_weights = lerp_colour || lerp_normal || lerp_position;
-      // One colour for the whole triangle (flat, or nothing varies): quantised once.
-      const bool one_colour = mode == Shading::kFlat || constant;
+      // One colour for the whole triangle (flat, or nothing varies, and no texture): quantised once.
+      const bool one_colour = (mode == Shading::kFlat || constant) && tex == nullptr;
+      // Textures: the perspective-correct texture coordinates at any screen point (pixels), from
+      // the affine barycentrics λ(x, y) of the traced vertices and their 1/w, and their
+      // derivatives; the mipmap level is chosen per span (at each row's first covered pixel).
+      const double X[3] = {static_cast<double>(t.x[0]) / fixshade::scanline::kSubpixel,
+                           static_cast<double>(t.x[1]) / fixshade::scanline::kSubpixel,
+                           static_cast<double>(t.x[2]) / fixshade::scanline::kSubpixel};
+      const double Y[3] = {static_cast<double>(t.y[0]) / fixshade::scanline::kSubpixel,
+                           static_cast<double>(t.y[1]) / fixshade::scanline::kSubpixel,
+                           static_cast<double>(t.y[2]) / fixshade::scanline::kSubpixel};
+      const double det = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+      const auto lambda = [&](double x, double y, double* l) {
+        l[1] = ((x - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (y - Y[0])) / det;
+        l[2] = ((X[1] - X[0]) * (y - Y[0]) - (x - X[0]) * (Y[1] - Y[0])) / det;
+        l[0] = 1 - l[1] - l[2];
+      };
+      const double dl_dx[3] = {-((Y[2] - Y[0]) - (Y[1] - Y[0])) / det, (Y[2] - Y[0]) / det, -(Y[1] - Y[0]) / det};
+      const double dl_dy[3] = {-((X[1] - X[0]) - (X[2] - X[0])) / det, -(X[2] - X[0]) / det, (X[1] - X[0]) / det};
+      const auto tex_st = [&](double x, double y, double* ss, double* tt) {
+        double l[3];
+        lambda(x, y, l);
+        double q = 0, a = 0, b = 0;
+        for (int k = 0; k < 3; ++k)
+          q += l[k] * inv_w[k], a += l[k] * inv_w[k] * st_k[k][0], b += l[k] * inv_w[k] * st_k[k][1];
+        *ss = a / q;
+        *tt = b / q;
+      };
+      // ρ at (x, y): the largest of |∂u/∂x|, |∂u/∂y|, |∂v/∂x|, |∂v/∂y| in level-0 texels.
+      const auto tex_rho = [&](double x, double y) {
+        double l[3];
+        lambda(x, y, l);
+        double q = 0, a = 0, b = 0, qx = 0, qy = 0, ax = 0, ay = 0, bx = 0, by = 0;
+        for (int k = 0; k < 3; ++k) {
+          q += l[k] * inv_w[k], a += l[k] * inv_w[k] * st_k[k][0], b += l[k] * inv_w[k] * st_k[k][1];
+          qx += dl_dx[k] * inv_w[k], ax += dl_dx[k] * inv_w[k] * st_k[k][0], bx += dl_dx[k] * inv_w[k] * st_k[k][1];
+          qy += dl_dy[k] * inv_w[k], ay += dl_dy[k] * inv_w[k] * st_k[k][0], by += dl_dy[k] * inv_w[k] * st_k[k][1];
+        }
+        const double w0 = tex->levels[0].width, h0 = tex->levels[0].height;
+        const double d[4] = {w0 * (ax * q - a * qx) / (q * q), w0 * (ay * q - a * qy) / (q * q),
+                             h0 * (bx * q - b * qx) / (q * q), h0 * (by * q - b * qy) / (q * q)};
+        double r = 0;
+        for (double v : d) r = std::max(r, std::fabs(v));
+        return r;
+      };
+      int span_row = -1, span_level = 0;
+      bool span_edge = false;
+      double span_rho = 0;
       const Rgbd tri_colour = mode == Shading::kFlat ? flat : constant_colour;
       const uint16_t tri_565 = one_colour ? rgb565(tri_colour) : uint16_t{0};
       rasterize_exact(xs, ys, w, h, [&](int px, int py, const double* ls) {
         const size_t i = static_cast<size_t>(py) * static_cast<size_t>(w) + static_cast<size_t>(px);
         if (cov[i] < 255) ++cov[i];
+        if (tex != nullptr && py != span_row) {  // a new span: its level from ρ at its first pixel
+          span_row = py;
+          span_rho = tex_rho(px + 0.5, py + 0.5);
+          span_level = ref_mip_level(*tex, span_rho);
+          span_edge = false;
+          if (tex->levels.size() > 1 && span_rho > 0) {
+            const double l = std::log2(span_rho) - 0.5;  // level boundaries at integers
+            span_edge = std::fabs(l - std::round(l)) < options.mip_edge_tolerance && l > -0.5;
+          }
+        }
         const double d = ls[0] * depth_k[0] + ls[1] * depth_k[1] + ls[2] * depth_k[2];
         const uint16_t dz = static_cast<uint16_t>(std::clamp(std::floor(d + 0.5), 0.0, 65535.0));
         const bool tie = std::fabs(d - f.depth_exact[i]) <= tie_tol;
@@ -269,10 +339,28 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
           c = to_rgbd(ref_shade(lit, p, nn));
           if (want_edges && ref_near_lighting_edge(lit, p, nn, edge_tol)) f.ill_conditioned[i] |= kLightingEdge;
         }
+        if (tex != nullptr) {
+          double ss = 0, tt = 0;
+          tex_st(px + 0.5, py + 0.5, &ss, &tt);
+          const TextureD::Level& lv = tex->levels[static_cast<size_t>(span_level)];
+          const bool bil = tex->filter == fixshade::TextureFilter::kBilinear;
+          const double step = bil ? 32 : 1;
+          const double uu = (ss * lv.width - (bil ? 0.5 : 0)) * step, vv = (tt * lv.height - (bil ? 0.5 : 0)) * step;
+          const double tol = options.texel_edge_tolerance * step;
+          const auto near_edge = [tol](double a) { return std::fabs(a - std::round(a)) < tol; };
+          if (span_edge || near_edge(uu) || near_edge(vv)) f.ill_conditioned[i] |= kTexelEdge;
+          const TexRgb tc = ref_sample(*tex, span_level, ss, tt);
+          if (!f.ideal_color.empty()) {
+            const TexRgb ic = ref_ideal(*tex, px, py, span_rho, tex_st);
+            f.ideal_color[i] = rgb565(Rgbd{c.r * ic.r, c.g * ic.g, c.b * ic.b});
+          }
+          c = Rgbd{c.r * tc.r, c.g * tc.g, c.b * tc.b};
+        }
         f.exact[3 * i] = c.r;
         f.exact[3 * i + 1] = c.g;
         f.exact[3 * i + 2] = c.b;
         f.color_undithered[i] = one_colour ? tri_565 : rgb565(c);
+        if (!f.ideal_color.empty() && tex == nullptr) f.ideal_color[i] = f.color_undithered[i];
         if (scene.dither) {
           const int b = bayer4(px, py);
           f.color[i] =
@@ -289,6 +377,8 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
       ++f.depth_tie_pixels;
     else if (f.ill_conditioned[i] & kLightingEdge)
       ++f.lighting_edge_pixels;
+    else if (f.ill_conditioned[i] & kTexelEdge)
+      ++f.texel_edge_pixels;
   }
   if (f.traced_vertices > 0) f.mean_geometry_error_subpx = geom_sum / static_cast<double>(f.traced_vertices);
   return true;

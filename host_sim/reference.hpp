@@ -70,7 +70,15 @@ struct ReferenceFrame {
   //     discontinuity_tolerance of a discontinuity of the lighting model: n·l = 0 for a
   //     light with specular (the f_i switch), or −l·s = cos(cutoff) at a spot's cone edge.
   //   There the exact result jumps, and any arithmetic error may land on the other side.
+  //   kTexelEdge: a textured pixel whose texture coordinates lie within texel_edge_tolerance of
+  //     a texel boundary (nearest) or a weight step (bilinear), or whose span's ρ lies within
+  //     mip_edge_tolerance of a mipmap level boundary: there the sampled texel jumps.
   std::vector<uint8_t> ill_conditioned;
+  int64_t texel_edge_pixels = 0;  // final pixels with kTexelEdge only
+  // Textured scenes: the ideal frame (ref_texture.hpp: the texture box-filtered over each pixel's
+  // footprint, lit as `color`, never dithered), for the texture's model error. Empty without a
+  // textured mesh.
+  std::vector<uint16_t> ideal_color;
   int64_t depth_tie_pixels = 0;         // final pixels with kDepthTie
   int64_t lighting_edge_pixels = 0;     // final pixels with kLightingEdge (and not kDepthTie)
   double max_geometry_error_subpx = 0;  // max |traced − double-projected| over vertices
@@ -98,9 +106,13 @@ struct ReferenceOptions {
   // 65535) and the distance of n·l or −l·s from its discontinuity.
   double depth_tie_tolerance = 2.0;
   double discontinuity_tolerance = 1.0 / 1024;
+  // Textures: texels (of the level sampled) and log2 units of ρ (see kTexelEdge).
+  double texel_edge_tolerance = 1.0 / 64;
+  double mip_edge_tolerance = 1.0 / 64;
+  bool ideal_textures = true;  // render ideal_color for textured scenes
 };
 
-inline constexpr uint8_t kDepthTie = 1, kLightingEdge = 2;
+inline constexpr uint8_t kDepthTie = 1, kLightingEdge = 2, kTexelEdge = 4;
 
 // Renders scene (its shading, dither and clear settings) from the traced triangles, which
 // the fixed pipeline produced for the same scene (normally FixedScene::snapped, the inputs

@@ -75,10 +75,10 @@ void prepare_texture(const TextureStage& stage, TextureSetup* out) {
   s.filter = t.filter;
   s.function = stage.function;
   s.palette = t.palette;
-  s.level_count = t.level_count;
+  s.level_count = t.level_count <= kStoredLevels ? t.level_count : static_cast<uint8_t>(kStoredLevels);
   s.width0 = t.levels[0].width;
   s.height0 = t.levels[0].height;
-  for (int k = 0; k < t.level_count; ++k) {
+  for (int k = 0; k < s.level_count; ++k) {
     const TextureLevel& l = t.levels[k];
     TexLevel& d = s.levels[k];
     d.texels = static_cast<const uint8_t*>(l.texels);
@@ -91,7 +91,7 @@ void prepare_texture(const TextureStage& stage, TextureSetup* out) {
     d.index = static_cast<uint8_t>(k);
   }
   s.fast = t.format == TexelFormat::kRgb565 && t.wrap_s == Wrap::kRepeat && t.wrap_t == Wrap::kRepeat;
-  for (int k = 0; k < t.level_count; ++k) s.fast = s.fast && s.levels[k].s.pow2 && s.levels[k].t.pow2;
+  for (int k = 0; k < s.level_count; ++k) s.fast = s.fast && s.levels[k].s.pow2 && s.levels[k].t.pow2;
 }
 
 }  // namespace internal

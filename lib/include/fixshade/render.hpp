@@ -9,7 +9,9 @@
 // draw() is prepare() followed by raster() for a full-frame target.
 //
 // Memory: nothing is allocated. Scratch is one PreparedVertex (16 bytes) per mesh vertex;
-// Prepared itself is about 1 KiB (the lighting setup for up to kMaxLights lights).
+// Prepared itself is about 1.2 KiB (the lighting setup for up to kMaxLights lights), plus the
+// sampling set-up of each texture level a build can sample (features.hpp): 60 bytes with the
+// texture feature, 13 × 60 with mipmaps, nothing without textures.
 //
 // Cost: only the shading mode, the depth test and the colour path (packed, per-pixel or
 // dithered) change the inner loops, and each has its own compiled loop; everything else a draw

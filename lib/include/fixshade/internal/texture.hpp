@@ -14,6 +14,7 @@
 
 #include <cstdint>
 
+#include "fixshade/features.hpp"
 #include "fixshade/internal/imath.hpp"
 #include "fixshade/internal/math.hpp"
 #include "fixshade/texture.hpp"
@@ -48,6 +49,11 @@ struct TexLevel {
   uint8_t index;       // k, this level's place in the chain
 };
 
+// Levels a prepared draw keeps: none without the texture feature, one without mipmaps (so a
+// build that leaves them out does not pay their RAM in every Prepared).
+inline constexpr int kStoredLevels =
+    compiled(feature::kTexture) ? (compiled(feature::kMipmap) ? kMaxTextureLevels : 1) : 0;
+
 struct TextureSetup {
   TexelFormat format = TexelFormat::kRgb565;
   TextureFilter filter = TextureFilter::kNearest;
@@ -56,7 +62,7 @@ struct TextureSetup {
   uint8_t level_count = 0;
   bool fast = false;  // RGB565, powers of two, repeat on both axes: the masked span loops
   int32_t width0 = 0, height0 = 0;
-  TexLevel levels[kMaxTextureLevels] = {};
+  TexLevel levels[kStoredLevels > 0 ? kStoredLevels : 1] = {};
 };
 
 // Fills *out from a validated stage (stage.texture non-null, validate() == kOk).
