@@ -6,7 +6,7 @@
 # "features: <check> fails: …", which the canary tests, run on the full ELF, look for):
 #   no_pow_tables         no symbol of pow_detail's tables kG and kE (the specular and spot
 #                         exponent's pow; pow.hpp)
-#   no_other_modes        no raster pipeline raster_mode<ShadingMode> of the flat or Phong mode
+#   no_other_modes        no raster pipeline raster_mode<ShadingMode, textured> of the flat or Phong mode
 #                         (raster.cpp instantiates one per compiled mode), and the Gouraud one
 #                         is there (else the check would see nothing)
 #   no_positional_lights  no attenuation code (lighting_detail::attenuation), which point and
@@ -56,10 +56,10 @@ if(CHECK STREQUAL "no_pow_tables")
   fail_if_found("${syms}" " fixshade::pow_detail::k[GE]" "pow tables")
   message("no pow table (fixshade::pow_detail::kG, kE) in ${ELF}")
 elseif(CHECK STREQUAL "no_other_modes")
-  if(NOT syms MATCHES "raster_mode<\\(fixshade::ShadingMode\\)1>")
-    message(FATAL_ERROR "no Gouraud pipeline raster_mode<(fixshade::ShadingMode)1> in ${ELF}: the check sees nothing")
+  if(NOT syms MATCHES "raster_mode<\\(fixshade::ShadingMode\\)1, false>")
+    message(FATAL_ERROR "no Gouraud pipeline raster_mode<(fixshade::ShadingMode)1, false> in ${ELF}: the check sees nothing")
   endif()
-  fail_if_found("${syms}" "raster_mode<\\(fixshade::ShadingMode\\)[02]>[^\n]*" "flat or Phong pipelines")
+  fail_if_found("${syms}" "raster_mode<\\(fixshade::ShadingMode\\)[02], (true|false)>[^\n]*" "flat or Phong pipelines")
   message("only the Gouraud pipeline in ${ELF}")
 elseif(CHECK STREQUAL "no_positional_lights")
   fail_if_found("${syms}" "fixshade::lighting_detail::attenuation\\([^\n]*" "attenuation code")

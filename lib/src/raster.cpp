@@ -13,7 +13,8 @@ namespace fixshade::internal {
 // at -O2 spills its live values where the core has the registers for them (17 instructions per
 // pixel on Cortex-M0+, 14 on M4, against 14.5 and 12.5 here). Every form computes exactly what
 // the C one does: frames are bit-identical across targets (the firmware tests compare them).
-void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w, const PackedSteps& s) {
+__attribute__((always_inline)) inline void packed_pixels_body(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z,
+                                                              uint32_t w, const PackedSteps& s) {
   const uint32_t dz = s.dz, dw = s.dw;
   if (n & 1) {
     const uint32_t zv = z >> kDepthFrac;  // z < 2^30, so zv < 2^16
@@ -28,9 +29,10 @@ void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w
   // Two pixels per iteration, from the end pointers at a negative offset counting up to 0.
   uint16_t* const ze = zp + m;
   uint16_t* const ce = cp + m;
-// GCC reserves r8–r11 on Thumb-1 when optimising for size, and the Armv6-M body needs two of
-// them: at -Os the C loop is compiled instead.
-#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && !defined(__OPTIMIZE_SIZE__)
+// GCC reserves r8–r11 on Thumb-1 when optimising for size, and without optimisation it keeps a
+// frame pointer; the Armv6-M body needs all eight low registers and two high ones, so at -Os and
+// -O0 the C loop is compiled instead.
+#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
   intptr_t k = -2 * m;  // bytes
   uint32_t mask = PackedColor::kMask, t0, t1;
 #define FIXSHADE_PACKED_PIXEL(skip)   \
@@ -57,7 +59,7 @@ void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w
       : [ze] "l"(ze), [ce] "l"(ce), [mask] "l"(mask), [dz] "h"(dz), [dw] "h"(dw), [f] "I"(kDepthFrac)
       : "cc", "memory");
 #undef FIXSHADE_PACKED_PIXEL
-#elif defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__)
+#elif (defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__)) && defined(__OPTIMIZE__)
   intptr_t k = -2 * m;  // bytes
   const uint32_t mask = PackedColor::kMask;
   uint32_t t0, t1;
@@ -99,6 +101,10 @@ void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w
 #endif
 }
 
+void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w, const PackedSteps& s) {
+  packed_pixels_body(cp, zp, n, z, w, s);
+}
+
 void packed_rows(const PackedTriangle& t, const RowBatch& batch) {
   uint16_t* cp = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
   uint16_t* zp = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
@@ -108,7 +114,13 @@ void packed_rows(const PackedTriangle& t, const RowBatch& batch) {
     if (x0 >= x1) continue;
     const uint32_t x = static_cast<uint32_t>(x0);
     const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
-    span_packed(cp + x0, zp + x0, x1 - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, t.depth_test);
+    const int32_t n = x1 - x0;
+    if (n <= kChunk && t.depth_test) {
+      packed_pixels_body(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
+                         t.steps);
+      continue;
+    }
+    span_packed(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, t.depth_test);
   }
 }
 
@@ -276,13 +288,15 @@ void count_coverage(const RasterContext& ctx, const scanline::Triangle& t) {
 
 // A constant colour over the triangle: depth only.
 struct ConstantShader {
+  ConstantShader(const RasterContext& c, const TriangleGradients& gg, const Plane& d, uint16_t col)
+      : ctx(c), g(gg), depth(d), color(col) {}
   const RasterContext& ctx;
   const TriangleGradients& g;
   const Plane& depth;
   uint16_t color;
-  RowValue z{};
-  uint16_t* crow = nullptr;
-  uint16_t* zrow = nullptr;
+  RowValue z;  // set by start()
+  uint16_t* crow;
+  uint16_t* zrow;
   void start(int32_t row) {
     z.start(depth, g, row);
     crow = ctx.rows.color_row(row);
@@ -313,23 +327,24 @@ struct ConstantShader {
 // ---- textures ---------------------------------------------------------------------------------
 
 // The lit colour as TexColor (shade() clamps each channel to [0, 1]).
-TexColor tex_color_of(Rgb c) {
+[[maybe_unused]] TexColor tex_color_of(Rgb c) {
   const auto u = [](Q16_16 v) { return static_cast<uint32_t>(v.raw() < 0 ? 0 : (v.raw() > 65536 ? 65536 : v.raw())); };
   return {u(c.r), u(c.g), u(c.b)};
 }
 // The vertex cache's form of a TexColor: c·1023 rounded, 10 bits per channel; and back, within
 // 2^-11 of c (1023 ↦ 65536 exactly, 0 ↦ 0).
-uint32_t encode_tex_color(TexColor c) {
+[[maybe_unused]] uint32_t encode_tex_color(TexColor c) {
   const auto e = [](uint32_t v) { return (v * 1023 + 32768) >> 16; };
   return (e(c.r) << 20) | (e(c.g) << 10) | e(c.b);
 }
-TexColor decode_tex_color(uint32_t w) {
+[[maybe_unused]] TexColor decode_tex_color(uint32_t w) {
   const auto d = [](uint32_t v) { return (v * 65600 + 512) >> 10; };
   return {d((w >> 20) & 0x3FFu), d((w >> 10) & 0x3FFu), d(w & 0x3FFu)};
 }
 
 // One textured pixel shaded per pixel (Phong): the texel at (x, row) with lit colour c.
-uint16_t textured_pixel(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row, TexColor c) {
+[[maybe_unused]] uint16_t textured_pixel(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row,
+                                         TexColor c) {
   const TexPoint tp = textured_point(t, lv, x, row);
   const uint32_t f = sample(*t.tex, lv, tp.u, tp.v);
   if (compiled(feature::kDither) && t.dither) {
@@ -341,7 +356,7 @@ uint16_t textured_pixel(const TexturedTriangle& t, const TexLevel& lv, int32_t x
 
 // The texture coordinates of a source triangle's vertices (the u, v slots): level-0 texels, on
 // repeat axes shifted by the whole periods below the smallest coordinate.
-void source_texcoords(const Prepared& p, const uint16_t idx[3], Varyings* var) {
+[[maybe_unused]] void source_texcoords(const Prepared& p, const uint16_t idx[3], Varyings* var) {
   const TextureSetup& tex = p.texture;
   const TexCoord* tc = p.mesh->texcoords;
   const bool rep_s = tex.levels[0].s.wrap == Wrap::kRepeat, rep_t = tex.levels[0].t.wrap == Wrap::kRepeat;
@@ -355,7 +370,7 @@ void source_texcoords(const Prepared& p, const uint16_t idx[3], Varyings* var) {
   if (!rep_t) kt = 0;
   // (s − k)·size in Q16.16 texels → Q.12, rounded and saturated.
   const auto texels = [](int32_t raw, int32_t k, int32_t size) {
-    const int64_t v = ((int64_t{raw} - (int64_t{k} << 16)) * size + (1 << 3)) >> (16 - kTexFrac);
+    const int64_t v = ((int64_t{raw} - int64_t{k} * 65536) * size + (1 << 3)) >> (16 - kTexFrac);
     return static_cast<int32_t>(v > kTexLimit ? kTexLimit : (v < -kTexLimit ? -kTexLimit : v));
   };
   for (int k = 0; k < 3; ++k) {
@@ -398,10 +413,11 @@ struct TexturedShader {
 // perspective-correct builds. Each value is clamped to its vertices' range.
 template <typename L>
 struct WideShader {
+  WideShader(const RasterContext& c, const TriangleGradients& gg, const Slots<Plane>& p) : ctx(c), g(gg), pl(p) {}
   const RasterContext& ctx;
   const TriangleGradients& g;
   const Slots<Plane>& pl;
-  Slots<RowValue> e{};
+  Slots<RowValue> e;  // the slots of L, set by start()
   int32_t row = 0;
   void start(int32_t first) {
     row = first;
@@ -436,14 +452,17 @@ struct WideShader {
 // Phong shading: normal and eye position interpolated, renormalised and lit per pixel.
 template <typename L>
 struct PhongShader {
+  PhongShader(const RasterContext& c, const TriangleGradients& gg, const Slots<Plane>& p, Vec3u f,
+              const TexturedTriangle* t = nullptr, bool sh = true, TexColor tc = {})
+      : ctx(c), g(gg), pl(p), face(f), tex(t), shaded(sh), tex_color(tc) {}
   const RasterContext& ctx;
   const TriangleGradients& g;
   const Slots<Plane>& pl;
   Vec3u face;
-  const TexturedTriangle* tex = nullptr;  // textured draws: texture coordinates and level
-  bool shaded = true;                     // false: the textured colour is tex_color everywhere
-  TexColor tex_color{};
-  Slots<RowValue> e{};
+  const TexturedTriangle* tex;  // textured draws: texture coordinates and level
+  bool shaded;                  // false: the textured colour is tex_color everywhere
+  TexColor tex_color;
+  Slots<RowValue> e;  // the slots of L, set by start()
   int32_t row = 0;
   void start(int32_t first) {
     row = first;

@@ -224,7 +224,7 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
   // depth: u = (z/w + 1)·2^30 ∈ [0, 2^31]; depth·2^F = u·65535 / 2^(31 − F).
   int32_t rz = ratio(c[2], 30);
   rz = rz < -(1 << 30) ? -(1 << 30) : (rz > (1 << 30) ? (1 << 30) : rz);
-  const uint32_t u = static_cast<uint32_t>(rz + (1 << 30));
+  const uint32_t u = static_cast<uint32_t>(rz) + (1u << 30);  // rz = 2^30 (the far plane) gives 2^31
   constexpr int kF = BuildPrecision::depth_frac_bits;
   const uint64_t d = ((uint64_t{u} << 16) - u + (uint64_t{1} << (30 - kF))) >> (31 - kF);  // ≤ 65535·2^F
   out.z = static_cast<uint32_t>(d) + (1u << (kF - 1));

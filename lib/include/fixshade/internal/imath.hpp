@@ -43,6 +43,14 @@ constexpr int64_t div_round(int64_t n, int64_t d) {
 
 // ---- 64-bit products without a 64-bit multiplier -------------------------------------------
 
+// True on cores without a 32×32 → 64-bit multiply (Armv6-M, Armv8-M Baseline): code that can
+// split a product into 32-bit ones takes that path there (it costs more where UMULL exists).
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+inline constexpr bool kNoLongMultiply = true;
+#else
+inline constexpr bool kNoLongMultiply = false;
+#endif
+
 // a·b, 32×32 → 64 bits unsigned, exact. On ARMv6-M (no UMULL) from four 16×16 products
 // inline instead of a __aeabi_lmul call, which multiplies 64×64 (umul32x32_split, also
 // compiled and tested on hosts). Measured on the benchmark frame: the split form saves 3% of

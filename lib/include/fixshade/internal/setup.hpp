@@ -144,8 +144,18 @@ inline Plane make_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2
     pl.dx = scale_down(sx, g.e, &g.clamped);
     pl.dy = scale_down(sy, g.e, &g.clamped);
   }
-  // Reference value: a0 + (ox·dx + oy·dy)/S, rounded.
-  const int64_t off = (mul64(g.ox, pl.dx) + mul64(g.oy, pl.dy) + (scanline::kSubpixel >> 1)) >> scanline::kSubpixelBits;
+  // Reference value: a0 + (ox·dx + oy·dy)/S, rounded. Without a long multiply: |ox|, |oy| ≤ S/2
+  // ≤ 2^7, so with each step split into its high and low 16 bits every product fits 32 bits,
+  //   ox·dx + oy·dy = (ox·dx_hi + oy·dy_hi)·2^16 + (ox·dx_lo + oy·dy_lo), dx_lo ∈ [0, 2^16),
+  // and S ≤ 2^16 divides 2^16, so the division splits the same way (exact, the same value).
+  int64_t off;
+  if constexpr (kNoLongMultiply) {
+    const int32_t off_hi = g.ox * (pl.dx >> 16) + g.oy * (pl.dy >> 16);  // |.| < 2^23
+    const int32_t off_lo = g.ox * (pl.dx & 0xFFFF) + g.oy * (pl.dy & 0xFFFF) + (scanline::kSubpixel >> 1);  // < 2^24
+    off = int64_t{off_hi} * (int64_t{1} << (16 - scanline::kSubpixelBits)) + (off_lo >> scanline::kSubpixelBits);
+  } else {
+    off = (mul64(g.ox, pl.dx) + mul64(g.oy, pl.dy) + (scanline::kSubpixel >> 1)) >> scanline::kSubpixelBits;
+  }
   const int64_t ref = a0 + off;
   if (ref > INT32_MAX || ref < INT32_MIN) g.clamped = true;
   pl.at_ref = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(ref)));
