@@ -73,12 +73,13 @@ struct Target {
   int32_t band_y = 0;
 
   // kOk when both views are valid, equal in size, as wide as the frame, and the band lies
-  // inside the frame.
+  // inside the frame: 0 ≤ band_y ≤ frame_height − height, for every int32 band_y (the
+  // heights are checked first, so the difference cannot overflow).
   [[nodiscard]] constexpr Status validate() const {
     if (color.validate() != Status::kOk || depth.validate() != Status::kOk) return Status::kBadBuffer;
     if (color.width != depth.width || color.height != depth.height) return Status::kBufferMismatch;
     if (frame_width != color.width || frame_height < 1 || frame_height > kMaxBufferDim || band_y < 0 ||
-        band_y + color.height > frame_height)
+        band_y > frame_height - color.height)
       return Status::kBufferMismatch;
     return Status::kOk;
   }
