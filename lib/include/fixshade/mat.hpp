@@ -30,13 +30,64 @@ struct SumQ16 {
 };
 }  // namespace detail
 
+namespace detail {
+// round(|num|·65536 / (|den|·360)) mod 2^16, half away from zero, for any int64 num and
+// den ≠ 0: the numerator (< 2^80) and the denominator (< 2^73) in 128 bits as (hi, lo)
+// pairs, divided by shift and subtract, keeping the low 16 quotient bits. Exact.
+struct U128 {
+  uint64_t hi = 0, lo = 0;
+};
+constexpr U128 add128(U128 a, U128 b) {
+  const uint64_t lo = a.lo + b.lo;
+  return {a.hi + b.hi + (lo < a.lo ? 1u : 0u), lo};
+}
+constexpr U128 mul128(uint64_t a, uint32_t b) {  // a·b exactly
+  const uint64_t p0 = (a & 0xFFFFFFFFu) * b, p1 = (a >> 32) * b;
+  return add128({p1 >> 32, p1 << 32}, {0, p0});
+}
+constexpr bool less128(U128 a, U128 b) {
+  return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo);
+}
+constexpr uint16_t degrees_units_wide(int64_t num, int64_t den) {
+  const uint64_t n = num < 0 ? 0 - static_cast<uint64_t>(num) : static_cast<uint64_t>(num);
+  const uint64_t d = den < 0 ? 0 - static_cast<uint64_t>(den) : static_cast<uint64_t>(den);
+  const U128 y = mul128(d, 360);                              // the divisor, < 2^73
+  const U128 x = add128({n >> 48, n << 16}, mul128(d, 180));  // |num|·65536 + |den|·360/2
+  U128 r{};
+  uint32_t q = 0;
+  for (int bit = 127; bit >= 0; --bit) {
+    // r = 2r + bit of x; r < y < 2^73 before, so no overflow.
+    r = {(r.hi << 1) | (r.lo >> 63), r.lo << 1};
+    r.lo |= ((bit >= 64 ? x.hi >> (bit - 64) : x.lo >> bit) & 1u);
+    q <<= 1;
+    if (!less128(r, y)) {
+      const uint64_t lo = r.lo - y.lo;
+      r = {r.hi - y.hi - (r.lo < y.lo ? 1u : 0u), lo};
+      q |= 1u;
+    }
+  }
+  const uint32_t u = q & 0xFFFFu;
+  return static_cast<uint16_t>(((num < 0) != (den < 0) ? 0x10000u - u : u) & 0xFFFFu);
+}
+}  // namespace detail
+
 // A binary angle: 65536 units per turn (so 16384 = 90°). Wraps naturally.
 struct Angle {
   uint16_t units;
-  // Nearest binary angle to deg degrees; deg in any range (wraps).
+  // Nearest binary angle to num/den degrees: round(num·65536 / (den·360)), ties away from
+  // zero, taken mod 65536 — exact for every int64 num and den (any number of turns wraps;
+  // nothing overflows). Precondition: den ≠ 0; a zero denominator reaches the assert hook
+  // (a compile error in a constant expression) and, with asserts off, gives Angle{0}.
   static constexpr Angle degrees(int64_t num, int64_t den = 1) {
-    const int64_t u = internal::div_round(num * 65536, den * 360);
-    return {static_cast<uint16_t>(static_cast<uint64_t>(u) & 0xFFFF)};
+    FIXSHADE_ASSERT(den != 0);
+    if (den == 0) return {0};
+    // num·65536 and den·360 fit int64: one division (the common, cheap case).
+    constexpr int64_t kNum = int64_t{1} << 47, kDen = int64_t{1} << 54;
+    if (num > -kNum && num < kNum && den > -kDen && den < kDen) {
+      const int64_t u = internal::div_round(num * 65536, den * 360);
+      return {static_cast<uint16_t>(static_cast<uint64_t>(u) & 0xFFFF)};
+    }
+    return {detail::degrees_units_wide(num, den)};
   }
 };
 
