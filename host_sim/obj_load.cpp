@@ -6,18 +6,21 @@
 
 #include <tiny_obj_loader.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <istream>
 #include <map>
-#include <set>
+#include <new>
 #include <sstream>
+#include <string_view>
+#include <system_error>
 #include <utility>
 
 #include "host_math.hpp"
 #include "primitives.hpp"
+#include "text.hpp"
 
 namespace fixshade::host {
 
@@ -26,7 +29,11 @@ namespace fs = std::filesystem;
 bool read_text_file(const std::string& path, size_t max_bytes, std::string* text, std::string* error) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) {
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory) {
+    *error = path + ": cannot be read: " + ec.message();  // e.g. a symbolic link loop
+    return false;
+  }
+  if (!fs::exists(st)) {
     *error = path + ": no such file";
     return false;
   }
@@ -68,310 +75,338 @@ constexpr size_t kMaxObjBytes = size_t{64} << 20;
 constexpr size_t kMaxMtlBytes = size_t{4} << 20;
 constexpr double kCoordLimit = 32768.0;  // Q16.16: |v| < 2^15
 constexpr double kColourLimit = 256.0;
-constexpr uint64_t kMaxCount = 65535;
+constexpr double kMaxNs = 2048.0;
+constexpr uint64_t kMaxCount = 65535;              // uint16 triangle counts and indices
+constexpr int kMaxFaceVertices = 255;              // keeps ear clipping (O(n²)) cheap
+constexpr size_t kMaxElements = size_t{1} << 20;   // v, vn and vt statements, each
+constexpr std::string_view kBom = "\xEF\xBB\xBF";  // UTF-8 byte-order mark
 
-std::vector<std::string> tokens_of(const std::string& line) {
-  std::vector<std::string> t;
-  size_t i = 0;
-  const size_t end = line.find('#');
-  const size_t n = end == std::string::npos ? line.size() : end;
-  while (i < n) {
-    while (i < n && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == '\v' || line[i] == '\f')) ++i;
-    const size_t s = i;
-    while (i < n && !(line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == '\v' || line[i] == '\f')) ++i;
-    if (i > s) t.push_back(line.substr(s, i - s));
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+bool same(double a, double b) {
+  return a == b || (std::isnan(a) && std::isnan(b));
+}
+
+std::string_view without_bom(std::string_view t) {
+  return t.substr(0, kBom.size()) == kBom ? t.substr(kBom.size()) : t;
+}
+
+// A read-only stream buffer over text in memory that reports its read position, so the
+// callbacks know where the parser is (tinyobjloader reads one line, then calls back).
+class ViewBuf final : public std::streambuf {
+ public:
+  explicit ViewBuf(std::string_view t) {
+    char* b = const_cast<char*>(t.data());  // never written: no put area, no putback
+    setg(b, b, b + t.size());
   }
-  return t;
-}
+  size_t position() const { return static_cast<size_t>(gptr() - eback()); }
 
-bool parse_double(const std::string& s, double* out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size()) return false;
-  *out = v;
-  return true;
-}
-
-bool parse_long(const std::string& s, long long* out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (end != s.c_str() + s.size() || errno == ERANGE) return false;
-  *out = v;
-  return true;
-}
-
-struct Where {
-  const std::string& file;
-  size_t line;
-  std::string* error;
-  bool fail(const std::string& what) const {
-    *error = file + ", line " + std::to_string(line) + ": " + what;
-    return false;
+ protected:
+  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
+    if (off != 0 || dir != std::ios_base::cur) return pos_type(off_type(-1));
+    return pos_type(static_cast<off_type>(position()));
   }
 };
 
-// A number token that must be finite; name for the message.
-bool number(const Where& w, const std::string& tok, const char* name, double* out) {
-  if (!parse_double(tok, out)) return w.fail(std::string(name) + ": '" + tok + "' is not a number");
-  if (!std::isfinite(*out)) return w.fail(std::string(name) + ": '" + tok + "' is not finite");
-  return true;
-}
+struct FaceRef {
+  uint32_t v;  // 0-based position
+  int32_t n;   // 0-based normal, −1: none
+};
 
-// Validates the MTL file and collects its material names.
-bool check_mtl(const std::string& path, std::set<std::string>* names, std::string* error) {
-  std::string text;
-  if (!read_text_file(path, kMaxMtlBytes, &text, error)) return false;
-  std::istringstream in(text);
-  std::string line;
-  size_t ln = 0;
-  while (std::getline(in, line)) {
-    ++ln;
-    const Where w{path, ln, error};
-    const std::vector<std::string> t = tokens_of(line);
-    if (t.empty()) continue;
-    const std::string& k = t[0];
-    if (k == "newmtl") {
-      if (t.size() != 2) return w.fail("newmtl needs exactly one name");
-      names->insert(t[1]);
-    } else if (k == "Ka" || k == "Kd" || k == "Ks" || k == "Ke") {
-      if (t.size() != 4) return w.fail(k + " needs exactly three numbers r g b");
-      for (size_t i = 1; i < 4; ++i) {
-        double v = 0;
-        if (!number(w, t[i], k.c_str(), &v)) return false;
-        if (v < 0 || v > kColourLimit) return w.fail(k + ": " + t[i] + " outside [0, 256]");
-      }
-    } else if (k == "Ns") {
-      if (t.size() != 2) return w.fail("Ns needs exactly one number");
-      double v = 0;
-      if (!number(w, t[1], "Ns", &v)) return false;
-      if (v < 0 || v > 2048) return w.fail("Ns: " + t[1] + " outside [0, 2048] (n_shiny)");
-    }
-  }
-  return true;
-}
+struct Face {
+  size_t first;  // into ObjParse::refs
+  int count;     // vertices
+  int material;  // −1: none
+  size_t end;    // parser position after the face's line
+};
 
-// The line-by-line check described in obj_load.hpp.
-bool check_obj(const std::string& path, const std::string& text, std::string* error) {
-  const fs::path dir = fs::path(path).parent_path();
-  std::istringstream in(text);
-  std::string line;
-  size_t ln = 0;
-  long long nv = 0, nt = 0, nn = 0;
+// Everything the callbacks gather, and the first error (with its line).
+struct ObjParse {
+  std::string_view text;  // what the parser reads (byte-order mark removed)
+  std::string path;
+  fs::path dir;
+  const ReadFile* read_mtl = nullptr;
+  const ViewBuf* buf = nullptr;
+  std::string error;
+  std::vector<V3> v, vn;
+  size_t vt = 0;
+  std::vector<FaceRef> refs;
+  std::vector<Face> faces;
   uint64_t triangles = 0;
+  int material = -1;
   bool have_mtllib = false;
-  std::set<std::string> materials;
-  while (std::getline(in, line)) {
-    ++ln;
-    const Where w{path, ln, error};
-    const std::vector<std::string> t = tokens_of(line);
-    if (t.empty()) continue;
-    const std::string& k = t[0];
-    if (k == "v") {
-      if (t.size() != 4 && t.size() != 5 && t.size() != 7) return w.fail("v needs x y z (optionally w, or r g b)");
-      for (size_t i = 1; i < t.size(); ++i) {
-        double v = 0;
-        if (!number(w, t[i], "vertex coordinate", &v)) return false;
-        if (i <= 3 && !(std::fabs(v) < kCoordLimit))
-          return w.fail("vertex coordinate " + t[i] + " not representable in Q16.16 (|v| must be < 32768)");
-      }
-      if (t.size() == 5) {
-        double wv = 0;
-        parse_double(t[4], &wv);
-        if (wv != 1.0) return w.fail("v with w != 1 is not supported");
-      }
-      ++nv;
-    } else if (k == "vn") {
-      if (t.size() != 4) return w.fail("vn needs exactly three numbers");
-      V3 n{};
-      if (!number(w, t[1], "normal", &n.x) || !number(w, t[2], "normal", &n.y) || !number(w, t[3], "normal", &n.z))
-        return false;
-      const double l = length(n);
-      if (!(l > 1e-12) || !std::isfinite(l)) return w.fail("zero-length or overflowing normal");
-      ++nn;
-    } else if (k == "vt") {
-      if (t.size() < 2 || t.size() > 4) return w.fail("vt needs one to three numbers");
-      for (size_t i = 1; i < t.size(); ++i) {
-        double v = 0;
-        if (!number(w, t[i], "texture coordinate", &v)) return false;
-      }
-      ++nt;
-    } else if (k == "f") {
-      const size_t refs = t.size() - 1;
-      if (refs < 3) return w.fail("a face needs at least 3 vertices");
-      if (refs > 255) return w.fail("a face of " + std::to_string(refs) + " vertices (at most 255)");
-      for (size_t i = 1; i < t.size(); ++i) {
-        std::vector<std::string> parts;
-        size_t s = 0;
-        for (;;) {
-          const size_t e = t[i].find('/', s);
-          parts.push_back(t[i].substr(s, e == std::string::npos ? std::string::npos : e - s));
-          if (e == std::string::npos) break;
-          s = e + 1;
-        }
-        if (parts.size() > 3 || parts[0].empty() || (parts.size() == 3 && parts[2].empty()))
-          return w.fail("bad face vertex '" + t[i] + "' (v, v/t, v//n or v/t/n)");
-        const char* what[3] = {"vertex", "texture coordinate", "normal"};
-        const long long have[3] = {nv, nt, nn};
-        for (size_t p = 0; p < parts.size(); ++p) {
-          if (parts[p].empty()) continue;
-          long long idx = 0;
-          if (!parse_long(parts[p], &idx)) return w.fail("bad index '" + parts[p] + "' in '" + t[i] + "'");
-          if (idx == 0) return w.fail(std::string(what[p]) + " index 0 (OBJ indices start at 1)");
-          if (idx > have[p] || -idx > have[p])
-            return w.fail(std::string(what[p]) + " index " + parts[p] + " out of range (" + std::to_string(have[p]) +
-                          " defined so far)");
-        }
-      }
-      triangles += refs - 2;
-      if (triangles > kMaxCount) return w.fail("more than 65535 triangles (uint16 triangle count)");
-    } else if (k == "mtllib") {
-      if (t.size() < 2) return w.fail("mtllib needs a file name");
-      for (size_t i = 1; i < t.size(); ++i) {
-        const std::string mtl = (dir / t[i]).string();
-        std::string e;
-        if (!check_mtl(mtl, &materials, &e)) return w.fail("mtllib: " + e);
-      }
-      have_mtllib = true;
-    } else if (k == "usemtl") {
-      if (t.size() != 2) return w.fail("usemtl needs exactly one name");
-      if (!have_mtllib) return w.fail("usemtl " + t[1] + " before any mtllib");
-      if (materials.count(t[1]) == 0) return w.fail("usemtl " + t[1] + ": no such material in the mtllib files");
-    }
-    // Other statements (o, g, s, l, p, ...) do not affect triangle meshes and are ignored.
+  std::vector<tinyobj::material_t> materials;
+
+  bool failed() const { return !error.empty(); }
+  // The line the parser has just read: the one holding the byte before its position.
+  size_t line() const {
+    const size_t p = buf->position();
+    return line_at(text, p > 0 ? p - 1 : 0);
   }
-  if (nv == 0) {
-    *error = path + ", line " + std::to_string(ln == 0 ? 1 : ln) + ": " +
-             (text.empty() ? "file is empty" : "no vertices (v)");
-    return false;
+  bool has_comment_mark() const {  // on the line just read (for a better message only)
+    size_t e = buf->position();
+    while (e > 0 && (text[e - 1] == '\n' || text[e - 1] == '\r')) --e;
+    size_t s = e;
+    while (s > 0 && text[s - 1] != '\n' && text[s - 1] != '\r') --s;
+    return text.substr(s, e - s).find('#') != std::string_view::npos;
   }
-  if (triangles == 0) {
-    *error = path + ", line " + std::to_string(ln) + ": no faces (f)";
-    return false;
+  void fail(const std::string& what) {
+    if (error.empty()) error = path + ", line " + std::to_string(line()) + ": " + what;
   }
-  return true;
+};
+
+ObjParse& parse_of(void* user) {
+  return *static_cast<ObjParse*>(user);
 }
 
-V3 v3_at(const std::vector<double>& a, int i) {
-  const size_t k = static_cast<size_t>(i) * 3;
-  return {a[k], a[k + 1], a[k + 2]};
+void on_vertex(void* user, double x, double y, double z, double /*w, or the first vertex colour*/) {
+  ObjParse& p = parse_of(user);
+  if (p.failed()) return;
+  if (p.v.size() >= kMaxElements) return p.fail("more than 1048576 vertices (v)");
+  for (const double c : {x, y, z}) {
+    if (!std::isfinite(c)) return p.fail("vertex coordinate reads as " + num(c) + ": not finite");
+    if (!(std::fabs(c) < kCoordLimit))
+      return p.fail("vertex coordinate " + num(c) + " not representable in Q16.16 (|v| must be < 32768)");
+  }
+  p.v.push_back({x, y, z});
 }
+
+void on_normal(void* user, double x, double y, double z) {
+  ObjParse& p = parse_of(user);
+  if (p.failed()) return;
+  if (p.vn.size() >= kMaxElements) return p.fail("more than 1048576 normals (vn)");
+  const V3 n{x, y, z};
+  const double l = length(n);
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return p.fail("normal reads as not finite");
+  if (!(l > 1e-12) || !std::isfinite(l)) return p.fail("zero-length or overflowing normal");
+  p.vn.push_back(n);
+}
+
+void on_texcoord(void* user, double, double, double) {
+  ObjParse& p = parse_of(user);
+  if (p.failed()) return;
+  if (p.vt >= kMaxElements) return p.fail("more than 1048576 texture coordinates (vt)");
+  ++p.vt;  // unused; counted so that face references to them are checked
+}
+
+// OBJ index `raw` (1-based, or negative: relative to the `count` defined so far) as a
+// 0-based index, or −1 when it falls outside [0, count).
+int64_t resolve(int raw, size_t count) {
+  const int64_t i = raw > 0 ? int64_t{raw} - 1 : static_cast<int64_t>(count) + raw;
+  return i >= 0 && i < static_cast<int64_t>(count) ? i : -1;
+}
+
+void on_face(void* user, tinyobj::index_t* ix, int n) {
+  ObjParse& p = parse_of(user);
+  if (p.failed()) return;
+  if (n < 3) return p.fail("a face needs at least 3 vertices");
+  if (n > kMaxFaceVertices) return p.fail("a face of " + std::to_string(n) + " vertices (at most 255)");
+  const size_t first = p.refs.size();
+  for (int k = 0; k < n; ++k) {
+    const tinyobj::index_t r = ix[k];
+    if (r.vertex_index == 0) {
+      std::string what = "vertex index 0 in face vertex " + std::to_string(k + 1) + " (OBJ indices start at 1";
+      if (p.has_comment_mark())
+        what += "; a comment after a face is read as more vertices: put comments on a line of their own";
+      else
+        what += "; a word that is not a decimal integer reads as 0";
+      p.refs.resize(first);
+      return p.fail(what + ")");
+    }
+    const struct {
+      int raw;
+      size_t count;
+      const char* what;
+    } parts[3] = {{r.vertex_index, p.v.size(), "vertex"},
+                  {r.texcoord_index, p.vt, "texture coordinate"},
+                  {r.normal_index, p.vn.size(), "normal"}};
+    int64_t got[3] = {-1, -1, -1};
+    for (int q = 0; q < 3; ++q) {
+      if (parts[q].raw == 0) continue;  // not given (v, v/t, v//n)
+      got[q] = resolve(parts[q].raw, parts[q].count);
+      if (got[q] < 0) {
+        p.refs.resize(first);
+        return p.fail(std::string(parts[q].what) + " index " + std::to_string(parts[q].raw) + " out of range (" +
+                      std::to_string(parts[q].count) + " defined so far)");
+      }
+    }
+    p.refs.push_back({static_cast<uint32_t>(got[0]), static_cast<int32_t>(got[2])});
+  }
+  p.triangles += static_cast<uint64_t>(n - 2);
+  if (p.triangles > kMaxCount) return p.fail("more than 65535 triangles (uint16 triangle count)");
+  p.faces.push_back({first, n, p.material, p.buf->position()});
+}
+
+void on_usemtl(void* user, const char* name, int id) {
+  ObjParse& p = parse_of(user);
+  if (p.failed()) return;
+  if (id < 0)
+    return p.fail("usemtl " + quote(name) +
+                  (p.have_mtllib ? ": no such material in the mtllib files" : " before any mtllib"));
+  p.material = id;
+}
+
+// Line of the MTL statement that set material k's value got(m) to `value`: the first prefix of
+// the file (in whole lines) whose parse already gives it, found by bisection — the parser
+// itself locates it. Called only to report an error.
+template <typename Get>
+size_t mtl_line(std::string_view text, size_t k, Get got, double value) {
+  auto has = [&](size_t lines) {
+    const std::string prefix(text.substr(0, end_of_lines(text, lines)));
+    std::istringstream in(prefix);
+    std::vector<tinyobj::material_t> ms;
+    std::map<std::string, int> map;
+    std::string warn, err;
+    tinyobj::LoadMtl(&map, &ms, &in, &warn, &err);
+    return ms.size() > k && same(got(ms[k]), value);
+  };
+  size_t lo = 0, hi = line_at(text, text.size());  // has(lo) is false, has(hi) true
+  while (hi - lo > 1) {
+    const size_t mid = lo + (hi - lo) / 2;
+    (has(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+// The MTL reader tinyobjloader calls for each mtllib name: reads the file like every other
+// input (bounded, regular files only), parses it with LoadMtl and checks what it parsed.
+class MtlReader final : public tinyobj::MaterialReader {
+ public:
+  explicit MtlReader(ObjParse* p) : p_(p) {}
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials, std::map<std::string, int>* map,
+                  std::string* warn, std::string* err) override {
+    if (p_->failed()) return false;
+    const std::string path = (p_->dir / name).string();
+    std::string raw, e;
+    if (!(*p_->read_mtl)(path, kMaxMtlBytes, &raw, &e)) {
+      p_->fail("mtllib: " + e);
+      return false;
+    }
+    const std::string_view text = without_bom(raw);
+    const size_t before = materials->size();
+    ViewBuf buf(text);
+    std::istream in(&buf);
+    tinyobj::LoadMtl(map, materials, &in, warn, err);
+    p_->have_mtllib = true;
+    for (size_t i = before; i < materials->size(); ++i)
+      if (!check(path, text, i - before, (*materials)[i])) return false;
+    p_->materials = *materials;
+    return true;
+  }
+
+ private:
+  bool check(const std::string& path, std::string_view text, size_t k, const tinyobj::material_t& m) {
+    static const char* const kKeys[4] = {"Ka", "Kd", "Ks", "Ke"};
+    const double* rgb[4] = {m.ambient, m.diffuse, m.specular, m.emission};
+    for (int c = 0; c < 4; ++c)
+      for (int j = 0; j < 3; ++j) {
+        const double v = rgb[c][j];
+        if (std::isfinite(v) && v >= 0 && v <= kColourLimit) continue;
+        auto got = [c, j](const tinyobj::material_t& x) {
+          const double* f[4] = {x.ambient, x.diffuse, x.specular, x.emission};
+          return f[c][j];
+        };
+        p_->fail("mtllib: " + path + ", line " + std::to_string(mtl_line(text, k, got, v)) + ": " + kKeys[c] + ": " +
+                 num(v) + " outside [0, 256] (material " + quote(m.name) + ")");
+        return false;
+      }
+    if (!(std::isfinite(m.shininess) && m.shininess >= 0 && m.shininess <= kMaxNs)) {
+      auto got = [](const tinyobj::material_t& x) { return x.shininess; };
+      p_->fail("mtllib: " + path + ", line " + std::to_string(mtl_line(text, k, got, m.shininess)) +
+               ": Ns: " + num(m.shininess) + " outside [0, 2048] (n_shiny; material " + quote(m.name) + ")");
+      return false;
+    }
+    return true;
+  }
+
+  ObjParse* p_;
+};
 
 V3 rgb(const double c[3]) {
   return {c[0], c[1], c[2]};
 }
 
-}  // namespace
-
-namespace {
-bool load_obj_impl(const std::string& path, std::vector<MeshD>* out, std::string* error);
-}
-
-bool load_obj(const std::string& path, std::vector<MeshD>* out, std::string* error) {
-  bool ok = false;
-  try {
-    ok = load_obj_impl(path, out, error);
-  } catch (const std::exception& e) {
-    *error = path + ": internal error while loading: " + e.what();
-  }
-  if (!ok)
-    for (char& ch : *error)
-      if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
-  return ok;
-}
-
-namespace {
-
-bool load_obj_impl(const std::string& path, std::vector<MeshD>* out, std::string* error) {
-  std::string text;
-  if (!read_text_file(path, kMaxObjBytes, &text, error)) return false;
-  if (!check_obj(path, text, error)) return false;
-
-  tinyobj::ObjReaderConfig cfg;
-  cfg.triangulate = true;
-  cfg.triangulation_method = "simple";
-  cfg.vertex_color = false;
-  cfg.mtl_search_path = fs::path(path).parent_path().string();
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, cfg)) {
-    *error = path + ": " + (reader.Error().empty() ? std::string("tinyobjloader failed") : reader.Error());
-    while (!error->empty() && error->back() == '\n') error->pop_back();
+bool load_obj_impl(std::string_view raw, const std::string& path, const ReadFile& read_mtl, std::vector<MeshD>* out,
+                   std::string* error) {
+  ObjParse p;
+  p.text = without_bom(raw);
+  p.path = path;
+  p.dir = fs::path(path).parent_path();
+  p.read_mtl = &read_mtl;
+  ViewBuf buf(p.text);
+  p.buf = &buf;
+  std::istream in(&buf);
+  tinyobj::callback_t cb;
+  cb.vertex_cb = on_vertex;
+  cb.normal_cb = on_normal;
+  cb.texcoord_cb = on_texcoord;
+  cb.index_cb = on_face;
+  cb.usemtl_cb = on_usemtl;
+  MtlReader mtl(&p);
+  std::string warn, err;
+  tinyobj::LoadObjWithCallback(in, cb, &p, &mtl, &warn, &err);
+  if (p.failed()) {
+    *error = p.error;
     return false;
   }
-  const tinyobj::attrib_t& at = reader.GetAttrib();
-  const std::vector<tinyobj::material_t>& mats = reader.GetMaterials();
-  const int nv = static_cast<int>(at.vertices.size() / 3), nn = static_cast<int>(at.normals.size() / 3);
+  const size_t last = line_at(p.text, p.text.size());
+  if (p.v.empty()) {
+    *error = path + ", line " + std::to_string(last) + ": " + (p.text.empty() ? "file is empty" : "no vertices (v)");
+    return false;
+  }
+  if (p.faces.empty()) {
+    *error = path + ", line " + std::to_string(last) + ": no faces (f)";
+    return false;
+  }
 
   bool all_normals = true;
-  for (const tinyobj::shape_t& sh : reader.GetShapes())
-    for (const tinyobj::index_t& ix : sh.mesh.indices) {
-      // The line check has bounded every index; this guards against any disagreement.
-      if (ix.vertex_index < 0 || ix.vertex_index >= nv || ix.normal_index >= nn) {
-        *error = path + ": index out of range after parsing";
-        return false;
-      }
-      if (ix.normal_index < 0) all_normals = false;
-      // The line check rejects zero normals, but tinyobjloader splits lines differently (a lone
-      // carriage return ends a line for it): check again what it actually parsed.
-      if (ix.normal_index >= 0) {
-        const V3 n = v3_at(at.normals, ix.normal_index);
-        const double l2 = n.x * n.x + n.y * n.y + n.z * n.z;
-        if (!(l2 > 1e-24) || !std::isfinite(l2)) {
-          *error = path + ": normal " + std::to_string(ix.normal_index + 1) +
-                   " is zero-length or not finite as parsed (check for stray carriage returns)";
-          return false;
-        }
-      }
-    }
-
+  for (const FaceRef& r : p.refs) all_normals = all_normals && r.n >= 0;
   struct Group {
     MeshD mesh;
-    std::map<std::pair<int, int>, uint32_t> remap;
+    std::map<std::pair<uint32_t, int32_t>, uint32_t> remap;
   };
   std::map<int, Group> groups;  // by material id, −1 = none
   const std::string stem = fs::path(path).filename().string();
-  for (const tinyobj::shape_t& sh : reader.GetShapes()) {
-    const tinyobj::mesh_t& m = sh.mesh;
-    size_t base = 0;
-    for (size_t f = 0; f < m.num_face_vertices.size(); ++f) {
-      const size_t fv = m.num_face_vertices[f];
-      if (fv != 3 || base + 3 > m.indices.size()) {
-        *error = path + ": face not triangulated";
-        return false;
+  std::vector<V3> corner;
+  std::vector<uint32_t> tris;
+  for (const Face& f : p.faces) {
+    const int mid = f.material >= 0 && static_cast<size_t>(f.material) < p.materials.size() ? f.material : -1;
+    Group& g = groups[mid];
+    if (g.mesh.name.empty()) {
+      g.mesh.name = mid >= 0 ? stem + ":" + p.materials[static_cast<size_t>(mid)].name : stem;
+      if (mid >= 0) {
+        const tinyobj::material_t& mt = p.materials[static_cast<size_t>(mid)];
+        g.mesh.material.ambient = rgb(mt.ambient);
+        g.mesh.material.diffuse = rgb(mt.diffuse);
+        g.mesh.material.specular = rgb(mt.specular);
+        g.mesh.material.emission = rgb(mt.emission);
+        g.mesh.material.shininess = std::round(mt.shininess);
       }
-      int mid = f < m.material_ids.size() ? m.material_ids[f] : -1;
-      if (mid >= static_cast<int>(mats.size())) mid = -1;
-      Group& g = groups[mid];
-      if (g.mesh.name.empty()) {
-        g.mesh.name = mid >= 0 ? stem + ":" + mats[static_cast<size_t>(mid)].name : stem;
-        if (mid >= 0) {
-          const tinyobj::material_t& mt = mats[static_cast<size_t>(mid)];
-          g.mesh.material.ambient = rgb(mt.ambient);
-          g.mesh.material.diffuse = rgb(mt.diffuse);
-          g.mesh.material.specular = rgb(mt.specular);
-          g.mesh.material.emission = rgb(mt.emission);
-          g.mesh.material.shininess = std::round(mt.shininess);
+    }
+    corner.clear();
+    for (int k = 0; k < f.count; ++k) corner.push_back(p.v[p.refs[f.first + static_cast<size_t>(k)].v]);
+    tris.clear();
+    triangulate_polygon(corner.data(), corner.size(), &tris);
+    for (const uint32_t t : tris) {
+      const FaceRef r = p.refs[f.first + t];
+      const std::pair<uint32_t, int32_t> key{r.v, all_normals ? r.n : -1};
+      auto it = g.remap.find(key);
+      if (it == g.remap.end()) {
+        if (g.mesh.positions.size() >= kMaxCount) {
+          *error = path + ", line " + std::to_string(line_at(p.text, f.end - 1)) +
+                   ": more than 65535 vertices in mesh " + quote(g.mesh.name) + " (uint16 indices)";
+          return false;
         }
+        it = g.remap.emplace(key, static_cast<uint32_t>(g.mesh.positions.size())).first;
+        g.mesh.positions.push_back(p.v[r.v]);
+        if (all_normals) g.mesh.normals.push_back(normalize(p.vn[static_cast<size_t>(r.n)]));
       }
-      for (size_t k = 0; k < 3; ++k) {
-        const tinyobj::index_t ix = m.indices[base + k];
-        const std::pair<int, int> key{ix.vertex_index, all_normals ? ix.normal_index : -1};
-        auto it = g.remap.find(key);
-        if (it == g.remap.end()) {
-          if (g.mesh.positions.size() >= kMaxCount) {
-            *error = path + ": more than 65535 vertices in mesh " + g.mesh.name + " (uint16 indices)";
-            return false;
-          }
-          it = g.remap.emplace(key, static_cast<uint32_t>(g.mesh.positions.size())).first;
-          g.mesh.positions.push_back(v3_at(at.vertices, ix.vertex_index));
-          if (all_normals) g.mesh.normals.push_back(normalize(v3_at(at.normals, ix.normal_index)));
-        }
-        g.mesh.indices.push_back(it->second);
-      }
-      base += fv;
+      g.mesh.indices.push_back(it->second);
     }
   }
   std::vector<MeshD> made;
@@ -384,6 +419,51 @@ bool load_obj_impl(const std::string& path, std::vector<MeshD>* out, std::string
   return true;
 }
 
+// Messages quote input; keep control bytes and broken UTF-8 out of the terminal.
+void sanitise(std::string* error) {
+  for (char& ch : *error)
+    if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
+}
+
 }  // namespace
+
+bool load_obj_text(const std::string& text, const std::string& path, const ReadFile& read_mtl, std::vector<MeshD>* out,
+                   std::string* error) {
+  bool ok = false;
+  try {
+    ok = load_obj_impl(text, path, read_mtl, out, error);
+  } catch (const std::bad_alloc&) {
+    out_of_memory_error(path, error);
+  } catch (const std::exception& e) {
+    try {
+      *error = path + ": internal error while loading: " + e.what();
+    } catch (...) {
+      *error = "out of memory";
+    }
+  }
+  if (!ok) sanitise(error);
+  return ok;
+}
+
+bool load_obj(const std::string& path, std::vector<MeshD>* out, std::string* error) {
+  try {
+    std::string text;
+    if (!read_text_file(path, kMaxObjBytes, &text, error)) {
+      sanitise(error);
+      return false;
+    }
+    return load_obj_text(text, path, read_text_file, out, error);
+  } catch (const std::bad_alloc&) {
+    out_of_memory_error(path, error);
+  } catch (const std::exception& e) {
+    try {
+      *error = path + ": internal error while loading: " + e.what();
+    } catch (...) {
+      *error = "out of memory";
+    }
+  }
+  sanitise(error);
+  return false;
+}
 
 }  // namespace fixshade::host

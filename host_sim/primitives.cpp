@@ -2,6 +2,7 @@
 // host_sim/primitives.cpp — see primitives.hpp.
 #include "primitives.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "host_math.hpp"
@@ -161,6 +162,98 @@ void estimate_normals_area(MeshD* mesh) {
     mesh->normals[i] = l > 0 && std::isfinite(l) ? (1.0 / l) * sum[i] : V3{0, 0, 1};
   }
   mesh->normals_estimated = true;
+}
+
+void triangulate_polygon(const V3* p, size_t n, std::vector<uint32_t>* out) {
+  auto emit = [out](size_t a, size_t b, size_t c) {
+    out->push_back(static_cast<uint32_t>(a));
+    out->push_back(static_cast<uint32_t>(b));
+    out->push_back(static_cast<uint32_t>(c));
+  };
+  if (n < 3) return;
+  V3 normal{};
+  for (size_t i = 0; i < n; ++i) {
+    const V3 a = p[i] - p[0], b = p[(i + 1) % n] - p[0];  // relative to p[0], for precision
+    normal = normal + V3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  const double nl = length(normal);
+  if (n == 3 || !(nl > 0) || !std::isfinite(nl)) {
+    for (size_t i = 1; i + 1 < n; ++i) emit(0, i, i + 1);
+    return;
+  }
+  // An orthonormal basis (u, w) of the plane with u × w = the unit normal: the polygon winds
+  // counter-clockwise (positive area) in (u, w) coordinates.
+  const V3 nz = (1.0 / nl) * normal;
+  const V3 axis = std::fabs(nz.x) <= std::fabs(nz.y) && std::fabs(nz.x) <= std::fabs(nz.z) ? V3{1, 0, 0}
+                  : std::fabs(nz.y) <= std::fabs(nz.z)                                     ? V3{0, 1, 0}
+                                                                                           : V3{0, 0, 1};
+  const V3 u = normalize(cross(nz, axis)), w = cross(nz, u);
+  struct P2 {
+    double x, y;
+  };
+  std::vector<P2> q(n);
+  for (size_t i = 0; i < n; ++i) q[i] = {dot(p[i] - p[0], u), dot(p[i] - p[0], w)};
+  auto area2 = [&](size_t a, size_t b, size_t c) {
+    return (q[b].x - q[a].x) * (q[c].y - q[a].y) - (q[b].y - q[a].y) * (q[c].x - q[a].x);
+  };
+  auto same = [&](size_t a, size_t b) { return q[a].x == q[b].x && q[a].y == q[b].y; };
+  // Areas within eps of 0 count as 0 (collinear): the projection rounds, and a vertex on the
+  // edge of a candidate ear (three vertices collinear in 3D) must block it like one inside.
+  double extent = 0;
+  for (const P2& v : q) extent = std::max(extent, std::max(std::fabs(v.x), std::fabs(v.y)));
+  const double eps = 1e-12 * extent * extent;
+  std::vector<size_t> prev(n), next(n);
+  for (size_t i = 0; i < n; ++i) {
+    prev[i] = (i + n - 1) % n;
+    next[i] = (i + 1) % n;
+  }
+  // An ear: a convex corner whose triangle holds no other remaining vertex (vertices at
+  // the same point as one of its corners do not count).
+  auto is_ear = [&](size_t i) {
+    const size_t a = prev[i], c = next[i];
+    if (!(area2(a, i, c) > eps)) return false;
+    for (size_t j = next[c]; j != a; j = next[j]) {
+      if (same(j, a) || same(j, i) || same(j, c)) continue;
+      if (area2(a, i, j) >= -eps && area2(i, c, j) >= -eps && area2(c, a, j) >= -eps) return false;
+    }
+    return true;
+  };
+  std::vector<char> ear(n);
+  for (size_t i = 0; i < n; ++i) ear[i] = is_ear(i) ? 1 : 0;
+  size_t left = n, cur = 0;
+  while (left > 3) {
+    size_t pick = n;
+    // Clipping updates the flags of the two neighbours only; a vertex the clipped tip was
+    // blocking may have become an ear too, so before giving up, test them all again.
+    for (int pass = 0; pass < 2 && pick == n; ++pass) {
+      if (pass == 1)
+        for (size_t k = 0, i = cur; k < left; ++k, i = next[i]) ear[i] = is_ear(i) ? 1 : 0;
+      for (size_t k = 0, i = cur; k < left; ++k, i = next[i])
+        if (ear[i]) {
+          pick = i;
+          break;
+        }
+    }
+    if (pick == n) {  // not simple in the plane: clip the most convex corner
+      double best = 0;
+      for (size_t k = 0, i = cur; k < left; ++k, i = next[i]) {
+        const double a2 = area2(prev[i], i, next[i]);
+        if (pick == n || a2 > best) {
+          pick = i;
+          best = a2;
+        }
+      }
+    }
+    const size_t a = prev[pick], c = next[pick];
+    emit(a, pick, c);
+    next[a] = c;
+    prev[c] = a;
+    --left;
+    ear[a] = is_ear(a) ? 1 : 0;
+    ear[c] = is_ear(c) ? 1 : 0;
+    cur = c;
+  }
+  emit(prev[cur], cur, next[cur]);
 }
 
 }  // namespace fixshade::host

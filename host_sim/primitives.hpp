@@ -7,8 +7,10 @@
 // accept; the scene loader checks them first (docs/scene-format.md).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "scene.hpp"
 
@@ -45,5 +47,14 @@ MeshD make_cube(double size, int subdivisions);
 // or whose sum cancels, gets (0, 0, 1), as fixshade::estimate_normals. Sets
 // normals_estimated.
 void estimate_normals_area(MeshD* mesh);
+
+// Triangles covering the polygon p[0], …, p[n − 1] (n ≥ 3, in its winding order), appended
+// to *out as index triples into p, each triangle in the polygon's own winding: ear clipping
+// in the polygon's best-fit plane (the plane through p[0] perpendicular to Newell's normal
+// Σ (p_i − p_{i+1}) × (p_i + p_{i+1}) / 2), so concave and non-planar faces are split without
+// overlap. Always n − 2 triangles: a polygon that is not simple in that plane (it crosses
+// itself) still gets them, clipping the most convex corner left when no ear is; one of zero
+// area (Newell's normal 0) becomes the fan (0, i, i + 1). O(n²) time.
+void triangulate_polygon(const V3* p, size_t n, std::vector<uint32_t>* out);
 
 }  // namespace fixshade::host

@@ -1,17 +1,27 @@
 // SPDX-License-Identifier: MIT
-// Malformed and hostile scene, OBJ and MTL files: each is rejected with a
-// message naming the file and, where one applies, the line — never a crash or a hang.
+// Malformed and hostile scene, OBJ and MTL files: each is rejected with a message naming
+// the file and, where one applies, the line and key — never a crash, an abort or a hang.
 #include <doctest/doctest.h>
+#include <malloc.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "obj_load.hpp"
+#include "render_host.hpp"
 #include "scene_load.hpp"
+// The parser itself, as the reference reading (obj_load.cpp compiles its implementation).
+#define TINYOBJLOADER_USE_DOUBLE
+#include <tiny_obj_loader.h>
 
 namespace fs = std::filesystem;
 using fixshade::host::load_obj;
@@ -56,15 +66,16 @@ const Case kCases[] = {
     {"garbage.json", 1, "JSON"},
     {"missing_obj.json", 4, "nope.obj: no such file"},
     {"obj_index_out_of_range.json", 4, "index_out_of_range.obj, line 6: vertex index 7 out of range"},
-    {"obj_nan.json", 4, "nan.obj, line 3: vertex coordinate: 'nan' is not finite"},
-    {"obj_inf.json", 4, "inf.obj, line 3"},
+    // tinyobjloader reads 0e999 as NaN (0·∞) and 1e999 as ∞; a word such as nan reads as 0.
+    {"obj_nan.json", 4, "nan.obj, line 3: vertex coordinate reads as nan: not finite"},
+    {"obj_inf.json", 4, "inf.obj, line 3: vertex coordinate reads as inf: not finite"},
     {"obj_huge_coord.json", 4, "huge_coord.obj, line 2"},
     {"obj_empty.json", 4, "empty.obj, line 1: file is empty"},
     {"obj_directory.json", 4, "a_directory: is a directory"},
     {"obj_truncated.json", 4, "truncated.obj, line 4: a face needs at least 3 vertices"},
     {"obj_bad_mtl.json", 4, "bad.mtl, line 3: Ns"},
     {"obj_missing_mtl.json", 4, "missing.mtl: no such file"},
-    {"obj_undefined_material.json", 4, "undefined_material.obj, line 5: usemtl nosuch"},
+    {"obj_undefined_material.json", 4, "undefined_material.obj, line 5: usemtl 'nosuch'"},
     {"obj_index_zero.json", 4, "index_zero.obj, line 4: vertex index 0"},
     {"obj_negative_index.json", 4, "negative_index.obj, line 4: vertex index -4 out of range"},
     {"obj_garbage.json", 4, "garbage.obj"},
@@ -134,7 +145,8 @@ TEST_CASE("bad input: faces of more than 255 vertices and bad face syntax name t
   fs::remove(p);
   const std::string q = write_temp("bad_ref.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n");
   CHECK_FALSE(load_obj(q, &m, &err));
-  CHECK(err.find("bad_ref.obj, line 4: bad face vertex") != std::string::npos);
+  CAPTURE(err);
+  CHECK(err.find("bad_ref.obj, line 4: texture coordinate index 1 out of range") != std::string::npos);
   fs::remove(q);
 }
 
@@ -201,4 +213,184 @@ TEST_CASE("bad input: an OBJ normal that carriage returns split into a zero vect
   CHECK_FALSE(fixshade::host::load_obj((kBad / "cr_normal.obj").string(), &meshes, &error));
   CHECK(error.find("cr_normal.obj") != std::string::npos);
   CHECK(error.find("zero-length") != std::string::npos);
+}
+
+// ---- Hostile input, round two ----------------------------------------------------------
+//
+// Each case below is a class of input the loaders used to get wrong. The allocation
+// counter (replacing the global operator new of this test program) measures peak memory
+// and injects allocation failures.
+
+namespace {
+
+struct AllocStats {
+  bool counting = false;
+  int64_t live = 0, peak = 0;
+  int64_t fail_at = -1;     // the allocation number that throws (counted from arm())
+  bool fail_after = false;  // true: every allocation from fail_at on throws
+  int64_t allocations = 0;  // since arm()
+};
+AllocStats g_alloc;
+
+void* counted_new(size_t n) {
+  if (g_alloc.fail_at >= 0) {
+    ++g_alloc.allocations;
+    if (g_alloc.allocations == g_alloc.fail_at || (g_alloc.fail_after && g_alloc.allocations > g_alloc.fail_at))
+      throw std::bad_alloc();
+  }
+  void* p = std::malloc(n == 0 ? 1 : n);
+  if (p == nullptr) throw std::bad_alloc();
+  if (g_alloc.counting) {
+    g_alloc.live += static_cast<int64_t>(malloc_usable_size(p));
+    g_alloc.peak = std::max(g_alloc.peak, g_alloc.live);
+  }
+  return p;
+}
+void counted_delete(void* p) noexcept {
+  if (p == nullptr) return;
+  if (g_alloc.counting) g_alloc.live -= static_cast<int64_t>(malloc_usable_size(p));
+  std::free(p);
+}
+
+// Peak bytes allocated (above what was live when it started) while f runs.
+template <typename F>
+int64_t peak_bytes(F&& f) {
+  g_alloc.live = g_alloc.peak = 0;
+  g_alloc.counting = true;
+  f();
+  g_alloc.counting = false;
+  return g_alloc.peak;
+}
+
+const fs::path& hostile_dir() {
+  static const fs::path d = [] {
+    fs::path p = fs::temp_directory_path() / "fixshade_test_hostile";
+    fs::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+
+std::string put(const std::string& name, const std::string& text) {
+  const fs::path p = hostile_dir() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+const std::string kTri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+// load_obj must refuse the text, naming "<name>, line <line>:" and detail.
+void expect_obj_error(const std::string& name, const std::string& text, int line, const std::string& detail) {
+  const std::string p = put(name, text);
+  std::vector<MeshD> m;
+  std::string err;
+  CAPTURE(name);
+  CHECK_FALSE(load_obj(p, &m, &err));
+  CAPTURE(err);
+  CHECK(err.find(name + ", line " + std::to_string(line) + ":") != std::string::npos);
+  CHECK(err.find(detail) != std::string::npos);
+  CHECK(m.empty());
+}
+
+}  // namespace
+
+void* operator new(size_t n) {
+  return counted_new(n);
+}
+void* operator new[](size_t n) {
+  return counted_new(n);
+}
+void operator delete(void* p) noexcept {
+  counted_delete(p);
+}
+void operator delete[](void* p) noexcept {
+  counted_delete(p);
+}
+void operator delete(void* p, size_t) noexcept {
+  counted_delete(p);
+}
+void operator delete[](void* p, size_t) noexcept {
+  counted_delete(p);
+}
+
+TEST_CASE("obj: a lone carriage return ends a line for every check, as it does for the parser") {
+  // A statement after "# comment\r" is a statement of its own (tinyobjloader ends lines at
+  // \n, \r\n and a lone \r): its values, its mtllib, its usemtl and its faces are checked
+  // and located like any other.
+  expect_obj_error("cr_vertex.obj", kTri + "# c\rv 1e30 0 0\nf 1 2 3\n", 5, "vertex");
+  expect_obj_error("cr_mtllib.obj", kTri + "# c\rmtllib nosuch.mtl\nf 1 2 3\n", 5, "nosuch.mtl: no such file");
+  put("cr_ok.mtl", "newmtl red\nKd 1 0 0\n");
+  expect_obj_error("cr_usemtl.obj", "mtllib cr_ok.mtl\n" + kTri + "# c\rusemtl nosuch\nf 1 2 3\n", 6, "usemtl");
+  std::string many = kTri + "f 1 2 3\n# c\r";
+  for (int i = 0; i < 65535; ++i) many += "f 1 2 3\r";
+  // Face k ≥ 2 is on line 4 + k: the 65536th is on line 65540.
+  expect_obj_error("cr_triangles.obj", many, 65540, "more than 65535 triangles");
+}
+
+TEST_CASE("obj: every number spelling gets the verdict of the value tinyobjloader reads from it") {
+  // One reading: the check sees the value the mesh gets. A spelling the parser's decimal
+  // grammar does not know (hex floats, nan, inf) reads as 0 and loads as 0; one it reads as
+  // too large or non-finite is refused.
+  const char* spellings[] = {"0x1p3", "0x1p20", "1e30",   "nan",         "inf",     "-inf",   "1.5abc",
+                             "+.5",   "-0",     "1e-400", "32767.99999", "32768",   "-32768", "0e999",
+                             "1e999", "1e",     "--1",    "1,5",         "0.000001"};
+  for (const char* s : spellings) {
+    const std::string text = std::string("v ") + s + " 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n";
+    tinyobj::ObjReader ref;
+    tinyobj::ObjReaderConfig cfg;
+    cfg.triangulate = false;
+    REQUIRE(ref.ParseFromString(text, "", cfg));
+    const double x = ref.GetAttrib().vertices[0];
+    const bool fits = std::isfinite(x) && std::fabs(x) < 32768;
+    const std::string p = put("spelling.obj", text);
+    std::vector<MeshD> m;
+    std::string err;
+    CAPTURE(s);
+    CAPTURE(x);
+    CAPTURE(err);
+    const bool ok = load_obj(p, &m, &err);
+    CHECK(ok == fits);
+    if (ok) {
+      REQUIRE(m.size() == 1);
+      CHECK(m[0].positions[0].x == x);
+    } else {
+      CHECK(err.find("spelling.obj, line 1:") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("obj: a face index of -2^63 is a located error, not undefined behaviour") {
+  expect_obj_error("min_index.obj", kTri + "f -9223372036854775808 1 2\n", 4, "vertex index 0");
+}
+
+TEST_CASE("obj: a comment after a face's vertices gets a message saying so") {
+  expect_obj_error("face_comment.obj", kTri + "f 1 2 3 # the only face\n", 4, "comment");
+}
+
+TEST_CASE("obj: a UTF-8 byte-order mark at the start is skipped") {
+  const std::string p = put("bom.obj", "\xEF\xBB\xBF" + kTri + "f 1 2 3\n");
+  std::vector<MeshD> m;
+  std::string err;
+  INFO(err);
+  REQUIRE(load_obj(p, &m, &err));
+  REQUIRE(m.size() == 1);
+  CHECK(m[0].positions.size() == 3);
+  CHECK(m[0].indices.size() == 3);
+}
+
+TEST_CASE("files: a symbolic link loop is reported as a loop, not as a missing file") {
+  const fs::path a = hostile_dir() / "loop_a.json", b = hostile_dir() / "loop_b.json";
+  fs::remove(a);
+  fs::remove(b);
+  fs::create_symlink(b, a);
+  fs::create_symlink(a, b);
+  SceneD s;
+  std::string err;
+  CHECK_FALSE(load_scene(a.string(), &s, &err));
+  CAPTURE(err);
+  CHECK(err.find("loop_a.json") != std::string::npos);
+  CHECK(err.find("no such file") == std::string::npos);
+  CHECK(err.find("symbolic link") != std::string::npos);
+  fs::remove(a);
+  fs::remove(b);
 }

@@ -2,10 +2,12 @@
 // Scene loading: bundled scenes, primitives, OBJ/MTL, transforms and the benchmark scene.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 #include <utility>
@@ -15,6 +17,7 @@
 #include "host_math.hpp"
 #include "obj_load.hpp"
 #include "primitives.hpp"
+#include "render_host.hpp"
 #include "scene_load.hpp"
 
 namespace fs = std::filesystem;
@@ -147,6 +150,51 @@ TEST_CASE("primitives: area-weighted normal estimation matches the sphere's anal
   estimate_normals_area(&m);
   CHECK(m.normals_estimated);
   for (size_t i = 0; i < exact.size(); ++i) CHECK(dot(exact[i], m.normals[i]) > 0.998);
+}
+
+TEST_CASE("primitives: ear clipping tiles random star-shaped (concave) polygons in any plane exactly") {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const size_t n = 3 + static_cast<size_t>(rng() % 40);
+    // Increasing angles with every gap below π, radii in [0.2, 1]: a simple polygon,
+    // star-shaped about the origin, counter-clockwise.
+    std::vector<double> gap(n), ang(n);
+    double total = 0;
+    for (double& g : gap) total += g = 0.05 + u01(rng);
+    double at = 0, widest = 0;
+    for (size_t i = 0; i < n; ++i) {
+      ang[i] = at;
+      at += gap[i] / total * 2 * kPi;
+      widest = std::max(widest, gap[i] / total * 2 * kPi);
+    }
+    if (widest > 0.9 * kPi) continue;
+    // A random orthonormal frame (e1, e2, normal) to put the polygon in a random plane.
+    const V3 nrm = normalize(V3{u01(rng) - 0.5, u01(rng) - 0.5, u01(rng) - 0.5});
+    const V3 e1 = normalize(cross(nrm, std::fabs(nrm.x) < 0.5 ? V3{1, 0, 0} : V3{0, 1, 0})), e2 = cross(nrm, e1);
+    const V3 origin{u01(rng) * 100, u01(rng) * 100, u01(rng) * 100};
+    std::vector<V3> p(n);
+    double area = 0;
+    std::vector<double> x(n), y(n);
+    for (size_t i = 0; i < n; ++i) {
+      const double r = 0.2 + 0.8 * u01(rng);
+      x[i] = r * std::cos(ang[i]);
+      y[i] = r * std::sin(ang[i]);
+      p[i] = origin + x[i] * e1 + y[i] * e2;
+    }
+    for (size_t i = 0; i < n; ++i) area += 0.5 * (x[i] * y[(i + 1) % n] - x[(i + 1) % n] * y[i]);
+    std::vector<uint32_t> t;
+    triangulate_polygon(p.data(), n, &t);
+    CAPTURE(trial);
+    REQUIRE(t.size() == 3 * (n - 2));
+    double sum = 0;
+    for (size_t k = 0; k < t.size(); k += 3) {
+      const double a = 0.5 * dot(cross(p[t[k + 1]] - p[t[k]], p[t[k + 2]] - p[t[k]]), nrm);
+      REQUIRE(a > -1e-12);  // the polygon's winding: no triangle folds over another
+      sum += a;
+    }
+    REQUIRE(sum == doctest::Approx(area).epsilon(1e-9));
+  }
 }
 
 TEST_CASE("benchmark scene: the numbers of the benchmark frame") {
@@ -327,4 +375,87 @@ TEST_CASE("fixed scene: every bundled scene quantises, world lights land in eye 
         CHECK(length(f.snapped.lights[i].position - transform_point(view, s.lights[i].position)) < 1e-4);
     }
   }
+}
+
+namespace {
+
+// The scene of one OBJ face seen from +z by an orthographic camera, 200 × 200 pixels for
+// [cx − h, cx + h] × [cy − h, cy + h], both faces drawn (cull none).
+std::string face_scene(const std::string& obj_name, double cx, double cy, double h) {
+  const std::string c = std::to_string(cx) + ", " + std::to_string(cy);
+  return write_temp(obj_name + ".json", R"({"size": [200, 200], "cull": "none", "ambient": 1,
+    "camera": {"eye": [)" + c + R"(, 5], "target": [)" +
+                                            c + R"(, 0], "ortho_half_width": )" + std::to_string(h) + R"(},
+    "meshes": [{"obj": "fixshade_test_)" + obj_name +
+                                            R"("}]})");
+}
+
+// Signed area of triangle (a, b, c) projected on the plane with unit normal n.
+double projected_area(V3 a, V3 b, V3 c, V3 n) {
+  return 0.5 * dot(cross(b - a, c - a), n);
+}
+
+}  // namespace
+
+TEST_CASE("OBJ: a concave (arrow-shaped) quad is ear-clipped: every pixel covered once, the notch empty") {
+  // A(0,0) B(6,2) C(0,4) D(1,2), counter-clockwise, reflex at D: the polygon is the
+  // triangle ABC without the notch ACD. Splitting along the shorter diagonal AC (or a fan
+  // from A) draws ABC and, over it, ACD; the only right split is along BD.
+  write_temp("arrow.obj", "v 0 0 0\nv 6 2 0\nv 0 4 0\nv 1 2 0\nf 1 2 3 4\n");
+  SceneD s;
+  std::string err;
+  INFO(err);
+  REQUIRE(load_scene(face_scene("arrow.obj", 3, 2, 3.5), &s, &err));
+  REQUIRE(s.meshes.size() == 1);
+  CHECK(s.meshes[0].indices.size() == 6);
+  SceneRun run;
+  REQUIRE(run_scene(s, {}, &run, &err));
+  CHECK(run.fixed.overdraw_total == 0);
+  CHECK(run.coverage_mismatches == 0);
+  // Area 10 at 200/7 pixels per unit: 8163 pixels, up to about the perimeter in pixels off.
+  CHECK(std::abs(static_cast<int64_t>(run.fixed.total.pixels_covered) - 8163) < 300);
+  // The notch: (0.3, 2) is pixel (22, 100), outside the polygon; (2, 2) is pixel (71, 100), inside.
+  CHECK(run.fixed.depth[100 * 200 + 22] == fixshade::kDepthClear);
+  CHECK(run.fixed.depth[100 * 200 + 71] != fixshade::kDepthClear);
+  for (const char* f : {"arrow.obj", "arrow.obj.json"})
+    fs::remove(fs::temp_directory_path() / (std::string("fixshade_test_") + f));
+}
+
+TEST_CASE("OBJ: a concave non-planar hexagon is triangulated in its best-fit plane, without overlap") {
+  // A hexagon in z = 0, reflex at (0, 0) and (1, 1), whose first vertex is lifted to
+  // z = 0.8: the first corner's plane (which picks tinyobjloader's projection) is nearly
+  // perpendicular to the polygon's.
+  write_temp("bent.obj", "v -0.3 -0.3 0.8\nv 0 0 0\nv 2 0 0\nv 2 2 0\nv 1 1 0\nv 0 2 0\nf 1 2 3 4 5 6\n");
+  std::vector<MeshD> ms;
+  std::string err;
+  INFO(err);
+  REQUIRE(load_obj((fs::temp_directory_path() / "fixshade_test_bent.obj").string(), &ms, &err));
+  REQUIRE(ms.size() == 1);
+  const MeshD& m = ms[0];
+  REQUIRE(m.indices.size() == 3 * 4);
+  // Newell normal of the polygon, as a reference.
+  const V3 p[6] = {{-0.3, -0.3, 0.8}, {0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {1, 1, 0}, {0, 2, 0}};
+  V3 n{};
+  for (int i = 0; i < 6; ++i) {
+    const V3 a = p[i], b = p[(i + 1) % 6];
+    n = n + V3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  n = normalize(n);
+  double poly = 0;
+  for (int i = 1; i + 1 < 6; ++i) poly += projected_area(p[0], p[i], p[i + 1], n);
+  double sum = 0;
+  for (size_t t = 0; t < m.indices.size(); t += 3) {
+    const double a =
+        projected_area(m.positions[m.indices[t]], m.positions[m.indices[t + 1]], m.positions[m.indices[t + 2]], n);
+    CHECK(a > 0);  // every triangle keeps the polygon's winding, so none folds over another
+    sum += a;
+  }
+  CHECK(sum == doctest::Approx(poly).epsilon(1e-12));  // and together they tile it exactly
+  SceneD s;
+  REQUIRE(load_scene(face_scene("bent.obj", 1, 1, 2), &s, &err));
+  SceneRun run;
+  REQUIRE(run_scene(s, {}, &run, &err));
+  CHECK(run.fixed.overdraw_total == 0);
+  for (const char* f : {"bent.obj", "bent.obj.json"})
+    fs::remove(fs::temp_directory_path() / (std::string("fixshade_test_") + f));
 }
