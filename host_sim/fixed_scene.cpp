@@ -3,6 +3,8 @@
 #include "fixed_scene.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "host_math.hpp"
 
@@ -12,10 +14,6 @@ namespace {
 
 using fixshade::Q16_16;
 using fixshade::Q2_14;
-
-std::string nm(const std::string& what) {
-  return "fixed scene: " + what;
-}
 
 bool q3(V3 v, fixshade::Vec3q* out) {
   return to_q16(v.x, &out->x) && to_q16(v.y, &out->y) && to_q16(v.z, &out->z);
@@ -68,7 +66,33 @@ M4 to_m4(const fixshade::Mat4& m) {
   return r;
 }
 
-bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) {
+namespace {
+
+std::string fmt(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+std::string field_name(const SceneField& f) {
+  std::string p = f.part == SceneField::Part::kCamera  ? "camera"
+                  : f.part == SceneField::Part::kLight ? "lights[" + std::to_string(f.index) + "]"
+                  : f.part == SceneField::Part::kMesh  ? "meshes (draw " + std::to_string(f.index) + ")"
+                                                       : std::string();
+  if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+  return p;
+}
+
+}  // namespace
+
+bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error, SceneField* where) {
+  using Part = SceneField::Part;
+  auto fail = [&](Part part, size_t index, const char* key, const std::string& what) {
+    SceneField f{part, index, key, what};
+    *error = "fixed scene: " + field_name(f) + ": " + what;
+    if (where != nullptr) *where = std::move(f);
+    return false;
+  };
   FixedScene& f = *out;
   f.draws.clear();
   f.meshes.clear();
@@ -83,11 +107,11 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) 
   const CameraD& cam = scene.camera;
   fixshade::Vec3q eye, target, up;
   Q16_16 nearq, farq;
-  if (!q3(cam.eye, &eye) || !q3(cam.target, &target) || !q3(cam.up, &up) || !to_q16(cam.near, &nearq) ||
-      !to_q16(cam.far, &farq)) {
-    *error = nm("camera values outside Q16.16");
-    return false;
-  }
+  if (!q3(cam.eye, &eye)) return fail(Part::kCamera, 0, "eye", "outside Q16.16");
+  if (!q3(cam.target, &target)) return fail(Part::kCamera, 0, "target", "outside Q16.16");
+  if (!q3(cam.up, &up)) return fail(Part::kCamera, 0, "up", "outside Q16.16");
+  if (!to_q16(cam.near, &nearq)) return fail(Part::kCamera, 0, "near", "outside Q16.16");
+  if (!to_q16(cam.far, &farq)) return fail(Part::kCamera, 0, "far", "outside Q16.16");
   sn.camera.eye = d3(eye);
   sn.camera.target = d3(target);
   sn.camera.up = d3(up);
@@ -95,80 +119,114 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) 
   sn.camera.far = to_double(farq);
   fixshade::Status st = fixshade::look_at(eye, target, up, &f.camera.view);
   if (st != fixshade::Status::kOk) {
-    *error = nm(std::string("look_at: ") + fixshade::to_string(st));
-    return false;
+    if (eye.x == target.x && eye.y == target.y && eye.z == target.z)
+      return fail(Part::kCamera, 0, "target",
+                  "equal to eye after rounding to Q16.16 (eye and target must differ by 2^-16 or more)");
+    if (st == fixshade::Status::kOutOfRange)
+      return fail(Part::kCamera, 0, "eye", "the view matrix's translation is outside Q16.16");
+    return fail(Part::kCamera, 0, "up",
+                "parallel to target - eye after rounding to Q16.16 (the library needs |f x up| >= 2^-12 |f| |up| "
+                "for the rounded vectors)");
   }
   f.camera.orthographic = cam.orthographic;
+  const char* depth_key = "far";
   if (cam.orthographic) {
     Q16_16 hw, hh;
-    if (!to_q16(cam.ortho_half_width, &hw) || !to_q16(cam.ortho_half_width * scene.height / scene.width, &hh)) {
-      *error = nm("orthographic half width outside Q16.16");
-      return false;
-    }
+    const double hh_d = cam.ortho_half_width * scene.height / scene.width;
+    if (!to_q16(cam.ortho_half_width, &hw) || !to_q16(hh_d, &hh))
+      return fail(Part::kCamera, 0, "ortho_half_width", "outside Q16.16");
     sn.camera.ortho_half_width = to_double(hw);
     st = fixshade::orthographic(hw, hh, nearq, farq, &f.camera.projection);
+    if (st != fixshade::Status::kOk) {
+      fixshade::Mat4 probe;
+      if (fixshade::orthographic(Q16_16::one(), Q16_16::one(), nearq, farq, &probe) == fixshade::Status::kOk)
+        return fail(Part::kCamera, 0, "ortho_half_width",
+                    "half width " + fmt(cam.ortho_half_width) + " and half height " + fmt(hh_d) +
+                        " must each be at least 3·2^-16 (about 4.6e-5) after rounding: the projection holds "
+                        "1/half in Q16.16");
+      return fail(Part::kCamera, 0, depth_key,
+                  "far - near = " + fmt(to_double(farq) - to_double(nearq)) +
+                      " after rounding: the orthographic projection holds 2/(far - near) and (far + near)/(far - "
+                      "near) in Q16.16, so both must be below 32768");
+    }
   } else {
     const long units = std::lround(cam.fov_x_deg * 65536.0 / 360.0);
-    if (units <= 0 || units >= 32768) {
-      *error = nm("fov_x_deg outside (0, 180)");
-      return false;
-    }
+    if (units <= 0 || units >= 32768)
+      return fail(Part::kCamera, 0, "fov_x_deg",
+                  fmt(cam.fov_x_deg) + " rounds to " + std::to_string(units) +
+                      " binary-angle units (65536 per turn); the library needs 1 to 32767, so fov_x_deg must "
+                      "be in [0.00275, 179.99725]");
     f.fov_x = fixshade::Angle{static_cast<uint16_t>(units)};
     sn.camera.fov_x_deg = static_cast<double>(units) * 360.0 / 65536.0;
     st = fixshade::perspective(f.fov_x, scene.width, scene.height, nearq, farq, &f.camera.projection);
-  }
-  if (st != fixshade::Status::kOk) {
-    *error = nm(std::string("projection: ") + fixshade::to_string(st));
-    return false;
+    if (st != fixshade::Status::kOk) {
+      fixshade::Mat4 probe;
+      if (fixshade::perspective(fixshade::Angle{16384}, scene.width, scene.height, nearq, farq, &probe) ==
+          fixshade::Status::kOk)
+        return fail(Part::kCamera, 0, "fov_x_deg",
+                    fmt(cam.fov_x_deg) + " is too narrow for a " + std::to_string(scene.width) + " x " +
+                        std::to_string(scene.height) +
+                        " frame: the projection holds cot(fov_x/2)·max(1, width/height) in Q16.16, below 32768");
+      return fail(Part::kCamera, 0, depth_key,
+                  "near " + fmt(to_double(nearq)) + " and far " + fmt(to_double(farq)) +
+                      " after rounding: the perspective projection holds (far + near)/(far - near) and "
+                      "2·far·near/(far - near) in Q16.16, so both must be below 32768");
+    }
   }
   f.view_d = to_m4(f.camera.view);
   f.projection_d = to_m4(f.camera.projection);
 
   M4 view;
-  if (!m4_look_at(sn.camera.eye, sn.camera.target, sn.camera.up, &view)) {
-    *error = nm("degenerate camera");
-    return false;
-  }
+  if (!m4_look_at(sn.camera.eye, sn.camera.target, sn.camera.up, &view))
+    return fail(Part::kCamera, 0, "up", "degenerate camera after rounding to Q16.16");
 
-  if (!rgb(scene.global_ambient, &f.global_ambient)) {
-    *error = nm("global ambient outside Q16.16");
-    return false;
-  }
+  if (!rgb(scene.global_ambient, &f.global_ambient)) return fail(Part::kScene, 0, "ambient", "outside Q16.16");
   sn.global_ambient = d3(f.global_ambient);
 
   // Lights, into eye space.
-  if (scene.lights.size() > static_cast<size_t>(fixshade::kMaxLights)) {
-    *error = nm("more than 8 lights");
-    return false;
-  }
+  if (scene.lights.size() > static_cast<size_t>(fixshade::kMaxLights))
+    return fail(Part::kScene, 0, "lights", "more than 8 lights");
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     const LightD& L = scene.lights[i];
     LightD& S = sn.lights[i];
     fixshade::Light q{};
-    const std::string who = "lights[" + std::to_string(i) + "]";
-    bool ok = rgb(L.ambient, &q.ambient) && rgb(L.diffuse, &q.diffuse) && rgb(L.specular, &q.specular) &&
-              to_q16(L.kc, &q.kc) && to_q16(L.kl, &q.kl) && to_q16(L.kq, &q.kq);
+    if (!rgb(L.ambient, &q.ambient)) return fail(Part::kLight, i, "ambient", "outside Q16.16");
+    if (!rgb(L.diffuse, &q.diffuse)) return fail(Part::kLight, i, "diffuse", "outside Q16.16");
+    if (!rgb(L.specular, &q.specular)) return fail(Part::kLight, i, "specular", "outside Q16.16");
+    if (!to_q16(L.kc, &q.kc) || !to_q16(L.kl, &q.kl) || !to_q16(L.kq, &q.kq))
+      return fail(Part::kLight, i, "kc", "attenuation outside Q16.16");
     switch (L.kind) {
       case LightKind::kDirectional:
         q.type = fixshade::LightType::kDirectional;
-        ok = ok && unit(L.view_space ? L.direction : transform_dir(view, L.direction), &q.direction);
+        if (!unit(L.view_space ? L.direction : transform_dir(view, L.direction), &q.direction))
+          return fail(Part::kLight, i, "direction", "not a direction after moving to eye space");
         break;
       case LightKind::kPoint:
       case LightKind::kSpot:
         q.type = L.kind == LightKind::kSpot && L.spot_cutoff_deg <= 90 ? fixshade::LightType::kSpot
                                                                        : fixshade::LightType::kPoint;
-        ok = ok && q3(L.view_space ? L.position : transform_point(view, L.position), &q.position);
+        if (!q3(L.view_space ? L.position : transform_point(view, L.position), &q.position))
+          return fail(Part::kLight, i, "position", "outside Q16.16 in eye space");
         if (q.type == fixshade::LightType::kSpot) {
-          ok = ok && unit(L.view_space ? L.spot_direction : transform_dir(view, L.spot_direction), &q.spot_direction) &&
-               to_q14(std::cos(L.spot_cutoff_deg * kPi / 180.0), &q.cos_cutoff) && L.spot_exponent >= 0 &&
-               L.spot_exponent <= fixshade::kMaxSpotExponent;
+          if (!unit(L.view_space ? L.spot_direction : transform_dir(view, L.spot_direction), &q.spot_direction))
+            return fail(Part::kLight, i, "spot_direction", "not a direction after moving to eye space");
+          if (!to_q14(std::cos(L.spot_cutoff_deg * kPi / 180.0), &q.cos_cutoff) || !(L.spot_exponent >= 0) ||
+              !(L.spot_exponent <= fixshade::kMaxSpotExponent))
+            return fail(Part::kLight, i, "cutoff_deg", "cutoff or exponent outside the fixed ranges");
           q.spot_exponent = static_cast<uint8_t>(std::lround(L.spot_exponent));
         }
         break;
     }
-    if (!ok) {
-      *error = nm(who + ": a value the fixed formats cannot hold");
-      return false;
+    fixshade::LightingParams one{};
+    one.lights = &q;
+    one.light_count = 1;
+    if (const fixshade::Status ls = fixshade::validate(one); ls != fixshade::Status::kOk) {
+      if (q.type != fixshade::LightType::kDirectional && q.kc.raw() == 0 && q.kl.raw() == 0 && q.kq.raw() == 0)
+        return fail(Part::kLight, i, "kc",
+                    "kc " + fmt(L.kc) + ", kl " + fmt(L.kl) + " and kq " + fmt(L.kq) +
+                        " all round to 0 in Q16.16 (steps of 2^-16, about 1.5e-5): the attenuation "
+                        "1/(kc + kl·d + kq·d²) needs one of them at least 2^-17");
+      return fail(Part::kLight, i, "", std::string("the library refuses it: ") + fixshade::to_string(ls));
     }
     f.lights.push_back(q);
     S.view_space = true;
@@ -197,39 +255,31 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) 
     const MeshD& m = scene.meshes[i];
     MeshD& sm = sn.meshes[i];
     FixedMesh& fm = f.meshes[i];
-    const std::string who = "mesh '" + m.name + "'";
     fm.name = m.name;
     if (m.positions.empty() || m.positions.size() > fixshade::kMaxVertices || m.indices.empty() ||
-        m.indices.size() % 3 != 0 || m.indices.size() / 3 > 65535 || m.normals.size() != m.positions.size()) {
-      *error = nm(who + ": needs 1..65535 vertices, each with a normal, and 1..65535 triangles");
-      return false;
-    }
+        m.indices.size() % 3 != 0 || m.indices.size() / 3 > 65535 || m.normals.size() != m.positions.size())
+      return fail(Part::kMesh, i, "", "needs 1..65535 vertices, each with a normal, and 1..65535 triangles");
     fm.positions.resize(m.positions.size());
     fm.normals.resize(m.normals.size());
     for (size_t v = 0; v < m.positions.size(); ++v) {
-      if (!q3(m.positions[v], &fm.positions[v]) || !unit(m.normals[v], &fm.normals[v])) {
-        *error = nm(who + ": vertex " + std::to_string(v) + " outside Q16.16 or its normal is zero");
-        return false;
-      }
+      if (!q3(m.positions[v], &fm.positions[v]) || !unit(m.normals[v], &fm.normals[v]))
+        return fail(Part::kMesh, i, "", "vertex " + std::to_string(v) + " outside Q16.16 or its normal is zero");
       sm.positions[v] = d3(fm.positions[v]);
       sm.normals[v] = d3(fm.normals[v]);
     }
     fm.indices.resize(m.indices.size());
     for (size_t k = 0; k < m.indices.size(); ++k) {
-      if (m.indices[k] >= m.positions.size()) {
-        *error = nm(who + ": index out of range");
-        return false;
-      }
+      if (m.indices[k] >= m.positions.size()) return fail(Part::kMesh, i, "", "index out of range");
       fm.indices[k] = static_cast<uint16_t>(m.indices[k]);
     }
     fixshade::Material mat{};
     if (!rgb(m.material.emission, &mat.emission) || !rgb(m.material.ambient, &mat.ambient) ||
         !rgb(m.material.diffuse, &mat.diffuse) || !rgb(m.material.specular, &mat.specular) ||
-        !(m.material.shininess >= 0 && m.material.shininess <= fixshade::kMaxShininess)) {
-      *error = nm(who + ": material outside the fixed ranges");
-      return false;
-    }
+        !(m.material.shininess >= 0 && m.material.shininess <= fixshade::kMaxShininess))
+      return fail(Part::kMesh, i, "material", "outside the fixed ranges");
     mat.shininess = static_cast<uint16_t>(std::lround(m.material.shininess));
+    if (const fixshade::Status ms = fixshade::validate(mat); ms != fixshade::Status::kOk)
+      return fail(Part::kMesh, i, "material", std::string("the library refuses it: ") + fixshade::to_string(ms));
     sm.material = {d3(mat.emission), d3(mat.ambient), d3(mat.diffuse), d3(mat.specular), double(mat.shininess)};
     fm.mesh.positions = fm.positions.data();
     fm.mesh.normals = fm.normals.data();
@@ -237,15 +287,15 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error) 
     fm.mesh.vertex_count = static_cast<uint16_t>(fm.positions.size());
     fm.mesh.triangle_count = static_cast<uint16_t>(fm.indices.size() / 3);
     fm.mesh.material = mat;
+    if (const fixshade::Status ms = fm.mesh.validate(); ms != fixshade::Status::kOk)
+      return fail(Part::kMesh, i, "", std::string("the library refuses it: ") + fixshade::to_string(ms));
 
     fixshade::DrawCall dc{};
     dc.mesh = &fm.mesh;
     for (size_t r = 0; r < 4; ++r)
       for (size_t c = 0; c < 4; ++c) {
-        if (!to_q16(m.model[r][c], &dc.model.m[r][c])) {
-          *error = nm(who + ": model matrix entry outside Q16.16");
-          return false;
-        }
+        if (!to_q16(m.model[r][c], &dc.model.m[r][c]))
+          return fail(Part::kMesh, i, "transform", "model matrix entry outside Q16.16");
         sm.model[r][c] = to_double(dc.model.m[r][c]);
       }
     dc.camera = &f.camera;

@@ -59,10 +59,22 @@ struct FixedScene {
   M4 view_d{}, projection_d{};  // camera.view / camera.projection decoded to double exactly
 };
 
-// Quantises scene into *out (whatever *out held is replaced). False with *error naming the
-// value on anything the fixed formats cannot hold or the library rejects (the loader has
-// already checked files it loaded; this guards hand-built SceneD values).
-bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error);
+// The value make_fixed_scene refused, as the scene file names it (the loader turns it into
+// file, line and key).
+struct SceneField {
+  enum class Part : uint8_t { kScene, kCamera, kLight, kMesh };
+  Part part = Part::kScene;
+  size_t index = 0;  // lights[index] or meshes[index] (SceneD order)
+  std::string key;   // the key in that part ("fov_x_deg", "kc", "material", ...); "": the part itself
+  std::string what;  // why, with the ranges that work
+};
+
+// Quantises scene into *out (whatever *out held is replaced). False with *error
+// ("fixed scene: <part>.<key>: <what>") and *where on anything the fixed formats cannot hold
+// or the library refuses (look_at, perspective, orthographic, validate of the lights,
+// materials and meshes — everything prepare() checks), so that a scene accepted here draws.
+// The loader runs it on every scene it loads.
+bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error, SceneField* where = nullptr);
 
 // Exact decodings of fixed values.
 inline double to_double(fixshade::Q16_16 v) {

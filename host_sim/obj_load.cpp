@@ -59,13 +59,13 @@ bool read_text_file(const std::string& path, size_t max_bytes, std::string* text
     *error = path + ": cannot open";
     return false;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
+  std::string t(static_cast<size_t>(size), '\0');  // throws bad_alloc rather than reading less
+  in.read(t.data(), static_cast<std::streamsize>(t.size()));
+  if (in.bad() || static_cast<uintmax_t>(in.gcount()) != size) {
     *error = path + ": read error";
     return false;
   }
-  *text = ss.str();
+  *text = std::move(t);
   return true;
 }
 
@@ -142,11 +142,13 @@ struct ObjParse {
   bool have_mtllib = false;
   std::vector<tinyobj::material_t> materials;
 
+  LineCursor lines{std::string_view()};  // over text; the parser's position only grows
+
   bool failed() const { return !error.empty(); }
   // The line the parser has just read: the one holding the byte before its position.
-  size_t line() const {
+  size_t line() {
     const size_t p = buf->position();
-    return line_at(text, p > 0 ? p - 1 : 0);
+    return lines.line_of(p > 0 ? p - 1 : 0);
   }
   bool has_comment_mark() const {  // on the line just read (for a better message only)
     size_t e = buf->position();
@@ -335,6 +337,7 @@ bool load_obj_impl(std::string_view raw, const std::string& path, const ReadFile
                    std::string* error) {
   ObjParse p;
   p.text = without_bom(raw);
+  p.lines = LineCursor(p.text);
   p.path = path;
   p.dir = fs::path(path).parent_path();
   p.read_mtl = &read_mtl;
@@ -425,45 +428,50 @@ void sanitise(std::string* error) {
     if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
 }
 
+// Runs f (which appends to *out only on success), turning every exception and every
+// allocation failure — caught or not — into an error message.
+template <typename F>
+bool guarded(const std::string& path, std::vector<MeshD>* out, std::string* error, F&& f) {
+  const size_t before = out->size();
+  bool ok = false;
+  {
+    OutOfMemoryWatch watch;  // also failures that iostreams inside the parser swallow
+    try {
+      ok = f();
+    } catch (const std::bad_alloc&) {
+      ok = false;
+    } catch (const std::exception& e) {
+      ok = false;
+      try {
+        *error = path + ": internal error while loading: " + e.what();
+      } catch (...) {
+        *error = "out of memory";
+      }
+    }
+    if (watch.seen()) {
+      ok = false;
+      out_of_memory_error(path, error);
+    }
+  }
+  if (!ok) {
+    while (out->size() > before) out->pop_back();
+    sanitise(error);
+  }
+  return ok;
+}
+
 }  // namespace
 
 bool load_obj_text(const std::string& text, const std::string& path, const ReadFile& read_mtl, std::vector<MeshD>* out,
                    std::string* error) {
-  bool ok = false;
-  try {
-    ok = load_obj_impl(text, path, read_mtl, out, error);
-  } catch (const std::bad_alloc&) {
-    out_of_memory_error(path, error);
-  } catch (const std::exception& e) {
-    try {
-      *error = path + ": internal error while loading: " + e.what();
-    } catch (...) {
-      *error = "out of memory";
-    }
-  }
-  if (!ok) sanitise(error);
-  return ok;
+  return guarded(path, out, error, [&] { return load_obj_impl(text, path, read_mtl, out, error); });
 }
 
 bool load_obj(const std::string& path, std::vector<MeshD>* out, std::string* error) {
-  try {
+  return guarded(path, out, error, [&] {
     std::string text;
-    if (!read_text_file(path, kMaxObjBytes, &text, error)) {
-      sanitise(error);
-      return false;
-    }
-    return load_obj_text(text, path, read_text_file, out, error);
-  } catch (const std::bad_alloc&) {
-    out_of_memory_error(path, error);
-  } catch (const std::exception& e) {
-    try {
-      *error = path + ": internal error while loading: " + e.what();
-    } catch (...) {
-      *error = "out of memory";
-    }
-  }
-  sanitise(error);
-  return false;
+    return read_text_file(path, kMaxObjBytes, &text, error) && load_obj_impl(text, path, read_text_file, out, error);
+  });
 }
 
 }  // namespace fixshade::host

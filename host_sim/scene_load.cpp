@@ -3,30 +3,38 @@
 #include "scene_load.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <initializer_list>
+#include <iterator>
 #include <map>
+#include <memory>
+#include <new>
 #include <nlohmann/json.hpp>
+#include <string_view>
 #include <utility>
+#include <vector>
 
+#include "fixed_scene.hpp"
 #include "host_math.hpp"
 #include "obj_load.hpp"
 #include "primitives.hpp"
+#include "text.hpp"
 
 namespace fixshade::host {
 
 namespace {
 
 namespace fs = std::filesystem;
-using json = nlohmann::json;
 
 constexpr size_t kMaxSceneBytes = size_t{4} << 20;
-constexpr int kMaxDepth = 64;
+constexpr size_t kMaxDepth = 64;
+constexpr size_t kMaxKeys = 64;        // no scene object has more than 16 keys
 constexpr double kQ16Limit = 32768.0;  // |v| < 2^15 for Q16.16
 constexpr double kColourMax = 256.0;
-constexpr size_t kMaxMeshes = 1024;
+constexpr size_t kMaxDraws = 1024;
 constexpr uint64_t kMaxCount = 65535;
 
 std::string fmt(double v) {
@@ -35,128 +43,241 @@ std::string fmt(double v) {
   return b;
 }
 
+// A key as a path component: bounded, so paths and messages stay short.
+std::string shown(const std::string& k) {
+  return k.size() <= 48 ? k : k.substr(0, 48) + "...";
+}
 std::string child(const std::string& p, const std::string& k) {
-  return p.empty() ? k : p + "." + k;
+  return p.empty() ? shown(k) : p + "." + shown(k);
 }
 std::string elem(const std::string& p, size_t i) {
   return p + "[" + std::to_string(i) + "]";
 }
 
-// The line on which each JSON path's key (or, for array elements, value) starts. Runs on
-// text nlohmann has accepted and whose nesting depth was checked, so recursion is bounded;
-// it still never reads past the end.
-class LineIndex {
- public:
-  // Returns false on a duplicate key (nlohmann would silently keep the last one).
-  bool build(const std::string& s, std::string* dup) {
-    s_ = &s;
-    pos_ = 0;
-    line_ = 1;
-    dup_ = dup;
-    ok_ = true;
-    value("");
-    return ok_;
-  }
-  int line_of(std::string path) const {
-    for (;;) {
-      const auto it = at_.find(path);
-      if (it != at_.end()) return it->second;
-      if (path.empty()) return 0;
-      const size_t cut = path.find_last_of(".[");
-      path = cut == std::string::npos ? std::string() : path.substr(0, cut);
-    }
-  }
+// ---- The document, with the line of every value -----------------------------------------
 
- private:
-  bool more() const { return pos_ < s_->size(); }
-  char cur() const { return (*s_)[pos_]; }
-  void ws() {
-    while (more() && (cur() == ' ' || cur() == '\t' || cur() == '\r' || cur() == '\n')) {
-      if (cur() == '\n') ++line_;
-      ++pos_;
-    }
+// A JSON value as the loader keeps it: its own small tree rather than nlohmann's DOM, whose
+// destructor allocates (it flattens containers onto a heap stack) and so cannot be run safely
+// once memory has run out. 24 bytes per number, bool or null; strings and containers add one
+// block for their contents. Destruction never allocates; depth is at most 64.
+class Value {
+ public:
+  enum class Kind : uint8_t { kNull, kBool, kNumber, kString, kArray, kObject };
+
+  Value() = default;
+  Value(Kind k, size_t line) : kind_(k), line_(static_cast<uint32_t>(line)) {
+    if (k == Kind::kString || k == Kind::kArray || k == Kind::kObject) more_ = std::make_unique<More>();
   }
-  std::string str() {
-    std::string r;
-    if (!more() || cur() != '"') return r;
-    ++pos_;
-    while (more() && cur() != '"') {
-      if (cur() == '\\') {
-        r += cur();
-        ++pos_;
-        if (!more()) break;
-      }
-      r += cur();
-      ++pos_;
-    }
-    if (more()) ++pos_;
+  static Value number(double v, size_t line) {
+    Value r(Kind::kNumber, line);
+    r.number_ = v;
     return r;
   }
-  void value(const std::string& path) {
-    ws();
-    if (!more()) return;
-    at_.emplace(path, line_);
-    const char c = cur();
-    if (c == '{') {
-      ++pos_;
-      for (;;) {
-        ws();
-        if (!more()) return;
-        if (cur() == '}') {
-          ++pos_;
-          return;
-        }
-        if (cur() == ',') {
-          ++pos_;
-          continue;
-        }
-        const std::string k = child(path, str());
-        if (!at_.emplace(k, line_).second && ok_) {
-          ok_ = false;
-          *dup_ = k;
-          dup_line_ = line_;
-        }
-        ws();
-        if (more() && cur() == ':') ++pos_;
-        value(k);
-      }
-    } else if (c == '[') {
-      ++pos_;
-      size_t i = 0;
-      for (;;) {
-        ws();
-        if (!more()) return;
-        if (cur() == ']') {
-          ++pos_;
-          return;
-        }
-        if (cur() == ',') {
-          ++pos_;
-          continue;
-        }
-        value(elem(path, i++));
-      }
-    } else if (c == '"') {
-      str();
-    } else {
-      while (more() && cur() != ',' && cur() != ']' && cur() != '}' && cur() != ' ' && cur() != '\t' && cur() != '\r' &&
-             cur() != '\n')
-        ++pos_;
-    }
+  static Value boolean(bool b, size_t line) {
+    Value r(Kind::kBool, line);
+    r.number_ = b ? 1 : 0;
+    return r;
+  }
+  static Value string(std::string s, size_t line) {
+    Value r(Kind::kString, line);
+    r.more_->text = std::move(s);
+    return r;
   }
 
-  const std::string* s_ = nullptr;
-  size_t pos_ = 0;
-  int line_ = 1;
-  std::string* dup_ = nullptr;
-  bool ok_ = true;
-
- public:
-  int dup_line_ = 0;
+  bool is_object() const { return kind_ == Kind::kObject; }
+  bool is_array() const { return kind_ == Kind::kArray; }
+  bool is_string() const { return kind_ == Kind::kString; }
+  bool is_number() const { return kind_ == Kind::kNumber; }
+  bool is_boolean() const { return kind_ == Kind::kBool; }
+  double number() const { return number_; }
+  bool boolean() const { return number_ != 0; }
+  const std::string& text() const { return more_->text; }
+  // Arrays and objects: the elements or member values, in file order.
+  size_t size() const { return more_ ? more_->items.size() : 0; }
+  bool empty() const { return size() == 0; }
+  const Value& operator[](size_t i) const { return more_->items[i]; }
+  const std::string& key(size_t i) const { return more_->keys[i]; }  // objects
+  const Value* find(std::string_view k) const {
+    if (!is_object()) return nullptr;
+    for (size_t i = 0; i < more_->keys.size(); ++i)
+      if (more_->keys[i] == k) return &more_->items[i];
+    return nullptr;
+  }
+  bool contains(std::string_view k) const { return find(k) != nullptr; }
+  const Value& operator[](std::string_view k) const { return *find(k); }  // precondition: contains(k)
+  // The line of the value; for an object member, the line of its key.
+  size_t line() const { return line_; }
 
  private:
-  std::map<std::string, int> at_;
+  friend class Builder;
+  struct More {
+    std::string text;               // strings
+    std::vector<Value> items;       // arrays, objects
+    std::vector<std::string> keys;  // objects: keys[i] names items[i]
+  };
+  Kind kind_ = Kind::kNull;
+  uint32_t line_ = 0;
+  double number_ = 0;
+  std::unique_ptr<More> more_;
 };
+
+// A character iterator that publishes how far the parser has read.
+class CountingIter {
+ public:
+  using iterator_category = std::forward_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+  CountingIter() = default;
+  CountingIter(const char* base, const char* p, size_t* reached) : base_(base), p_(p), reached_(reached) {}
+  reference operator*() const { return *p_; }
+  CountingIter& operator++() {
+    ++p_;
+    *reached_ = static_cast<size_t>(p_ - base_);
+    return *this;
+  }
+  CountingIter operator++(int) {
+    CountingIter t = *this;
+    ++*this;
+    return t;
+  }
+  bool operator==(const CountingIter& o) const { return p_ == o.p_; }
+  bool operator!=(const CountingIter& o) const { return p_ != o.p_; }
+
+ private:
+  const char* base_ = nullptr;
+  const char* p_ = nullptr;
+  size_t* reached_ = nullptr;
+};
+
+// nlohmann's SAX interface into a Value tree, each value with its line (where it starts; for
+// scalars the line of its closing quote or last digit, the same line), and refusing what
+// nlohmann would accept silently: a key given twice (compared decoded, so "shad\u0069ng" is
+// "shading"), nesting deeper than 64, more than 64 keys in one object.
+class Builder {
+ public:
+  using json = nlohmann::json;
+  using number_integer_t = json::number_integer_t;
+  using number_unsigned_t = json::number_unsigned_t;
+  using number_float_t = json::number_float_t;
+  using string_t = json::string_t;
+  using binary_t = json::binary_t;
+
+  Builder(std::string_view text, const size_t* reached, Value* root, const std::string& file, std::string* error)
+      : text_(text), lines_(text), reached_(reached), root_(root), file_(file), error_(error) {}
+
+  bool null() { return put(Value(Value::Kind::kNull, line())); }
+  bool boolean(bool b) { return put(Value::boolean(b, line())); }
+  bool number_integer(number_integer_t v) { return put(Value::number(static_cast<double>(v), line())); }
+  bool number_unsigned(number_unsigned_t v) { return put(Value::number(static_cast<double>(v), line())); }
+  bool number_float(number_float_t v, const string_t&) { return put(Value::number(v, line())); }
+  bool string(string_t& s) { return put(Value::string(std::move(s), line())); }
+  bool binary(binary_t&) { return fail(line(), "", "binary values are not JSON text"); }
+  bool start_object(std::size_t) { return open(Value::Kind::kObject); }
+  bool start_array(std::size_t) { return open(Value::Kind::kArray); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(string_t& k) {
+    Frame& f = frames_.back();
+    const size_t ln = line();
+    if (f.node->contains(k)) return fail(ln, child(f.path, k), "key given twice");
+    if (f.node->more_->keys.size() >= kMaxKeys) return fail(ln, f.path, "more than 64 keys in one object");
+    f.key_line = ln;
+    f.key = std::move(k);
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const json::exception& ex) {
+    // nlohmann's text without its "[json.exception.…] parse error at line L, column C: "
+    // (its lines count \n only), and the token it quotes bounded.
+    std::string what = ex.what();
+    if (const size_t cut = what.find("] "); cut != std::string::npos) what = what.substr(cut + 2);
+    if (what.compare(0, 15, "parse error at ") == 0)
+      if (const size_t colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
+    const std::string mark = "last read: '";
+    if (const size_t a = what.find(mark), b = what.rfind('\''); a != std::string::npos && b > a + mark.size()) {
+      const size_t s = a + mark.size();
+      what = what.substr(0, a) + "last read: " + quote(what.substr(s, b - s)) + what.substr(b + 1);
+    }
+    const size_t at = *reached_ > 0 ? *reached_ - 1 : 0;
+    if (at < text_.size() && text_[at] == '\0') what += " (a NUL byte: JSON text cannot contain one)";
+    return fail(line(), "", "JSON " + what);
+  }
+
+ private:
+  struct Frame {
+    Value* node;
+    std::string path;
+    std::string key;  // objects: the key whose value comes next
+    size_t key_line = 0;
+  };
+
+  size_t line() {
+    const size_t r = *reached_;
+    return lines_.line_of(r > 0 ? r - 1 : 0);
+  }
+  bool fail(size_t ln, const std::string& path, const std::string& what) {
+    *error_ = file_ + ", line " + std::to_string(ln) + ": " + (path.empty() ? "" : path + ": ") + what;
+    return false;
+  }
+  // Places v (a value just read) and returns where it now is; *path (if given) names it.
+  Value* place(Value&& v, std::string* path) {
+    if (frames_.empty()) {
+      *root_ = std::move(v);
+      if (path != nullptr) path->clear();
+      return root_;
+    }
+    Frame& f = frames_.back();
+    Value::More& m = *f.node->more_;
+    if (f.node->is_object()) {
+      v.line_ = static_cast<uint32_t>(f.key_line);  // a member is found at its key
+      if (path != nullptr) *path = child(f.path, f.key);
+      m.keys.push_back(std::move(f.key));
+    } else if (path != nullptr) {
+      *path = elem(f.path, m.items.size());
+    }
+    m.items.push_back(std::move(v));
+    return &m.items.back();
+  }
+  bool put(Value&& v) { return place(std::move(v), nullptr) != nullptr; }
+  bool open(Value::Kind k) {
+    if (frames_.size() >= kMaxDepth) return fail(line(), "", "nested deeper than 64 levels");
+    std::string path;
+    Value* at = place(Value(k, line()), &path);
+    frames_.push_back({at, std::move(path), {}, 0});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+
+  std::string_view text_;
+  LineCursor lines_;
+  const size_t* reached_;
+  Value* root_;
+  const std::string& file_;
+  std::string* error_;
+  std::vector<Frame> frames_;
+};
+
+// Parses text into *root; false with *error ("<file>, line N: ...") on anything that is not
+// one JSON document.
+bool parse_document(std::string_view text, const std::string& file, Value* root, std::string* error) {
+  size_t reached = 0;
+  const CountingIter first(text.data(), text.data(), &reached), last(text.data(), text.data() + text.size(), &reached);
+  Builder b(text, &reached, root, file, error);
+  if (!nlohmann::json::sax_parse(first, last, &b)) return false;
+  // nlohmann ends the input at a NUL byte; whatever follows is not JSON either.
+  if (reached < text.size() || (reached > 0 && text[reached - 1] == '\0')) {
+    *error = file + ", line " + std::to_string(line_at(text, reached > 0 ? reached - 1 : 0)) +
+             ": a NUL byte after the JSON document (JSON text cannot contain one)";
+    return false;
+  }
+  return true;
+}
+
+// ---- Checking the document ---------------------------------------------------------------
 
 struct Range {
   double lo, hi;
@@ -173,61 +294,66 @@ const Range kColour{0, kColourMax};
 class Ctx {
  public:
   std::string file;
-  LineIndex lines;
   std::string* error = nullptr;
 
-  bool fail(const std::string& path, const std::string& msg) const {
-    const int ln = lines.line_of(path);
+  // An error at node (its key's line for an object member), path naming it in the message.
+  bool fail(const Value& node, const std::string& path, const std::string& msg) const {
+    const size_t ln = node.line();
     *error = file + (ln > 0 ? ", line " + std::to_string(ln) : std::string()) + ": " +
              (path.empty() ? std::string() : path + ": ") + msg;
     return false;
   }
 
-  // o must be an object whose keys are all in allowed (or "comment").
-  bool keys(const json& o, const std::string& p, std::initializer_list<const char*> allowed) const {
-    if (!o.is_object()) return fail(p, "must be an object");
-    for (auto it = o.begin(); it != o.end(); ++it) {
-      const std::string& k = it.key();
+  // o must be an object whose keys are all in allowed (or "comment": a string or an array
+  // of strings).
+  bool keys(const Value& o, const std::string& p, std::initializer_list<const char*> allowed) const {
+    if (!o.is_object()) return fail(o, p, "must be an object");
+    for (size_t i = 0; i < o.size(); ++i) {
+      const std::string& k = o.key(i);
       bool known = k == "comment";
       for (const char* a : allowed) known = known || k == a;
       if (!known) {
         std::string list;
         for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        return fail(child(p, k), "unknown key '" + k + "' (allowed here: " + list + ", comment)");
+        return fail(o[i], child(p, k), "unknown key " + quote(k) + " (allowed here: " + list + ", comment)");
       }
-      if (k == "comment" && !it.value().is_string() && !it.value().is_array())
-        return fail(child(p, k), "a comment must be a string or an array of strings");
+      if (k == "comment") {
+        const Value& c = o[i];
+        bool ok = c.is_string() || c.is_array();
+        for (size_t e = 0; c.is_array() && e < c.size(); ++e) ok = ok && c[e].is_string();
+        if (!ok) return fail(c, child(p, k), "a comment must be a string or an array of strings");
+      }
     }
     return true;
   }
 
-  bool number_value(const json& v, const std::string& p, const Range& r, double* out) const {
-    if (!v.is_number()) return fail(p, "must be a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) return fail(p, "must be finite");
-    if (!r.has(d)) return fail(p, "must be in " + r.text() + " (got " + fmt(d) + ")");
+  bool number_value(const Value& v, const std::string& p, const Range& r, double* out) const {
+    if (!v.is_number()) return fail(v, p, "must be a number");
+    const double d = v.number();
+    if (!std::isfinite(d)) return fail(v, p, "must be finite");
+    if (!r.has(d)) return fail(v, p, "must be in " + r.text() + " (got " + fmt(d) + ")");
     *out = d;
     return true;
   }
 
   // Optional number (required = true: it must be there).
-  bool number(const json& o, const std::string& p, const char* k, const Range& r, double* out,
+  bool number(const Value& o, const std::string& p, const char* k, const Range& r, double* out,
               bool required = false) const {
-    if (!o.contains(k)) return required ? fail(p, std::string("missing key '") + k + "'") : true;
+    if (!o.contains(k)) return required ? fail(o, p, std::string("missing key '") + k + "'") : true;
     return number_value(o[k], child(p, k), r, out);
   }
 
-  bool integer(const json& o, const std::string& p, const char* k, int lo, int hi, int* out) const {
+  bool integer(const Value& o, const std::string& p, const char* k, int lo, int hi, int* out) const {
     if (!o.contains(k)) return true;
     double d = 0;
     if (!number_value(o[k], child(p, k), Range{double(lo), double(hi)}, &d)) return false;
-    if (d != std::floor(d)) return fail(child(p, k), "must be an integer (got " + fmt(d) + ")");
+    if (d != std::floor(d)) return fail(o[k], child(p, k), "must be an integer (got " + fmt(d) + ")");
     *out = static_cast<int>(d);
     return true;
   }
 
-  bool vec3_value(const json& v, const std::string& p, const Range& r, V3* out) const {
-    if (!v.is_array() || v.size() != 3) return fail(p, "must be an array of three numbers [x, y, z]");
+  bool vec3_value(const Value& v, const std::string& p, const Range& r, V3* out) const {
+    if (!v.is_array() || v.size() != 3) return fail(v, p, "must be an array of three numbers [x, y, z]");
     double c[3];
     for (size_t i = 0; i < 3; ++i)
       if (!number_value(v[i], elem(p, i), r, &c[i])) return false;
@@ -235,54 +361,54 @@ class Ctx {
     return true;
   }
 
-  bool vec3(const json& o, const std::string& p, const char* k, const Range& r, V3* out, bool required = false) const {
-    if (!o.contains(k)) return required ? fail(p, std::string("missing key '") + k + "'") : true;
+  bool vec3(const Value& o, const std::string& p, const char* k, const Range& r, V3* out, bool required = false) const {
+    if (!o.contains(k)) return required ? fail(o, p, std::string("missing key '") + k + "'") : true;
     return vec3_value(o[k], child(p, k), r, out);
   }
 
   // A direction: non-zero, normalised.
-  bool direction(const json& o, const std::string& p, const char* k, V3* out, bool required) const {
-    if (!o.contains(k)) return required ? fail(p, std::string("missing key '") + k + "'") : true;
+  bool direction(const Value& o, const std::string& p, const char* k, V3* out, bool required) const {
+    if (!o.contains(k)) return required ? fail(o, p, std::string("missing key '") + k + "'") : true;
     V3 v{};
     if (!vec3_value(o[k], child(p, k), kAnyCoord, &v)) return false;
-    if (!(length(v) > 1e-9)) return fail(child(p, k), "must not be the zero vector");
+    if (!(length(v) > 1e-9)) return fail(o[k], child(p, k), "must not be the zero vector");
     *out = normalize(v);
     return true;
   }
 
   // A colour: [r, g, b] or one number for grey, each in r.
-  bool colour(const json& o, const std::string& p, const char* k, V3* out, const Range& r = kColour) const {
+  bool colour(const Value& o, const std::string& p, const char* k, V3* out, const Range& r = kColour) const {
     if (!o.contains(k)) return true;
-    const json& v = o[k];
+    const Value& v = o[k];
     if (v.is_number()) {
       double g = 0;
       if (!number_value(v, child(p, k), r, &g)) return false;
       *out = {g, g, g};
       return true;
     }
-    if (!v.is_array() || v.size() != 3) return fail(child(p, k), "must be [r, g, b] or a single number");
+    if (!v.is_array() || v.size() != 3) return fail(v, child(p, k), "must be [r, g, b] or a single number");
     return vec3_value(v, child(p, k), r, out);
   }
 
-  bool boolean(const json& o, const std::string& p, const char* k, bool* out) const {
+  bool boolean(const Value& o, const std::string& p, const char* k, bool* out) const {
     if (!o.contains(k)) return true;
-    if (!o[k].is_boolean()) return fail(child(p, k), "must be true or false");
-    *out = o[k].get<bool>();
+    if (!o[k].is_boolean()) return fail(o[k], child(p, k), "must be true or false");
+    *out = o[k].boolean();
     return true;
   }
 
-  bool string(const json& o, const std::string& p, const char* k, std::string* out, bool required = false) const {
-    if (!o.contains(k)) return required ? fail(p, std::string("missing key '") + k + "'") : true;
-    if (!o[k].is_string()) return fail(child(p, k), "must be a string");
-    *out = o[k].get<std::string>();
+  bool string(const Value& o, const std::string& p, const char* k, std::string* out, bool required = false) const {
+    if (!o.contains(k)) return required ? fail(o, p, std::string("missing key '") + k + "'") : true;
+    if (!o[k].is_string()) return fail(o[k], child(p, k), "must be a string");
+    *out = o[k].text();
     return true;
   }
 
   // One of the given words; *out is its position in the list.
-  bool choice(const json& o, const std::string& p, const char* k, std::initializer_list<const char*> words, int* out,
+  bool choice(const Value& o, const std::string& p, const char* k, std::initializer_list<const char*> words, int* out,
               bool required = false) const {
     std::string s;
-    if (!o.contains(k)) return required ? fail(p, std::string("missing key '") + k + "'") : true;
+    if (!o.contains(k)) return required ? fail(o, p, std::string("missing key '") + k + "'") : true;
     if (!string(o, p, k, &s)) return false;
     int i = 0;
     std::string list;
@@ -294,44 +420,19 @@ class Ctx {
       list += (list.empty() ? "\"" : ", \"") + std::string(w) + "\"";
       ++i;
     }
-    return fail(child(p, k), "\"" + s + "\" is not one of " + list);
+    return fail(o[k], child(p, k), quote(s) + " is not one of " + list);
   }
 };
 
-bool check_depth(const std::string& s, const std::string& file, std::string* error) {
-  int depth = 0, line = 1;
-  bool in_str = false;
-  for (size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c == '\n') ++line;
-    if (in_str) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        in_str = false;
-    } else if (c == '"') {
-      in_str = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxDepth) {
-        *error =
-            file + ", line " + std::to_string(line) + ": nested deeper than " + std::to_string(kMaxDepth) + " levels";
-        return false;
-      }
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return true;
-}
-
-bool parse_camera(const Ctx& c, const json& o, CameraD* cam) {
+bool parse_camera(const Ctx& c, const Value& o, CameraD* cam) {
   const std::string p = "camera";
   if (!c.keys(o, p, {"eye", "target", "up", "fov_x_deg", "ortho_half_width", "near", "far"})) return false;
   if (!c.vec3(o, p, "eye", kAnyCoord, &cam->eye) || !c.vec3(o, p, "target", kAnyCoord, &cam->target) ||
       !c.vec3(o, p, "up", kAnyCoord, &cam->up))
     return false;
   if (o.contains("fov_x_deg") && o.contains("ortho_half_width"))
-    return c.fail(child(p, "ortho_half_width"), "give either fov_x_deg (perspective) or ortho_half_width, not both");
+    return c.fail(o["ortho_half_width"], child(p, "ortho_half_width"),
+                  "give either fov_x_deg (perspective) or ortho_half_width, not both");
   if (!c.number(o, p, "fov_x_deg", Range{0, 180, true, true}, &cam->fov_x_deg)) return false;
   if (o.contains("ortho_half_width")) {
     cam->orthographic = true;
@@ -341,15 +442,16 @@ bool parse_camera(const Ctx& c, const json& o, CameraD* cam) {
       !c.number(o, p, "far", Range{1.0 / 1024, kQ16Limit, false, true}, &cam->far))
     return false;
   if (!(cam->far > cam->near))
-    return c.fail(child(p, "far"), "far (" + fmt(cam->far) + ") must be greater than near (" + fmt(cam->near) + ")");
+    return c.fail(o.contains("far") ? o["far"] : o, child(p, "far"),
+                  "far (" + fmt(cam->far) + ") must be greater than near (" + fmt(cam->near) + ")");
   M4 v;
   if (!m4_look_at(cam->eye, cam->target, cam->up, &v))
-    return c.fail(p, "degenerate camera: eye equals target, or up is parallel to the view direction");
+    return c.fail(o, p, "degenerate camera: eye equals target, or up is parallel to the view direction");
   return true;
 }
 
-bool parse_light(const Ctx& c, const json& o, const std::string& p, LightD* L) {
-  if (!o.is_object()) return c.fail(p, "a light must be an object");
+bool parse_light(const Ctx& c, const Value& o, const std::string& p, LightD* L) {
+  if (!o.is_object()) return c.fail(o, p, "a light must be an object");
   int type = -1;
   if (!c.choice(o, p, "type", {"directional", "point", "spot"}, &type, true)) return false;
   L->kind = static_cast<LightKind>(type);
@@ -379,13 +481,14 @@ bool parse_light(const Ctx& c, const json& o, const std::string& p, LightD* L) {
   const Range att{0, 32767};
   if (!c.number(o, p, "kc", att, &L->kc) || !c.number(o, p, "kl", att, &L->kl) || !c.number(o, p, "kq", att, &L->kq))
     return false;
-  if (L->kc == 0 && L->kl == 0 && L->kq == 0) return c.fail(child(p, "kc"), "kc, kl and kq must not all be 0");
+  if (L->kc == 0 && L->kl == 0 && L->kq == 0)
+    return c.fail(o.contains("kc") ? o["kc"] : o, child(p, "kc"), "kc, kl and kq must not all be 0");
   if (L->kind == LightKind::kSpot) {
     if (!c.direction(o, p, "spot_direction", &L->spot_direction, true)) return false;
-    if (!o.contains("cutoff_deg")) return c.fail(p, "missing key 'cutoff_deg'");
+    if (!o.contains("cutoff_deg")) return c.fail(o, p, "missing key 'cutoff_deg'");
     if (!c.number(o, p, "cutoff_deg", Range{0, 180}, &L->spot_cutoff_deg)) return false;
     if (L->spot_cutoff_deg > 90 && L->spot_cutoff_deg != 180)
-      return c.fail(child(p, "cutoff_deg"),
+      return c.fail(o["cutoff_deg"], child(p, "cutoff_deg"),
                     "must be in [0, 90] or exactly 180 (no cone; got " + fmt(L->spot_cutoff_deg) + ")");
     if (!c.number(o, p, "exponent", Range{0, 128}, &L->spot_exponent)) return false;
     L->spot_exponent = std::round(L->spot_exponent);
@@ -393,7 +496,7 @@ bool parse_light(const Ctx& c, const json& o, const std::string& p, LightD* L) {
   return true;
 }
 
-bool parse_material(const Ctx& c, const json& o, const std::string& p, MaterialD* m) {
+bool parse_material(const Ctx& c, const Value& o, const std::string& p, MaterialD* m) {
   if (!c.keys(o, p, {"ambient", "diffuse", "specular", "emission", "shininess"})) return false;
   if (!c.colour(o, p, "ambient", &m->ambient) || !c.colour(o, p, "diffuse", &m->diffuse) ||
       !c.colour(o, p, "specular", &m->specular) || !c.colour(o, p, "emission", &m->emission))
@@ -403,7 +506,7 @@ bool parse_material(const Ctx& c, const json& o, const std::string& p, MaterialD
   return true;
 }
 
-bool parse_rotation(const Ctx& c, const json& o, const std::string& p, M4* r) {
+bool parse_rotation(const Ctx& c, const Value& o, const std::string& p, M4* r) {
   if (!c.keys(o, p, {"axis", "deg"})) return false;
   V3 axis{};
   double deg = 0;
@@ -414,7 +517,7 @@ bool parse_rotation(const Ctx& c, const json& o, const std::string& p, M4* r) {
 }
 
 // model = T · R_k ⋯ R_1 · S: scale first, then the rotations in the order listed, then translate.
-bool parse_transform(const Ctx& c, const json& o, const std::string& p, M4* model) {
+bool parse_transform(const Ctx& c, const Value& o, const std::string& p, M4* model) {
   if (!c.keys(o, p, {"translate", "rotate", "scale"})) return false;
   V3 t{}, s{1, 1, 1};
   if (!c.vec3(o, p, "translate", kAnyCoord, &t)) return false;
@@ -430,7 +533,7 @@ bool parse_transform(const Ctx& c, const json& o, const std::string& p, M4* mode
   }
   M4 rot = m4_identity();
   if (o.contains("rotate")) {
-    const json& rj = o["rotate"];
+    const Value& rj = o["rotate"];
     const std::string rp = child(p, "rotate");
     if (rj.is_array()) {
       for (size_t i = 0; i < rj.size(); ++i) {
@@ -446,14 +549,15 @@ bool parse_transform(const Ctx& c, const json& o, const std::string& p, M4* mode
   return true;
 }
 
-bool count_ok(const Ctx& c, const std::string& p, const char* what, PrimitiveCounts n) {
+bool count_ok(const Ctx& c, const Value& o, const std::string& p, const char* what, PrimitiveCounts n) {
   if (n.vertices > kMaxCount || n.triangles > kMaxCount)
-    return c.fail(p, std::string(what) + " would have " + std::to_string(n.vertices) + " vertices and " +
-                         std::to_string(n.triangles) + " triangles (each at most 65535)");
+    return c.fail(o, p,
+                  std::string(what) + " would have " + std::to_string(n.vertices) + " vertices and " +
+                      std::to_string(n.triangles) + " triangles (each at most 65535)");
   return true;
 }
 
-bool parse_primitive(const Ctx& c, const json& o, const std::string& p, MeshD* m) {
+bool parse_primitive(const Ctx& c, const Value& o, const std::string& p, MeshD* m) {
   int kind = -1;
   if (!c.choice(o, p, "primitive", {"sphere", "torus", "plane", "cube"}, &kind, true)) return false;
   const Range len{0, kQ16Limit, true, true};
@@ -463,7 +567,7 @@ bool parse_primitive(const Ctx& c, const json& o, const std::string& p, MeshD* m
       double r = 1;
       int sl = 32, st = 16;
       if (!c.number(o, p, "radius", len, &r) || !c.integer(o, p, "slices", 3, 4096, &sl) ||
-          !c.integer(o, p, "stacks", 2, 4096, &st) || !count_ok(c, p, "this sphere", sphere_counts(sl, st)))
+          !c.integer(o, p, "stacks", 2, 4096, &st) || !count_ok(c, o, p, "this sphere", sphere_counts(sl, st)))
         return false;
       *m = make_sphere(r, sl, st);
       return true;
@@ -476,9 +580,11 @@ bool parse_primitive(const Ctx& c, const json& o, const std::string& p, MeshD* m
       int seg = 32, sides = 16;
       if (!c.number(o, p, "major_radius", len, &R) || !c.number(o, p, "minor_radius", len, &r) ||
           !c.integer(o, p, "segments", 3, 4096, &seg) || !c.integer(o, p, "sides", 3, 4096, &sides) ||
-          !count_ok(c, p, "this torus", torus_counts(seg, sides)))
+          !count_ok(c, o, p, "this torus", torus_counts(seg, sides)))
         return false;
-      if (!(r < R)) return c.fail(child(p, "minor_radius"), "must be less than major_radius");
+      if (!(r < R))
+        return c.fail(o.contains("minor_radius") ? o["minor_radius"] : o, child(p, "minor_radius"),
+                      "must be less than major_radius");
       *m = make_torus(R, r, seg, sides);
       return true;
     }
@@ -489,10 +595,10 @@ bool parse_primitive(const Ctx& c, const json& o, const std::string& p, MeshD* m
       int n = 1;
       if (!c.number(o, p, "size", len, &size) || !c.integer(o, p, "subdivisions", 1, 4096, &n)) return false;
       if (kind == 2) {
-        if (!count_ok(c, p, "this plane", plane_counts(n))) return false;
+        if (!count_ok(c, o, p, "this plane", plane_counts(n))) return false;
         *m = make_plane(size, n);
       } else {
-        if (!count_ok(c, p, "this cube", cube_counts(n))) return false;
+        if (!count_ok(c, o, p, "this cube", cube_counts(n))) return false;
         *m = make_cube(size, n);
       }
       return true;
@@ -502,18 +608,29 @@ bool parse_primitive(const Ctx& c, const json& o, const std::string& p, MeshD* m
   }
 }
 
-bool parse_mesh(const Ctx& c, const json& o, const std::string& p, const fs::path& dir, std::vector<MeshD>* out) {
-  if (!o.is_object()) return c.fail(p, "a mesh must be an object");
+// OBJ files already loaded for this scene, by path: a file named by many entries is read once.
+using ObjCache = std::map<std::string, std::vector<MeshD>>;
+
+bool parse_mesh(const Ctx& c, const Value& o, const std::string& p, const fs::path& dir, ObjCache* cache,
+                std::vector<MeshD>* out) {
+  if (!o.is_object()) return c.fail(o, p, "a mesh must be an object");
   const bool is_obj = o.contains("obj"), is_prim = o.contains("primitive");
-  if (is_obj == is_prim) return c.fail(p, "a mesh needs exactly one of 'obj' and 'primitive'");
+  if (is_obj == is_prim) return c.fail(o, p, "a mesh needs exactly one of 'obj' and 'primitive'");
   std::vector<MeshD> made;
   if (is_obj) {
     if (!c.keys(o, p, {"name", "obj", "material", "transform"})) return false;
     std::string rel;
     if (!c.string(o, p, "obj", &rel)) return false;
-    if (rel.empty()) return c.fail(child(p, "obj"), "empty path");
-    std::string e;
-    if (!load_obj((dir / rel).string(), &made, &e)) return c.fail(child(p, "obj"), e);
+    if (rel.empty()) return c.fail(o["obj"], child(p, "obj"), "empty path");
+    const std::string path = (dir / rel).lexically_normal().string();
+    auto it = cache->find(path);
+    if (it == cache->end()) {
+      std::vector<MeshD> loaded;
+      std::string e;
+      if (!load_obj(path, &loaded, &e)) return c.fail(o["obj"], child(p, "obj"), e);
+      it = cache->emplace(path, std::move(loaded)).first;
+    }
+    made = it->second;
   } else {
     MeshD m;
     if (!parse_primitive(c, o, p, &m)) return false;
@@ -539,16 +656,65 @@ std::string v3s(V3 v) {
   return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ")";
 }
 
+// Where each loaded mesh and light came from, for messages about them: the JSON nodes, or
+// none (a scene framed from an OBJ file).
+struct Sources {
+  const Value* root = nullptr;
+  std::vector<size_t> mesh_entry;  // per SceneD mesh: its index in "meshes"
+};
+
+// The JSON node and path of `key` inside part (the key's node when the file has it, else the
+// part's), for an error found after parsing.
+std::pair<const Value*, std::string> node_of(const Sources& src, const SceneField& f) {
+  const Value& root = *src.root;
+  const Value* at = &root;
+  std::string path;
+  switch (f.part) {
+    case SceneField::Part::kScene:
+      break;
+    case SceneField::Part::kCamera:
+      path = "camera";
+      if (root.contains("camera")) at = &root["camera"];
+      break;
+    case SceneField::Part::kLight:
+      path = elem("lights", f.index);
+      if (root.contains("lights") && root["lights"].is_array() && f.index < root["lights"].size())
+        at = &root["lights"][f.index];
+      break;
+    case SceneField::Part::kMesh: {
+      const size_t entry = f.index < src.mesh_entry.size() ? src.mesh_entry[f.index] : 0;
+      path = elem("meshes", entry);
+      if (root.contains("meshes") && root["meshes"].is_array() && entry < root["meshes"].size())
+        at = &root["meshes"][entry];
+      break;
+    }
+  }
+  if (!f.key.empty()) {
+    path = path.empty() ? f.key : path + "." + f.key;
+    if (at->is_object() && at->contains(f.key)) at = &(*at)[f.key];
+  }
+  return {at, path};
+}
+
+bool fail_at(const Ctx& c, const Sources& src, const SceneField& f, const std::string& what) {
+  if (src.root == nullptr) {
+    *c.error = c.file + ": " + what;
+    return false;
+  }
+  const auto [node, path] = node_of(src, f);
+  return c.fail(*node, path, what);
+}
+
 // Every coordinate the library will hold in Q16.16: model, world and eye space.
-bool check_ranges(const Ctx& c, const SceneD& s, const std::vector<size_t>& mesh_src) {
+bool check_ranges(const Ctx& c, const SceneD& s, const Sources& src) {
   M4 view;
   m4_look_at(s.camera.eye, s.camera.target, s.camera.up, &view);
   for (size_t i = 0; i < s.meshes.size(); ++i) {
     const MeshD& m = s.meshes[i];
-    const std::string p = elem("meshes", mesh_src[i]);
     for (const auto& row : m.model)
       for (double e : row)
-        if (!(std::fabs(e) < kQ16Limit)) return c.fail(child(p, "transform"), "a matrix entry is outside Q16.16");
+        if (!(std::fabs(e) < kQ16Limit))
+          return fail_at(c, src, {SceneField::Part::kMesh, i, "transform", ""}, "a matrix entry is outside Q16.16");
     for (size_t v = 0; v < m.positions.size(); ++v) {
       const V3 w = transform_point(m.model, m.positions[v]);
       const V3 e = transform_point(view, w);
@@ -557,62 +723,42 @@ bool check_ranges(const Ctx& c, const SceneD& s, const std::vector<size_t>& mesh
                        : !inside_q16(e)            ? "eye"
                                                    : nullptr;
       if (sp != nullptr)
-        return c.fail(p, "mesh '" + m.name + "' vertex " + std::to_string(v) + " at world " + v3s(w) +
-                             " is outside the Q16.16 range in " + sp + " space (|coordinate| must be < 32768)");
+        return fail_at(c, src, {SceneField::Part::kMesh, i, "", ""},
+                       "mesh " + quote(m.name) + " vertex " + std::to_string(v) + " at world " + v3s(w) +
+                           " is outside the Q16.16 range in " + sp + " space (|coordinate| must be < 32768)");
     }
   }
   for (size_t i = 0; i < s.lights.size(); ++i) {
     const LightD& L = s.lights[i];
     if (L.kind == LightKind::kDirectional || L.view_space) continue;
     if (!inside_q16(transform_point(view, L.position)))
-      return c.fail(child(elem("lights", i), "position"), "outside the Q16.16 range in eye space");
+      return fail_at(c, src, {SceneField::Part::kLight, i, "position", ""}, "outside the Q16.16 range in eye space");
   }
   return true;
 }
 
-bool load_impl(const std::string& text, const std::string& path, SceneD* out, std::string* error) {
-  Ctx c;
-  c.file = path;
-  c.error = error;
+// The scene as the library will get it: every value make_fixed_scene (and with it the
+// library) refuses is an error here, at its key.
+bool check_quantised(const Ctx& c, const SceneD& s, const Sources& src) {
+  FixedScene f;
+  SceneField where;
+  std::string e;
+  if (make_fixed_scene(s, &f, &e, &where)) return true;
+  return fail_at(c, src, where, where.what);
+}
+
+bool load_impl(std::string_view text, const std::string& path, const WorkBudget& budget, SceneD* out,
+               std::string* error) {
   if (text.empty()) {
     *error = path + ", line 1: file is empty";
     return false;
   }
-  if (!check_depth(text, path, error)) return false;
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    size_t line = 1;
-    const size_t end = std::min(text.size(), e.byte > 0 ? e.byte - 1 : 0);
-    for (size_t i = 0; i < end; ++i) line += text[i] == '\n';
-    std::string what = e.what();
-    const size_t cut = what.find("] ");
-    if (cut != std::string::npos) what = what.substr(cut + 2);
-    *error = path + ", line " + std::to_string(line) + ": JSON " + what;
-    return false;
-  } catch (const json::exception& e) {
-    // Thrown while parsing without a position, e.g. out_of_range.406 "number overflow
-    // parsing '1e999'": find the quoted token in the text for the line.
-    std::string what = e.what();
-    const size_t cut = what.find("] ");
-    if (cut != std::string::npos) what = what.substr(cut + 2);
-    std::string where;
-    const size_t q0 = what.find('\''), q1 = q0 == std::string::npos ? q0 : what.find('\'', q0 + 1);
-    if (q1 != std::string::npos && q1 > q0 + 1) {
-      const size_t at = text.find(what.substr(q0 + 1, q1 - q0 - 1));
-      if (at != std::string::npos)
-        where = ", line " + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-    }
-    *error = path + where + ": JSON " + what;
-    return false;
-  }
-  std::string dup;
-  if (!c.lines.build(text, &dup)) {
-    *error = path + ", line " + std::to_string(c.lines.dup_line_) + ": " + dup + ": key given twice";
-    return false;
-  }
-  if (!root.is_object()) return c.fail("", "the scene must be a JSON object { ... }");
+  Value root;
+  if (!parse_document(text, path, &root, error)) return false;
+  Ctx c;
+  c.file = path;
+  c.error = error;
+  if (!root.is_object()) return c.fail(root, "", "the scene must be a JSON object { ... }");
   if (!c.keys(root, "",
               {"name", "size", "camera", "ambient", "background", "shading", "specular", "viewer", "cull", "dither",
                "lights", "meshes"}))
@@ -622,19 +768,19 @@ bool load_impl(const std::string& text, const std::string& path, SceneD* out, st
   s.name = fs::path(path).stem().string();
   if (!c.string(root, "", "name", &s.name)) return false;
   if (root.contains("size")) {
-    const json& z = root["size"];
-    if (!z.is_array() || z.size() != 2) return c.fail("size", "must be [width, height]");
+    const Value& z = root["size"];
+    if (!z.is_array() || z.size() != 2) return c.fail(z, "size", "must be [width, height]");
     int wh[2];
     for (size_t i = 0; i < 2; ++i) {
       double d = 0;
       if (!c.number_value(z[i], elem("size", i), Range{1, 4096}, &d)) return false;
-      if (d != std::floor(d)) return c.fail(elem("size", i), "must be an integer");
+      if (d != std::floor(d)) return c.fail(z[i], elem("size", i), "must be an integer");
       wh[i] = static_cast<int>(d);
     }
     s.width = wh[0];
     s.height = wh[1];
   }
-  if (!root.contains("camera")) return c.fail("", "missing key 'camera'");
+  if (!root.contains("camera")) return c.fail(root, "", "missing key 'camera'");
   if (!parse_camera(c, root["camera"], &s.camera)) return false;
   if (!c.colour(root, "", "ambient", &s.global_ambient)) return false;
   V3 bg{};
@@ -652,33 +798,132 @@ bool load_impl(const std::string& text, const std::string& path, SceneD* out, st
   s.cull_back = cull == 0;
 
   if (root.contains("lights")) {
-    const json& ls = root["lights"];
-    if (!ls.is_array()) return c.fail("lights", "must be an array of lights");
-    if (ls.size() > 8) return c.fail("lights", std::to_string(ls.size()) + " lights, at most 8");
+    const Value& ls = root["lights"];
+    if (!ls.is_array()) return c.fail(ls, "lights", "must be an array of lights");
+    if (ls.size() > 8) return c.fail(ls, "lights", std::to_string(ls.size()) + " lights, at most 8");
     for (size_t i = 0; i < ls.size(); ++i) {
       LightD L;
       if (!parse_light(c, ls[i], elem("lights", i), &L)) return false;
       s.lights.push_back(L);
     }
   }
-  if (!root.contains("meshes")) return c.fail("", "missing key 'meshes'");
-  const json& ms = root["meshes"];
-  if (!ms.is_array() || ms.empty()) return c.fail("meshes", "must be a non-empty array of meshes");
-  if (ms.size() > kMaxMeshes) return c.fail("meshes", "more than 1024 meshes");
+  if (!root.contains("meshes")) return c.fail(root, "", "missing key 'meshes'");
+  const Value& ms = root["meshes"];
+  if (!ms.is_array() || ms.empty()) return c.fail(ms, "meshes", "must be a non-empty array of meshes");
   const fs::path dir = fs::path(path).parent_path();
-  std::vector<size_t> src;
+  Sources src;
+  src.root = &root;
+  ObjCache cache;
+  uint64_t triangles = 0;
   for (size_t i = 0; i < ms.size(); ++i) {
     const size_t before = s.meshes.size();
-    if (!parse_mesh(c, ms[i], elem("meshes", i), dir, &s.meshes)) return false;
-    src.resize(s.meshes.size(), i);
-    (void)before;
+    if (!parse_mesh(c, ms[i], elem("meshes", i), dir, &cache, &s.meshes)) return false;
+    src.mesh_entry.resize(s.meshes.size(), i);
+    if (s.meshes.size() > kMaxDraws)
+      return c.fail(ms[i], elem("meshes", i),
+                    "this entry brings the scene to " + std::to_string(s.meshes.size()) +
+                        " draws, at most 1024 draws (one per primitive and per material of an OBJ)");
+    for (size_t k = before; k < s.meshes.size(); ++k) triangles += s.meshes[k].indices.size() / 3;
+    if (triangles > budget.triangles)
+      return c.fail(ms[i], elem("meshes", i),
+                    "the meshes so far have " + std::to_string(triangles) + " triangles, over the work budget of " +
+                        std::to_string(budget.triangles) + " triangles (fixshade_sim --max-triangles raises it)");
   }
-  if (!check_ranges(c, s, src)) return false;
+  if (!check_ranges(c, s, src) || !check_quantised(c, s, src)) return false;
   *out = std::move(s);
   return true;
 }
 
+// Runs f, turning every exception and every allocation failure (caught or not) into an
+// error message, and keeps control bytes and broken UTF-8 out of the message.
+template <typename F>
+bool guarded(const std::string& path, std::string* error, F&& f) {
+  bool ok = false;
+  {
+    OutOfMemoryWatch watch;  // also failures that iostreams inside the parsers swallow
+    try {
+      ok = f();
+    } catch (const std::bad_alloc&) {
+      ok = false;
+    } catch (const std::exception& e) {
+      ok = false;
+      try {
+        *error = path + ": internal error while loading: " + e.what();
+      } catch (...) {
+        *error = "out of memory";
+      }
+    }
+    if (watch.seen()) {
+      ok = false;
+      out_of_memory_error(path, error);
+    }
+  }
+  if (!ok)
+    for (char& ch : *error)
+      if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
+  return ok;
+}
+
+// Pixels of a width × height frame that the screen box of clip-space points covers.
+uint64_t box_pixels(const double (*clip)[4], int n, int width, int height) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (int i = 0; i < n; ++i) {
+    if (!(clip[i][3] > 1e-9)) return static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
+    const double x = (clip[i][0] / clip[i][3] + 1) * 0.5 * width, y = (1 - clip[i][1] / clip[i][3]) * 0.5 * height;
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  const double cx0 = std::max(0.0, std::floor(x0)), cx1 = std::min(double(width), std::ceil(x1));
+  const double cy0 = std::max(0.0, std::floor(y0)), cy1 = std::min(double(height), std::ceil(y1));
+  if (!(cx1 > cx0) || !(cy1 > cy0)) return 0;
+  return static_cast<uint64_t>(cx1 - cx0) * static_cast<uint64_t>(cy1 - cy0);
+}
+
 }  // namespace
+
+bool check_work(const SceneD& s, const WorkBudget& budget, WorkEstimate* estimate, std::string* error) {
+  WorkEstimate w;
+  w.draws = s.meshes.size();
+  for (const MeshD& m : s.meshes) w.triangles += m.indices.size() / 3;
+  w.pixel_draws = static_cast<uint64_t>(s.width) * static_cast<uint64_t>(s.height) * w.draws;
+  auto over = [&](const char* what, uint64_t got, uint64_t limit, const char* option) {
+    if (estimate != nullptr) *estimate = w;
+    *error = s.source_path + ": the run would " + what + " " + std::to_string(got) + ", over the work budget of " +
+             std::to_string(limit) + " (raise it with " + option + " N)";
+    return false;
+  };
+  if (w.triangles > budget.triangles) return over("draw triangles:", w.triangles, budget.triangles, "--max-triangles");
+  if (w.pixel_draws > budget.pixel_draws)
+    return over("pass over the frame once per draw: width x height x draws =", w.pixel_draws, budget.pixel_draws,
+                "--max-pixel-draws");
+  M4 view;
+  if (m4_look_at(s.camera.eye, s.camera.target, s.camera.up, &view)) {
+    const CameraD& cam = s.camera;
+    const M4 proj = cam.orthographic ? m4_orthographic(cam.ortho_half_width, cam.ortho_half_width * s.height / s.width,
+                                                       cam.near, cam.far)
+                                     : m4_perspective(cam.fov_x_deg, s.width, s.height, cam.near, cam.far);
+    std::vector<std::array<double, 4>> clip;
+    for (const MeshD& m : s.meshes) {
+      const M4 mvp = proj * view * m.model;
+      clip.resize(m.positions.size());
+      for (size_t v = 0; v < m.positions.size(); ++v) transform_point4(mvp, m.positions[v], clip[v].data());
+      for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const double tri[3][4] = {
+            {clip[m.indices[t]][0], clip[m.indices[t]][1], clip[m.indices[t]][2], clip[m.indices[t]][3]},
+            {clip[m.indices[t + 1]][0], clip[m.indices[t + 1]][1], clip[m.indices[t + 1]][2],
+             clip[m.indices[t + 1]][3]},
+            {clip[m.indices[t + 2]][0], clip[m.indices[t + 2]][1], clip[m.indices[t + 2]][2],
+             clip[m.indices[t + 2]][3]}};
+        w.fragments += box_pixels(tri, 3, s.width, s.height);
+      }
+    }
+  }
+  if (estimate != nullptr) *estimate = w;
+  if (w.fragments > budget.fragments) return over("rasterise up to", w.fragments, budget.fragments, "--max-fragments");
+  return true;
+}
 
 uint16_t rgb565_of(double r, double g, double b) {
   auto q = [](double v, int max) {
@@ -688,24 +933,88 @@ uint16_t rgb565_of(double r, double g, double b) {
   return static_cast<uint16_t>((q(r, 31) << 11) | (q(g, 63) << 5) | q(b, 31));
 }
 
-bool load_scene_text(const std::string& text, const std::string& path, SceneD* out, std::string* error) {
-  bool ok = false;
-  try {
-    ok = load_impl(text, path, out, error);
-  } catch (const std::exception& e) {
-    *error = path + ": internal error while loading: " + e.what();
-  }
-  // Messages quote input; keep control bytes and broken UTF-8 out of the terminal.
-  if (!ok)
-    for (char& ch : *error)
-      if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
-  return ok;
+bool load_scene_text(const std::string& text, const std::string& path, SceneD* out, std::string* error,
+                     const WorkBudget& budget) {
+  return guarded(path, error, [&] { return load_impl(text, path, budget, out, error); });
 }
 
-bool load_scene(const std::string& path, SceneD* out, std::string* error) {
-  std::string text;
-  if (!read_text_file(path, kMaxSceneBytes, &text, error)) return false;
-  return load_scene_text(text, path, out, error);
+bool load_scene(const std::string& path, SceneD* out, std::string* error, const WorkBudget& budget) {
+  return guarded(path, error, [&] {
+    std::string text;
+    if (!read_text_file(path, kMaxSceneBytes, &text, error)) return false;
+    return load_impl(text, path, budget, out, error);
+  });
+}
+
+bool load_obj_scene(const std::string& path, SceneD* out, std::string* error, const WorkBudget& budget) {
+  return guarded(path, error, [&] {
+    SceneD s;
+    s.source_path = path;
+    s.name = fs::path(path).stem().string();
+    if (!load_obj(path, &s.meshes, error)) return false;
+    uint64_t triangles = 0;
+    V3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const MeshD& m : s.meshes) {
+      triangles += m.indices.size() / 3;
+      for (const V3& p : m.positions) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+      }
+    }
+    if (s.meshes.size() > kMaxDraws) {
+      *error = path + ": " + std::to_string(s.meshes.size()) + " materials in use, at most 1024 draws";
+      return false;
+    }
+    if (triangles > budget.triangles) {
+      *error = path + ": " + std::to_string(triangles) + " triangles, over the work budget of " +
+               std::to_string(budget.triangles) + " triangles (fixshade_sim --max-triangles raises it)";
+      return false;
+    }
+    // Framing: the bounding box's centre to the origin, its half diagonal r scaled by a power
+    // of two (exact in Q16.16) into (0.5, 1].
+    const V3 centre = 0.5 * (lo + hi);
+    const double r = 0.5 * length(hi - lo);
+    if (!(r > 0)) {
+      *error = path + ": every vertex is at the same point: nothing to frame";
+      return false;
+    }
+    double k = 1;
+    while (r * k > 1) k /= 2;
+    while (r * k <= 0.5 && k < 16384) k *= 2;
+    if (r * k <= 0.5) {
+      *error = path + ": the mesh is too small to frame (bounding radius " + fmt(r) + ", below 2^-15)";
+      return false;
+    }
+    const M4 model = m4_translate(-k * centre) * m4_scale({k, k, k});
+    for (MeshD& m : s.meshes) m.model = model;
+    const double rho = r * k;
+    // A 60° horizontal field of view; the sphere of radius rho fits the narrower of the two
+    // half angles with 5 % to spare.
+    s.camera.fov_x_deg = 60;
+    const double half_x = 30 * kPi / 180;
+    const double half_y = std::atan(std::tan(half_x) * s.height / s.width);
+    const double d = 1.05 * rho / std::sin(std::min(half_x, half_y));
+    s.camera.eye = {0, 0, d};
+    s.camera.target = {0, 0, 0};
+    s.camera.up = {0, 1, 0};
+    s.camera.near = d - 1.25 * rho;
+    s.camera.far = d + 1.25 * rho;
+    LightD headlight;  // directional, in eye space, from the camera: towards +z
+    headlight.kind = LightKind::kDirectional;
+    headlight.view_space = true;
+    headlight.direction = {0, 0, 1};
+    s.lights.push_back(headlight);
+    Ctx c;
+    c.file = path;
+    c.error = error;
+    Sources none;
+    if (!check_ranges(c, s, none) || !check_quantised(c, s, none)) {
+      *error = path + ": cannot frame it: " + error->substr(std::min(error->size(), path.size() + 2));
+      return false;
+    }
+    *out = std::move(s);
+    return true;
+  });
 }
 
 }  // namespace fixshade::host

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// host_sim/text.hpp — line numbers and quoting for the loaders' messages.
+// host_sim/text.hpp — line numbers, quoting and out-of-memory reporting for the loaders'
+// messages.
 //
 // The loaders never read a file's text a second time to check it; they only map what the
 // parser reports (a byte offset, a number of lines) to the line a person sees, with the line
@@ -8,31 +9,51 @@
 #pragma once
 
 #include <cstddef>
+#include <new>
 #include <string>
 #include <string_view>
 
 namespace fixshade::host {
 
-// The 1-based line holding byte `at` of text (a line end belongs to the line it ends);
-// past the end: the last line. O(at).
+// Line numbers for offsets visited in increasing order, in O(text size) over all of them.
+class LineCursor {
+ public:
+  explicit LineCursor(std::string_view text) : text_(text) {}
+  // The 1-based line holding byte `at` (a line end belongs to the line it ends); past the
+  // end: the line after the last line end, or the last line when the text ends without one.
+  // `at` must not decrease from one call to the next.
+  size_t line_of(size_t at) {
+    const size_t end = at < text_.size() ? at : text_.size();
+    for (; pos_ < end; ++pos_)
+      if (ends_line(pos_)) ++line_;
+    return line_;
+  }
+  bool ends_line(size_t i) const {
+    return text_[i] == '\n' || (text_[i] == '\r' && (i + 1 >= text_.size() || text_[i + 1] != '\n'));
+  }
+
+ private:
+  std::string_view text_;
+  size_t pos_ = 0, line_ = 1;
+};
+
+// The 1-based line holding byte `at` of text; at ≥ text.size(): its last line. O(at).
 inline size_t line_at(std::string_view text, size_t at) {
-  size_t line = 1;
-  const size_t end = at < text.size() ? at : text.size();
-  for (size_t i = 0; i < end; ++i)
-    if (text[i] == '\n' || (text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) ++line;
-  if (at >= text.size() && !text.empty() && (text.back() == '\n' || text.back() == '\r')) --line;
-  return line;
+  if (at >= text.size()) {
+    if (text.empty()) return 1;
+    at = text.size() - 1;
+  }
+  LineCursor c(text);
+  return c.line_of(at);
 }
 
 // The byte offset just past the end of line `lines` (its line end included); text.size()
 // when text has fewer lines.
 inline size_t end_of_lines(std::string_view text, size_t lines) {
+  const LineCursor c(text);
   size_t seen = 0;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const bool lf = text[i] == '\n';
-    const bool cr = text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n');
-    if ((lf || cr) && ++seen == lines) return i + 1;
-  }
+  for (size_t i = 0; i < text.size(); ++i)
+    if (c.ends_line(i) && ++seen == lines) return i + 1;
   return text.size();
 }
 
@@ -48,6 +69,35 @@ inline std::string quote(std::string_view s, size_t max = 48) {
   if (s.size() > max) q += "... (" + std::to_string(s.size()) + " bytes)";
   return q;
 }
+
+// While alive, remembers whether an allocation failed anywhere — also inside code that
+// catches the exception and carries on (iostreams do: a failed insertion only sets badbit),
+// which would otherwise turn running out of memory into a wrong message or wrong data.
+// Installs a new-handler that notes the failure and throws std::bad_alloc. Nests; one
+// thread (the simulator loads on one).
+class OutOfMemoryWatch {
+ public:
+  OutOfMemoryWatch() : previous_(std::set_new_handler(&handler)), outer_seen_(flag()) { flag() = false; }
+  ~OutOfMemoryWatch() {
+    std::set_new_handler(previous_);
+    flag() = flag() || outer_seen_;
+  }
+  OutOfMemoryWatch(const OutOfMemoryWatch&) = delete;
+  OutOfMemoryWatch& operator=(const OutOfMemoryWatch&) = delete;
+  bool seen() const { return flag(); }
+
+ private:
+  static bool& flag() {
+    static bool seen = false;
+    return seen;
+  }
+  [[noreturn]] static void handler() {
+    flag() = true;
+    throw std::bad_alloc();
+  }
+  std::new_handler previous_;
+  bool outer_seen_;
+};
 
 // *error = "<path>: out of memory", or only "out of memory" when even that cannot be
 // allocated (13 bytes fit std::string's own storage). For the loaders' bad_alloc handlers.

@@ -61,7 +61,7 @@ const Case kCases[] = {
     {"duplicate_key.json", 4, "shading: key given twice"},
     {"not_object.json", 1, "JSON object"},
     {"deep_nesting.json", 1, "nested deeper"},
-    {"bad_enum.json", 4, "\"smooth\" is not one of"},
+    {"bad_enum.json", 4, "'smooth' is not one of"},
     {"spot_cutoff.json", 5, "lights[0].cutoff_deg"},
     {"garbage.json", 1, "JSON"},
     {"missing_obj.json", 4, "nope.obj: no such file"},
@@ -235,8 +235,11 @@ AllocStats g_alloc;
 void* counted_new(size_t n) {
   if (g_alloc.fail_at >= 0) {
     ++g_alloc.allocations;
-    if (g_alloc.allocations == g_alloc.fail_at || (g_alloc.fail_after && g_alloc.allocations > g_alloc.fail_at))
+    if (g_alloc.allocations == g_alloc.fail_at || (g_alloc.fail_after && g_alloc.allocations > g_alloc.fail_at)) {
+      // As the standard operator new does when it finds no memory: the new-handler, if any.
+      if (const std::new_handler h = std::get_new_handler()) h();
       throw std::bad_alloc();
+    }
   }
   void* p = std::malloc(n == 0 ? 1 : n);
   if (p == nullptr) throw std::bad_alloc();
@@ -291,6 +294,19 @@ void expect_obj_error(const std::string& name, const std::string& text, int line
   CHECK(err.find(detail) != std::string::npos);
   CHECK(m.empty());
 }
+
+// load_scene_text must refuse the text, naming "mem.json, line <line>:" and detail.
+void expect_scene_error(const std::string& text, int line, const std::string& detail) {
+  SceneD s;
+  std::string err;
+  CAPTURE(text.substr(0, 200));
+  CHECK_FALSE(load_scene_text(text, (hostile_dir() / "mem.json").string(), &s, &err));
+  CAPTURE(err);
+  CHECK(err.find("mem.json, line " + std::to_string(line) + ":") != std::string::npos);
+  CHECK(err.find(detail) != std::string::npos);
+}
+
+const char* kCube = R"("meshes": [{"primitive": "cube"}])";
 
 }  // namespace
 
@@ -378,6 +394,24 @@ TEST_CASE("obj: a UTF-8 byte-order mark at the start is skipped") {
   CHECK(m[0].indices.size() == 3);
 }
 
+TEST_CASE("scene: a key written with an escape is the same key, so giving it twice is an error") {
+  expect_scene_error(
+      std::string("{\"camera\": {},\n\"shading\": \"flat\",\n\"shad\\u0069ng\": \"phong\",\n") + kCube + "}", 3,
+      "shading: key given twice");
+}
+
+TEST_CASE("scene: a NUL byte after the document is an error naming its line") {
+  expect_scene_error(std::string("{\"camera\": {},\n") + kCube + "}\n" + std::string(1, '\0') + "garbage", 3, "NUL");
+}
+
+TEST_CASE("scene: a comment array must hold strings only") {
+  expect_scene_error(std::string("{\"camera\": {},\n\"comment\": [\"fine\", 3],\n") + kCube + "}", 2, "comment");
+}
+
+TEST_CASE("scene: lone carriage returns end lines in messages") {
+  expect_scene_error(std::string("{\r\"camera\": {},\r") + kCube + ",\r\"bogus\": 1\r}", 4, "unknown key 'bogus'");
+}
+
 TEST_CASE("files: a symbolic link loop is reported as a loop, not as a missing file") {
   const fs::path a = hostile_dir() / "loop_a.json", b = hostile_dir() / "loop_b.json";
   fs::remove(a);
@@ -393,4 +427,108 @@ TEST_CASE("files: a symbolic link loop is reported as a loop, not as a missing f
   CHECK(err.find("symbolic link") != std::string::npos);
   fs::remove(a);
   fs::remove(b);
+}
+
+TEST_CASE("scene: messages quote a bounded piece of the input (a 1 MB key, a 1 MB value)") {
+  const std::string big(1 << 20, 'k');
+  for (const std::string& text :
+       {std::string("{\"camera\": {}, \"") + big + "\": 1, " + kCube + "}",
+        std::string("{\"camera\": {}, \"shading\": \"") + big + "\", " + kCube + "}",
+        std::string("{\"camera\": {}, \"meshes\": [{\"primitive\": \"cube\", \"name\": 1}], \"") + big + "\": [}"}) {
+    SceneD s;
+    std::string err;
+    CHECK_FALSE(load_scene_text(text, "mem.json", &s, &err));
+    CHECK(err.find("mem.json") == 0);
+    CHECK(err.size() < 1000);
+  }
+  const std::string p = put("long_usemtl.obj", "mtllib cr_ok.mtl\n" + kTri + "usemtl " + big + "\nf 1 2 3\n");
+  put("cr_ok.mtl", "newmtl red\nKd 1 0 0\n");
+  std::vector<MeshD> m;
+  std::string err;
+  CHECK_FALSE(load_obj(p, &m, &err));
+  CHECK(err.size() < 1000);
+}
+
+TEST_CASE("scene: a long key over a large array needs memory bounded by the file size") {
+  // Every element of the array once had its own copy of the path "<16 KiB key>[i]".
+  const std::string key(16 << 10, 'k');
+  std::string text = "{\"camera\": {}, " + std::string(kCube) + ", \"" + key + "\": [0";
+  for (int i = 0; i < 20000; ++i) text += ",0";
+  text += "]}";
+  SceneD s;
+  std::string err;
+  const int64_t peak = peak_bytes([&] { CHECK_FALSE(load_scene_text(text, "mem.json", &s, &err)); });
+  CAPTURE(err.substr(0, 200));
+  CAPTURE(peak);
+  CHECK(err.find("unknown key") != std::string::npos);
+  CHECK(peak < 64 * static_cast<int64_t>(text.size()));
+}
+
+TEST_CASE("scene: running out of memory anywhere while loading is an error message, never an abort") {
+  put("oom.mtl", "newmtl a\nKd 0.5 0.5 0.5\nNs 10\n");
+  put("oom.obj", "mtllib oom.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl a\nf 1 2 3 4\n");
+  const std::string scene = put("oom.json", R"({"camera": {"eye": [0.5, 0.5, 3]}, "lights": [{"type": "point",
+    "position": [1, 2, 3]}], "meshes": [{"obj": "oom.obj"}, {"primitive": "sphere", "slices": 6, "stacks": 4}]})");
+  int64_t failures = 0;
+  for (const bool persistent : {false, true}) {
+    for (int64_t n = 1;; ++n) {
+      SceneD s;
+      std::string err;
+      bool ok = false, threw = false;
+      g_alloc.allocations = 0;
+      g_alloc.fail_after = persistent;
+      g_alloc.fail_at = n;
+      try {
+        ok = load_scene(scene, &s, &err);
+      } catch (...) {
+        threw = true;
+      }
+      const int64_t made = g_alloc.allocations;
+      g_alloc.fail_at = -1;
+      CAPTURE(n);
+      CAPTURE(persistent);
+      CAPTURE(err);
+      REQUIRE_FALSE(threw);
+      if (made < n) {  // no allocation failed: the scene loads
+        REQUIRE(ok);
+        break;
+      }
+      ++failures;
+      REQUIRE_FALSE(ok);
+      REQUIRE(err.find("out of memory") != std::string::npos);
+      if (!persistent) REQUIRE(err.find("oom.json") != std::string::npos);
+    }
+  }
+  CHECK(failures > 100);
+}
+
+TEST_CASE("scene: values the fixed formats cannot hold are refused at load, naming file, line and key") {
+  // Each is inside the range the scene format states in double, and was refused only later
+  // (quantisation or the library) without a location.
+  const std::string tail = std::string(",\n") + kCube + "}";
+  expect_scene_error("{\"camera\": {\n\"fov_x_deg\": 179.999}" + tail, 2, "camera.fov_x_deg");
+  expect_scene_error("{\"camera\": {\n\"fov_x_deg\": 0.001}" + tail, 2, "camera.fov_x_deg");
+  expect_scene_error("{\"camera\": {\n\"ortho_half_width\": 0.000001}" + tail, 2, "camera.ortho_half_width");
+  expect_scene_error("{\"camera\": {\"near\": 1,\n\"far\": 1.00001}" + tail, 2, "camera.far");
+  expect_scene_error("{\"camera\": {\"eye\": [0, 0, 3],\n\"up\": [0.0000025, 0, 0.01]}" + tail, 2, "camera.up");
+  expect_scene_error("{\"camera\": {\"eye\": [0, 0, 0.000001], \"near\": 0.001,\n\"target\": [0, 0, 0]}" + tail, 2,
+                     "camera.target");
+  expect_scene_error(
+      "{\"camera\": {},\n\"lights\": [{\"type\": \"point\", \"position\": [0, 0, 5],\n\"kc\": 0.000001}]" + tail, 3,
+      "lights[0].kc");
+}
+
+TEST_CASE("scene: the 1024-draw limit counts an OBJ's materials, not the scene's mesh entries") {
+  put("three.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 1 0\nnewmtl c\nKd 0 0 1\n");
+  put("three.obj", "mtllib three.mtl\n" + kTri + "usemtl a\nf 1 2 3\nusemtl b\nf 1 3 2\nusemtl c\nf 2 1 3\n");
+  std::string text = "{\"camera\": {},\n\"meshes\": [\n";
+  for (int i = 0; i < 342; ++i) text += std::string(i ? ",\n" : "") + "{\"obj\": \"three.obj\"}";
+  text += "]}";
+  // Entry 341 (line 344) brings the draws from 1023 to 1026.
+  SceneD s;
+  std::string err;
+  CHECK_FALSE(load_scene_text(text, (hostile_dir() / "draws.json").string(), &s, &err));
+  CAPTURE(err);
+  CHECK(err.find("draws.json, line 344: meshes[341]") != std::string::npos);
+  CHECK(err.find("1024 draws") != std::string::npos);
 }
