@@ -124,7 +124,8 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
     f.exact[3 * i + 1] = (scene.clear_color >> 5 & 63) / 63.0;
     f.exact[3 * i + 2] = (scene.clear_color & 31) / 31.0;
   }
-  f.coverage.resize(scene.meshes.size());
+  f.coverage.assign(npix, 0);
+  std::vector<uint8_t> cov(npix, 0);  // the mesh being drawn; folded into f.coverage after it
 
   double geom_sum = 0;
   f.features.assign(scene.meshes.size(), 0);
@@ -132,8 +133,6 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
   f.formed_positions.assign(scene.meshes.size(), 0);
   for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
     const MeshD& mesh = scene.meshes[mi];
-    std::vector<uint8_t>& cov = f.coverage[mi];
-    cov.assign(npix, 0);
     // What this draw's lighting needs (ref_lighting.hpp).
     const RefLighting lit = ref_lighting(scene, eye_lights, mesh.material);
     const FeatureMask lit_features = ref_lighting_features(lit);
@@ -283,6 +282,11 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
         }
       });
     }
+    for (size_t i = 0; i < npix; ++i)
+      if (cov[i] != 0) {
+        f.coverage[i] += coverage_digest_term(mi, cov[i]);
+        cov[i] = 0;
+      }
   }
   for (size_t i = 0; i < npix; ++i) {
     if (f.ill_conditioned[i] & kDepthTie)

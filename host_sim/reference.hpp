@@ -53,15 +53,29 @@ int64_t signed_area2(const int64_t x[3], const int64_t y[3]);
 template <typename Visit>
 void rasterize_exact(const int64_t x[3], const int64_t y[3], int w, int h, Visit&& visit);
 
+// Every draw's per-pixel coverage count folded into one 64-bit value per pixel, so two
+// renderers' counts are compared in memory that does not grow with the number of draws:
+// digest(pixel) = Σ over draws d of coverage_digest_term(d, count_d(pixel)), mod 2^64. The term
+// is a bijective mix (splitmix64's finaliser) of (d, count) that is 0 exactly for count 0, so the
+// digests of two renderers differ at every pixel where exactly one draw's count differs; where
+// several do, their differences cancel with probability 2^-64. Draws d < 2^56.
+inline uint64_t coverage_digest_term(size_t draw, uint8_t count) {
+  if (count == 0) return 0;
+  uint64_t x = (static_cast<uint64_t>(draw) << 8) | count;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9u;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebu;
+  return x ^ (x >> 31);
+}
+
 struct ReferenceFrame {
   int width = 0, height = 0;
-  std::vector<uint16_t> color;                 // RGB565, dithered iff the scene dithers
-  std::vector<uint16_t> color_undithered;      // RGB565, always round-to-nearest
-  std::vector<double> exact;                   // 3 per pixel: the linear colour in [0, 1]
-  std::vector<uint16_t> depth;                 // cleared to 65535
-  std::vector<uint8_t> written;                // 1 where some triangle passed the depth test
-  std::vector<std::vector<uint8_t>> coverage;  // per mesh: covered-centre counts (≤ 255)
-  std::vector<double> depth_exact;             // the unrounded depth of the visible surface (65535 clear)
+  std::vector<uint16_t> color;             // RGB565, dithered iff the scene dithers
+  std::vector<uint16_t> color_undithered;  // RGB565, always round-to-nearest
+  std::vector<double> exact;               // 3 per pixel: the linear colour in [0, 1]
+  std::vector<uint16_t> depth;             // cleared to 65535
+  std::vector<uint8_t> written;            // 1 where some triangle passed the depth test
+  std::vector<uint64_t> coverage;          // per pixel: coverage digest of the meshes' counts (≤ 255)
+  std::vector<double> depth_exact;         // the unrounded depth of the visible surface (65535 clear)
   // Per pixel, why its final colour is ill-conditioned (0: well-conditioned), bits:
   //   kDepthTie: some depth test at this pixel compared values within depth_tie_tolerance
   //     of each other, so a depth error that small could pick the other surface;

@@ -62,18 +62,19 @@ bool render_fixed(const std::vector<fixshade::DrawCall>& calls, int width, int h
     if (c.mesh != nullptr) max_vertices = std::max<uint32_t>(max_vertices, c.mesh->vertex_count);
   std::vector<fixshade::PreparedVertex> scratch(max_vertices);
   f.traces.resize(calls.size());
-  if (options.coverage) f.coverage.resize(calls.size());
+  // One count array for the draw being rendered, folded into the per-pixel digest after it:
+  // memory does not grow with the number of draws.
+  std::vector<uint8_t> counts;
+  if (options.coverage) {
+    counts.assign(npix, 0);
+    f.coverage.assign(npix, 0);
+  }
   f.overdraw_pixels.assign(calls.size(), 0);
   for (size_t i = 0; i < calls.size(); ++i) {
     DrawCall call = calls[i];
     TraceCollector sink(&f.traces[i]);
     call.options.trace = options.trace ? &sink : nullptr;
-    if (options.coverage) {
-      f.coverage[i].assign(npix, 0);
-      call.options.coverage_counts = f.coverage[i].data();
-    } else {
-      call.options.coverage_counts = nullptr;
-    }
+    call.options.coverage_counts = options.coverage ? counts.data() : nullptr;
     fixshade::Prepared prepared;
     Status s = fixshade::prepare(call, width, height, scratch.data(), static_cast<uint32_t>(scratch.size()), &prepared);
     DrawStats st{};
@@ -89,9 +90,14 @@ bool render_fixed(const std::vector<fixshade::DrawCall>& calls, int width, int h
     add_stats(f.total, st);
     f.features.push_back(prepared.features);
     if (options.coverage) {
-      f.overdraw_pixels[i] = count_over_one(f.coverage[i].data(), npix);
+      f.overdraw_pixels[i] = count_over_one(counts.data(), npix);
       f.overdraw_total += f.overdraw_pixels[i];
-      for (size_t p = 0; p < npix; ++p) f.max_coverage[p] = std::max(f.max_coverage[p], f.coverage[i][p]);
+      for (size_t p = 0; p < npix; ++p)
+        if (const uint8_t c = counts[p]) {
+          f.max_coverage[p] = std::max(f.max_coverage[p], c);
+          f.coverage[p] += coverage_digest_term(i, c);
+          counts[p] = 0;
+        }
     }
   }
   return true;
@@ -150,10 +156,7 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
     const bool fw = r.fixed.depth[p] != fixshade::kDepthClear;
     const bool rw = r.ref.written[p] != 0;
     const bool ill = r.ref.ill_conditioned[p] != 0;
-    bool cov_diff = false;
-    if (options.coverage)
-      for (size_t m = 0; m < r.fixed.coverage.size(); ++m)
-        cov_diff = cov_diff || r.fixed.coverage[m][p] != r.ref.coverage[m][p];
+    const bool cov_diff = options.coverage && r.fixed.coverage[p] != r.ref.coverage[p];
     r.coverage_mismatches += cov_diff ? 1 : 0;
     r.written_mismatches += (fw != rw && !ill) ? 1 : 0;
     r.mismatch[p] = (cov_diff || (fw != rw && !ill)) ? 1 : 0;

@@ -20,16 +20,16 @@ namespace fixshade::host {
 
 struct FixedFrame {
   int width = 0, height = 0;
-  std::vector<uint16_t> color;                 // RGB565, row-major, stride = width
-  std::vector<uint16_t> depth;                 // cleared to 65535
-  TraceLog traces;                             // per draw call, the triangles rasterised
-  std::vector<std::vector<uint8_t>> coverage;  // per draw call: covered-centre counts (before the depth test)
-  std::vector<uint8_t> max_coverage;           // per pixel: the largest count of any one draw
-  std::vector<int64_t> overdraw_pixels;        // per draw call: pixels covered more than once
-  int64_t overdraw_total = 0;                  // sum over draws
-  std::vector<DrawStats> stats;                // per draw call
-  DrawStats total{};                           // summed
-  std::vector<FeatureMask> features;           // per draw call: the features it used (Prepared)
+  std::vector<uint16_t> color;           // RGB565, row-major, stride = width
+  std::vector<uint16_t> depth;           // cleared to 65535
+  TraceLog traces;                       // per draw call, the triangles rasterised
+  std::vector<uint64_t> coverage;        // per pixel: coverage digest (reference.hpp) of the draws' counts
+  std::vector<uint8_t> max_coverage;     // per pixel: the largest count of any one draw
+  std::vector<int64_t> overdraw_pixels;  // per draw call: pixels covered more than once
+  int64_t overdraw_total = 0;            // sum over draws
+  std::vector<DrawStats> stats;          // per draw call
+  DrawStats total{};                     // summed
+  std::vector<FeatureMask> features;     // per draw call: the features it used (Prepared)
 };
 
 struct HostRenderOptions {

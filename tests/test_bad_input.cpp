@@ -532,3 +532,44 @@ TEST_CASE("scene: the 1024-draw limit counts an OBJ's materials, not the scene's
   CHECK(err.find("draws.json, line 344: meshes[341]") != std::string::npos);
   CHECK(err.find("1024 draws") != std::string::npos);
 }
+
+TEST_CASE("render: coverage memory does not grow with the number of draws") {
+  // Both renderers once kept a width × height coverage array per draw for the whole run.
+  auto scene_of = [](int cubes) {
+    std::string t = R"({"size": [512, 512], "camera": {"eye": [0, 0, 10], "ortho_half_width": 8}, "meshes": [)";
+    for (int i = 0; i < cubes; ++i)
+      t += std::string(i ? "," : "") + R"({"primitive": "cube", "transform": {"scale": 0.2, "translate": [)" +
+           std::to_string(i % 8 * 2 - 7) + ", " + std::to_string(i / 8 * 2 - 7) + ", 0]}}";
+    return t + "]}";
+  };
+  int64_t peak[2] = {0, 0};
+  const int cubes[2] = {4, 40};
+  for (int k = 0; k < 2; ++k) {
+    SceneD s;
+    std::string err;
+    REQUIRE(load_scene_text(scene_of(cubes[k]), "mem.json", &s, &err));
+    fixshade::host::SceneRun run;
+    peak[k] = peak_bytes([&] { REQUIRE(fixshade::host::run_scene(s, {}, &run, &err)); });
+    CHECK(run.coverage_mismatches == 0);
+    CHECK(run.fixed.overdraw_total == 0);
+  }
+  CAPTURE(peak[0]);
+  CAPTURE(peak[1]);
+  // 36 more draws at 512 × 512: one coverage array per draw and renderer would be 18 MiB.
+  CHECK(peak[1] - peak[0] < (2 << 20));
+}
+
+TEST_CASE("render: the coverage digest tells every single draw's count apart") {
+  // Two renderers' digests differ at a pixel where one draw's count differs only if the terms
+  // of different counts of one draw differ and no count but 0 gives 0: check both exhaustively
+  // for the first 4096 draws.
+  std::vector<uint64_t> terms;
+  terms.reserve(4096 * 255);
+  for (size_t d = 0; d < 4096; ++d) {
+    REQUIRE(fixshade::host::coverage_digest_term(d, 0) == 0);
+    for (int c = 1; c <= 255; ++c) terms.push_back(fixshade::host::coverage_digest_term(d, static_cast<uint8_t>(c)));
+  }
+  std::sort(terms.begin(), terms.end());
+  CHECK(terms.front() != 0);
+  CHECK(std::adjacent_find(terms.begin(), terms.end()) == terms.end());
+}
