@@ -2,12 +2,18 @@
 // host_sim/main.cpp — fixshade_sim: render scenes with the fixed-point library and the
 // double reference, write PNGs and JSON reports, print the error table.
 #include <algorithm>
+#include <cctype>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -28,7 +34,20 @@ constexpr int kExitUsage = 1;
 constexpr int kExitInput = 2;
 constexpr int kExitBounds = 3;
 
-const char* kHelp = R"(usage: fixshade_sim [options] SCENE.json [SCENE.json ...]
+#ifndef FIXSHADE_VERSION
+#error "FIXSHADE_VERSION (the CMake project version) must be defined"
+#endif
+constexpr const char* kVersion = FIXSHADE_VERSION;
+
+// A run is "long" (progress lines on stderr) when it may rasterise this many fragments, or
+// pass over the frame this many times width x height in all (WorkEstimate).
+constexpr uint64_t kLongFragments = uint64_t{1} << 24;
+constexpr uint64_t kLongPixelDraws = uint64_t{1} << 26;
+
+const char* kHelp = R"(usage: fixshade_sim [options] SCENE [SCENE ...]
+
+SCENE is a JSON scene file (docs/scene-format.md) or a Wavefront OBJ file (name ending in
+.obj), which is framed by a default camera and a directional headlight.
 
 Renders each scene with the fixed-point library and with the double-precision reference
 of the same algorithm, writes the images and a JSON report per run, and prints one table
@@ -39,7 +58,8 @@ lighting discontinuities, left out of the bounds; "max ill" is the max error ove
 pixels including them). docs/report-format.md defines every figure.
 
 Files written to DIR (per run; NAME = the scene file's stem, plus _MODE when --shading is
-given):
+given; two scenes with the same stem are refused, since their files would overwrite each
+other):
   NAME_fixed.png     the library's RGB565 frame (8-bit by bit replication)
   NAME_ref.png       the reference's RGB565 frame (same dither setting)
   NAME_diff.png      worst-channel error per pixel: 0 = reference dimmed, 1 LSB blue,
@@ -74,7 +94,15 @@ Options:
   --sheet-columns N      contact-sheet columns (default: the number of shading modes
                          given, or 1 without --shading)
   --sheet-downscale N    shrink each contact-sheet cell by N (box filter; default 1)
-  --quiet                print nothing but errors
+  --max-triangles N      work budget: triangles per run (default 1048576)
+  --max-pixel-draws N    work budget: width x height x draws per run (default 268435456)
+  --max-fragments N      work budget: pixels of the triangles' screen bounding boxes, summed,
+                         per run (default 268435456); every budget is checked for every scene
+                         before anything is rendered (docs/scene-format.md, "Work budget")
+  --progress             a progress line on stderr before and after every run (default: only
+                         for runs estimated at 2^24 fragments or 2^26 pixel-draws or more)
+  --quiet                print nothing but errors (no table, no progress)
+  --version              the fixshade version, and exit
   --help                 this text
 
 Exit status: 0 success; 1 bad command line; 2 a scene could not be loaded or rendered
@@ -83,6 +111,8 @@ Exit status: 0 success; 1 bad command line; 2 a scene could not be loaded or ren
 
 struct Args {
   std::vector<std::string> scenes;
+  WorkBudget budget;
+  bool progress = false;
   std::string out = "out";
   std::vector<Shading> modes;  // empty: the scene's own
   int dither = -1;             // -1 scene, 0 off, 1 on
@@ -122,9 +152,29 @@ int parse_args(int argc, char** argv, Args* a) {
       return true;
     };
     std::string v;
+    auto count = [&](uint64_t* out) {
+      std::string n;
+      if (!value(&n)) return false;
+      char* end = nullptr;
+      const unsigned long long got = std::strtoull(n.c_str(), &end, 10);
+      if (n.empty() || n[0] == '-' || end == n.c_str() || *end != '\0' || got == 0) return false;
+      *out = got;
+      return true;
+    };
     if (s == "--help" || s == "-h") {
       std::fputs(kHelp, stdout);
       return kExitOk;
+    } else if (s == "--version") {
+      std::printf("fixshade_sim (fixshade %s)\n", kVersion);
+      return kExitOk;
+    } else if (s == "--max-triangles") {
+      if (!count(&a->budget.triangles)) return usage_error("--max-triangles takes a positive integer");
+    } else if (s == "--max-pixel-draws") {
+      if (!count(&a->budget.pixel_draws)) return usage_error("--max-pixel-draws takes a positive integer");
+    } else if (s == "--max-fragments") {
+      if (!count(&a->budget.fragments)) return usage_error("--max-fragments takes a positive integer");
+    } else if (s == "--progress") {
+      a->progress = true;
     } else if (s == "--out") {
       if (!value(&a->out)) return usage_error("--out needs a directory");
     } else if (s == "--shading") {
@@ -297,23 +347,78 @@ bool write_html(const Args& a, const std::vector<RunRecord>& runs, std::string* 
   return write_html_report(a.html, page_runs, o, error);
 }
 
+template <typename V>
+void release(V& v) {
+  V().swap(v);
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return b;
+}
+
+bool is_obj_file(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext == ".obj";
+}
+
+struct LoadedScene {
+  SceneD scene;
+  WorkEstimate work;
+  std::string stem;
+};
+
 int run(int argc, char** argv) {
   Args a;
   const int pa = parse_args(argc, argv, &a);
   if (pa >= 0) return pa;
-  bool out_ready = false;  // the directory is created before the first file is written
-  std::vector<RunRecord> runs;
-  bool all_ok = true;
+  const auto started = std::chrono::steady_clock::now();
+  const std::string started_date = utc_now();
+  // Outputs are named after the scene file's stem: two scenes with one stem would write the
+  // same files, so they are refused before anything is written.
+  std::map<std::string, std::string> by_stem;
   for (const std::string& path : a.scenes) {
-    SceneD scene;
+    const std::string stem = fs::path(path).stem().string();
+    const auto [it, fresh] = by_stem.emplace(stem, path);
+    if (!fresh) {
+      std::fprintf(stderr,
+                   "fixshade_sim: %s and %s have the same file stem '%s', so both would write %s/%s.json and "
+                   "its images: rename one, or render them in separate invocations with different --out\n",
+                   it->second.c_str(), path.c_str(), stem.c_str(), a.out.c_str(), stem.c_str());
+      return kExitUsage;
+    }
+  }
+  // Every scene is loaded and checked against the work budget before any is rendered.
+  std::vector<LoadedScene> scenes;
+  size_t total_runs = 0;
+  for (const std::string& path : a.scenes) {
+    LoadedScene ls;
     std::string err;
-    if (!load_scene(path, &scene, &err)) {
+    const bool loaded = is_obj_file(path) ? load_obj_scene(path, &ls.scene, &err, a.budget)
+                                          : load_scene(path, &ls.scene, &err, a.budget);
+    if (!loaded || !check_work(ls.scene, a.budget, &ls.work, &err)) {
       std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
       return kExitInput;
     }
-    const std::string stem = fs::path(path).stem().string();
+    ls.stem = fs::path(path).stem().string();
+    total_runs += a.modes.empty() ? 1 : a.modes.size();
+    scenes.push_back(std::move(ls));
+  }
+  bool out_ready = false;  // the directory is created before the first file is written
+  std::vector<RunRecord> runs;
+  bool all_ok = true;
+  for (LoadedScene& ls : scenes) {
+    SceneD& scene = ls.scene;
+    const std::string& stem = ls.stem;
+    std::string err;
     const std::vector<Shading> modes = a.modes.empty() ? std::vector<Shading>{scene.shading} : a.modes;
     if (a.dither >= 0) scene.dither = a.dither == 1;
+    const bool long_run = ls.work.fragments >= kLongFragments || ls.work.pixel_draws >= kLongPixelDraws;
     for (Shading m : modes) {
       SceneD s = scene;
       s.shading = m;
@@ -323,13 +428,27 @@ int run(int argc, char** argv) {
       RunOptions ro;
       ro.reference = a.reference;
       ro.library_matrices = a.library_matrices;
+      const bool progress = !a.quiet && (a.progress || long_run);
+      if (progress)
+        std::fprintf(
+            stderr, "fixshade_sim: [%zu/%zu] %s %s: %llu draws, %llu triangles, up to %llu fragments per renderer\n",
+            runs.size() + 1, total_runs, stem.c_str(), shading_name(m), static_cast<unsigned long long>(ls.work.draws),
+            static_cast<unsigned long long>(ls.work.triangles), static_cast<unsigned long long>(ls.work.fragments));
+      const std::string run_date = utc_now();
+      const auto t0 = std::chrono::steady_clock::now();
       if (!run_scene(s, ro, &rec.run, &err)) {
         std::fprintf(stderr, "fixshade_sim: %s\n", err.c_str());
         return kExitInput;
       }
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (progress)
+        std::fprintf(stderr, "fixshade_sim: [%zu/%zu] %s %s: rendered and compared in %.1f s\n", runs.size() + 1,
+                     total_runs, stem.c_str(), shading_name(m), seconds);
       if (a.reference) rec.ok = within_bounds(rec.run, &rec.why);
       all_ok = all_ok && rec.ok;
       rec.report = report_json(s, rec.run);
+      rec.report["fixshade_version"] = kVersion;
+      rec.report["run"] = {{"seconds", seconds}, {"date", run_date}};
       if (!out_ready) {
         std::error_code ec;
         fs::create_directories(a.out, ec);
@@ -372,10 +491,16 @@ int run(int argc, char** argv) {
         }
       }
       std::fflush(stdout);
-      // Keep only what the page and the sheet need.
+      // Keep only what the page and the sheet need: the metrics, and the library's frame for
+      // the contact sheet. Memory then grows with the number of runs by a report each.
       rec.run.ref = ReferenceFrame{};
-      rec.run.fixed.traces.clear();
-      rec.run.fixed.coverage.clear();
+      release(rec.run.fixed.traces);
+      release(rec.run.fixed.coverage);
+      release(rec.run.fixed.depth);
+      release(rec.run.fixed.max_coverage);
+      release(rec.run.mismatch);
+      release(rec.run.compared);
+      if (a.sheet.empty()) release(rec.run.fixed.color);
       runs.push_back(std::move(rec));
     }
   }
@@ -383,6 +508,9 @@ int run(int argc, char** argv) {
   if (!a.report.empty()) {
     nlohmann::json all;
     all["format"] = "fixshade-report-set-1";
+    all["fixshade_version"] = kVersion;
+    all["date"] = started_date;
+    all["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     all["runs"] = nlohmann::json::array();
     for (const RunRecord& r : runs) all["runs"].push_back(r.report);
     if (!write_text(a.report, all.dump(2) + "\n", &err)) {
@@ -414,6 +542,9 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("fixshade_sim: out of memory\n", stderr);  // no allocation on this path
+    return kExitInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fixshade_sim: internal error: %s\n", e.what());
     return kExitInput;

@@ -888,16 +888,17 @@ bool check_work(const SceneD& s, const WorkBudget& budget, WorkEstimate* estimat
   w.draws = s.meshes.size();
   for (const MeshD& m : s.meshes) w.triangles += m.indices.size() / 3;
   w.pixel_draws = static_cast<uint64_t>(s.width) * static_cast<uint64_t>(s.height) * w.draws;
-  auto over = [&](const char* what, uint64_t got, uint64_t limit, const char* option) {
+  auto over = [&](const char* what, uint64_t got, const char* unit, uint64_t limit, const char* option) {
     if (estimate != nullptr) *estimate = w;
-    *error = s.source_path + ": the run would " + what + " " + std::to_string(got) + ", over the work budget of " +
-             std::to_string(limit) + " (raise it with " + option + " N)";
+    *error = s.source_path + ": the run would " + what + " " + std::to_string(got) + " " + unit +
+             ", over the work budget of " + std::to_string(limit) + " (raise it with " + option + " N)";
     return false;
   };
-  if (w.triangles > budget.triangles) return over("draw triangles:", w.triangles, budget.triangles, "--max-triangles");
+  if (w.triangles > budget.triangles)
+    return over("draw", w.triangles, "triangles", budget.triangles, "--max-triangles");
   if (w.pixel_draws > budget.pixel_draws)
-    return over("pass over the frame once per draw: width x height x draws =", w.pixel_draws, budget.pixel_draws,
-                "--max-pixel-draws");
+    return over("pass over the frame once per draw, width x height x draws =", w.pixel_draws, "pixels",
+                budget.pixel_draws, "--max-pixel-draws");
   M4 view;
   if (m4_look_at(s.camera.eye, s.camera.target, s.camera.up, &view)) {
     const CameraD& cam = s.camera;
@@ -921,7 +922,9 @@ bool check_work(const SceneD& s, const WorkBudget& budget, WorkEstimate* estimat
     }
   }
   if (estimate != nullptr) *estimate = w;
-  if (w.fragments > budget.fragments) return over("rasterise up to", w.fragments, budget.fragments, "--max-fragments");
+  if (w.fragments > budget.fragments)
+    return over("rasterise up to", w.fragments, "fragments (pixels of its triangles' screen bounding boxes)",
+                budget.fragments, "--max-fragments");
   return true;
 }
 

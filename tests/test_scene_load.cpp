@@ -459,3 +459,99 @@ TEST_CASE("OBJ: a concave non-planar hexagon is triangulated in its best-fit pla
   for (const char* f : {"bent.obj", "bent.obj.json"})
     fs::remove(fs::temp_directory_path() / (std::string("fixshade_test_") + f));
 }
+
+TEST_CASE("work budget: a run over any budget is refused before rendering, naming the budget and its option") {
+  const SceneD s = load("benchmark.json");  // 1 draw, 960 triangles, 320 x 240
+  WorkEstimate w;
+  std::string err;
+  REQUIRE(check_work(s, WorkBudget{}, &w, &err));
+  CHECK(w.draws == 1);
+  CHECK(w.triangles == 960);
+  CHECK(w.pixel_draws == 320 * 240);
+  // The fragment estimate bounds what the library rasterises (its boxes hold every covered pixel).
+  SceneRun run;
+  REQUIRE(run_scene(s, {}, &run, &err));
+  CHECK(w.fragments >= run.fixed.total.pixels_covered);
+  CHECK(w.fragments < 8 * run.fixed.total.pixels_covered);
+  struct Case {
+    WorkBudget budget;
+    const char* option;
+  } cases[] = {{{959, WorkBudget{}.pixel_draws, WorkBudget{}.fragments}, "--max-triangles"},
+               {{WorkBudget{}.triangles, 320 * 240 - 1, WorkBudget{}.fragments}, "--max-pixel-draws"},
+               {{WorkBudget{}.triangles, WorkBudget{}.pixel_draws, w.fragments - 1}, "--max-fragments"}};
+  for (const Case& c : cases) {
+    CAPTURE(c.option);
+    CHECK_FALSE(check_work(s, c.budget, nullptr, &err));
+    CAPTURE(err);
+    CHECK(err.find("benchmark.json") != std::string::npos);
+    CHECK(err.find("work budget") != std::string::npos);
+    CHECK(err.find(c.option) != std::string::npos);
+  }
+  // Triangles are counted while loading, so a huge scene is refused before it is in memory:
+  // at the mesh entry that passes the budget.
+  const std::string big = write_temp("budget.json", R"({"camera": {}, "meshes": [
+    {"primitive": "sphere", "slices": 200, "stacks": 100},
+    {"primitive": "sphere", "slices": 200, "stacks": 100}]})");
+  SceneD b;
+  WorkBudget small;
+  small.triangles = 50000;  // one sphere has 39600
+  CHECK_FALSE(load_scene(big, &b, &err, small));
+  CAPTURE(err);
+  CHECK(err.find("budget.json, line 3: meshes[1]") != std::string::npos);
+  CHECK(err.find("--max-triangles") != std::string::npos);
+  CHECK(load_scene(big, &b, &err));
+  fs::remove(big);
+}
+
+TEST_CASE("OBJ as a scene: framed by a default camera fitted to its bounds, lit by a headlight") {
+  SceneD s;
+  std::string err;
+  INFO(err);
+  REQUIRE(load_obj_scene((kScenes / "vase.obj").string(), &s, &err));
+  CHECK(s.name == "vase");
+  CHECK(s.width == 320);
+  CHECK(s.height == 240);
+  REQUIRE(s.lights.size() == 1);
+  CHECK(s.lights[0].kind == LightKind::kDirectional);
+  CHECK(s.lights[0].view_space);
+  CHECK(s.lights[0].direction.z == 1.0);
+  // Centred at the origin, half diagonal in (0.5, 1], by a power-of-two scale (exact in Q16.16).
+  V3 lo{1e9, 1e9, 1e9}, hi{-1e9, -1e9, -1e9};
+  for (const MeshD& m : s.meshes)
+    for (const V3& p : m.positions) {
+      const V3 w = transform_point(m.model, p);
+      lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
+      hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
+    }
+  CHECK(length(0.5 * (lo + hi)) < 1e-12);
+  const double r = 0.5 * length(hi - lo);
+  CHECK(r > 0.5);
+  CHECK(r <= 1.0);
+  const double k = s.meshes[0].model[0][0];
+  CHECK(std::exp2(std::round(std::log2(k))) == k);
+  // On screen: inside the frame with a margin, centred, and large.
+  SceneRun run;
+  REQUIRE(run_scene(s, {}, &run, &err));
+  int x0 = 320, x1 = -1, y0 = 240, y1 = -1;
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < 320; ++x)
+      if (run.fixed.depth[static_cast<size_t>(y) * 320 + static_cast<size_t>(x)] != fixshade::kDepthClear) {
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+      }
+  CHECK(x0 > 0);
+  CHECK(y0 > 0);
+  CHECK(x1 < 319);
+  CHECK(y1 < 239);
+  CHECK(std::abs((x0 + x1) - 319) < 8);
+  CHECK(std::abs((y0 + y1) - 239) < 8);
+  CHECK(y1 - y0 > 240 / 2);
+  CHECK(run.error.max_abs <= 1);
+  // A file with no extent is refused, naming it.
+  const std::string flat = write_temp("point.obj", "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n");
+  CHECK_FALSE(load_obj_scene(flat, &s, &err));
+  CHECK(err.find("fixshade_test_point.obj") != std::string::npos);
+  fs::remove(flat);
+}
