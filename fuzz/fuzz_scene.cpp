@@ -3,10 +3,11 @@
 // scene it accepts quantised (make_fixed_scene) and rendered by the library and the double
 // reference at a small frame size.
 //
-// OBJ paths in the scene resolve against fuzz/data/ (a few small committed OBJ
-// and MTL files), so scenes that name "cube.obj" exercise the OBJ path too. Properties:
-// the loader always returns, a rejection has a message naming the scene file, and an
-// accepted scene is either quantised and rendered or refused with a message.
+// OBJ paths in the scene resolve against fuzz/data/ (a few small committed OBJ and MTL
+// files), so scenes that name "cube.obj" exercise the OBJ path too. Properties: the loader
+// always returns; a rejection names the scene file and quotes input boundedly; an accepted
+// scene quantises at its own size (the loader promised that every value it let through
+// draws) and, at the small size, renders whenever it quantises there.
 #include <cstdint>
 #include <string>
 
@@ -27,22 +28,24 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = std::string(FIXSHADE_FUZZ_OBJ_DIR) + "/fuzz.json";
   SceneD scene;
   std::string error;
-  if (!load_scene_text(text, path, &scene, &error)) {
+  WorkBudget budget;
+  budget.triangles = 20000;  // keep each run cheap
+  if (!load_scene_text(text, path, &scene, &error, budget)) {
     if (error.find("fuzz.json") == std::string::npos) fail("the message does not name the scene file");
+    if (error.size() > 4096) fail("an unbounded message", static_cast<long>(error.size()));
     return 0;
   }
-  // Keep each run cheap: a small frame, and skip scenes with huge meshes.
-  size_t tris = 0;
-  for (const MeshD& m : scene.meshes) tris += m.indices.size() / 3;
-  if (tris > 20000) return 0;
+  {
+    FixedScene f;
+    if (!make_fixed_scene(scene, &f, &error)) fail("the loader accepted a scene that does not quantise");
+  }
   scene.width = scene.width > 24 ? 24 : scene.width;
   scene.height = scene.height > 18 ? 18 : scene.height;
+  FixedScene small;
+  if (!make_fixed_scene(scene, &small, &error)) return 0;  // e.g. a field of view too narrow for 24 x 18
   RunOptions opt;
   SceneRun run;
-  if (!run_scene(scene, opt, &run, &error)) {
-    if (error.empty()) fail("a refused scene has no message");
-    return 0;
-  }
+  if (!run_scene(scene, opt, &run, &error)) fail("a scene that quantises is refused when drawn");
   if (run.fixed.color.size() != static_cast<size_t>(scene.width * scene.height)) fail("frame size");
   return 0;
 }
