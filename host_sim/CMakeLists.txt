@@ -10,8 +10,11 @@ list(REMOVE_ITEM fixshade_host_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(fixshade_host STATIC ${fixshade_host_sources})
 target_include_directories(fixshade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # tinyobjloader is used header-only (/usr/include/tiny_obj_loader.h, Debian
-# libtinyobjloader-dev): obj_load.cpp defines TINYOBJLOADER_IMPLEMENTATION, so the parser is
-# compiled with our flags and sanitizers rather than taken from the shared library.
+# libtinyobjloader-dev): tinyobj.cpp defines TINYOBJLOADER_IMPLEMENTATION, so the parser is
+# compiled with our flags and sanitizers rather than taken from the shared library, and with
+# -fwrapv: its exponent parsing overflows an int for exponents of 2^31 and more, which then
+# wraps instead of being undefined (tinyobj.cpp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/tinyobj.cpp PROPERTIES COMPILE_OPTIONS -fwrapv)
 target_link_libraries(fixshade_host PUBLIC fixshade nlohmann_json::nlohmann_json
                       PRIVATE fixshade_warnings)
 

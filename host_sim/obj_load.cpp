@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // host_sim/obj_load.cpp — see obj_load.hpp.
-#define TINYOBJLOADER_IMPLEMENTATION
-#define TINYOBJLOADER_USE_DOUBLE
+#define TINYOBJLOADER_USE_DOUBLE  // as host_sim/tinyobj.cpp, which compiles the implementation
 #include "obj_load.hpp"
 
 #include <tiny_obj_loader.h>

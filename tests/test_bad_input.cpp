@@ -347,9 +347,10 @@ TEST_CASE("obj: every number spelling gets the verdict of the value tinyobjloade
   // One reading: the check sees the value the mesh gets. A spelling the parser's decimal
   // grammar does not know (hex floats, nan, inf) reads as 0 and loads as 0; one it reads as
   // too large or non-finite is refused.
-  const char* spellings[] = {"0x1p3", "0x1p20", "1e30",   "nan",         "inf",     "-inf",   "1.5abc",
-                             "+.5",   "-0",     "1e-400", "32767.99999", "32768",   "-32768", "0e999",
-                             "1e999", "1e",     "--1",    "1,5",         "0.000001"};
+  const char* spellings[] = {
+      "0x1p3", "0x1p20", "1e30",        "nan",          "inf",          "-inf",          "1.5abc",       "+.5",
+      "-0",    "1e-400", "32767.99999", "32768",        "-32768",       "0e999",         "1e999",        "1e",
+      "--1",   "1,5",    "0.000001",    "1e2147483648", "0e2147483648", "1e-2147483649", "1e99999999999"};
   for (const char* s : spellings) {
     const std::string text = std::string("v ") + s + " 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n";
     tinyobj::ObjReader ref;
@@ -373,6 +374,19 @@ TEST_CASE("obj: every number spelling gets the verdict of the value tinyobjloade
       CHECK(err.find("spelling.obj, line 1:") != std::string::npos);
     }
   }
+}
+
+TEST_CASE("obj: an exponent beyond the int range, in an OBJ or an MTL, is read without undefined behaviour") {
+  // Found by fuzz_obj: tinyobjloader adds the exponent's digits into an int, which overflowed
+  // (UBSan) for "0e2147483648". Its implementation is compiled with -fwrapv, so the sum wraps:
+  // a defined reading, which the checks then judge like any other value.
+  put("exp.mtl", "newmtl m\nKd 0.5 0.5 0.5\nNs 0e2147483648\n");
+  const std::string p = put("exp.obj", "mtllib exp.mtl\nv 1e2147483648 0 0\nv 0 1 0\nv 0 0 1\nusemtl m\nf 1 2 3\n");
+  std::vector<MeshD> m;
+  std::string err;
+  const bool ok = load_obj(p, &m, &err);
+  CAPTURE(err);
+  CHECK((ok || err.find("exp.obj") != std::string::npos));
 }
 
 TEST_CASE("obj: a face index of -2^63 is a located error, not undefined behaviour") {
