@@ -253,7 +253,6 @@ void fuzz_draw(Input& in) {
   call.options.cull_back = (opt & 4) != 0;
   call.options.depth_test = (opt & 8) == 0;
   call.options.dither = (opt & 16) != 0;
-  call.options.force_general = (opt & 32) != 0;
   Sink sink;
   call.options.trace = &sink;
   const size_t cells = static_cast<size_t>(fw * fh);
