@@ -45,10 +45,10 @@ constexpr Floor make_floor() {
 constexpr Floor kFloor = make_floor();
 constexpr bench::SphereData<16, 8> kBall = bench::detail::make_sphere<16, 8>();
 
-constexpr fs::Material kGrey = {{}, fs::rgb_ratio(30, 30, 30, 100), fs::rgb_ratio(70, 70, 70, 100),
-                                fs::rgb_ratio(20, 20, 20, 100), 16};
-constexpr fs::Material kOrange = {{}, fs::rgb_ratio(85, 55, 25, 100), fs::rgb_ratio(60, 39, 18, 100),
-                                  fs::rgb_ratio(30, 30, 30, 100), 32};
+constexpr fs::Material kGrey = {
+    {}, fs::rgb_ratio(30, 30, 30, 100), fs::rgb_ratio(70, 70, 70, 100), fs::rgb_ratio(20, 20, 20, 100), 16};
+constexpr fs::Material kOrange = {
+    {}, fs::rgb_ratio(85, 55, 25, 100), fs::rgb_ratio(60, 39, 18, 100), fs::rgb_ratio(30, 30, 30, 100), 32};
 
 constexpr int kMeshes = 3;
 constexpr int kMaxVertices = kFloorVertices;
@@ -68,10 +68,10 @@ int fw_main() {
   const fs::Mesh* meshes[kMeshes] = {&floor, &ball, &ball};
   const fs::Mat4 models[kMeshes] = {
       fs::Mat4::identity(),
-      fs::translate(fs::raw3(-22938, 26214, 6554)) * fs::scale(fs::Q16_16::from_ratio(2, 5), fs::Q16_16::from_ratio(2, 5),
-                                                              fs::Q16_16::from_ratio(2, 5)),
-      fs::translate(fs::raw3(45875, 16384, -26214)) * fs::scale(fs::Q16_16::from_ratio(1, 4), fs::Q16_16::from_ratio(1, 4),
-                                                               fs::Q16_16::from_ratio(1, 4))};
+      fs::translate(fs::raw3(-22938, 26214, 6554)) *
+          fs::scale(fs::Q16_16::from_ratio(2, 5), fs::Q16_16::from_ratio(2, 5), fs::Q16_16::from_ratio(2, 5)),
+      fs::translate(fs::raw3(45875, 16384, -26214)) *
+          fs::scale(fs::Q16_16::from_ratio(1, 4), fs::Q16_16::from_ratio(1, 4), fs::Q16_16::from_ratio(1, 4))};
   fs::Camera camera;
   if (fs::look_at(fs::raw3(0, 163840, 229376), fs::raw3(0, 0, 0), fs::raw3(0, 65536, 0), &camera.view) !=
           fs::Status::kOk ||
