@@ -5,6 +5,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -115,6 +116,7 @@ class ViewBuf final : public std::streambuf {
 struct FaceRef {
   uint32_t v;  // 0-based position
   int32_t n;   // 0-based normal, −1: none
+  int32_t t;   // 0-based texture coordinate, −1: none
 };
 
 struct Face {
@@ -133,7 +135,7 @@ struct ObjParse {
   const ViewBuf* buf = nullptr;
   std::string error;
   std::vector<V3> v, vn;
-  size_t vt = 0;
+  std::vector<std::array<double, 2>> vt;  // texture coordinates (u, v)
   std::vector<FaceRef> refs;
   std::vector<Face> faces;
   uint64_t triangles = 0;
@@ -188,11 +190,16 @@ void on_normal(void* user, double x, double y, double z) {
   p.vn.push_back(n);
 }
 
-void on_texcoord(void* user, double, double, double) {
+void on_texcoord(void* user, double u, double v, double /*w*/) {
   ObjParse& p = parse_of(user);
   if (p.failed()) return;
-  if (p.vt >= kMaxElements) return p.fail("more than 1048576 texture coordinates (vt)");
-  ++p.vt;  // unused; counted so that face references to them are checked
+  if (p.vt.size() >= kMaxElements) return p.fail("more than 1048576 texture coordinates (vt)");
+  for (const double c : {u, v}) {
+    if (!std::isfinite(c)) return p.fail("texture coordinate reads as " + num(c) + ": not finite");
+    if (!(std::fabs(c) < kCoordLimit))
+      return p.fail("texture coordinate " + num(c) + " not representable in Q16.16 (|vt| must be < 32768)");
+  }
+  p.vt.push_back({u, v});
 }
 
 // OBJ index `raw` (1-based, or negative: relative to the `count` defined so far) as a
@@ -224,7 +231,7 @@ void on_face(void* user, tinyobj::index_t* ix, int n) {
       size_t count;
       const char* what;
     } parts[3] = {{r.vertex_index, p.v.size(), "vertex"},
-                  {r.texcoord_index, p.vt, "texture coordinate"},
+                  {r.texcoord_index, p.vt.size(), "texture coordinate"},
                   {r.normal_index, p.vn.size(), "normal"}};
     int64_t got[3] = {-1, -1, -1};
     for (int q = 0; q < 3; ++q) {
@@ -236,7 +243,7 @@ void on_face(void* user, tinyobj::index_t* ix, int n) {
                       std::to_string(parts[q].count) + " defined so far)");
       }
     }
-    p.refs.push_back({static_cast<uint32_t>(got[0]), static_cast<int32_t>(got[2])});
+    p.refs.push_back({static_cast<uint32_t>(got[0]), static_cast<int32_t>(got[2]), static_cast<int32_t>(got[1])});
   }
   p.triangles += static_cast<uint64_t>(n - 2);
   if (p.triangles > kMaxCount) return p.fail("more than 65535 triangles (uint16 triangle count)");
@@ -366,11 +373,11 @@ bool load_obj_impl(std::string_view raw, const std::string& path, const ReadFile
     return false;
   }
 
-  bool all_normals = true;
-  for (const FaceRef& r : p.refs) all_normals = all_normals && r.n >= 0;
+  bool all_normals = true, all_texcoords = true;
+  for (const FaceRef& r : p.refs) all_normals = all_normals && r.n >= 0, all_texcoords = all_texcoords && r.t >= 0;
   struct Group {
     MeshD mesh;
-    std::map<std::pair<uint32_t, int32_t>, uint32_t> remap;
+    std::map<std::array<int64_t, 3>, uint32_t> remap;  // (v, vn, vt) → vertex
   };
   std::map<int, Group> groups;  // by material id, −1 = none
   const std::string stem = fs::path(path).filename().string();
@@ -388,6 +395,7 @@ bool load_obj_impl(std::string_view raw, const std::string& path, const ReadFile
         g.mesh.material.specular = rgb(mt.specular);
         g.mesh.material.emission = rgb(mt.emission);
         g.mesh.material.shininess = std::round(mt.shininess);
+        if (!mt.diffuse_texname.empty()) g.mesh.texture_file = (p.dir / mt.diffuse_texname).lexically_normal().string();
       }
     }
     corner.clear();
@@ -396,7 +404,7 @@ bool load_obj_impl(std::string_view raw, const std::string& path, const ReadFile
     triangulate_polygon(corner.data(), corner.size(), &tris);
     for (const uint32_t t : tris) {
       const FaceRef r = p.refs[f.first + t];
-      const std::pair<uint32_t, int32_t> key{r.v, all_normals ? r.n : -1};
+      const std::array<int64_t, 3> key{r.v, all_normals ? r.n : -1, all_texcoords ? r.t : -1};
       auto it = g.remap.find(key);
       if (it == g.remap.end()) {
         if (g.mesh.positions.size() >= kMaxCount) {
@@ -407,6 +415,7 @@ bool load_obj_impl(std::string_view raw, const std::string& path, const ReadFile
         it = g.remap.emplace(key, static_cast<uint32_t>(g.mesh.positions.size())).first;
         g.mesh.positions.push_back(p.v[r.v]);
         if (all_normals) g.mesh.normals.push_back(normalize(p.vn[static_cast<size_t>(r.n)]));
+        if (all_texcoords) g.mesh.texcoords.push_back(p.vt[static_cast<size_t>(r.t)]);
       }
       g.mesh.indices.push_back(it->second);
     }

@@ -20,6 +20,9 @@
 // set. One MeshD per material in use (usemtl), each with its own vertices, at most 65535 of
 // them. MTL Ka, Kd, Ks, Ke, Ns map to the material's ambient, diffuse, specular, emission and
 // shininess (Ns rounded to an integer); faces without a material get MaterialD's defaults.
+// Texture coordinates (vt u v, |u|, |v| < 32768) are kept when every face vertex has one; a
+// material's map_Kd is returned as texture_file (relative to the OBJ's directory), which the
+// scene loader reads (docs/scene-format.md).
 #pragma once
 
 #include <cstddef>

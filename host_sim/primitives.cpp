@@ -33,14 +33,37 @@ void orient_to_normals(MeshD* m) {
 
 }  // namespace
 
-PrimitiveCounts sphere_counts(int slices, int stacks) {
+PrimitiveCounts sphere_counts(int slices, int stacks, bool textured) {
   const uint64_t s = static_cast<uint64_t>(slices), k = static_cast<uint64_t>(stacks);
+  if (textured) return {(s + 1) * (k + 1), 2 * s * (k - 1)};
   return {s * (k - 1) + 2, 2 * s * (k - 1)};
 }
 
-MeshD make_sphere(double radius, int slices, int stacks) {
+MeshD make_sphere(double radius, int slices, int stacks, bool textured) {
   MeshD m;
   m.name = "sphere";
+  if (textured) {
+    // A grid of (slices + 1) × (stacks + 1) vertices: the seam (s = 0 and 1) and the poles (one
+    // vertex per slice) repeated with their own texture coordinates; no degenerate triangles.
+    for (int i = 0; i <= stacks; ++i) {
+      const double theta = kPi * i / stacks;
+      for (int j = 0; j <= slices; ++j) {
+        const double phi = 2 * kPi * j / slices;
+        const V3 n{std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
+        m.normals.push_back(n);
+        m.positions.push_back(radius * n);
+        m.texcoords.push_back({static_cast<double>(j) / slices, 1.0 - static_cast<double>(i) / stacks});
+      }
+    }
+    auto at = [&](int i, int j) { return u32(i * (slices + 1) + j); };
+    for (int i = 0; i < stacks; ++i)
+      for (int j = 0; j < slices; ++j) {
+        if (i > 0) add_tri(&m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        if (i + 1 < stacks) add_tri(&m, at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    orient_to_normals(&m);
+    return m;
+  }
   auto add = [&](V3 n) {
     m.normals.push_back(n);
     m.positions.push_back(radius * n);
@@ -67,25 +90,32 @@ MeshD make_sphere(double radius, int slices, int stacks) {
   return m;
 }
 
-PrimitiveCounts torus_counts(int segments, int sides) {
+PrimitiveCounts torus_counts(int segments, int sides, bool textured) {
   const uint64_t n = static_cast<uint64_t>(segments) * static_cast<uint64_t>(sides);
+  if (textured) return {(static_cast<uint64_t>(segments) + 1) * (static_cast<uint64_t>(sides) + 1), 2 * n};
   return {n, 2 * n};
 }
 
-MeshD make_torus(double major, double minor, int segments, int sides) {
+MeshD make_torus(double major, double minor, int segments, int sides, bool textured) {
   MeshD m;
   m.name = "torus";
-  for (int i = 0; i < segments; ++i) {
+  // Textured: the seams repeated (segments + 1 rings of sides + 1 vertices), s around y, t around
+  // the tube.
+  const int ni = textured ? segments + 1 : segments, nj = textured ? sides + 1 : sides;
+  for (int i = 0; i < ni; ++i) {
     const double phi = 2 * kPi * i / segments;
     const V3 c{major * std::cos(phi), 0, -major * std::sin(phi)};
-    for (int j = 0; j < sides; ++j) {
+    for (int j = 0; j < nj; ++j) {
       const double th = 2 * kPi * j / sides;
       const V3 n{std::cos(th) * std::cos(phi), std::sin(th), -std::cos(th) * std::sin(phi)};
       m.normals.push_back(n);
       m.positions.push_back(c + minor * n);
+      if (textured) m.texcoords.push_back({static_cast<double>(i) / segments, static_cast<double>(j) / sides});
     }
   }
-  auto at = [&](int i, int j) { return u32((i % segments) * sides + (j % sides)); };
+  auto at = [&](int i, int j) {
+    return textured ? u32(i * (sides + 1) + j) : u32((i % segments) * sides + (j % sides));
+  };
   for (int i = 0; i < segments; ++i)
     for (int j = 0; j < sides; ++j) {
       add_tri(&m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
@@ -109,6 +139,7 @@ void add_grid(MeshD* m, V3 centre, V3 u, V3 v, V3 nrm, double h, int n) {
       const double a = -h + 2 * h * i / n, b = -h + 2 * h * j / n;
       m->positions.push_back(centre + a * u + b * v);
       m->normals.push_back(nrm);
+      m->texcoords.push_back({static_cast<double>(i) / n, static_cast<double>(j) / n});
     }
   auto at = [&](int i, int j) { return base + u32(i * (n + 1) + j); };
   for (int i = 0; i < n; ++i)

@@ -20,17 +20,23 @@ struct PrimitiveCounts {
   uint64_t vertices = 0, triangles = 0;
 };
 
+// Texture coordinates: the plane and each face of the cube span (s, t) ∈ [0, 1]² along their two
+// axes; the textured sphere and torus repeat the vertices of their seams (and the sphere its
+// poles, one per slice) so that s runs 0 → 1 around and t 0 → 1 from one end to the other (the
+// sphere's south pole is t = 0). Untextured, they keep the seam-free topology below.
+
 // UV sphere of the given radius, poles on ±y, one vertex per pole:
 // slices·(stacks − 1) + 2 vertices, 2·slices·(stacks − 1) triangles
-// (32 × 16 → 482 vertices, 960 triangles). slices ≥ 3, stacks ≥ 2.
-PrimitiveCounts sphere_counts(int slices, int stacks);
-MeshD make_sphere(double radius, int slices, int stacks);
+// (32 × 16 → 482 vertices, 960 triangles). slices ≥ 3, stacks ≥ 2. Textured:
+// (slices + 1)·(stacks + 1) vertices, the same triangles.
+PrimitiveCounts sphere_counts(int slices, int stacks, bool textured = false);
+MeshD make_sphere(double radius, int slices, int stacks, bool textured = false);
 
 // Torus around the y axis: tube centre circle of radius major in the xz plane, tube radius
 // minor (0 < minor < major). segments around y, sides around the tube, each ≥ 3:
-// segments·sides vertices, 2·segments·sides triangles.
-PrimitiveCounts torus_counts(int segments, int sides);
-MeshD make_torus(double major, double minor, int segments, int sides);
+// segments·sides vertices, 2·segments·sides triangles; textured (segments + 1)·(sides + 1) vertices.
+PrimitiveCounts torus_counts(int segments, int sides, bool textured = false);
+MeshD make_torus(double major, double minor, int segments, int sides, bool textured = false);
 
 // Square in the xz plane (y = 0), edge length size, facing +y, subdivisions ≥ 1 cells per
 // edge: (n + 1)² vertices, 2n² triangles.

@@ -67,6 +67,7 @@ struct MeshD {
   M4 model{};                                    // model → world
   std::vector<std::array<double, 2>> texcoords;  // per vertex (s, t); empty without a texture
   int texture = -1;                              // index into SceneD::textures, or −1
+  std::string texture_file;                      // OBJ: the material's map_Kd, resolved (loader input)
   fixshade::TextureFunction texture_function = fixshade::TextureFunction::kModulate;
 };
 

@@ -22,6 +22,7 @@
 #include "obj_load.hpp"
 #include "primitives.hpp"
 #include "text.hpp"
+#include "texture_host.hpp"
 
 namespace fixshade::host {
 
@@ -557,40 +558,44 @@ bool count_ok(const Ctx& c, const Value& o, const std::string& p, const char* wh
   return true;
 }
 
-bool parse_primitive(const Ctx& c, const Value& o, const std::string& p, MeshD* m) {
+bool parse_primitive(const Ctx& c, const Value& o, const std::string& p, bool textured, MeshD* m) {
   int kind = -1;
   if (!c.choice(o, p, "primitive", {"sphere", "torus", "plane", "cube"}, &kind, true)) return false;
   const Range len{0, kQ16Limit, true, true};
   switch (kind) {
     case 0: {
-      if (!c.keys(o, p, {"name", "primitive", "material", "transform", "radius", "slices", "stacks"})) return false;
+      if (!c.keys(o, p, {"name", "primitive", "material", "transform", "texture", "radius", "slices", "stacks"}))
+        return false;
       double r = 1;
       int sl = 32, st = 16;
       if (!c.number(o, p, "radius", len, &r) || !c.integer(o, p, "slices", 3, 4096, &sl) ||
-          !c.integer(o, p, "stacks", 2, 4096, &st) || !count_ok(c, o, p, "this sphere", sphere_counts(sl, st)))
+          !c.integer(o, p, "stacks", 2, 4096, &st) ||
+          !count_ok(c, o, p, "this sphere", sphere_counts(sl, st, textured)))
         return false;
-      *m = make_sphere(r, sl, st);
+      *m = make_sphere(r, sl, st, textured);
       return true;
     }
     case 1: {
       if (!c.keys(o, p,
-                  {"name", "primitive", "material", "transform", "major_radius", "minor_radius", "segments", "sides"}))
+                  {"name", "primitive", "material", "transform", "texture", "major_radius", "minor_radius", "segments",
+                   "sides"}))
         return false;
       double R = 1, r = 0.25;
       int seg = 32, sides = 16;
       if (!c.number(o, p, "major_radius", len, &R) || !c.number(o, p, "minor_radius", len, &r) ||
           !c.integer(o, p, "segments", 3, 4096, &seg) || !c.integer(o, p, "sides", 3, 4096, &sides) ||
-          !count_ok(c, o, p, "this torus", torus_counts(seg, sides)))
+          !count_ok(c, o, p, "this torus", torus_counts(seg, sides, textured)))
         return false;
       if (!(r < R))
         return c.fail(o.contains("minor_radius") ? o["minor_radius"] : o, child(p, "minor_radius"),
                       "must be less than major_radius");
-      *m = make_torus(R, r, seg, sides);
+      *m = make_torus(R, r, seg, sides, textured);
       return true;
     }
     case 2:
     case 3: {
-      if (!c.keys(o, p, {"name", "primitive", "material", "transform", "size", "subdivisions"})) return false;
+      if (!c.keys(o, p, {"name", "primitive", "material", "transform", "texture", "size", "subdivisions"}))
+        return false;
       double size = 2;
       int n = 1;
       if (!c.number(o, p, "size", len, &size) || !c.integer(o, p, "subdivisions", 1, 4096, &n)) return false;
@@ -608,17 +613,161 @@ bool parse_primitive(const Ctx& c, const Value& o, const std::string& p, MeshD* 
   }
 }
 
+// A mesh entry's "texture" object (docs/scene-format.md): the image (a file, or a procedural
+// checker; an OBJ material's map_Kd when neither is given), the library's texture options, and
+// the repeat factors that scale the mesh's texture coordinates.
+struct TextureSpec {
+  std::string file;  // resolved path, or empty
+  bool checker = false;
+  int checker_size = 64, checker_squares = 8;
+  V3 checker_colors[2] = {{1, 1, 1}, {0, 0, 0}};
+  TextureOptions options;
+  fixshade::TextureFunction function = fixshade::TextureFunction::kModulate;
+  double repeat[2] = {1, 1};
+};
+
+bool parse_texture(const Ctx& c, const Value& o, const std::string& p, const fs::path& dir, TextureSpec* t) {
+  if (!c.keys(o, p, {"file", "checker", "format", "filter", "wrap", "mipmap", "function", "repeat"})) return false;
+  if (o.contains("file") && o.contains("checker"))
+    return c.fail(o, p, "a texture has one of 'file' and 'checker', not both");
+  std::string rel;
+  if (!c.string(o, p, "file", &rel)) return false;
+  if (o.contains("file")) {
+    if (rel.empty()) return c.fail(o["file"], child(p, "file"), "empty path");
+    t->file = (dir / rel).lexically_normal().string();
+  }
+  if (o.contains("checker")) {
+    const Value& k = o["checker"];
+    const std::string kp = child(p, "checker");
+    if (!c.keys(k, kp, {"size", "squares", "colors"})) return false;
+    t->checker = true;
+    if (!c.integer(k, kp, "size", 1, fixshade::kMaxTextureDim, &t->checker_size) ||
+        !c.integer(k, kp, "squares", 1, fixshade::kMaxTextureDim, &t->checker_squares))
+      return false;
+    if (t->checker_squares > t->checker_size)
+      return c.fail(k.contains("squares") ? k["squares"] : k, child(kp, "squares"), "must be at most size");
+    if (k.contains("colors")) {
+      const Value& cs = k["colors"];
+      if (!cs.is_array() || cs.size() != 2)
+        return c.fail(cs, child(kp, "colors"), "must be two colours [[r, g, b], [r, g, b]]");
+      for (size_t i = 0; i < 2; ++i)
+        if (!c.vec3_value(cs[i], elem(child(kp, "colors"), i), Range{0, 1}, &t->checker_colors[i])) return false;
+    }
+  }
+  int v = 0;
+  if (o.contains("format")) {
+    if (!c.choice(o, p, "format", {"rgb565", "indexed8", "grey4"}, &v)) return false;
+    t->options.format = static_cast<fixshade::TexelFormat>(v);
+  }
+  if (o.contains("filter")) {
+    if (!c.choice(o, p, "filter", {"nearest", "bilinear"}, &v)) return false;
+    t->options.filter = static_cast<fixshade::TextureFilter>(v);
+  }
+  if (o.contains("function")) {
+    if (!c.choice(o, p, "function", {"modulate", "replace"}, &v)) return false;
+    t->function = static_cast<fixshade::TextureFunction>(v);
+  }
+  if (!c.boolean(o, p, "mipmap", &t->options.mipmap)) return false;
+  if (o.contains("wrap")) {
+    const Value& w = o["wrap"];
+    const std::string wp = child(p, "wrap");
+    const auto word = [&](const Value& x, const std::string& xp, fixshade::Wrap* out) {
+      if (!x.is_string() || (x.text() != "repeat" && x.text() != "clamp"))
+        return c.fail(x, xp, "must be \"repeat\" or \"clamp\"");
+      *out = x.text() == "repeat" ? fixshade::Wrap::kRepeat : fixshade::Wrap::kClamp;
+      return true;
+    };
+    if (w.is_array()) {
+      if (w.size() != 2) return c.fail(w, wp, "must be one word or [s, t], two words");
+      if (!word(w[0], elem(wp, 0), &t->options.wrap_s) || !word(w[1], elem(wp, 1), &t->options.wrap_t)) return false;
+    } else {
+      if (!word(w, wp, &t->options.wrap_s)) return false;
+      t->options.wrap_t = t->options.wrap_s;
+    }
+  }
+  if (o.contains("repeat")) {
+    const Value& r = o["repeat"];
+    const std::string rp = child(p, "repeat");
+    const Range rr{-4096, 4096};
+    if (r.is_number()) {
+      if (!c.number_value(r, rp, rr, &t->repeat[0])) return false;
+      t->repeat[1] = t->repeat[0];
+    } else if (!r.is_array() || r.size() != 2) {
+      return c.fail(r, rp, "must be a number or [s, t]");
+    } else if (!c.number_value(r[0], elem(rp, 0), rr, &t->repeat[0]) ||
+               !c.number_value(r[1], elem(rp, 1), rr, &t->repeat[1])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The textures of a scene, each made once: by its source and options.
+using TextureCache = std::map<std::string, int>;
+
+// Makes (or reuses) the texture of spec (file: spec.file, else map_Kd) into s->textures and
+// points m at it. Errors are located at node.
+bool attach_texture(const Ctx& c, const Value& node, const std::string& p, const TextureSpec& spec,
+                    const std::string& map_kd, TextureCache* cache, std::vector<TextureD>* textures, MeshD* m) {
+  const std::string file = spec.file.empty() ? map_kd : spec.file;
+  if (file.empty() && !spec.checker)
+    return c.fail(node, p, "a texture needs 'file' or 'checker' (or an OBJ material with map_Kd)");
+  if (m->texcoords.size() != m->positions.size())
+    return c.fail(node, p,
+                  "mesh " + quote(m->name) + " has no texture coordinates (an OBJ needs vt on every face vertex)");
+  const TextureOptions& o = spec.options;
+  const auto col = [](V3 v) { return fmt(v.x) + "," + fmt(v.y) + "," + fmt(v.z) + ";"; };
+  std::string key = spec.checker
+                        ? "checker " + std::to_string(spec.checker_size) + " " + std::to_string(spec.checker_squares) +
+                              " " + col(spec.checker_colors[0]) + col(spec.checker_colors[1])
+                        : "file " + file;
+  key += " " + std::to_string(static_cast<int>(o.format)) + std::to_string(static_cast<int>(o.filter)) +
+         std::to_string(static_cast<int>(o.wrap_s)) + std::to_string(static_cast<int>(o.wrap_t)) +
+         std::to_string(o.mipmap ? 1 : 0);
+  auto it = cache->find(key);
+  if (it == cache->end()) {
+    TextureD t;
+    std::string e;
+    bool ok = false;
+    if (spec.checker) {
+      const auto c8 = [](V3 v, uint8_t* out) {
+        out[0] = static_cast<uint8_t>(std::lround(v.x * 255)), out[1] = static_cast<uint8_t>(std::lround(v.y * 255)),
+        out[2] = static_cast<uint8_t>(std::lround(v.z * 255));
+      };
+      uint8_t a[3], b[3];
+      c8(spec.checker_colors[0], a);
+      c8(spec.checker_colors[1], b);
+      ok = checker_texture(spec.checker_size, spec.checker_squares, a, b, o, &t, &e);
+    } else {
+      ok = load_texture_file(file, o, &t, &e);
+    }
+    if (!ok) return c.fail(node, p, e);
+    textures->push_back(std::move(t));
+    it = cache->emplace(key, static_cast<int>(textures->size()) - 1).first;
+  }
+  m->texture = it->second;
+  m->texture_function = spec.function;
+  for (auto& st : m->texcoords) st[0] *= spec.repeat[0], st[1] *= spec.repeat[1];
+  for (const auto& st : m->texcoords)
+    if (!(std::fabs(st[0]) < kQ16Limit && std::fabs(st[1]) < kQ16Limit))
+      return c.fail(node, p, "a texture coordinate times 'repeat' is not representable in Q16.16 (|s|, |t| < 32768)");
+  return true;
+}
+
 // OBJ files already loaded for this scene, by path: a file named by many entries is read once.
 using ObjCache = std::map<std::string, std::vector<MeshD>>;
 
 bool parse_mesh(const Ctx& c, const Value& o, const std::string& p, const fs::path& dir, ObjCache* cache,
-                std::vector<MeshD>* out) {
+                TextureCache* tex_cache, std::vector<TextureD>* textures, std::vector<MeshD>* out) {
   if (!o.is_object()) return c.fail(o, p, "a mesh must be an object");
   const bool is_obj = o.contains("obj"), is_prim = o.contains("primitive");
   if (is_obj == is_prim) return c.fail(o, p, "a mesh needs exactly one of 'obj' and 'primitive'");
+  TextureSpec spec;
+  const bool has_texture = o.contains("texture");
+  if (has_texture && !parse_texture(c, o["texture"], child(p, "texture"), dir, &spec)) return false;
   std::vector<MeshD> made;
   if (is_obj) {
-    if (!c.keys(o, p, {"name", "obj", "material", "transform"})) return false;
+    if (!c.keys(o, p, {"name", "obj", "material", "transform", "texture"})) return false;
     std::string rel;
     if (!c.string(o, p, "obj", &rel)) return false;
     if (rel.empty()) return c.fail(o["obj"], child(p, "obj"), "empty path");
@@ -633,7 +782,7 @@ bool parse_mesh(const Ctx& c, const Value& o, const std::string& p, const fs::pa
     made = it->second;
   } else {
     MeshD m;
-    if (!parse_primitive(c, o, p, &m)) return false;
+    if (!parse_primitive(c, o, p, has_texture, &m)) return false;
     made.push_back(std::move(m));
   }
   std::string name;
@@ -642,6 +791,15 @@ bool parse_mesh(const Ctx& c, const Value& o, const std::string& p, const fs::pa
   if (o.contains("transform") && !parse_transform(c, o["transform"], child(p, "transform"), &model)) return false;
   for (MeshD& m : made) {
     if (o.contains("material") && !parse_material(c, o["material"], child(p, "material"), &m.material)) return false;
+    // A texture: the entry's, or an OBJ material's map_Kd with the entry's options (or defaults).
+    if (has_texture || !m.texture_file.empty()) {
+      const Value& node = has_texture ? o["texture"] : o["obj"];
+      if (!attach_texture(c, node, child(p, has_texture ? "texture" : "obj"), spec, m.texture_file, tex_cache, textures,
+                          &m))
+        return false;
+    } else {
+      m.texcoords.clear();  // untextured: primitives' coordinates are not needed
+    }
     m.model = model;
     if (!name.empty()) m.name = made.size() == 1 ? name : name + "/" + m.name;
     out->push_back(std::move(m));
@@ -814,10 +972,11 @@ bool load_impl(std::string_view text, const std::string& path, const WorkBudget&
   Sources src;
   src.root = &root;
   ObjCache cache;
+  TextureCache tex_cache;
   uint64_t triangles = 0;
   for (size_t i = 0; i < ms.size(); ++i) {
     const size_t before = s.meshes.size();
-    if (!parse_mesh(c, ms[i], elem("meshes", i), dir, &cache, &s.meshes)) return false;
+    if (!parse_mesh(c, ms[i], elem("meshes", i), dir, &cache, &tex_cache, &s.textures, &s.meshes)) return false;
     src.mesh_entry.resize(s.meshes.size(), i);
     if (s.meshes.size() > kMaxDraws)
       return c.fail(ms[i], elem("meshes", i),
