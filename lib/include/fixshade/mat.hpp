@@ -118,7 +118,8 @@ constexpr Mat4 scale(Q16_16 sx, Q16_16 sy, Q16_16 sz) {
 enum class Axis : uint8_t { kX, kY, kZ };
 
 // Right-handed rotation by a about the axis (counter-clockwise looking down the axis).
-// cos and sin are rounded from Q2.30 to Q16.16 (error ≤ 2^-17 + 1.2e-7).
+// cos and sin are rounded from Q2.30 to Q16.16: trig.hpp's cos<Q16_16> and sin<Q16_16>
+// (error ≤ 2^-17 + 1.9e-9).
 constexpr Mat4 rotate(Axis axis, Angle a) {
   const internal::SinCos sc = internal::sincos_binary(a.units);
   const Q16_16 c = Q16_16::from_raw(static_cast<int32_t>(detail::shift_round(sc.cos_q30, 14)));

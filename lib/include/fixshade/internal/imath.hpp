@@ -162,10 +162,11 @@ constexpr int64_t abs64(int64_t v) {
   return v < 0 ? -v : v;
 }
 
-// sin and cos of a binary angle (65536 = one turn) in Q2.30, error ≤ 4e-9 plus rounding.
-// Reduced to the first octant-pair quadrant, then Taylor series to x^11 in Q2.30 (the
-// truncation error at π/2 is (π/2)^13/13! < 6e-8; measured max |err| over all 65536
-// inputs is below 1.2e-7 — see tests/test_mat.cpp).
+// sin and cos of a binary angle (65536 = one turn) in Q2.30. Reduced to the first quadrant,
+// then the Taylor series to x^13 in Q2.30 (its truncation error at π/2 is
+// (π/2)^15/15! < 7e-10); with the truncating shifts the error is ≤ 2.04·2^-30 (1.9e-9) over
+// all 65536 inputs. The public form, with the bounds in other formats: trig.hpp (swept by
+// tests/test_trig.cpp).
 struct SinCos {
   int32_t sin_q30;
   int32_t cos_q30;
