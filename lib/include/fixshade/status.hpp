@@ -33,6 +33,8 @@ enum class Status : uint8_t {
   kBadBand,             // the band's rows lie outside the frame, or its width is not the frame's
   kSinkFailed,          // a band sink (stream.hpp) could not send a band to the display
   kBadTexture,          // null texels or palette, a level of the wrong size, an unknown mode (texture.hpp)
+  kBadShape,            // shape parameters out of range (shapes.hpp: shape_counts states them)
+  kBufferTooSmall,      // a caller array holds fewer entries than the output needs (shapes.hpp)
 };
 
 constexpr const char* to_string(Status s) {
@@ -71,6 +73,10 @@ constexpr const char* to_string(Status s) {
       return "the band sink could not send a band";
     case Status::kBadTexture:
       return "bad texture (null texels or palette, wrong level size or unknown mode)";
+    case Status::kBadShape:
+      return "bad shape parameters (tessellation, sizes or vertex count out of range)";
+    case Status::kBufferTooSmall:
+      return "caller buffer too small for the output";
   }
   return "unknown status";
 }
