@@ -18,3 +18,13 @@ target_link_libraries(fixshade_example_display PUBLIC fixshade PRIVATE fixshade_
 add_executable(test_st7789 st7789/test_st7789.cpp)
 target_link_libraries(test_st7789 PRIVATE fixshade_example_display fixshade_test_main fixshade_warnings)
 add_test(NAME example.st7789 COMMAND test_st7789)
+
+# The README's banded example: the benchmark frame streamed in bands (stream.hpp), which must
+# equal a full-frame render (the program's exit status); and the README quotes it verbatim.
+add_executable(hello_bands hello_bands.cpp)
+target_link_libraries(hello_bands PRIVATE fixshade fixshade_warnings)
+add_test(NAME example.hello_bands COMMAND hello_bands)
+add_test(NAME example.readme_quotes_hello_bands
+         COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -DSNIPPET=${CMAKE_CURRENT_SOURCE_DIR}/hello_bands.cpp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.cmake)
