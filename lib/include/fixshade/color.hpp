@@ -40,8 +40,11 @@ constexpr uint16_t rgb565(Rgb c) {
 // the nearest RGB565 level to each channel (no value of r, g or b falls on a tie). Error ≤ ½ LSB
 // per channel, for all 2^24 inputs.
 constexpr uint16_t rgb565_from_rgb8(uint8_t r, uint8_t g, uint8_t b) {
-  // round(k·v/255) = floor((2k·v + 255) / 510): 2k·v is even and 255·(2n + 1) odd, so never a tie.
-  const uint32_t r5 = (62u * r + 255u) / 510u, g6 = (126u * g + 255u) / 510u, b5 = (62u * b + 255u) / 510u;
+  // round(k·v/255) = floor((2k·v + 255) / 510) (2k·v is even and 255·(2n + 1) odd: never a tie),
+  // which equals these multiply-and-shift forms for every v in 0..255 (no division, which
+  // ARMv6-M would call a library routine for): k = 31: (249·v + 1014) >> 11, k = 63:
+  // (253·v + 505) >> 10.
+  const uint32_t r5 = (249u * r + 1014u) >> 11, g6 = (253u * g + 505u) >> 10, b5 = (249u * b + 1014u) >> 11;
   return static_cast<uint16_t>((r5 << 11) | (g6 << 5) | b5);
 }
 

@@ -95,6 +95,17 @@ struct VertexWriter {
   }
 };
 
+// The cube's faces in order: the outward normal, then the directions of s and of t seen from
+// outside (right × up = normal); and a face's corners (s, t), counter-clockwise.
+struct CubeFace {
+  int8_t n[3], right[3], up[3];
+};
+inline constexpr CubeFace kCubeFaces[6] = {
+    {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}, {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},
+    {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}, {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
+};
+inline constexpr int8_t kCubeCorners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+
 }  // namespace fixshade::internal::shapes
 
 namespace fixshade {
@@ -206,27 +217,20 @@ constexpr Status make_shape(const CubeShape& s, const ShapeBuffers& out) {
   namespace is = internal::shapes;
   if (const Status st = is::check_buffers(shape_counts(s), out); st != Status::kOk) return st;
   const int32_t h = static_cast<int32_t>(detail::shift_round(s.size.raw(), 1));
-  // Per face: the outward normal, then the directions of s and of t seen from outside.
-  struct Face {
-    int8_t n[3], right[3], up[3];
-  };
-  constexpr Face kFaces[6] = {
-      {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}, {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},
-      {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}, {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
-  };
-  constexpr int kCorner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // (s, t), counter-clockwise
   const is::VertexWriter w{out};
   is::IndexWriter ix{out.indices};
   for (uint32_t f = 0; f < 6; ++f) {
-    const Face& face = kFaces[f];
+    const is::CubeFace& face = is::kCubeFaces[f];
     for (uint32_t c = 0; c < 4; ++c) {
-      const int su = 2 * kCorner[c][0] - 1, tu = 2 * kCorner[c][1] - 1;
+      const int su = 2 * is::kCubeCorners[c][0] - 1, tu = 2 * is::kCubeCorners[c][1] - 1;
       int32_t p[3] = {};
       for (int k = 0; k < 3; ++k) p[k] = h * (face.n[k] + su * face.right[k] + tu * face.up[k]);
       w.put(4 * f + c, raw3(p[0], p[1], p[2]),
             raw3u(static_cast<int16_t>(16384 * face.n[0]), static_cast<int16_t>(16384 * face.n[1]),
                   static_cast<int16_t>(16384 * face.n[2])));
-      w.tex(4 * f + c, [&] { return TexCoord{Q16_16::from_int(kCorner[c][0]), Q16_16::from_int(kCorner[c][1])}; });
+      w.tex(4 * f + c, [&] {
+        return TexCoord{Q16_16::from_int(is::kCubeCorners[c][0]), Q16_16::from_int(is::kCubeCorners[c][1])};
+      });
     }
     ix.tri(4 * f, 4 * f + 1, 4 * f + 2);
     ix.tri(4 * f, 4 * f + 2, 4 * f + 3);
