@@ -60,7 +60,9 @@ Options:
   --shading MODE     flat, gouraud or phong: override the scene's shading mode
   --frame FILE       also render the scene with the library on the host (host_sim
                      render_fixed) and write the frame to FILE: kWidth x kHeight RGB565,
-                     little-endian, rows top to bottom (what the firmware writes)
+                     little-endian, rows top to bottom (what the firmware writes); the
+                     scene as the header carries it: a light's shadow map is not carried,
+                     so the frame is rendered with every light unshadowed
   --size WxH         OBJ input: frame size (default 320x240)
   -h, --help         this text
 
@@ -441,6 +443,8 @@ int main(int argc, char** argv) {
     return kExitOutput;
   }
   if (!frame_path.empty()) {
+    // The header's scene: its lights carry no shadow map (draws[i].lighting.lights points here).
+    for (fixshade::Light& l : fixed.lights) l.shadow = nullptr;
     FixedFrame frame;
     HostRenderOptions ho;
     ho.trace = false;
