@@ -2,6 +2,8 @@
 // Lighting: validation, the per-draw products and flags, and shade().
 #include "fixshade/internal/lighting.hpp"
 
+#include <new>  // placement new: constructs in the caller's memory, allocates nothing
+
 #include "fixshade/internal/imath.hpp"
 #include "fixshade/shadow.hpp"
 
@@ -135,7 +137,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
 Status prepare_lighting(const LightingParams& params, const Material& material, LightingSetup* out) {
   if (const Status s = validate(params); s != Status::kOk) return s;
   if (const Status s = validate(material); s != Status::kOk) return s;
-  LightingSetup st{};
+  LightingSetup& st = *::new (static_cast<void*>(out)) LightingSetup{};  // reset in place
   st.params = params;
   st.material = material;
   st.blinn = params.specular == SpecularModel::kBlinnPhong;
@@ -150,9 +152,6 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
 
   FeatureMask fx = 0;
   bool specular = false, positional = false, oriented = false;
-  // The lobe's solid angle 8π/(n + 4) for the representative-point estimate.
-  st.lobe = internal::fl_mul(internal::fl_from_u64(uint64_t{internal::kPiQ30} * 8, -30),
-                             internal::fl_recip(internal::fl_from_u64(uint64_t{material.shininess} + 4)));
   for (int i = 0; i < params.light_count; ++i) {
     const Light& src = params.lights[i];
     PreparedLight L{};
@@ -176,7 +175,12 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
         for (int c = 0; c < 3; ++c) st.base[c] = add_sat_u32(st.base[c], L.amb[c]), L.amb[c] = 0;
         X.area = true;
         if (kExtraSlots > 1 && !make_area(src, &X.geo)) return Status::kBadLight;
-        X.light = L;
+        // The lobe's solid angle 8π/(n + 4) for the representative-point estimate (only here: a
+        // draw without area lights does not compute it).
+        if (kExtraSlots > 1 && L.specular && st.lobe.m == 0)
+          st.lobe = internal::fl_mul(internal::fl_from_u64(uint64_t{internal::kPiQ30} * 8, -30),
+                                     internal::fl_recip(internal::fl_from_u64(uint64_t{material.shininess} + 4)));
+        extra_light(st, st.extra_count) = L;
         oriented = oriented || L.diffuse || L.specular;
         specular = specular || L.specular;
         positional = positional || L.diffuse || L.specular;
@@ -216,7 +220,7 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
     specular = specular || L.specular;
     if (shadowed) {
       positional = true;  // the visibility depends on the point
-      st.extra[st.extra_count < kExtraSlots ? st.extra_count : 0].light = L;
+      extra_light(st, st.extra_count) = L;
       ++st.extra_count;
       continue;
     }
@@ -230,7 +234,7 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
   st.needs_normal = oriented;
   st.needs_position = positional || (specular && st.local_viewer);
   st.features = fx;
-  *out = st;
+  st.general = st.local_viewer || st.extra_count != 0;
   return Status::kOk;
 }
 
@@ -600,7 +604,7 @@ template <bool kShadowed>
 [[gnu::noinline]] void shade_extra(const LightingSetup& setup, Vec3q p, Vec3u n, Vec3u v, uint64_t acc[3]) {
   for (int i = 0; i < setup.extra_count && i < kExtraSlots; ++i) {
     const ExtraLight& X = setup.extra[i];
-    const PreparedLight& L = X.light;
+    const PreparedLight& L = extra_light(setup, i);
     if (X.area) {
       if constexpr (kHasArea) {
         if (!L.diffuse && !L.specular) continue;
@@ -631,11 +635,16 @@ template <bool kShadowed>
 
 }  // namespace
 
-Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
+namespace {
+
+// shade() itself. kGeneral: with the local viewer's v and the second loop (area and shadowed
+// lights); without, the infinite viewer's v = (0, 0, 1) and the first loop alone.
+template <bool kGeneral>
+[[gnu::always_inline]] inline Rgb shade_impl(const LightingSetup& setup, Vec3q p, Vec3u n) {
   using namespace lighting_detail;
   uint64_t acc[3] = {setup.base[0], setup.base[1], setup.base[2]};  // terms < 2^48 each: no overflow
   Vec3u v = raw3u(0, 0, 16384);
-  if constexpr (kHasLocalViewer) {
+  if constexpr (kGeneral && kHasLocalViewer) {
     if (setup.local_viewer) {
       Vec3u pv{};
       if (normalize(p, &pv)) v = -pv;  // towards the eye; the eye itself keeps (0,0,1)
@@ -643,11 +652,29 @@ Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
   }
   const int count = setup.count;
   for (int i = 0; i < count; ++i) light_terms<false>(setup, setup.lights[i], p, n, v, acc, nullptr);
-  if constexpr (kHasArea || kHasShadow) {
+  if constexpr (kGeneral && (kHasArea || kHasShadow)) {
     if (setup.extra_count != 0) shade_extra(setup, p, n, v, acc);
   }
   const auto out = [](uint64_t a) { return Q16_16::from_raw(static_cast<int32_t>(a > 65536 ? 65536 : a)); };
   return {out(acc[0]), out(acc[1]), out(acc[2])};
+}
+
+[[gnu::noinline, maybe_unused]] Rgb shade_general(const LightingSetup& setup, Vec3q p, Vec3u n) {
+  return shade_impl<true>(setup, p, n);
+}
+
+}  // namespace
+
+// With area lights or shadows compiled in, one test of setup.general (a local viewer or a second
+// loop) picks the general form out of line, so a draw without them pays what the library without
+// them pays for its local-viewer test; without them compiled in, the general form is inline.
+Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
+  if constexpr (kHasArea || kHasShadow) {
+    if (setup.general) return shade_general(setup, p, n);
+    return shade_impl<false>(setup, p, n);
+  } else {
+    return shade_impl<true>(setup, p, n);
+  }
 }
 
 }  // namespace fixshade

@@ -3,6 +3,8 @@
 // per-triangle pipeline of the draw's shading mode, raster.cpp) and draw().
 #include "fixshade/render.hpp"
 
+#include <new>  // placement new: constructs in the caller's memory, allocates nothing
+
 #include "fixshade/internal/raster.hpp"
 
 namespace fixshade {
@@ -81,8 +83,7 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, 
   if (scratch == nullptr || scratch_count < mesh.vertex_count) return Status::kScratchTooSmall;
   if (!valid_shading(call.options.shading)) return Status::kBadArgument;
 
-  Prepared& p = *out;
-  p = Prepared{};
+  Prepared& p = *::new (static_cast<void*>(out)) Prepared{};  // reset in place (no Prepared on the stack)
   if (const Status s = prepare_lighting(call.lighting, mesh.material, &p.lighting); s != Status::kOk) return s;
   if (const Status s = validate_stage(call.texture, mesh); s != Status::kOk) return s;
   p.features = option_features(call.options) | (lit(call.texture) ? lighting_features(p.lighting) : 0) |

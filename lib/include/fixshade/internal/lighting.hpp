@@ -76,9 +76,11 @@ struct AreaGeometry {
   int16_t ring[kMaxAreaSamples]{}, ca[kMaxAreaSamples]{}, cb[kMaxAreaSamples]{};
 };
 
-// A light shade() evaluates in its second loop: an area light, or a light with a shadow map.
+// A light shade() evaluates in its second loop: an area light, or a light with a shadow map. Its
+// colour products, flags and point/spot/directional fields are LightingSetup::lights[kMaxLights −
+// 1 − i] (extra_light()): the top of the array, which the count lights of the first loop never
+// reach (count + extra_count ≤ light_count ≤ kMaxLights).
 struct ExtraLight {
-  PreparedLight light{};              // colour products and flags; point/spot/directional fields
   const ShadowMap* shadow = nullptr;  // null: unshadowed (an area light)
   bool area = false;
   AreaGeometry geo{};
@@ -92,9 +94,9 @@ inline constexpr int kExtraSlots = (kAreaCompiled || kShadowCompiled) ? kMaxArea
 struct LightingSetup {
   LightingParams params{};
   Material material{};
-  uint32_t base[3] = {0, 0, 0};  // e + a_m·a_global + Σ_directional a_m·a_i, saturated
-  PreparedLight lights[kMaxLights]{};
-  uint8_t count = 0;  // lights with a non-zero product (others are dropped)
+  uint32_t base[3] = {0, 0, 0};        // e + a_m·a_global + Σ_directional a_m·a_i, saturated
+  PreparedLight lights[kMaxLights]{};  // [0, count): the first loop's; the top extra_count: extra[]'s
+  uint8_t count = 0;                   // lights with a non-zero product (others are dropped)
   bool blinn = true;
   bool local_viewer = false;
   // What the lit colour depends on: the normal (some diffuse or specular term) and the point
@@ -107,13 +109,24 @@ struct LightingSetup {
   // second loop, which a draw without them never enters.
   ExtraLight extra[kExtraSlots]{};
   uint8_t extra_count = 0;
-  internal::Fl lobe{};  // the specular lobe's solid angle 8π/(n_shiny + 4) (area lights' representative point)
+  bool general = false;  // local_viewer or extra_count != 0: shade()'s general form
+  internal::Fl lobe{};   // 8π/(n_shiny + 4), the specular lobe's solid angle; set with the first specular area light
 };
 
-// Validates params and material and fills *out. kTooManyLights, kBadLight, kBadMaterial
-// (then *out is untouched). A light whose three products with the material are all zero
-// contributes exactly nothing and is dropped; so is the shadow map of a light whose diffuse
-// and specular products are zero (it could darken nothing).
+// The PreparedLight of extra[i].
+constexpr PreparedLight& extra_light(LightingSetup& s, int i) {
+  return s.lights[kMaxLights - 1 - i];
+}
+constexpr const PreparedLight& extra_light(const LightingSetup& s, int i) {
+  return s.lights[kMaxLights - 1 - i];
+}
+
+// Validates params and material and fills *out in place (no copy of the setup on the stack).
+// kBadLight, kBadMaterial from validating the inputs leave *out untouched; kTooManyLights (more
+// than kMaxAreaLights area or shadowed lights) and kBadLight for an area light whose geometry the
+// fixed formats cannot hold leave *out reset, without lights. A light whose three products with the material are all
+// zero contributes exactly nothing and is dropped; so is the shadow map of a light whose diffuse and specular products
+// are zero (it could darken nothing).
 [[nodiscard]] Status prepare_lighting(const LightingParams& params, const Material& material, LightingSetup* out);
 
 // The lighting features (features.hpp) this setup uses: kSpecular if some light's specular
