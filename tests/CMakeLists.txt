@@ -15,6 +15,10 @@ foreach(src ${fixshade_test_sources})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
+# The area-light scenes against the ideal reference (skipped in test_scenes' default run).
+add_test(NAME test_scenes.model_error COMMAND test_scenes --no-skip
+         "--test-case=scenes: the area-light scenes' model error against the ideal reference")
+set_tests_properties(test_scenes.model_error PROPERTIES LABELS slow)
 
 # Every C++ source follows the root .clang-format (clang-format 14, Debian's clang-format).
 find_program(FIXSHADE_CLANG_FORMAT NAMES clang-format-14 clang-format)

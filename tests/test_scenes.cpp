@@ -99,3 +99,39 @@ TEST_CASE("scenes: triangles clipped at the near plane and the guard band stay w
     CHECK(run.ref.max_geometry_error_subpx < fixshade::scanline::kSubpixel / 8.0);  // 1/8 px
   }
 }
+
+// The model error of the two area-light scenes in their own mode (Phong): the library against the
+// ideal reference (dense integration of the area lights, exact ray-cast visibility instead of the
+// shadow maps). The per-channel mean and the share of pixels more than 1 LSB off are bounded
+// (docs/lighting.md, "Measured per scene"); the maximum is not: at a shadow map's edge a pixel's
+// visibility is off by a texel, which is a jump of the whole light's contribution.
+// Skipped in the default run (ideal references take seconds); ctest runs it as
+// test_scenes.model_error (label slow: the host build only, not under the sanitizers).
+TEST_CASE("scenes: the area-light scenes' model error against the ideal reference" * doctest::skip()) {
+  struct Bound {
+    const char* file;
+    double mean_lsb;     // per channel
+    double share_over1;  // of the compared pixels
+  };
+  for (const Bound& b : {Bound{"area_panel.json", 0.5, 0.05}, Bound{"disc_spot.json", 1.25, 0.05}}) {
+    SceneD scene;
+    std::string err;
+    REQUIRE_MESSAGE(load_scene((scenes_dir() / b.file).string(), &scene, &err), err);
+    SceneRun run;
+    RunOptions ro;
+    ro.ideal = true;
+    REQUIRE_MESSAGE(run_scene(scene, ro, &run, &err), err);
+    REQUIRE(run.has_ideal);
+    const ImageError& m = run.model_error;
+    INFO(std::string(b.file) << " " << std::string(shading_name(scene.shading)) << ": model error mean "
+                             << m.channel[0].mean_abs << "/" << m.channel[1].mean_abs << "/" << m.channel[2].mean_abs
+                             << " LSB, max " << m.max_abs << " LSB, over 1 LSB " << 100 * m.share_over1 << " % of "
+                             << m.pixels_compared);
+    CHECK(run.error.max_abs <= 1);  // the same-algorithm bound
+    for (const ChannelError& c : m.channel) CHECK(c.mean_abs <= b.mean_lsb);
+    CHECK(m.share_over1 <= b.share_over1);
+    MESSAGE(std::string(b.file) << ": model error mean " << m.channel[0].mean_abs << "/" << m.channel[1].mean_abs << "/"
+                                << m.channel[2].mean_abs << " LSB, max " << m.max_abs << " LSB, over 1 LSB "
+                                << 100 * m.share_over1 << " %");
+  }
+}

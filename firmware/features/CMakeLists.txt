@@ -22,7 +22,7 @@
 #                  ft_fill         the constant-colour spans (as FT_FILL, Gouraud only)
 #                  checks (check_features.cmake, with nm and size): ft_status.elf holds no pow
 #                  tables, no raster pipeline of the flat or Phong mode, no positional-light
-#                  code, and is smaller than ft_status_full.elf; each check is also run on
+#                  code, no area-light or shadow code, and is smaller than ft_status_full.elf; each check is also run on
 #                  ft_status_full.elf, where it must fail for the reason it names
 #   FT_FILL        ft_fill: ambient-only spans against a plain depth-tested fill (not compared)
 #   FT_SCENES      per entry HEADER=NAMES, a tools/scene2header header and the scene's features:
@@ -215,7 +215,7 @@ if(FT_RESTRICTED)
   ft_program(ft_status_full ft_status.cpp ${full} RUN OUTPUTS compiled.rgb565 REFERENCE ft_status)
   ft_program(ft_fill_restricted ft_fill.cpp fixshade RUN)
   # Each check on the restricted ELF, then on the full one, where it must fail naming what it found.
-  foreach(check no_pow_tables no_other_modes no_positional_lights smaller)
+  foreach(check no_pow_tables no_other_modes no_positional_lights no_area_shadow smaller)
     add_test(NAME ${ft_target}.ft.${check}
              COMMAND ${CMAKE_COMMAND} -DCHECK=${check} -DNM=${CMAKE_NM} -DSIZE=${CMAKE_SIZE}
                      -DELF=$<TARGET_FILE:ft_status> -DFULL_ELF=$<TARGET_FILE:ft_status_full> -P ${checks})

@@ -11,6 +11,9 @@
 #                         is there (else the check would see nothing)
 #   no_positional_lights  no attenuation code (lighting_detail::attenuation), which point and
 #                         spot lights with attenuation need
+#   no_area_shadow        no area-light or shadow-map code (lighting_detail::area_terms, the
+#                         polygon irradiance, lighting_detail::shadow_visibility): their flash
+#                         comes only with the features area_light and shadow compiled in
 #   smaller               ELF's flash (text + data) is smaller than FULL_ELF's
 cmake_minimum_required(VERSION 3.20)
 function(symbols elf out)
@@ -64,6 +67,11 @@ elseif(CHECK STREQUAL "no_other_modes")
 elseif(CHECK STREQUAL "no_positional_lights")
   fail_if_found("${syms}" "fixshade::lighting_detail::attenuation\\([^\n]*" "attenuation code")
   message("no attenuation code in ${ELF}")
+elseif(CHECK STREQUAL "no_area_shadow")
+  fail_if_found("${syms}"
+                "fixshade::(lighting_detail::area_terms|internal::polygon_irradiance|lighting_detail::shadow_visibility)\\([^\n]*"
+                "area-light or shadow code")
+  message("no area-light or shadow code in ${ELF}")
 else()
   message(FATAL_ERROR "unknown CHECK '${CHECK}'")
 endif()
