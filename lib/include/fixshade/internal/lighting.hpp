@@ -60,10 +60,12 @@ struct PreparedLight {
 // An area light's geometry in eye space, as shade() reads it (area lights: light.hpp).
 struct AreaGeometry {
   Vec3q centre{};
-  Vec3q u{}, w{};              // rectangle: the half-edges; disc: orthogonal radius vectors, w = e × u
-  Vec3u e{};                   // unit emitting normal
-  Vec3u uhat{}, what{};        // u/|u|, w/|w|
-  int64_t ulen = 1, wlen = 1;  // |u|, |w| (raw; a disc's radius)
+  Vec3q u{}, w{};        // rectangle: the half-edges; disc: orthogonal radius vectors, w = e × u
+  Vec3u e{};             // unit emitting normal
+  Vec3u uhat{}, what{};  // u/|u|, w/|w|
+  // |u|, |w| (raw; a disc's radius), ≥ 1 once make_area has set them. Zero by default: GCC
+  // stores a non-zero 64-bit constant through VFP registers on M4F and M7.
+  int64_t ulen = 0, wlen = 0;
   bool disc = false;
   bool exact = true;          // AreaDiffuse::kExact, else sampled
   bool spec_sampled = false;  // AreaSpecular::kSampled, else the representative point
