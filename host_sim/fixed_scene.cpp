@@ -96,6 +96,7 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error, 
   FixedScene& f = *out;
   f.draws.clear();
   f.meshes.clear();
+  f.textures.clear();
   f.lights.clear();
   f.snapped = scene;
   SceneD& sn = f.snapped;
@@ -249,6 +250,10 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error, 
     }
   }
 
+  // Textures: the library's view of each (it points into sn.textures, which outlives it).
+  f.textures.resize(sn.textures.size());
+  for (size_t t = 0; t < sn.textures.size(); ++t) to_library(sn.textures[t], &f.textures[t]);
+
   // Meshes.
   f.meshes.resize(scene.meshes.size());
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
@@ -287,6 +292,21 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error, 
     fm.mesh.vertex_count = static_cast<uint16_t>(fm.positions.size());
     fm.mesh.triangle_count = static_cast<uint16_t>(fm.indices.size() / 3);
     fm.mesh.material = mat;
+    if (m.texture >= 0) {
+      if (static_cast<size_t>(m.texture) >= f.textures.size() || m.texcoords.size() != m.positions.size())
+        return fail(Part::kMesh, i, "texture", "needs a texture and one texture coordinate per vertex");
+      const fixshade::Texture& tex = f.textures[static_cast<size_t>(m.texture)].texture;
+      if (const fixshade::Status ts = tex.validate(); ts != fixshade::Status::kOk)
+        return fail(Part::kMesh, i, "texture", std::string("the library refuses it: ") + fixshade::to_string(ts));
+      fm.texcoords.resize(m.texcoords.size());
+      for (size_t v = 0; v < m.texcoords.size(); ++v) {
+        if (!to_q16(m.texcoords[v][0], &fm.texcoords[v].s) || !to_q16(m.texcoords[v][1], &fm.texcoords[v].t))
+          return fail(Part::kMesh, i, "texture",
+                      "texture coordinate of vertex " + std::to_string(v) + " outside Q16.16 (|s|, |t| < 32768)");
+        sm.texcoords[v] = {to_double(fm.texcoords[v].s), to_double(fm.texcoords[v].t)};
+      }
+      fm.mesh.texcoords = fm.texcoords.data();
+    }
     if (const fixshade::Status ms = fm.mesh.validate(); ms != fixshade::Status::kOk)
       return fail(Part::kMesh, i, "", std::string("the library refuses it: ") + fixshade::to_string(ms));
 
@@ -309,6 +329,10 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error, 
     dc.options.cull_back = scene.cull_back;
     dc.options.depth_test = true;
     dc.options.dither = scene.dither;
+    if (m.texture >= 0) {
+      dc.texture.texture = &f.textures[static_cast<size_t>(m.texture)].texture;
+      dc.texture.function = m.texture_function;
+    }
     f.draws.push_back(dc);
   }
   for (fixshade::DrawCall& dc : f.draws) dc.lighting.lights = f.lights.empty() ? nullptr : f.lights.data();

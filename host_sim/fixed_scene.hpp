@@ -4,6 +4,7 @@
 // Quantisation (each value rounded to nearest, ties away from zero):
 //   positions, colours, coefficients, attenuation, matrix entries, near/far → Q16.16
 //   normals, light directions, cos(spot cutoff)                             → Q2.14
+//   texture coordinates                                                     → Q16.16
 //   shininess, spot exponent → integers (the loader has already rounded them)
 //   fov_x → the binary angle round(fov_x_deg·65536/360) (units of 360°/65536)
 // The camera is built by fixshade::look_at and fixshade::perspective/orthographic from the
@@ -29,6 +30,7 @@
 #include "fixshade/mesh.hpp"
 #include "fixshade/render.hpp"
 #include "scene.hpp"
+#include "texture_host.hpp"
 
 namespace fixshade::host {
 
@@ -37,7 +39,8 @@ struct FixedMesh {
   std::vector<fixshade::Vec3q> positions;  // model space
   std::vector<fixshade::Vec3u> normals;    // one per vertex (estimated ones included)
   std::vector<uint16_t> indices;
-  fixshade::Mesh mesh;  // points into the three vectors above
+  std::vector<fixshade::TexCoord> texcoords;  // textured meshes only
+  fixshade::Mesh mesh;                        // points into the vectors above
 };
 
 // Holds pointers into itself (Mesh → vectors, DrawCall → meshes, camera, lights), so it
@@ -52,7 +55,8 @@ struct FixedScene {
   fixshade::Angle fov_x{0};  // perspective: the binary angle passed to perspective()
   fixshade::Camera camera{};
   fixshade::Rgb global_ambient{};
-  std::vector<fixshade::Light> lights;  // eye space; draws[i].lighting.lights points here
+  std::vector<fixshade::Light> lights;   // eye space; draws[i].lighting.lights points here
+  std::vector<LibraryTexture> textures;  // one per SceneD::textures; draws' texture stages point here
   std::vector<FixedMesh> meshes;
   std::vector<fixshade::DrawCall> draws;  // one per mesh, same order as SceneD::meshes
   SceneD snapped;

@@ -477,7 +477,8 @@ std::string html_report(const std::vector<HtmlRun>& runs, const HtmlOptions& o) 
                                         " over the bounds</span>")) +
        ". Errors are in native RGB565 LSBs (red and blue 1/31, green 1/63 of full scale) against a double-precision "
        "rendering of the same algorithm, over the pixels either renderer wrote, ill-conditioned pixels left out. "
-       "Bounds: 1 LSB (flat, Gouraud), 2 LSB (Phong), no coverage mismatch. Click a column to sort, a run to go to "
+       "Bounds: 1 LSB (flat, Gouraud), 2 LSB (Phong), 3 LSB (textured), no coverage mismatch. Click a column to sort, "
+       "a run to go to "
        "its images, an image to zoom.</p>\n";
 
   h += "<table class=\"summary\" id=\"summary\"><thead><tr>"

@@ -80,8 +80,9 @@ Options:
   --library-matrices     the reference uses the library's rounded view and projection
                          matrices (decoded exactly) instead of its own double ones
   --check                exit with status 3 if any run exceeds the error bounds: max error
-                         > 1 LSB (flat, Gouraud) or > 2 LSB (Phong) in any channel, any
-                         coverage mismatch, or any pixel written by only one renderer
+                         > 1 LSB (flat, Gouraud), > 2 LSB (Phong) or > 3 LSB (a textured
+                         draw) in any channel, any coverage mismatch, or any pixel written
+                         by only one renderer
   --features             under each row, the features the library's draws used and the
                          lighting features the double reference evaluated, with whether it
                          formed normals and positions at all (the report's "features" and

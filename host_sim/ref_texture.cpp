@@ -62,4 +62,20 @@ TexRgb ref_ideal(const TextureD& t, double x, double y, double rho,
   return {sum.r * inv, sum.g * inv, sum.b * inv};
 }
 
+FeatureMask ref_texture_features(const SceneD& scene, const MeshD& mesh) {
+  if (mesh.texture < 0 || static_cast<size_t>(mesh.texture) >= scene.textures.size()) return 0;
+  const TextureD& t = scene.textures[static_cast<size_t>(mesh.texture)];
+  FeatureMask f = feature::kTexture;
+  if (t.filter == fixshade::TextureFilter::kBilinear) f |= feature::kTextureBilinear;
+  if (t.format != fixshade::TexelFormat::kRgb565) f |= feature::kTextureFormats;
+  if (t.levels.size() > 1) f |= feature::kMipmap;
+  return f;
+}
+
+FeatureMask ref_draw_features(const SceneD& scene, const MeshD& mesh, FeatureMask lit_features) {
+  const FeatureMask tf = ref_texture_features(scene, mesh);
+  const bool replace = tf != 0 && mesh.texture_function == fixshade::TextureFunction::kReplace;
+  return (replace ? 0 : lit_features) | tf;
+}
+
 }  // namespace fixshade::host

@@ -14,6 +14,7 @@
 
 #include <functional>
 
+#include "fixshade/features.hpp"
 #include "scene.hpp"
 
 namespace fixshade::host {
@@ -36,5 +37,14 @@ int ref_mip_level(const TextureD& t, double rho);
 // point; rho (texels per pixel at the centre) sets the sample count: n = clamp(⌈4ρ⌉, 4, 32).
 TexRgb ref_ideal(const TextureD& t, double x, double y, double rho,
                  const std::function<void(double, double, double*, double*)>& st);
+
+// The features a mesh's texture stage calls for, from the scene as loaded: texture, and
+// texture_bilinear, texture_formats (not RGB565) and mipmap (more than one level) from its
+// texture; 0 for an untextured mesh. A texture that replaces the lit colour calls for no
+// lighting feature (ref_draw_features).
+FeatureMask ref_texture_features(const SceneD& scene, const MeshD& mesh);
+// A mesh's features besides its shading mode and dither: lit_features (ref_lighting_features)
+// unless its texture replaces the lit colour, and ref_texture_features.
+FeatureMask ref_draw_features(const SceneD& scene, const MeshD& mesh, FeatureMask lit_features);
 
 }  // namespace fixshade::host

@@ -152,7 +152,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
     const bool constant = replace || (!want_normals && !want_position);  // one lit colour for the mesh
     const bool want_edges = (lit_features & (feature::kSpecular | feature::kSpotLight)) != 0;
     const Shading mode = scene.shading;
-    f.features[mi] = lit_features;
+    f.features[mi] = ref_draw_features(scene, mesh, lit_features);
     f.formed_normals[mi] = want_normals;
     f.formed_positions[mi] = want_position;
     const Rgbd constant_colour = replace ? Rgbd{1, 1, 1} : constant ? to_rgbd(ref_shade(lit, {}, {})) : Rgbd{};
@@ -345,7 +345,7 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
           const bool bil = tex->filter == fixshade::TextureFilter::kBilinear;
           const double step = bil ? 32 : 1;
           const double uu = (ss * lv.width - (bil ? 0.5 : 0)) * step, vv = (tt * lv.height - (bil ? 0.5 : 0)) * step;
-          const double tol = options.texel_edge_tolerance * step;
+          const double tol = options.texel_edge_tolerance;  // in units of the step
           const auto near_edge = [tol](double a) { return std::fabs(a - std::round(a)) < tol; };
           if (span_edge || near_edge(uu) || near_edge(vv)) f.ill_conditioned[i] |= kTexelEdge;
           const TexRgb tc = ref_sample(*tex, span_level, ss, tt);

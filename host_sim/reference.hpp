@@ -85,7 +85,8 @@ struct ReferenceFrame {
   //     light with specular (the f_i switch), or −l·s = cos(cutoff) at a spot's cone edge.
   //   There the exact result jumps, and any arithmetic error may land on the other side.
   //   kTexelEdge: a textured pixel whose texture coordinates lie within texel_edge_tolerance of
-  //     a texel boundary (nearest) or a weight step (bilinear), or whose span's ρ lies within
+  //     a texel boundary (nearest) or a weight step (bilinear, 1/32 texel) — the tolerance is in
+  //     units of that step — or whose span's ρ lies within
   //     mip_edge_tolerance of a mipmap level boundary: there the sampled texel jumps.
   std::vector<uint8_t> ill_conditioned;
   int64_t texel_edge_pixels = 0;  // final pixels with kTexelEdge only
@@ -120,9 +121,10 @@ struct ReferenceOptions {
   // 65535) and the distance of n·l or −l·s from its discontinuity.
   double depth_tie_tolerance = 2.0;
   double discontinuity_tolerance = 1.0 / 1024;
-  // Textures: texels (of the level sampled) and log2 units of ρ (see kTexelEdge).
-  double texel_edge_tolerance = 1.0 / 64;
-  double mip_edge_tolerance = 1.0 / 64;
+  // Textures: steps (a texel of the level sampled, nearest; a weight step, bilinear) and log2
+  // units of ρ (see kTexelEdge).
+  double texel_edge_tolerance = 1.0 / 256;
+  double mip_edge_tolerance = 1.0 / 512;
   bool ideal_textures = true;  // render ideal_color for textured scenes
 };
 

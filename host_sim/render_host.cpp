@@ -123,6 +123,10 @@ int error_bound_lsb(Shading s) {
   return s == Shading::kPhong ? 2 : 1;
 }
 
+int error_bound_lsb(const SceneRun& run) {
+  return (run.features & feature::kTexture) != 0 ? kTexturedBoundLsb : error_bound_lsb(run.shading);
+}
+
 bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, std::string* error) {
   SceneRun& r = *out;
   r = SceneRun{};
@@ -172,6 +176,14 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
                            r.ref.exact.data());
   r.error_all = compare_rgb565(r.fixed.color.data(), r.ref.color.data(), r.compared.data(), r.fixed.width,
                                r.fixed.height, r.ref.exact.data());
+  if (!r.ref.ideal_color.empty()) {
+    std::vector<uint8_t> both(npix, 0);
+    for (size_t p = 0; p < npix; ++p)
+      both[p] = (r.fixed.depth[p] != fixshade::kDepthClear && r.ref.written[p] != 0) ? 1 : 0;
+    r.texture_model_error = compare_rgb565(r.fixed.color.data(), r.ref.ideal_color.data(), both.data(), r.fixed.width,
+                                           r.fixed.height, nullptr);
+    r.has_texture_ideal = true;
+  }
   return true;
 }
 
@@ -179,8 +191,8 @@ bool within_bounds(const SceneRun& run, std::string* why) {
   std::string w;
   if (!run.has_reference)
     w = "no reference rendered";
-  else if (run.error.max_abs > error_bound_lsb(run.shading))
-    w = "max error " + std::to_string(run.error.max_abs) + " LSB > " + std::to_string(error_bound_lsb(run.shading));
+  else if (run.error.max_abs > error_bound_lsb(run))
+    w = "max error " + std::to_string(run.error.max_abs) + " LSB > " + std::to_string(error_bound_lsb(run));
   else if (run.coverage_mismatches != 0)
     w = std::to_string(run.coverage_mismatches) + " coverage mismatches";
   else if (run.written_mismatches != 0)
@@ -252,7 +264,9 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
   j["error_all_pixels"] = error_json(run.error_all);
   j["ill_conditioned"] = {{"pixels", run.ill_conditioned_pixels},
                           {"depth_tie_pixels", run.ref.depth_tie_pixels},
-                          {"lighting_edge_pixels", run.ref.lighting_edge_pixels}};
+                          {"lighting_edge_pixels", run.ref.lighting_edge_pixels},
+                          {"texel_edge_pixels", run.ref.texel_edge_pixels}};
+  if (run.has_texture_ideal) j["texture_model_error"] = error_json(run.texture_model_error);
   j["depth"] = {{"max_diff", run.max_depth_diff}, {"max_vs_exact", run.max_depth_vs_exact}};
   j["coverage"] = {{"mismatched_pixels", run.coverage_mismatches},
                    {"written_mismatched_pixels", run.written_mismatches}};
@@ -261,7 +275,7 @@ nlohmann::json report_json(const SceneD& scene, const SceneRun& run) {
                    {"mean_snap_error_subpx", run.ref.mean_geometry_error_subpx}};
   std::string why;
   const bool ok = within_bounds(run, &why);
-  j["bounds"] = {{"max_abs_lsb_allowed", error_bound_lsb(run.shading)}, {"ok", ok}, {"violation", why}};
+  j["bounds"] = {{"max_abs_lsb_allowed", error_bound_lsb(run)}, {"ok", ok}, {"violation", why}};
   return j;
 }
 

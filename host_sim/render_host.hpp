@@ -86,6 +86,11 @@ struct SceneRun {
   std::vector<uint8_t> mismatch;  // per pixel: 1 where coverage or written state differs
   std::vector<uint8_t> compared;  // per pixel: 1 where either renderer wrote
   FeatureMask features = 0;       // union over draws of the features they used
+  // Textured scenes: fixed against the reference's ideal frame (ReferenceFrame::ideal_color: the
+  // texture box-filtered over each pixel's footprint), over the pixels both wrote — the texture's
+  // model error (filtering, level choice, texel quantisation), not bounded, reported.
+  bool has_texture_ideal = false;
+  ImageError texture_model_error;
 };
 
 // Quantises scene, renders it with the library and (options.reference) with the double
@@ -94,6 +99,16 @@ bool run_scene(const SceneD& scene, const RunOptions& options, SceneRun* out, st
 
 // The error bound of the shading mode: 1 LSB for flat and Gouraud, 2 for Phong.
 int error_bound_lsb(Shading s);
+// A run's bound: its mode's, or kTexturedBoundLsb when a draw is textured. A textured pixel is
+// the lit colour (within its mode's error before the final rounding) times a texel the library
+// rounds to RGB565 after filtering (½ LSB), rounded once more: 2 LSB. The reference's texture
+// coordinates are exactly perspective-correct at every pixel, the library's every
+// texture_perspective_span pixels and linear between: where that difference moves a bilinear
+// weight across one of its 1/32-texel steps, a texel pair of full contrast changes by up to
+// 63/32 of a green LSB. The pixels near a step are not all caught by kTexelEdge (its tolerance
+// is for rounding, not for the linear stretch), so the bound is one LSB wider: 3.
+inline constexpr int kTexturedBoundLsb = 3;
+int error_bound_lsb(const SceneRun& run);
 // True when run has a reference, max error ≤ error_bound_lsb and no coverage mismatch;
 // otherwise *why says what failed.
 bool within_bounds(const SceneRun& run, std::string* why);

@@ -17,6 +17,7 @@
 #include "fixshade/features.hpp"
 #include "fixshade/render.hpp"
 #include "ref_lighting.hpp"
+#include "ref_texture.hpp"
 #include "render_host.hpp"
 #include "scene_files.hpp"
 #include "scene_load.hpp"
@@ -64,7 +65,9 @@ TEST_CASE("features: each bundled scene's draws use what its inputs call for, as
       const SceneD& s = fs.snapped;  // lights in eye space, values as the library sees them
       REQUIRE(frame.features.size() == s.meshes.size());
       for (size_t i = 0; i < s.meshes.size(); ++i) {
-        FeatureMask want = mode_feature(mode) | ref_lighting_features(ref_lighting(s, s.lights, s.meshes[i].material));
+        FeatureMask want =
+            mode_feature(mode) |
+            ref_draw_features(s, s.meshes[i], ref_lighting_features(ref_lighting(s, s.lights, s.meshes[i].material)));
         if (s.dither) want |= feature::kDither;
         INFO(path.filename().string() << " " << shading_name(mode) << " mesh " << s.meshes[i].name << ": library "
                                       << feature_names(frame.features[i]) << ", reference " << feature_names(want));

@@ -46,7 +46,7 @@ TEST_CASE("scenes: every bundled scene in every shading mode stays within the er
                                     << ", ill-conditioned " << run.ill_conditioned_pixels << " of "
                                     << run.error_all.pixels_compared);
       CHECK(run.ref.triangles > 0);
-      CHECK(run.error.max_abs <= error_bound_lsb(mode));
+      CHECK(run.error.max_abs <= error_bound_lsb(run));
       // Measured: Phong also stays within 1 LSB; say so (without failing) if that slips.
       WARN(run.error.max_abs <= 1);
       CHECK(run.coverage_mismatches == 0);
@@ -90,7 +90,7 @@ TEST_CASE("scenes: triangles clipped at the near plane and the guard band stay w
                                          << run.fixed.total.triangles_clipped << ", ill-conditioned "
                                          << run.ill_conditioned_pixels << " of " << run.error_all.pixels_compared);
     CHECK(run.fixed.total.triangles_clipped > 0);
-    CHECK(run.error.max_abs <= error_bound_lsb(mode));
+    CHECK(run.error.max_abs <= error_bound_lsb(run));
     CHECK(run.coverage_mismatches == 0);
     CHECK(run.written_mismatches == 0);
     CHECK(run.ill_conditioned_pixels * 20 <= run.error_all.pixels_compared);

@@ -53,6 +53,11 @@ bool data_in_flash() {
     const fs::Mesh* m = sc::kDraws[i].mesh;
     ok = ok && in_flash(m) && in_flash(m->positions) && in_flash(m->normals) && in_flash(m->indices);
     ok = ok && (sc::kDraws[i].lighting.lights == nullptr || in_flash(sc::kDraws[i].lighting.lights));
+    ok = ok && (m->texcoords == nullptr || in_flash(m->texcoords));
+    if (const fs::Texture* t = sc::kDraws[i].texture.texture; t != nullptr) {
+      ok = ok && in_flash(t) && in_flash(t->levels) && (t->palette == nullptr || in_flash(t->palette));
+      for (uint32_t k = 0; k < t->level_count; ++k) ok = ok && in_flash(t->levels[k].texels);
+    }
   }
   return ok;
 }

@@ -12,7 +12,8 @@
 # adds the test <target>.scene_<id>: the three frames must equal the host's byte for byte.
 set(fw_root ${CMAKE_CURRENT_LIST_DIR}/../..)
 file(GLOB fw_scene_files CONFIGURE_DEPENDS ${fw_root}/scenes/*.json)
-file(GLOB fw_scene_assets CONFIGURE_DEPENDS ${fw_root}/scenes/*.obj ${fw_root}/scenes/*.mtl)
+file(GLOB fw_scene_assets CONFIGURE_DEPENDS ${fw_root}/scenes/*.obj ${fw_root}/scenes/*.mtl
+     ${fw_root}/scenes/*.png)
 set(fw_scene_modes flat gouraud phong)
 set(fw_scene_frames flat.rgb565 gouraud.rgb565 phong.rgb565)
 

@@ -491,7 +491,9 @@ struct PhongShader {
           }
           const auto value = [&](Slot k) {
             int32_t a = static_cast<int32_t>(v[k]);
-            if constexpr (L::contains(Slot::kQ)) a = perspective_correct(a, static_cast<int32_t>(v.q));
+            // q is in L for a textured draw's coordinates too; the normals and eye positions are
+            // premultiplied (and so divided here) only where `perspective` asks for it.
+            if constexpr (L::contains(Slot::kQ) && kPerspOn) a = perspective_correct(a, static_cast<int32_t>(v.q));
             return g.clamped ? pl[k].clamp(a) : a;
           };
           const int32_t nx = value(Slot::kNx), ny = value(Slot::kNy), nz = value(Slot::kNz);

@@ -191,6 +191,16 @@ std::string comment_safe(std::string s) {
   return s;
 }
 
+// The draw's texture stage as statements (nothing for an untextured draw).
+std::string texture_stage(const FixedScene& f, const fixshade::DrawCall& d) {
+  if (d.texture.texture == nullptr) return "";
+  size_t t = 0;
+  while (t < f.textures.size() && &f.textures[t].texture != d.texture.texture) ++t;
+  return "      d.texture.texture = &kTexture" + std::to_string(t) + ";\n" +
+         "      d.texture.function = fixshade::TextureFunction::" +
+         (d.texture.function == fixshade::TextureFunction::kModulate ? "kModulate" : "kReplace") + ";\n";
+}
+
 std::string header(const FixedScene& f, const SceneD& scene, const std::string& ns, const std::string& input,
                    fixshade::ShadingMode shading) {
   std::ostringstream o;
@@ -258,6 +268,44 @@ std::string header(const FixedScene& f, const SceneD& scene, const std::string& 
     << "  c.orthographic = " << (f.camera.orthographic ? "true" : "false") << ";\n"
     << "  return c;\n"
     << "}();\n";
+
+  // Textures: every level's texels and the palette as const arrays (flash).
+  for (size_t t = 0; t < f.snapped.textures.size(); ++t) {
+    const TextureD& td = f.snapped.textures[t];
+    o << "\n// Texture " << t << ": " << comment_safe(td.source) << ", " << td.levels.size() << " level(s).\n";
+    for (size_t k = 0; k < td.levels.size(); ++k) {
+      const TextureD::Level& lv = td.levels[k];
+      const bool words = td.format == fixshade::TexelFormat::kRgb565;
+      o << "inline constexpr " << (words ? "uint16_t" : "uint8_t") << " kTexels" << t << "_" << k << "[] = {";
+      const size_t n = words ? lv.rgb565.size() : lv.bytes.size();
+      for (size_t e = 0; e < n; ++e)
+        o << (e % 16 == 0 ? "\n    " : " ") << (words ? unsigned{lv.rgb565[e]} : unsigned{lv.bytes[e]}) << ",";
+      o << "\n};\n";
+    }
+    if (!td.palette.empty()) {
+      o << "inline constexpr uint16_t kPalette" << t << "[] = {";
+      for (size_t e = 0; e < td.palette.size(); ++e) o << (e % 16 == 0 ? "\n    " : " ") << td.palette[e] << ",";
+      o << "\n};\n";
+    }
+    o << "inline constexpr fixshade::TextureLevel kTextureLevels" << t << "[] = {\n";
+    for (size_t k = 0; k < td.levels.size(); ++k)
+      o << "    {kTexels" << t << "_" << k << ", " << td.levels[k].width << ", " << td.levels[k].height << "},\n";
+    o << "};\n";
+    static const char* kFormat[] = {"kRgb565", "kIndexed8", "kGrey4"};
+    o << "inline constexpr fixshade::Texture kTexture" << t << " = [] {\n"
+      << "  fixshade::Texture x{};\n"
+      << "  x.format = fixshade::TexelFormat::" << kFormat[static_cast<int>(td.format)] << ";\n"
+      << "  x.levels = kTextureLevels" << t << ";\n"
+      << "  x.level_count = " << td.levels.size() << ";\n"
+      << "  x.palette = " << (td.palette.empty() ? std::string("nullptr") : "kPalette" + std::to_string(t)) << ";\n"
+      << "  x.wrap_s = fixshade::Wrap::" << (td.wrap_s == fixshade::Wrap::kRepeat ? "kRepeat" : "kClamp") << ";\n"
+      << "  x.wrap_t = fixshade::Wrap::" << (td.wrap_t == fixshade::Wrap::kRepeat ? "kRepeat" : "kClamp") << ";\n"
+      << "  x.filter = fixshade::TextureFilter::"
+      << (td.filter == fixshade::TextureFilter::kBilinear ? "kBilinear" : "kNearest") << ";\n"
+      << "  return x;\n"
+      << "}();\n";
+  }
+
   for (size_t i = 0; i < f.meshes.size(); ++i) {
     const FixedMesh& m = f.meshes[i];
     const fixshade::Material& mt = m.mesh.material;
@@ -274,6 +322,11 @@ std::string header(const FixedScene& f, const SceneD& scene, const std::string& 
     for (size_t k = 0; k < m.indices.size(); k += 3)
       o << "    " << m.indices[k] << ", " << m.indices[k + 1] << ", " << m.indices[k + 2] << ",\n";
     o << "};\n";
+    if (!m.texcoords.empty()) {
+      o << "inline constexpr fixshade::TexCoord kTexCoords" << i << "[] = {\n";
+      for (const fixshade::TexCoord& t : m.texcoords) o << "    {" << q(t.s) << ", " << q(t.t) << "},\n";
+      o << "};\n";
+    }
     o << "inline constexpr fixshade::Mesh kMesh" << i << " = [] {\n"
       << "  fixshade::Mesh m{};\n"
       << "  m.positions = kPositions" << i << ";\n"
@@ -281,6 +334,7 @@ std::string header(const FixedScene& f, const SceneD& scene, const std::string& 
       << "  m.indices = kIndices" << i << ";\n"
       << "  m.vertex_count = " << m.mesh.vertex_count << ";\n"
       << "  m.triangle_count = " << m.mesh.triangle_count << ";\n"
+      << (m.texcoords.empty() ? std::string() : "  m.texcoords = kTexCoords" + std::to_string(i) + ";\n")
       << "  m.material.emission = " << rgb(mt.emission) << ";\n"
       << "  m.material.ambient = " << rgb(mt.ambient) << ";\n"
       << "  m.material.diffuse = " << rgb(mt.diffuse) << ";\n"
@@ -308,7 +362,7 @@ std::string header(const FixedScene& f, const SceneD& scene, const std::string& 
       << "      d.options.cull_back = " << (d.options.cull_back ? "true" : "false") << ";\n"
       << "      d.options.depth_test = " << (d.options.depth_test ? "true" : "false") << ";\n"
       << "      d.options.dither = " << (d.options.dither ? "true" : "false") << ";\n"
-      << "      return d;\n"
+      << texture_stage(f, d) << "      return d;\n"
       << "    }(),\n";
   }
   o << "};\n\n}  // namespace " << ns << "\n";

@@ -35,9 +35,10 @@
 //                                       allows), exact perspective-correct per pixel, or corrected
 //                                       every perspective_span pixels (2..64), for colours and
 //                                       Phong's normals and eye positions
-//   texture_perspective,                the same choice for texture coordinates (and the colours of
-//   texture_perspective_span            textured draws): exact, every N pixels (N a power of two,
-//                                       2..64; linear in between) or affine
+//   texture_perspective,                the same choice for texture coordinates: exact, every N
+//   texture_perspective_span            pixels (N a power of two, 2..64; linear in between) or
+//                                       affine (a textured draw's colours, normals and eye
+//                                       positions follow `perspective`)
 #pragma once
 
 // First: the toolchain check (requirements.hpp) before any other header is parsed.
