@@ -87,7 +87,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
     a->ulen = len(lu) > 0 ? len(lu) : 1;
     a->wlen = len(lw) > 0 ? len(lw) : 1;
     for (int i = 0; i < k; ++i) {
-      a->ca[i] = static_cast<int16_t>(div_round(int64_t{2 * i + 1 - k} << 14, k));
+      a->ca[i] = static_cast<int16_t>(div_round(int64_t{2 * i + 1 - k} * 16384, k));
       a->cb[i] = a->ca[i];
       a->ring[i] = 16384;
     }
@@ -313,7 +313,7 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
     // The ray leaves the light's side: the light's edge in r's direction within the plane.
     for (int c = 0; c < 3; ++c) {
       const int64_t ec = c == 0 ? a.e.x.raw() : c == 1 ? a.e.y.raw() : a.e.z.raw();
-      off[c] = (rr[c] * 16384 - ((re >> 14) * ec)) << 6;  // 2^18·(r − (r·e)e) scene units: far outside
+      off[c] = (rr[c] * 16384 - ((re >> 14) * ec)) * 64;  // 2^18·(r − (r·e)e) scene units: far outside
     }
   }
   // Clamp to the light (u ⟂ w for a rectangle; the disc to its radius).
