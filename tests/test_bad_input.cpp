@@ -587,3 +587,49 @@ TEST_CASE("render: the coverage digest tells every single draw's count apart") {
   CHECK(terms.front() != 0);
   CHECK(std::adjacent_find(terms.begin(), terms.end()) == terms.end());
 }
+
+TEST_CASE("scene: bad textures are refused naming file, line and key") {
+  struct T {
+    const char* texture;  // the mesh's "texture" value, on line 6
+    const char* detail;
+  };
+  const std::string vase = (fs::path(__FILE__).parent_path().parent_path() / "scenes" / "vase.obj").string();
+  const T cases[] = {
+      {R"({"file": "x.png", "checker": {"size": 8}})", "meshes[0].texture: a texture has one of 'file' and 'checker'"},
+      {R"({"checker": {"size": 8}, "filter": "trilinear"})", "meshes[0].texture.filter"},
+      {R"({"file": "no_such_texture.png"})", "no_such_texture.png"},
+      {R"({"checker": {"size": 8, "squares": 9}})", "meshes[0].texture.checker.squares: must be at most size"},
+      {R"({"checker": {"size": 8}, "wrap": ["repeat", "mirror"]})", "meshes[0].texture.wrap[1]"},
+      {R"({"checker": {"size": 8}, "repeat": 5000})", "meshes[0].texture.repeat"},
+      {R"({"checker": {"size": 5000}})", "meshes[0].texture.checker.size"},
+      {R"({"checker": {"size": 8}, "colors": [[1, 1, 1]]})", "meshes[0].texture"},
+  };
+  int n = 0;
+  for (const T& t : cases) {
+    const std::string text =
+        std::string("{\n  \"size\": [64, 48],\n  \"camera\": {\"eye\": [0, 2, 3], \"target\": [0, 0, 0]},\n") +
+        "  \"meshes\": [\n    {\"name\": \"floor\", \"primitive\": \"plane\", \"size\": 2,\n" +
+        "     \"texture\": " + t.texture + "}\n  ]\n}\n";
+    const std::string path = write_temp("bad_texture_" + std::to_string(n++) + ".json", text);
+    SceneD s;
+    std::string err;
+    CAPTURE(text);
+    CHECK_FALSE(load_scene(path, &s, &err));
+    CAPTURE(err);
+    CHECK(err.find(", line 6:") != std::string::npos);
+    CHECK(err.find(t.detail) != std::string::npos);
+  }
+  // An OBJ without texture coordinates cannot take a texture.
+  const std::string text =
+      "{\n  \"size\": [64, 48],\n  \"camera\": {\"eye\": [0, 2, 3], \"target\": [0, 0, 0]},\n"
+      "  \"meshes\": [\n    {\"name\": \"vase\", \"obj\": \"" +
+      vase +
+      "\",\n"
+      "     \"texture\": {\"checker\": {\"size\": 8}}}\n  ]\n}\n";
+  SceneD s;
+  std::string err;
+  CHECK_FALSE(load_scene(write_temp("bad_texture_obj.json", text), &s, &err));
+  CAPTURE(err);
+  CHECK(err.find(", line 6:") != std::string::npos);
+  CHECK(err.find("has no texture coordinates") != std::string::npos);
+}

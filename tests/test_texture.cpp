@@ -391,3 +391,65 @@ TEST_CASE("texture: bad textured draws get a status") {
   CHECK(q2.draw(f, {&t1, static_cast<TextureFunction>(7)}) == Status::kBadTexture);
   for (uint16_t c : f.color) CHECK(c == 0);
 }
+
+TEST_CASE("texture: textures larger than 64 KiB, power-of-two and not, are addressed in full") {
+  // 512 × 256 (256 KiB, the fast path) and 300 × 250 (146 KiB, the general path): a 64 × 64
+  // window near the far corner, one texel per pixel, texel centres on pixel centres.
+  const int32_t sizes[2][2] = {{512, 256}, {300, 250}};
+  for (const auto& sz : sizes) {
+    const int32_t w = sz[0], h = sz[1];
+    CAPTURE(w);
+    std::vector<uint16_t> texels(static_cast<size_t>(w * h));
+    for (int32_t i = 0; i < w * h; ++i) texels[static_cast<size_t>(i)] = static_cast<uint16_t>((i * 2654435761u) >> 16);
+    const TextureLevel lv{texels.data(), static_cast<uint16_t>(w), static_cast<uint16_t>(h)};
+    Texture tex;
+    tex.levels = &lv;
+    tex.filter = TextureFilter::kNearest;
+    REQUIRE(tex.validate() == Status::kOk);
+    const int32_t i0 = w - 64, j0 = h - 64;
+    Frame f(64, 64);
+    Quad q(64, double(i0) / w, double(j0) / h, 64.0 / w, 64.0 / h);
+    REQUIRE(q.draw(f, {&tex, TextureFunction::kReplace}) == Status::kOk);
+    int wrong = 0;
+    for (int32_t y = 0; y < 64; ++y)
+      for (int32_t x = 0; x < 64; ++x) wrong += f.at(x, y) != texels[static_cast<size_t>((j0 + y) * w + i0 + x)];
+    CHECK(wrong == 0);
+  }
+}
+
+TEST_CASE("texture: texture coordinates exactly on texel boundaries pick one of the two texels, the same in bands") {
+  // 4 pixels per texel, shifted by half a pixel: every fourth pixel centre lies exactly on a
+  // texel boundary (u an integer). Nearest takes the texel containing u; the interpolated u may
+  // land one raw unit below the boundary, so that pixel may show the texel on its left, never
+  // anything else. Elsewhere the texel is exact, and a banded render equals the full frame.
+  const std::vector<uint16_t> texels = distinct_texels(16, 16);
+  const TextureLevel lv{texels.data(), 16, 16};
+  Texture tex;
+  tex.levels = &lv;
+  tex.filter = TextureFilter::kNearest;
+  Frame f(64, 64);
+  Quad q(64, -1.0 / 128, -1.0 / 128, 1, 1);
+  REQUIRE(q.draw(f, {&tex, TextureFunction::kReplace}) == Status::kOk);
+  int wrong = 0, left = 0;
+  for (int32_t y = 0; y < 64; ++y)
+    for (int32_t x = 0; x < 64; ++x) {
+      const auto texel = [&](int32_t i, int32_t j) {
+        return texels[static_cast<size_t>(((j + 16) % 16) * 16 + (i + 16) % 16)];
+      };
+      const uint16_t c = f.at(x, y);
+      const int32_t i = x / 4, j = y / 4;  // u = x/4 exactly at the pixel centre
+      if (c == texel(i, j)) continue;
+      const bool on_u = x % 4 == 0, on_v = y % 4 == 0;
+      if ((on_u && c == texel(i - 1, j)) || (on_v && c == texel(i, j - 1)) ||
+          (on_u && on_v && c == texel(i - 1, j - 1)))
+        ++left;
+      else
+        ++wrong;
+    }
+  CHECK(wrong == 0);
+  MESSAGE("pixels on a texel boundary that took the texel below it: " << left << " of " << 64 * 16 + 64 * 16 - 16 * 16);
+  Frame b(64, 64);
+  for (int32_t y0 = 0; y0 < 64; y0 += 8)
+    REQUIRE(q.draw(b, {&tex, TextureFunction::kReplace}, ShadingMode::kGouraud, y0, 8) == Status::kOk);
+  CHECK(b.color == f.color);
+}
