@@ -129,8 +129,6 @@ TEST_CASE("scenes: a textured floor clipped at the near plane (w near 0), repeat
     REQUIRE_MESSAGE(load_scene_text(textured_floor(0.25, 0.2, 20, 20, filter), "textured_clip_test.json", &scene, &err),
                     err);
     for (Shading mode : {Shading::kFlat, Shading::kGouraud, Shading::kPhong}) {
-      if (mode == Shading::kPhong && std::string(filter).find("nearest") != std::string::npos)
-        continue;  // measured in the next test case
       SceneD s = scene;
       s.shading = mode;
       SceneRun run;
@@ -149,24 +147,27 @@ TEST_CASE("scenes: a textured floor clipped at the near plane (w near 0), repeat
   }
 }
 
-TEST_CASE("scenes: a known limit, measured: textured triangles whose depth ratio far/near is in the hundreds") {
+TEST_CASE("scenes: textured triangles whose w varies 10^4-fold stay within the bound") {
   // The camera 5 cm above the floor, near 0.01 and far 150 (a w ratio of 15000 inside one
-  // clipped triangle), and near 0.1, far 30: the library's q = 2^28·w_min/w leaves the far end
-  // of such a triangle with few bits, and the nearest texel there is not the reference's. The
-  // share of pixels beyond the bound is printed, not asserted (docs/textures.md, "Limits").
-  // Also the previous test's floor (near 0.2, far 20) with nearest sampling lit per pixel (Phong).
-  const double cases[3][4] = {{0.05, 0.01, 150, 0}, {0.25, 0.1, 30, 0}, {0.25, 0.2, 20, 1}};
-  for (const auto& c : cases) {
-    SceneD s;
-    std::string err;
-    REQUIRE_MESSAGE(
-        load_scene_text(textured_floor(c[0], c[1], c[2], 20, R"("filter": "nearest")"), "limit.json", &s, &err), err);
-    if (c[3] != 0) s.shading = Shading::kPhong;
-    SceneRun run;
-    REQUIRE_MESSAGE(run_scene(s, RunOptions{}, &run, &err), err);
-    MESSAGE(std::string(shading_name(s.shading)) << ", near " << c[1] << ", far " << c[2] << ": max " << run.error.max_abs
-                                    << " LSB, share over 1 LSB " << run.error.share_over1 << " of "
-                                    << run.error.pixels_compared << " pixels");
-    CHECK(run.coverage_mismatches == 0);
-  }
+  // clipped triangle), and near 0.1, far 30, nearest sampling (every texel error shows): the
+  // coordinates are premultiplied by q/2^shift with the shift chosen per triangle, so the far
+  // end keeps its bits (with a fixed shift of 25 these floors were 63 LSB off on up to 0.8 % of
+  // their pixels).
+  const double cases[2][3] = {{0.05, 0.01, 150}, {0.25, 0.1, 30}};
+  for (const auto& c : cases)
+    for (Shading mode : {Shading::kGouraud, Shading::kPhong}) {
+      SceneD s;
+      std::string err;
+      REQUIRE_MESSAGE(
+          load_scene_text(textured_floor(c[0], c[1], c[2], 20, R"("filter": "nearest")"), "deep.json", &s, &err), err);
+      s.shading = mode;
+      SceneRun run;
+      REQUIRE_MESSAGE(run_scene(s, RunOptions{}, &run, &err), err);
+      INFO(std::string(shading_name(mode)) << ", near " << c[1] << ", far " << c[2] << ": max " << run.error.max_abs
+                                           << " LSB, share over 1 LSB " << run.error.share_over1);
+      CHECK(run.fixed.total.triangles_clipped > 0);
+      CHECK(run.error.max_abs <= error_bound_lsb(run));
+      CHECK(run.coverage_mismatches == 0);
+      CHECK(run.ill_conditioned_pixels * 20 <= run.error_all.pixels_compared);
+    }
 }

@@ -380,25 +380,42 @@ struct ConstantShader {
 }
 
 // Premultiplies the perspective-correct slots of a textured list: u, v (texture_perspective) and
-// the colours (perspective) by q/2^kTexQShift, normals and eye positions (perspective) by q/2^28;
-// sets q = 2^28·w_min/w.
+// the colours (perspective) by q/2^shift, normals and eye positions (perspective) by q/2^28; sets
+// q = 2^28·w_min/w. Returns the shift: the smallest in [0, kTexQShift] with every premultiplied
+// |a·q/2^shift| < 2^30 (|u| < 2^27 and q ≤ 2^28 make kTexQShift always enough).
 template <typename L>
-[[maybe_unused]] void premultiply_textured(Varyings* a, const int32_t* w, int count) {
+[[maybe_unused]] int premultiply_textured(Varyings* a, const int32_t* w, int count) {
   constexpr bool kTexPerspOn = kTexPersp != precision::Perspective::kAffine;
+  const auto by_shift = [](Slot s) {
+    const bool tex_slot = s == Slot::kU || s == Slot::kV;
+    const bool colour = s == Slot::kR || s == Slot::kG || s == Slot::kB;
+    return (tex_slot && kTexPerspOn) || (colour && kPerspOn);
+  };
   int32_t wmin = INT32_MAX;
   for (int k = 0; k < count; ++k) wmin = w[k] < wmin ? w[k] : wmin;
+  int64_t q[12];
+  uint64_t largest = 0;  // max |a·q| over the slots premultiplied by the shift
   for (int k = 0; k < count; ++k) {
-    const int64_t q = (int64_t{wmin} << kQBits) / w[k];
-    for (Slot s : L::kSlots) {
-      const bool tex_slot = s == Slot::kU || s == Slot::kV;
-      const bool colour = s == Slot::kR || s == Slot::kG || s == Slot::kB;
-      if ((tex_slot && kTexPerspOn) || (colour && kPerspOn))
-        a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q) >> kTexQShift);
-      else if (s != Slot::kDepth && s != Slot::kQ && !tex_slot && !colour && kPerspOn)
-        a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q) >> kQBits);
-    }
-    a[k].q = static_cast<int32_t>(q);
+    q[k] = (int64_t{wmin} << kQBits) / w[k];
+    for (Slot s : L::kSlots)
+      if (by_shift(s)) {
+        const int64_t p = int64_t{a[k][s]} * q[k];
+        const uint64_t m = p < 0 ? 0u - static_cast<uint64_t>(p) : static_cast<uint64_t>(p);
+        largest = m > largest ? m : largest;
+      }
   }
+  int shift = 0;
+  while (shift < kTexQShift && (largest >> shift) >= (uint64_t{1} << 30)) ++shift;
+  for (int k = 0; k < count; ++k) {
+    for (Slot s : L::kSlots) {
+      if (by_shift(s))
+        a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q[k]) >> shift);
+      else if (s != Slot::kDepth && s != Slot::kQ && kPerspOn)
+        a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q[k]) >> kQBits);
+    }
+    a[k].q = static_cast<int32_t>(q[k]);
+  }
+  return shift;
 }
 
 // The span pass of a textured triangle with loop L.
@@ -554,11 +571,14 @@ struct Mode {
   // The slots this mode interpolates.
   using List = std::conditional_t<kPerspective, typename Slots0::template Plus<Slot::kQ>, Slots0>;
 
-  static void premultiply_list(Varyings* a, const int32_t* w, int count) {
-    if constexpr (kTextured)
-      premultiply_textured<List>(a, w, count);
-    else
+  // Returns the textured premultiplication's shift (kTexQShift for untextured lists).
+  static int premultiply_list(Varyings* a, const int32_t* w, int count) {
+    if constexpr (kTextured) {
+      return premultiply_textured<List>(a, w, count);
+    } else {
       premultiply<List>(a, w, count);
+      return kTexQShift;
+    }
   }
 
   // Lighting of one source triangle, before clipping splits it.
@@ -568,8 +588,9 @@ struct Mode {
     ColorUnits flat_units{};  // flat: the units (dithered spans)
     Varyings var[3];          // per source vertex: the slots of List (set by light_source, depth by the caller)
     Vec3u face{};
-    bool shaded = true;    // textured Phong: lit per pixel (else tex_color everywhere)
-    TexColor tex_color{};  // textured: the constant lit colour
+    bool shaded = true;        // textured Phong: lit per pixel (else tex_color everywhere)
+    TexColor tex_color{};      // textured: the constant lit colour
+    int q_shift = kTexQShift;  // textured, perspective: the premultiplication's shift
   };
 
   static void light_source(const Prepared& p, const uint16_t idx[3], Source& s) {
@@ -730,6 +751,7 @@ struct Mode {
     tri.band_y = ctx.rows.band_y;
     tri.tex = &tex;
     tri.perspective = kPerspective && kTexPersp != precision::Perspective::kAffine;
+    tri.q_shift = s.q_shift;
     tri.color_perspective = kPerspective && kPerspOn && !kPhong;
     tri.depth_test = ctx.depth_test;
     tri.dither = ctx.dither;
@@ -865,7 +887,7 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
           clip_coords(p.transform, mesh.positions[idx[k]], c);
           w[k] = c[3];
         }
-        Md::premultiply_list(s.var, w, 3);
+        s.q_shift = Md::premultiply_list(s.var, w, 3);
       }
       if (p.trace != nullptr) {
         static constexpr int kCorner[3] = {0, 1, 2};
@@ -912,7 +934,7 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
           for (Slot sl : List::kSlots)
             if (sl != Slot::kDepth && sl != Slot::kQ)
               a[m][sl] = combine(poly[m].bary, s.var[0][sl], s.var[1][sl], s.var[2][sl]);
-        if constexpr (Md::kPerspective) Md::premultiply_list(a, w, n);
+        if constexpr (Md::kPerspective) s.q_shift = Md::premultiply_list(a, w, n);
         lit = true;
       }
       if (p.trace != nullptr) trace(p, tri, idx, st, poly, corner);

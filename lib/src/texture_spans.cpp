@@ -27,7 +27,7 @@ TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, i
   int32_t r = static_cast<int32_t>(at(t.r, ux, ur)), g = static_cast<int32_t>(at(t.g, ux, ur)),
           b = static_cast<int32_t>(at(t.b, ux, ur));
   if (kTexPersp != precision::Perspective::kAffine && t.perspective) {
-    const QRecip rq = q_recip(static_cast<int32_t>(at(t.q, ux, ur)));
+    const QRecip rq = q_recip(static_cast<int32_t>(at(t.q, ux, ur)), t.q_shift);
     u = q_correct(u, rq);
     v = q_correct(v, rq);
     if (kPerspOn && t.color_perspective) r = q_correct(r, rq), g = q_correct(g, rq), b = q_correct(b, rq);
@@ -46,11 +46,11 @@ TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, i
   }
 }
 
-// |∂a/∂x| for a premultiplied slot A (value a = A·2^kTexQShift/q) with steps dA, dq: exactly
-// (dA·2^kTexQShift − a·dq)/q, saturated.
-uint32_t derivative(int32_t a, int32_t dA, int32_t dq, QRecip rq) {
-  const int64_t num = (int64_t{dA} * (int64_t{1} << kTexQShift)) - mul64(a, dq);
-  int64_t n = num >> kTexQShift;
+// |∂a/∂x| for a premultiplied slot A (value a = A·2^qshift/q) with steps dA, dq: exactly
+// (dA·2^qshift − a·dq)/q, saturated.
+uint32_t derivative(int32_t a, int32_t dA, int32_t dq, QRecip rq, int qshift) {
+  const int64_t num = (int64_t{dA} * (int64_t{1} << qshift)) - mul64(a, dq);
+  int64_t n = num >> qshift;
   n = n > INT32_MAX / 2 ? INT32_MAX / 2 : (n < -(INT32_MAX / 2) ? -(INT32_MAX / 2) : n);
   const int32_t d = q_correct(static_cast<int32_t>(n), rq);
   return static_cast<uint32_t>(d < 0 ? -d : d);
@@ -60,13 +60,14 @@ uint32_t derivative(int32_t a, int32_t dA, int32_t dq, QRecip rq) {
 int span_level_of(const TexturedTriangle& t, int32_t x, int32_t row) {
   const uint32_t ux = static_cast<uint32_t>(x), ur = static_cast<uint32_t>(row);
   const int32_t U = static_cast<int32_t>(at(t.u, ux, ur)), V = static_cast<int32_t>(at(t.v, ux, ur));
-  const QRecip rq = q_recip(static_cast<int32_t>(at(t.q, ux, ur)));
+  const QRecip rq = q_recip(static_cast<int32_t>(at(t.q, ux, ur)), t.q_shift);
   const int32_t u = q_correct(U, rq), v = q_correct(V, rq);
   const int32_t dqx = static_cast<int32_t>(t.q.dx), dqy = static_cast<int32_t>(t.q.dy);
-  uint32_t rho = derivative(u, static_cast<int32_t>(t.u.dx), dqx, rq);
-  const uint32_t d[3] = {derivative(u, static_cast<int32_t>(t.u.dy), dqy, rq),
-                         derivative(v, static_cast<int32_t>(t.v.dx), dqx, rq),
-                         derivative(v, static_cast<int32_t>(t.v.dy), dqy, rq)};
+  const int qs = t.q_shift;
+  uint32_t rho = derivative(u, static_cast<int32_t>(t.u.dx), dqx, rq, qs);
+  const uint32_t d[3] = {derivative(u, static_cast<int32_t>(t.u.dy), dqy, rq, qs),
+                         derivative(v, static_cast<int32_t>(t.v.dx), dqx, rq, qs),
+                         derivative(v, static_cast<int32_t>(t.v.dy), dqy, rq, qs)};
   for (const uint32_t e : d) rho = e > rho ? e : rho;
   return mip_level(rho, t.tex->level_count);
 }

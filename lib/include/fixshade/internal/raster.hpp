@@ -304,7 +304,7 @@ inline constexpr int kTexSegment =
 
 // Everything the span pass of a textured triangle reads. A value at pixel (x, row) is
 // a + x·dx + row·dy (modulo 2^32). u, v: texture coordinates (varyings.hpp), premultiplied by
-// q/2^kTexQShift when `perspective`; r, g, b: the lit colour, TexColor units, premultiplied the same
+// q/2^q_shift when `perspective`; r, g, b: the lit colour, TexColor units, premultiplied the same
 // way when `color_perspective`.
 struct TexturedTriangle {
   using Linear = PackedTriangle::Linear;
@@ -318,7 +318,8 @@ struct TexturedTriangle {
   intptr_t color_stride, depth_stride;
   int32_t band_y;
   const TextureSetup* tex;
-  int level;  // the mipmap level of the whole triangle, or −1: chosen per span
+  int level;    // the mipmap level of the whole triangle, or −1: chosen per span
+  int q_shift;  // the premultiplication's shift (internal/texture.hpp), in [0, kTexQShift]
   bool perspective, color_perspective;
   bool depth_test, dither, clamped;
 };

@@ -7,7 +7,10 @@
 //                  texture periods on repeat axes (so repeating far from the origin loses
 //                  nothing), saturated to ±kTexLimit (a triangle spanning more than 2^15 texels
 //                  of one axis is drawn with its coordinates saturated there: a documented limit)
-//   perspective    a u or v slot premultiplied by q/2^kTexQShift (q = 2^28·w_min/w ∈ (0, 2^28])
+//   perspective    a u or v slot premultiplied by q/2^qshift (q = 2^28·w_min/w ∈ (0, 2^28]), the
+//                  shift per triangle the smallest in [0, kTexQShift] that keeps |u·q/2^qshift|
+//                  below 2^30 at its vertices: a triangle whose w varies 10^4-fold keeps ~16 bits
+//                  of u at its far end instead of ~10 with the fixed kTexQShift
 //   lit colour     c ∈ [0, 1] per channel ·2^16 (TexColor); replace uses c = 1 exactly
 //   filtered texel RGB565 fields apart (Spread565) holding each channel ·2^kBilinearWeightBits
 #pragma once
@@ -181,17 +184,18 @@ inline int32_t to_level(int32_t a, int32_t scale30, bool bilinear_filter) {
 
 // ---- perspective --------------------------------------------------------------------------------
 
-// 1/q for q in [1, 2^31): a corrected slot is a = A·2^kTexQShift/q = round(A·r / 2^shift).
+// 1/q for q in [1, 2^31): a corrected slot, premultiplied by q/2^qshift (qshift in [0,
+// kTexQShift], per triangle), is a = A·2^qshift/q = round(A·r / 2^shift).
 struct QRecip {
   uint32_t r;  // 2^62/(q·2^z), z = clz(q): in (2^30, 2^31)
-  int shift;   // 62 − kTexQShift − z
+  int shift;   // 62 − qshift − z, in [6, 62]
 };
-inline QRecip q_recip(int32_t q) {
+inline QRecip q_recip(int32_t q, int qshift = kTexQShift) {
   const uint32_t uq = q < 1 ? 1u : static_cast<uint32_t>(q);  // q ≤ 0 only by rounding outside
   const int z = math_detail::clz32(uq);
-  return {recip62(uq << z), 62 - kTexQShift - z};
+  return {recip62(uq << z), 62 - qshift - z};
 }
-// A·2^kTexQShift/q, rounded, saturated to ±kTexLimit. Error ≤ |a|·2^-30 + ½ raw unit (recip62 is
+// A·2^qshift/q, rounded, saturated to ±kTexLimit. Error ≤ |a|·2^-30 + ½ raw unit (recip62 is
 // within 2 units of 2^62/(q·2^z)).
 inline int32_t q_correct(int32_t a, QRecip r) {
   const int64_t p = mul64(a, static_cast<int32_t>(r.r));  // r < 2^31 (recip62), |a| < 2^30
