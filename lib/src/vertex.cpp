@@ -56,28 +56,28 @@ Mat4 to_mat4(const TransformRow* rows, int n) {
 
 // round(Σ_j m_j·p_j / 2^16) + t modulo 2^32 for each of N rows, exact (dot3_q16_wrap). On cores
 // without a long multiply from the halves of the matrix (precomputed) and of the point (split
-// once here): twelve 32-bit multiplies per row, no 64-bit arithmetic.
+// once here): nine 32-bit multiplies per row, no 64-bit arithmetic.
 template <int N>
 void apply_rows(const TransformRow* rows, Vec3q p, int32_t* out) {
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+  const uint32_t x = static_cast<uint32_t>(p.x.raw()), y = static_cast<uint32_t>(p.y.raw()),
+                 z = static_cast<uint32_t>(p.z.raw());
   const int32_t xh = p.x.raw() >> 16, yh = p.y.raw() >> 16, zh = p.z.raw() >> 16;
-  const uint32_t xl = static_cast<uint32_t>(p.x.raw()) & 0xFFFFu, yl = static_cast<uint32_t>(p.y.raw()) & 0xFFFFu,
-                 zl = static_cast<uint32_t>(p.z.raw()) & 0xFFFFu;
-  // One product's contribution to bits 16..47: high×high << 16, the two mixed products, and the
-  // top half of low×low (its low half summed apart).
-  const auto term = [](int32_t mh, uint32_t ml, int32_t ph, uint32_t pl, uint32_t& low) {
+  const uint32_t xl = x & 0xFFFFu, yl = y & 0xFFFFu, zl = z & 0xFFFFu;
+  // One product's contribution to bits 16..47: high×point (= high×high << 16 plus high×low,
+  // modulo 2^32), low×high, and the top half of low×low (its low half summed apart).
+  const auto term = [](int32_t mh, uint32_t ml, uint32_t pv, int32_t ph, uint32_t pl, uint32_t& low) {
     const uint32_t ll = ml * pl;
     low += ll & 0xFFFFu;
-    return (static_cast<uint32_t>(mh * ph) << 16) + static_cast<uint32_t>(mh * static_cast<int32_t>(pl)) +
-           static_cast<uint32_t>(static_cast<int32_t>(ml) * ph) + (ll >> 16);
+    return static_cast<uint32_t>(mh) * pv + static_cast<uint32_t>(static_cast<int32_t>(ml) * ph) + (ll >> 16);
   };
   for (int i = 0; i < N; ++i) {
     const TransformRow& r = rows[i];
     uint32_t low = 0x8000u;
     uint32_t acc = static_cast<uint32_t>(r.t);
-    acc += term(r.hi[0], r.lo[0], xh, xl, low);
-    acc += term(r.hi[1], r.lo[1], yh, yl, low);
-    acc += term(r.hi[2], r.lo[2], zh, zl, low);
+    acc += term(r.hi[0], r.lo[0], x, xh, xl, low);
+    acc += term(r.hi[1], r.lo[1], y, yh, yl, low);
+    acc += term(r.hi[2], r.lo[2], z, zh, zl, low);
     out[i] = static_cast<int32_t>(acc + (low >> 16));
   }
 #else

@@ -102,9 +102,9 @@ constexpr int64_t mul64(int32_t a, int32_t b) {
 // round(Σ_{j<3} m[j]·p[j] / 2^16) + t, modulo 2^32: bits 16..47 of the exact sum + 2^15, plus t.
 // Exact (no rounding beyond the one stated) whenever the true value fits int32; callers prove
 // that bound first (vertex.hpp). This form splits each product in 16-bit halves and forms only
-// the bits that reach the result: the high×high and mixed products, and the carry out of the
-// low×low parts (whose low halves are summed exactly) — 12 32-bit multiplies, no 64-bit
-// arithmetic: the ARMv6-M form of dot3_q16_wrap.
+// the bits that reach the result: high×value (the high×high product shifted by 16 plus high×low,
+// both modulo 2^32), low×high, and the carry out of the low×low parts (whose low halves are
+// summed exactly) — 9 32-bit multiplies, no 64-bit arithmetic: the ARMv6-M form of dot3_q16_wrap.
 constexpr int32_t dot3_q16_wrap_split(const int32_t m[3], int32_t x, int32_t y, int32_t z, int32_t t) {
   const int32_t p[3] = {x, y, z};
   uint32_t acc = static_cast<uint32_t>(t), low = 0x8000u;
@@ -112,7 +112,7 @@ constexpr int32_t dot3_q16_wrap_split(const int32_t m[3], int32_t x, int32_t y, 
     const uint32_t ml = static_cast<uint32_t>(m[j]) & 0xFFFFu, pl = static_cast<uint32_t>(p[j]) & 0xFFFFu;
     const int32_t mh = m[j] >> 16, ph = p[j] >> 16;
     const uint32_t ll = ml * pl;
-    acc += (static_cast<uint32_t>(mh * ph) << 16) + static_cast<uint32_t>(mh * static_cast<int32_t>(pl)) +
+    acc += static_cast<uint32_t>(mh) * static_cast<uint32_t>(p[j]) +
            static_cast<uint32_t>(static_cast<int32_t>(ml) * ph) + (ll >> 16);
     low += ll & 0xFFFFu;
   }
