@@ -9,13 +9,81 @@
 
 namespace fixshade::internal {
 
-// The packed pixel loop. On Arm cores the two-pixel body is written in assembly, because GCC 12
-// at -O2 spills its live values where the core has the registers for them (17 instructions per
-// pixel on Cortex-M0+, 14 on M4, against 14.5 and 12.5 here). Every form computes exactly what
-// the C one does: frames are bit-identical across targets (the firmware tests compare them).
-__attribute__((always_inline)) inline void packed_pixels_body(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z,
-                                                              uint32_t w, const PackedSteps& s) {
-  const uint32_t dz = s.dz, dw = s.dw;
+namespace {
+
+// The exact colour of a span's current chunk and the steps to the next, for the Arm loops (which
+// read and update it through one base register): r, g with their steps, then b with its step.
+struct ChunkColor {
+  uint32_t r, g, r_chunk, g_chunk, b, b_chunk;
+};
+
+// The Arm loops: a chunk of 16 pixels is straight-line code, each pixel's buffer offsets
+// immediates, and a chunk of m < 16 pixels (a span's last) enters it at pixel 16 − m with both
+// pointers moved back by 16 − m pixels. GCC reserves r8–r11 on Thumb-1 when optimising for size,
+// and without optimisation it keeps a frame pointer; the Armv6-M loop needs all eight low
+// registers and three high ones, so at -Os and -O0 the C loop is compiled instead.
+#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
+#define FIXSHADE_SPAN_V6M 1
+#elif (defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__)) && defined(__OPTIMIZE__)
+#define FIXSHADE_SPAN_V7M 1
+#endif
+
+#if defined(FIXSHADE_SPAN_V6M)
+// One pixel at byte offset `off` of the chunk, 12 instructions of 2 bytes (the entry jump relies on
+// the 24-byte size; the assembler checks it).
+#define FIXSHADE_PX(off)        \
+  "ldrh  %[t0], [%[ze], #" #off \
+  "]\n\t"                       \
+  "lsrs  %[t1], %[z], %[f]\n\t" \
+  "cmp   %[t0], %[t1]\n\t"      \
+  "bls   2f\n\t"                \
+  "strh  %[t1], [%[ze], #" #off \
+  "]\n\t"                       \
+  "lsrs  %[t0], %[w], #5\n\t"   \
+  "ands  %[t0], %[mask]\n\t"    \
+  "lsrs  %[t1], %[t0], #16\n\t" \
+  "orrs  %[t0], %[t1]\n\t"      \
+  "strh  %[t0], [%[ce], #" #off \
+  "]\n"                         \
+  "2:\n\t"                      \
+  "add   %[z], %[dz]\n\t"       \
+  "add   %[w], %[dw]\n\t"
+#elif defined(FIXSHADE_SPAN_V7M)
+// One pixel at byte offset `off` of the chunk, 10 instructions, labelled for the entry's table
+// branch.
+#define FIXSHADE_PX(off)                   \
+  "fs" #off                                \
+  "_%=:\n\t"                               \
+  "ldrh  %[t0], [%[ze], #" #off            \
+  "]\n\t"                                  \
+  "cmp   %[t0], %[z], lsr %[f]\n\t"        \
+  "bls   2f\n\t"                           \
+  "lsr   %[t0], %[z], %[f]\n\t"            \
+  "strh  %[t0], [%[ze], #" #off            \
+  "]\n\t"                                  \
+  "and   %[t0], %[mask], %[w], lsr #5\n\t" \
+  "orr   %[t0], %[t0], %[t0], lsr #16\n\t" \
+  "strh  %[t0], [%[ce], #" #off            \
+  "]\n"                                    \
+  "2:\n\t"                                 \
+  "add   %[z], %[z], %[dz]\n\t"            \
+  "add   %[w], %[w], %[dw]\n\t"
+#endif
+#if defined(FIXSHADE_SPAN_V6M) || defined(FIXSHADE_SPAN_V7M)
+// clang-format off
+#define FIXSHADE_CHUNK                                                                                 \
+  FIXSHADE_PX(0) FIXSHADE_PX(2) FIXSHADE_PX(4) FIXSHADE_PX(6) FIXSHADE_PX(8) FIXSHADE_PX(10)           \
+  FIXSHADE_PX(12) FIXSHADE_PX(14) FIXSHADE_PX(16) FIXSHADE_PX(18) FIXSHADE_PX(20) FIXSHADE_PX(22)      \
+  FIXSHADE_PX(24) FIXSHADE_PX(26) FIXSHADE_PX(28) FIXSHADE_PX(30)
+// clang-format on
+#endif
+
+}  // namespace
+
+// C: n ≤ kChunk pixels of one chunk, an odd pixel first, then two per iteration (from the end
+// pointers at a negative offset counting up to 0).
+__attribute__((always_inline)) inline void packed_chunk_c(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w,
+                                                          uint32_t dz, uint32_t dw) {
   if (n & 1) {
     const uint32_t zv = z >> kDepthFrac;  // z < 2^30, so zv < 2^16
     if (zv < *zp) {
@@ -25,65 +93,8 @@ __attribute__((always_inline)) inline void packed_pixels_body(uint16_t* cp, uint
     z += dz, w += dw, ++zp, ++cp;
   }
   const intptr_t m = n & ~1;
-  if (m == 0) return;
-  // Two pixels per iteration, from the end pointers at a negative offset counting up to 0.
   uint16_t* const ze = zp + m;
   uint16_t* const ce = cp + m;
-// GCC reserves r8–r11 on Thumb-1 when optimising for size, and without optimisation it keeps a
-// frame pointer; the Armv6-M body needs all eight low registers and two high ones, so at -Os and
-// -O0 the C loop is compiled instead.
-#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
-  intptr_t k = -2 * m;  // bytes
-  uint32_t mask = PackedColor::kMask, t0, t1;
-#define FIXSHADE_PACKED_PIXEL(skip)   \
-  "ldrh  %[t0], [%[ze], %[k]]\n\t"    \
-  "lsrs  %[t1], %[z], %[f]\n\t"       \
-  "cmp   %[t0], %[t1]\n\t"            \
-  "bls   " skip                       \
-  "f\n\t"                             \
-  "strh  %[t1], [%[ze], %[k]]\n\t"    \
-  "movs  %[t0], %[w]\n\t"             \
-  "ands  %[t0], %[mask]\n\t"          \
-  "lsrs  %[t1], %[t0], #21\n\t"       \
-  "lsrs  %[t0], %[t0], #5\n\t"        \
-  "orrs  %[t0], %[t1]\n\t"            \
-  "strh  %[t0], [%[ce], %[k]]\n" skip \
-  ":\n\t"                             \
-  "add   %[z], %[dz]\n\t"             \
-  "add   %[w], %[dw]\n\t"             \
-  "adds  %[k], #2\n\t"
-  asm volatile(
-      ".syntax unified\n"  // GCC wraps Thumb-1 inline assembly in the divided syntax
-      "1:\n\t" FIXSHADE_PACKED_PIXEL("2") FIXSHADE_PACKED_PIXEL("3") "bne   1b\n\t"
-      : [k] "+l"(k), [z] "+l"(z), [w] "+l"(w), [t0] "=&l"(t0), [t1] "=&l"(t1)
-      : [ze] "l"(ze), [ce] "l"(ce), [mask] "l"(mask), [dz] "h"(dz), [dw] "h"(dw), [f] "I"(kDepthFrac)
-      : "cc", "memory");
-#undef FIXSHADE_PACKED_PIXEL
-#elif (defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__)) && defined(__OPTIMIZE__)
-  intptr_t k = -2 * m;  // bytes
-  const uint32_t mask = PackedColor::kMask;
-  uint32_t t0, t1;
-#define FIXSHADE_PACKED_PIXEL(skip, step) \
-  "ldrh  %[t0], [%[ze], %[k]]\n\t"        \
-  "cmp   %[t0], %[z], lsr %[f]\n\t"       \
-  "bls   " skip                           \
-  "f\n\t"                                 \
-  "lsr   %[t0], %[z], %[f]\n\t"           \
-  "strh  %[t0], [%[ze], %[k]]\n\t"        \
-  "and   %[t0], %[w], %[mask]\n\t"        \
-  "lsr   %[t1], %[t0], #21\n\t"           \
-  "orr   %[t1], %[t1], %[t0], lsr #5\n\t" \
-  "strh  %[t1], [%[ce], %[k]]\n" skip     \
-  ":\n\t"                                 \
-  "add   %[z], %[z], %[dz]\n\t"           \
-  "add   %[w], %[w], %[dw]\n\t" step
-  asm volatile("1:\n\t" FIXSHADE_PACKED_PIXEL("2", "add   %[k], %[k], #2\n\t")
-                   FIXSHADE_PACKED_PIXEL("3", "adds  %[k], %[k], #2\n\t") "bne   1b\n\t"
-               : [k] "+r"(k), [z] "+r"(z), [w] "+r"(w), [t0] "=&r"(t0), [t1] "=&r"(t1)
-               : [ze] "r"(ze), [ce] "r"(ce), [mask] "r"(mask), [dz] "r"(dz), [dw] "r"(dw), [f] "I"(kDepthFrac)
-               : "cc", "memory");
-#undef FIXSHADE_PACKED_PIXEL
-#else
   for (intptr_t k = -m; k != 0; k += 2) {
     uint32_t zv = z >> kDepthFrac;
     if (zv < ze[k]) {
@@ -98,31 +109,180 @@ __attribute__((always_inline)) inline void packed_pixels_body(uint16_t* cp, uint
     }
     z += dz, w += dw;
   }
-#endif
 }
 
-void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w, const PackedSteps& s) {
-  packed_pixels_body(cp, zp, n, z, w, s);
+// The span of packed_span() with its colour in *stp (r, g, b at the first pixel and the chunk
+// steps; updated), inlined where the caller keeps *stp from span to span.
+__attribute__((always_inline)) inline void packed_span_body(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z,
+                                                            ChunkColor* stp, const PackedSteps& s) {
+  uint32_t w = PackedColor::pack(stp->r, stp->g, stp->b);
+#if defined(FIXSHADE_SPAN_V6M) || defined(FIXSHADE_SPAN_V7M)
+  if constexpr (kChunk == 16) {
+    uint32_t t0 = static_cast<uint32_t>(n), t1;
+    uint32_t left = static_cast<uint32_t>(n);  // pixels from the current chunk's first on
+    const uint32_t mask = PackedColor::kPixelMask, dz = s.dz, dw = s.dw;
+#if defined(FIXSHADE_SPAN_V6M)
+    asm volatile(
+        ".syntax unified\n\t"  // GCC wraps Thumb-1 inline assembly in the divided syntax
+        "cmp   %[t0], #16\n\t"
+        "bhs   fsblk_%=\n"
+        "fsdisp_%=:\n\t"  // t0 = m ∈ [1, 15] pixels left: enter at pixel j = 16 − m
+        "movs  %[t1], #16\n\t"
+        "subs  %[t1], %[t1], %[t0]\n\t"
+        "lsls  %[t0], %[t1], #1\n\t"
+        "subs  %[ze], %[ze], %[t0]\n\t"
+        "subs  %[ce], %[ce], %[t0]\n\t"
+        "movs  %[t0], #24\n\t"
+        "muls  %[t0], %[t1], %[t0]\n\t"
+        "adr   %[t1], fsblk_%=\n\t"
+        "adds  %[t0], %[t0], %[t1]\n\t"
+        "mov   pc, %[t0]\n\t"
+        ".balign 4\n"
+        "fsblk_%=:\n\t" FIXSHADE_CHUNK
+        "fsend_%=:\n\t"
+        ".if (fsend_%= - fsblk_%=) != 16 * 24\n\t"
+        ".error \"fixshade: a span pixel is not 24 bytes\"\n\t"
+        ".endif\n\t"
+        "mov   %[t0], %[left]\n\t"
+        "subs  %[t0], #16\n\t"
+        "ble   fsdone_%=\n\t"
+        "mov   %[left], %[t0]\n\t"
+        "adds  %[ze], #32\n\t"
+        "adds  %[ce], #32\n\t"
+        // The next chunk's exact colour and its packed word.
+        "ldr   %[t0], [%[st], #0]\n\t"
+        "ldr   %[t1], [%[st], #8]\n\t"
+        "adds  %[t0], %[t0], %[t1]\n\t"
+        "str   %[t0], [%[st], #0]\n\t"
+        "lsrs  %[t0], %[t0], #10\n\t"
+        "lsls  %[w], %[t0], #10\n\t"
+        "ldr   %[t0], [%[st], #4]\n\t"
+        "ldr   %[t1], [%[st], #12]\n\t"
+        "adds  %[t0], %[t0], %[t1]\n\t"
+        "str   %[t0], [%[st], #4]\n\t"
+        "lsrs  %[t0], %[t0], #11\n\t"
+        "lsls  %[t0], %[t0], #21\n\t"
+        "adds  %[w], %[w], %[t0]\n\t"
+        "ldr   %[t0], [%[st], #16]\n\t"
+        "ldr   %[t1], [%[st], #20]\n\t"
+        "adds  %[t0], %[t0], %[t1]\n\t"
+        "str   %[t0], [%[st], #16]\n\t"
+        "lsrs  %[t0], %[t0], #11\n\t"
+        "adds  %[w], %[w], %[t0]\n\t"
+        "mov   %[t0], %[left]\n\t"
+        "cmp   %[t0], #16\n\t"
+        "bhs   1f\n\t"
+        "b     fsdisp_%=\n"
+        "1:\n\t"
+        "b     fsblk_%=\n"
+        "fsdone_%=:\n\t"
+        : [t0] "+l"(t0), [t1] "=&l"(t1), [ze] "+l"(zp), [ce] "+l"(cp), [z] "+l"(z), [w] "+l"(w), [left] "+h"(left)
+        : [mask] "l"(mask), [st] "l"(stp), [dz] "h"(dz), [dw] "h"(dw), [f] "I"(kDepthFrac)
+        : "cc", "memory");
+#else
+    asm volatile(
+        "cmp   %[t0], #16\n\t"
+        "bhs   fs0_%=\n"
+        "fsdisp_%=:\n\t"  // t0 = m ∈ [1, 15] pixels left: enter at pixel j = 16 − m
+        "rsb   %[t1], %[t0], #16\n\t"
+        "sub   %[ze], %[ze], %[t1], lsl #1\n\t"
+        "sub   %[ce], %[ce], %[t1], lsl #1\n\t"
+        "tbh   [pc, %[t1], lsl #1]\n"
+        "fstab_%=:\n\t"
+        ".hword 0, (fs2_%= - fstab_%=) / 2, (fs4_%= - fstab_%=) / 2, (fs6_%= - fstab_%=) / 2\n\t"
+        ".hword (fs8_%= - fstab_%=) / 2, (fs10_%= - fstab_%=) / 2, (fs12_%= - fstab_%=) / 2\n\t"
+        ".hword (fs14_%= - fstab_%=) / 2, (fs16_%= - fstab_%=) / 2, (fs18_%= - fstab_%=) / 2\n\t"
+        ".hword (fs20_%= - fstab_%=) / 2, (fs22_%= - fstab_%=) / 2, (fs24_%= - fstab_%=) / 2\n\t"
+        ".hword (fs26_%= - fstab_%=) / 2, (fs28_%= - fstab_%=) / 2, (fs30_%= - fstab_%=) / 2\n\t" FIXSHADE_CHUNK
+        "subs  %[left], %[left], #16\n\t"
+        "ble   fsdone_%=\n\t"
+        "add   %[ze], %[ze], #32\n\t"
+        "add   %[ce], %[ce], #32\n\t"
+        // The next chunk's exact colour and its packed word.
+        "ldrd  %[t0], %[t1], [%[st]]\n\t"
+        "ldr   %[w], [%[st], #8]\n\t"
+        "add   %[t0], %[t0], %[w]\n\t"
+        "ldr   %[w], [%[st], #12]\n\t"
+        "add   %[t1], %[t1], %[w]\n\t"
+        "strd  %[t0], %[t1], [%[st]]\n\t"
+        "lsr   %[t1], %[t1], #11\n\t"
+        "lsl   %[w], %[t1], #21\n\t"
+        "lsr   %[t0], %[t0], #10\n\t"
+        "add   %[w], %[w], %[t0], lsl #10\n\t"
+        "ldrd  %[t0], %[t1], [%[st], #16]\n\t"
+        "add   %[t0], %[t0], %[t1]\n\t"
+        "str   %[t0], [%[st], #16]\n\t"
+        "add   %[w], %[w], %[t0], lsr #11\n\t"
+        "cmp   %[left], #16\n\t"
+        "bhs   fs0_%=\n\t"
+        "mov   %[t0], %[left]\n\t"
+        "b     fsdisp_%=\n"
+        "fsdone_%=:\n\t"
+        : [t0] "+r"(t0), [t1] "=&r"(t1), [ze] "+r"(zp), [ce] "+r"(cp), [z] "+r"(z), [w] "+r"(w), [left] "+r"(left)
+        : [mask] "r"(mask), [st] "r"(stp), [dz] "r"(dz), [dw] "r"(dw), [f] "I"(kDepthFrac)
+        : "cc", "memory");
+#endif
+    return;
+  }
+#undef FIXSHADE_PX
+#endif
+  const uint32_t dz = s.dz, dw = s.dw;
+  uint32_t r = stp->r, g = stp->g, b = stp->b;
+  for (;;) {
+    const int32_t c = n < kChunk ? n : kChunk;
+    packed_chunk_c(cp, zp, c, z, w, dz, dw);
+    n -= c;
+    if (n <= 0) return;
+    zp += c, cp += c;
+    z += static_cast<uint32_t>(c) * dz;
+    r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
+    w = PackedColor::pack(r, g, b);
+  }
+}
+#undef FIXSHADE_CHUNK
+
+void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, uint32_t g, uint32_t b,
+                 const PackedSteps& s) {
+  ChunkColor st{r, g, s.r_chunk, s.g_chunk, b, s.b_chunk};
+  packed_span_body(cp, zp, n, z, &st, s);
 }
 
 void packed_rows(const PackedTriangle& t, const RowBatch& batch) {
   uint16_t* cp = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
   uint16_t* zp = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
   uint32_t row = static_cast<uint32_t>(batch.row0);
+  if (!compiled(feature::kNoDepthTest) || t.depth_test) {
+    [[maybe_unused]] ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
+    for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
+      const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
+      if (x0 >= x1) continue;
+      const uint32_t x = static_cast<uint32_t>(x0);
+      const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
+#if defined(FIXSHADE_SPAN_V6M) || defined(FIXSHADE_SPAN_V7M)
+      st.r = at(t.v[1]), st.g = at(t.v[2]), st.b = at(t.v[3]);
+      packed_span_body(cp + x0, zp + x0, x1 - x0, at(t.v[0]), &st, t.steps);
+#else
+      const int32_t n = x1 - x0;
+      if (n <= kChunk)  // one chunk: inline
+        packed_chunk_c(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
+                       t.steps.dz, t.steps.dw);
+      else
+        packed_span(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps);
+#endif
+    }
+    return;
+  }
   for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
     const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
     if (x0 >= x1) continue;
     const uint32_t x = static_cast<uint32_t>(x0);
     const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
-    const int32_t n = x1 - x0;
-    if (n <= kChunk && t.depth_test) {
-      packed_pixels_body(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
-                         t.steps);
-      continue;
-    }
-    span_packed(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, t.depth_test);
+    span_packed(cp + x0, zp + x0, x1 - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, false);
   }
 }
+
+#undef FIXSHADE_SPAN_V6M
+#undef FIXSHADE_SPAN_V7M
 
 bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width) {
   lo_ = t.row_top > row_begin ? t.row_top : row_begin;

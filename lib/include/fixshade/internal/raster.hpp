@@ -78,7 +78,7 @@ constexpr uint16_t pack565_frac(int32_t r, int32_t g, int32_t b) {
 //   bits 26..31 g (6 bits)  21..25 g fraction (5)
 //   bits 16..20 r (5 bits)  10..15 r fraction (6)
 //   bits  5..9  b (5 bits)   0..4  b fraction (5)
-// so pixel = (Y >> 5) | (Y >> 21) with Y = W & kPackedMask, and one 32-bit add steps all three.
+// so pixel = (Y >> 5) | (Y >> 21) with Y = W & kMask (pixel() below), and one 32-bit add steps all three.
 // Each field holds k·c + ½ ∈ [½, k + ½] LSB, inside its [0, k + 1) capacity with ½ LSB margin on
 // both sides; within a chunk of kChunk pixels the rounded steps drift by at most kChunk·2^-6 ≤
 // ¼ LSB, so no field ever borrows or carries into its neighbour. Vertices keep their lit colour
@@ -95,9 +95,12 @@ struct PackedColor {
     return {static_cast<int32_t>(((w >> 10) & 0x7FFu) << 10), static_cast<int32_t>((w >> 21) << 11),
             static_cast<int32_t>((w & 0x3FFu) << 11)};
   }
+  // y = (W >> 5) & (kMask >> 5) holds r at 11..15, b at 0..4 and g at 21..26, so the low half of
+  // y | (y >> 16) is the pixel: two instructions on a core with shifted operands.
+  static constexpr uint32_t kPixelMask = kMask >> 5;
   static constexpr uint16_t pixel(uint32_t w) {
-    const uint32_t y = w & kMask;
-    return static_cast<uint16_t>((y >> 5) | (y >> 21));
+    const uint32_t y = (w >> 5) & kPixelMask;
+    return static_cast<uint16_t>(y | (y >> 16));
   }
 };
 
@@ -160,25 +163,19 @@ inline PackedSteps make_packed_steps(int32_t dz, int32_t dr, int32_t dg, int32_t
   return s;
 }
 
-// The packed pixel loop: n ≥ 1 pixels from zp/cp on with the depth test (GL_LESS), depth z and
-// packed colour w at the first, stepping by s.dz and s.dw. Compiled once, out of line
-// (raster.cpp): the loop then has every register of the core to itself.
-void packed_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t w, const PackedSteps& s);
+// A packed Gouraud span of n ≥ 1 pixels from zp/cp on with the depth test (GL_LESS): depth z
+// and r, g, b (16 fraction bits) at the first pixel, stepping by s.dz and s.dw; the packed word
+// restarts from the exact r, g, b every kChunk pixels (truncated = round of k·c). Compiled once,
+// out of line (raster.cpp): the loop then has every register of the core to itself.
+void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, uint32_t g, uint32_t b,
+                 const PackedSteps& s);
 
-// A packed Gouraud span of n ≥ 1 pixels: depth z, and r, g, b (16 fraction bits) at the first
-// pixel; the packed word restarts from the exact r, g, b every kChunk pixels.
+// A packed Gouraud span, with or without the depth test.
 inline void span_packed(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, uint32_t g, uint32_t b,
                         const PackedSteps& s, bool depth_test) {
   if (!compiled(feature::kNoDepthTest) || depth_test) {
-    for (;;) {
-      const int32_t c = n < kChunk ? n : kChunk;
-      packed_pixels(cp, zp, c, z, PackedColor::pack(r, g, b), s);  // exact restart (truncated = round of k·c)
-      n -= c;
-      if (n <= 0) return;
-      zp += c, cp += c;
-      z += static_cast<uint32_t>(c) * s.dz;
-      r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
-    }
+    packed_span(cp, zp, n, z, r, g, b, s);
+    return;
   }
   for (;;) {
     const int32_t c = n < kChunk ? n : kChunk;
