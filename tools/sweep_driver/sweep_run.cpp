@@ -44,16 +44,23 @@ using namespace fixshade::host;
 namespace fsys = std::filesystem;
 
 // Run-time settings the sweep varies besides the precision configuration: every scene's
-// shading mode and dithering, overriding the scene file (--shading, --dither).
+// shading mode and dithering, and every texture's filter and mipmap chain, overriding the scene
+// file (--shading, --dither, --texture-filter, --mipmap off).
 struct Overrides {
   bool shading_set = false;
   Shading shading = Shading::kGouraud;
-  int dither = -1;  // −1: the scene's own
+  int dither = -1;          // −1: the scene's own
+  int texture_filter = -1;  // −1: the scene's own; else a fixshade::TextureFilter
+  bool no_mipmap = false;   // keep only level 0 of every texture
 };
 
 void apply(const Overrides& o, SceneD* scene) {
   if (o.shading_set) scene->shading = o.shading;
   if (o.dither >= 0) scene->dither = o.dither != 0;
+  for (TextureD& t : scene->textures) {
+    if (o.texture_filter >= 0) t.filter = static_cast<fixshade::TextureFilter>(o.texture_filter);
+    if (o.no_mipmap && t.levels.size() > 1) t.levels.resize(1);
+  }
 }
 
 int bench(const std::string& path, const Overrides& o) {
@@ -260,6 +267,7 @@ int run(const Args& a) {
     std::string s = "{\"scene\": \"" + stem + "\", \"shading\": \"" + shading_name(run.shading) +
                     "\", \"dither\": " + (run.dither ? "true" : "false") +
                     ", \"pixels_covered\": " + std::to_string(run.fixed.total.pixels_covered) +
+                    ", \"textured\": " + ((run.features & fixshade::feature::kTexture) != 0 ? "true" : "false") +
                     ", \"same\": " + error_summary(run.error, buf);
     int ideal_max = 0;
     Image8 row;
@@ -317,7 +325,9 @@ int run(const Args& a) {
 int main(int argc, char** argv) {
   try {
     const char* usage =
-        "usage: fixshade_sweep_run [--shading flat|gouraud|phong] [--dither on|off] [--write-ideal] [--ideal DIR]\n"
+        "usage: fixshade_sweep_run [--shading flat|gouraud|phong] [--dither on|off] [--texture-filter "
+        "nearest|bilinear]\n"
+        "                          [--mipmap off] [--write-ideal] [--ideal DIR]\n"
         "                          [--out DIR] [--label L] SCENE...\n"
         "       fixshade_sweep_run [--shading M] [--dither on|off] --bench SCENE\n";
     Args a;
@@ -356,6 +366,22 @@ int main(int argc, char** argv) {
           return 1;
         }
         a.overrides.dither = v == "on" ? 1 : 0;
+      } else if (s == "--texture-filter" && has_value) {
+        const std::string v = argv[++i];
+        if (v != "nearest" && v != "bilinear") {
+          std::fprintf(stderr, "fixshade_sweep_run: --texture-filter %s: expected nearest or bilinear\n%s", v.c_str(),
+                       usage);
+          return 1;
+        }
+        a.overrides.texture_filter =
+            static_cast<int>(v == "nearest" ? fixshade::TextureFilter::kNearest : fixshade::TextureFilter::kBilinear);
+      } else if (s == "--mipmap" && has_value) {
+        const std::string v = argv[++i];
+        if (v != "off") {
+          std::fprintf(stderr, "fixshade_sweep_run: --mipmap %s: expected off\n%s", v.c_str(), usage);
+          return 1;
+        }
+        a.overrides.no_mipmap = true;
       } else if (!s.empty() && s[0] == '-') {
         std::fprintf(stderr, "fixshade_sweep_run: unknown or incomplete option %s\n%s", s.c_str(), usage);
         return 1;
