@@ -50,11 +50,14 @@ using namespace fixshade::host;
 namespace fsys = std::filesystem;
 
 // Run-time settings the sweep varies besides the precision configuration: every scene's
-// shading mode and dithering, overriding the scene file (--shading, --dither).
+// shading mode and dithering, and every texture's filter and mipmap chain, overriding the scene
+// file (--shading, --dither, --texture-filter, --mipmap off).
 struct Overrides {
   bool shading_set = false;
   Shading shading = Shading::kGouraud;
-  int dither = -1;                                                 // −1: the scene's own
+  int dither = -1;          // −1: the scene's own
+  int texture_filter = -1;  // −1: the scene's own; else a fixshade::TextureFilter
+  bool no_mipmap = false;   // keep only level 0 of every texture
   int area_exact = -1, area_spec_sampled = -1, area_samples = -1;  // −1: each light's own
   int shadow_size = -1, shadow_filter = -1;
   double shadow_bias = -1, shadow_slope = -1;
@@ -72,6 +75,10 @@ void apply(const Overrides& o, SceneD* scene) {
     if (o.shadow_filter >= 0) l.shadow.filter = o.shadow_filter;
     if (o.shadow_bias >= 0) l.shadow.bias_constant = o.shadow_bias;
     if (o.shadow_slope >= 0) l.shadow.bias_slope = o.shadow_slope;
+  }
+  for (TextureD& t : scene->textures) {
+    if (o.texture_filter >= 0) t.filter = static_cast<fixshade::TextureFilter>(o.texture_filter);
+    if (o.no_mipmap && t.levels.size() > 1) t.levels.resize(1);
   }
 }
 
@@ -291,6 +298,7 @@ int run(const Args& a) {
     std::string s = "{\"scene\": \"" + stem + "\", \"shading\": \"" + shading_name(run.shading) +
                     "\", \"dither\": " + (run.dither ? "true" : "false") +
                     ", \"pixels_covered\": " + std::to_string(run.fixed.total.pixels_covered) +
+                    ", \"textured\": " + ((run.features & fixshade::feature::kTexture) != 0 ? "true" : "false") +
                     ", \"same\": " + error_summary(run.error, buf);
     int ideal_max = 0;
     Image8 row;
@@ -348,7 +356,9 @@ int run(const Args& a) {
 int main(int argc, char** argv) {
   try {
     const char* usage =
-        "usage: fixshade_sweep_run [--shading flat|gouraud|phong] [--dither on|off] [--write-ideal] [--ideal DIR]\n"
+        "usage: fixshade_sweep_run [--shading flat|gouraud|phong] [--dither on|off] [--texture-filter "
+        "nearest|bilinear]\n"
+        "                          [--mipmap off] [--write-ideal] [--ideal DIR]\n"
         "                          [--area-diffuse exact|sampled] [--area-specular representative|sampled]\n"
         "                          [--area-samples K] [--shadow-size N] [--shadow-bias B] [--shadow-slope S]\n"
         "                          [--shadow-filter K] [--out DIR] [--label L] SCENE...\n"
@@ -427,6 +437,22 @@ int main(int argc, char** argv) {
         if (s == "--shadow-filter") a.overrides.shadow_filter = static_cast<int>(v);
         if (s == "--shadow-bias") a.overrides.shadow_bias = v;
         if (s == "--shadow-slope") a.overrides.shadow_slope = v;
+      } else if (s == "--texture-filter" && has_value) {
+        const std::string v = argv[++i];
+        if (v != "nearest" && v != "bilinear") {
+          std::fprintf(stderr, "fixshade_sweep_run: --texture-filter %s: expected nearest or bilinear\n%s", v.c_str(),
+                       usage);
+          return 1;
+        }
+        a.overrides.texture_filter =
+            static_cast<int>(v == "nearest" ? fixshade::TextureFilter::kNearest : fixshade::TextureFilter::kBilinear);
+      } else if (s == "--mipmap" && has_value) {
+        const std::string v = argv[++i];
+        if (v != "off") {
+          std::fprintf(stderr, "fixshade_sweep_run: --mipmap %s: expected off\n%s", v.c_str(), usage);
+          return 1;
+        }
+        a.overrides.no_mipmap = true;
       } else if (!s.empty() && s[0] == '-') {
         std::fprintf(stderr, "fixshade_sweep_run: unknown or incomplete option %s\n%s", s.c_str(), usage);
         return 1;
