@@ -56,6 +56,9 @@ endfunction()
 
 include(${fw_dir}/programs/programs.cmake)
 
+# The cycle estimate's decoder, QEMU plugin and decoder test (firmware/cycles).
+add_subdirectory(${fw_dir}/cycles cycles)
+
 # Compares a QEMU screendump with the host program's image (tools/qemu-screendump runs it).
 add_executable(ppm_compare ${fw_dir}/tools/ppm_compare.cpp)
 target_link_libraries(ppm_compare PRIVATE fixshade_warnings)
