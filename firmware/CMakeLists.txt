@@ -214,6 +214,33 @@ else()
 endif()
 set_tests_properties(${FIXSHADE_FW_TARGET}.check.no_heap PROPERTIES LABELS "firmware;check")
 
+# The cycle estimate (firmware/cycles, built by the host build): the plugin's count of the
+# benchmark frame's windows must equal the program's own -icount measurement, with no
+# instruction of unknown class (tools/cycle-estimate checks both); the decoder must agree with
+# binutils on every instruction of the ELF, and (once) with its table of known encodings.
+if(FIXSHADE_FW_HOST_DIR)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  if(FIXSHADE_FW_BOARD STREQUAL "microbit")
+    set(fw_cycles_program band_16k_small)
+  else()
+    set(fw_cycles_program frame)
+  endif()
+  add_test(NAME ${FIXSHADE_FW_TARGET}.cycles.plugin_count
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/../tools/cycle-estimate --no-build
+                   --build-dir ${CMAKE_BINARY_DIR} --host-dir ${FIXSHADE_FW_HOST_DIR} --program ${fw_cycles_program}
+                   ${FIXSHADE_FW_TARGET})
+  add_test(NAME ${FIXSHADE_FW_TARGET}.cycles.decode_binaries
+           COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} "-DFILES=$<TARGET_FILE:${fw_cycles_program}>;$<TARGET_FILE:fixshade>"
+                   -DTEST=${FIXSHADE_FW_HOST_DIR}/cycles/test_thumb_decode -DWORK=${CMAKE_BINARY_DIR}/cycles
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cycles/check_decode_elf.cmake)
+  set_tests_properties(${FIXSHADE_FW_TARGET}.cycles.plugin_count ${FIXSHADE_FW_TARGET}.cycles.decode_binaries
+                       PROPERTIES LABELS "firmware;cycles")
+  if(FIXSHADE_FW_CPU STREQUAL "cortex-m0plus")
+    add_test(NAME ${FIXSHADE_FW_TARGET}.cycles.decode_table COMMAND ${FIXSHADE_FW_HOST_DIR}/cycles/test_thumb_decode)
+    set_tests_properties(${FIXSHADE_FW_TARGET}.cycles.decode_table PROPERTIES LABELS "firmware;cycles")
+  endif()
+endif()
+
 # The checks are not vacuous: each must fail on an archive that breaks its rule.
 add_library(fw_check_canary STATIC programs/check_canary.cpp)
 if(FIXSHADE_FW_CPU MATCHES "^cortex-m(0|0plus|3)$")
