@@ -8,6 +8,11 @@ add_test(NAME example.readme_quotes_it
          COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
                  -DSNIPPET=${CMAKE_CURRENT_SOURCE_DIR}/hello_sphere.cpp
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.cmake)
+# The board examples' measured frames (examples/README.md) are the ones docs/firmware.md's
+# generated report has: ./tools/firmware-report --update-docs writes both.
+add_test(NAME example.reports_in_sync
+         COMMAND ${CMAKE_COMMAND} -DEXAMPLES=${CMAKE_CURRENT_SOURCE_DIR}/README.md
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/firmware.md -P ${CMAKE_CURRENT_SOURCE_DIR}/check_report_blocks.cmake)
 
 # The ST7789 / ILI9341 driver (examples/st7789) against a model of the panel, on the host. The
 # board examples (examples/<board>/app.cpp) are built for their cores and run under QEMU by the

@@ -1,0 +1,31 @@
+# SPDX-License-Identifier: MIT
+# Fails unless every <!-- example-report:NAME:begin --> … <!-- example-report:NAME:end --> block
+# of EXAMPLES (examples/README.md) holds measured figures and appears, the same, in DOC
+# (docs/firmware.md, written by ./tools/firmware-report --update-docs with them).
+#   cmake -DEXAMPLES=examples/README.md -DDOC=docs/firmware.md -P check_report_blocks.cmake
+file(READ ${EXAMPLES} examples)
+file(READ ${DOC} doc)
+string(REGEX MATCHALL "<!-- example-report:[a-z0-9_]+:begin -->" begins "${examples}")
+if(NOT begins)
+  message(FATAL_ERROR "${EXAMPLES} has no example-report blocks")
+endif()
+foreach(b ${begins})
+  string(REGEX REPLACE "<!-- example-report:([a-z0-9_]+):begin -->" "\\1" name "${b}")
+  set(end "<!-- example-report:${name}:end -->")
+  foreach(which examples doc)
+    string(FIND "${${which}}" "${b}" at)
+    string(FIND "${${which}}" "${end}" stop)
+    if(at EQUAL -1 OR stop EQUAL -1 OR stop LESS at)
+      message(FATAL_ERROR "no example-report:${name} block in ${which} (run ./tools/firmware-report --update-docs)")
+    endif()
+    math(EXPR len "${stop} - ${at}")
+    string(SUBSTRING "${${which}}" ${at} ${len} block_${which})
+  endforeach()
+  if(NOT block_examples STREQUAL block_doc)
+    message(FATAL_ERROR "example-report:${name} differs between ${EXAMPLES} and ${DOC} (run ./tools/firmware-report --update-docs)")
+  endif()
+  if(NOT block_examples MATCHES "Measured at commit" OR NOT block_examples MATCHES "fps")
+    message(FATAL_ERROR "example-report:${name} in ${EXAMPLES} holds no measured figures")
+  endif()
+  message("example-report:${name}: the same in both, measured")
+endforeach()
