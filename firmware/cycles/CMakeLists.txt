@@ -5,7 +5,7 @@
 # the decoder's test. tools/cycle-estimate runs the plugin; the firmware builds' ctest runs the
 # tests (firmware/CMakeLists.txt, <target>.cycles.*).
 add_library(fixshade_thumb_decode STATIC thumb_decode.cpp)
-set_target_properties(fixshade_thumb_decode PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(fixshade_thumb_decode PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
 target_include_directories(fixshade_thumb_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fixshade_thumb_decode PRIVATE fixshade_warnings)
 
