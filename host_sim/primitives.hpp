@@ -7,8 +7,10 @@
 // accept; the scene loader checks them first (docs/scene-format.md).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "scene.hpp"
 
@@ -18,17 +20,23 @@ struct PrimitiveCounts {
   uint64_t vertices = 0, triangles = 0;
 };
 
+// Texture coordinates: the plane and each face of the cube span (s, t) ∈ [0, 1]² along their two
+// axes; the textured sphere and torus repeat the vertices of their seams (and the sphere its
+// poles, one per slice) so that s runs 0 → 1 around and t 0 → 1 from one end to the other (the
+// sphere's south pole is t = 0). Untextured, they keep the seam-free topology below.
+
 // UV sphere of the given radius, poles on ±y, one vertex per pole:
 // slices·(stacks − 1) + 2 vertices, 2·slices·(stacks − 1) triangles
-// (32 × 16 → 482 vertices, 960 triangles). slices ≥ 3, stacks ≥ 2.
-PrimitiveCounts sphere_counts(int slices, int stacks);
-MeshD make_sphere(double radius, int slices, int stacks);
+// (32 × 16 → 482 vertices, 960 triangles). slices ≥ 3, stacks ≥ 2. Textured:
+// (slices + 1)·(stacks + 1) vertices, the same triangles.
+PrimitiveCounts sphere_counts(int slices, int stacks, bool textured = false);
+MeshD make_sphere(double radius, int slices, int stacks, bool textured = false);
 
 // Torus around the y axis: tube centre circle of radius major in the xz plane, tube radius
 // minor (0 < minor < major). segments around y, sides around the tube, each ≥ 3:
-// segments·sides vertices, 2·segments·sides triangles.
-PrimitiveCounts torus_counts(int segments, int sides);
-MeshD make_torus(double major, double minor, int segments, int sides);
+// segments·sides vertices, 2·segments·sides triangles; textured (segments + 1)·(sides + 1) vertices.
+PrimitiveCounts torus_counts(int segments, int sides, bool textured = false);
+MeshD make_torus(double major, double minor, int segments, int sides, bool textured = false);
 
 // Square in the xz plane (y = 0), edge length size, facing +y, subdivisions ≥ 1 cells per
 // edge: (n + 1)² vertices, 2n² triangles.
@@ -45,5 +53,14 @@ MeshD make_cube(double size, int subdivisions);
 // or whose sum cancels, gets (0, 0, 1), as fixshade::estimate_normals. Sets
 // normals_estimated.
 void estimate_normals_area(MeshD* mesh);
+
+// Triangles covering the polygon p[0], …, p[n − 1] (n ≥ 3, in its winding order), appended
+// to *out as index triples into p, each triangle in the polygon's own winding: ear clipping
+// in the polygon's best-fit plane (the plane through p[0] perpendicular to Newell's normal
+// Σ (p_i − p_{i+1}) × (p_i + p_{i+1}) / 2), so concave and non-planar faces are split without
+// overlap. Always n − 2 triangles: a polygon that is not simple in that plane (it crosses
+// itself) still gets them, clipping the most convex corner left when no ear is; one of zero
+// area (Newell's normal 0) becomes the fan (0, i, i + 1). O(n²) time.
+void triangulate_polygon(const V3* p, size_t n, std::vector<uint32_t>* out);
 
 }  // namespace fixshade::host

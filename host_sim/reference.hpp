@@ -53,15 +53,29 @@ int64_t signed_area2(const int64_t x[3], const int64_t y[3]);
 template <typename Visit>
 void rasterize_exact(const int64_t x[3], const int64_t y[3], int w, int h, Visit&& visit);
 
+// Every draw's per-pixel coverage count folded into one 64-bit value per pixel, so two
+// renderers' counts are compared in memory that does not grow with the number of draws:
+// digest(pixel) = Σ over draws d of coverage_digest_term(d, count_d(pixel)), mod 2^64. The term
+// is a bijective mix (splitmix64's finaliser) of (d, count) that is 0 exactly for count 0, so the
+// digests of two renderers differ at every pixel where exactly one draw's count differs; where
+// several do, their differences cancel with probability 2^-64. Draws d < 2^56.
+inline uint64_t coverage_digest_term(size_t draw, uint8_t count) {
+  if (count == 0) return 0;
+  uint64_t x = (static_cast<uint64_t>(draw) << 8) | count;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9u;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebu;
+  return x ^ (x >> 31);
+}
+
 struct ReferenceFrame {
   int width = 0, height = 0;
-  std::vector<uint16_t> color;                 // RGB565, dithered iff the scene dithers
-  std::vector<uint16_t> color_undithered;      // RGB565, always round-to-nearest
-  std::vector<double> exact;                   // 3 per pixel: the linear colour in [0, 1]
-  std::vector<uint16_t> depth;                 // cleared to 65535
-  std::vector<uint8_t> written;                // 1 where some triangle passed the depth test
-  std::vector<std::vector<uint8_t>> coverage;  // per mesh: covered-centre counts (≤ 255)
-  std::vector<double> depth_exact;             // the unrounded depth of the visible surface (65535 clear)
+  std::vector<uint16_t> color;             // RGB565, dithered iff the scene dithers
+  std::vector<uint16_t> color_undithered;  // RGB565, always round-to-nearest
+  std::vector<double> exact;               // 3 per pixel: the linear colour in [0, 1]
+  std::vector<uint16_t> depth;             // cleared to 65535
+  std::vector<uint8_t> written;            // 1 where some triangle passed the depth test
+  std::vector<uint64_t> coverage;          // per pixel: coverage digest of the meshes' counts (≤ 255)
+  std::vector<double> depth_exact;         // the unrounded depth of the visible surface (65535 clear)
   // Per pixel, why its final colour is ill-conditioned (0: well-conditioned), bits:
   //   kDepthTie: some depth test at this pixel compared values within depth_tie_tolerance
   //     of each other, so a depth error that small could pick the other surface;
@@ -70,7 +84,15 @@ struct ReferenceFrame {
   //     discontinuity_tolerance of a discontinuity of the lighting model: n·l = 0 for a
   //     light with specular (the f_i switch), or −l·s = cos(cutoff) at a spot's cone edge.
   //   There the exact result jumps, and any arithmetic error may land on the other side.
+  //   kTexelEdge: a textured pixel whose texture coordinates lie within texel_edge_tolerance of
+  //     a texel boundary (nearest) or a weight step (bilinear), or whose span's ρ lies within
+  //     mip_edge_tolerance of a mipmap level boundary: there the sampled texel jumps.
   std::vector<uint8_t> ill_conditioned;
+  int64_t texel_edge_pixels = 0;  // final pixels with kTexelEdge only
+  // Textured scenes: the ideal frame (ref_texture.hpp: the texture box-filtered over each pixel's
+  // footprint, lit as `color`, never dithered), for the texture's model error. Empty without a
+  // textured mesh.
+  std::vector<uint16_t> ideal_color;
   int64_t depth_tie_pixels = 0;         // final pixels with kDepthTie
   int64_t lighting_edge_pixels = 0;     // final pixels with kLightingEdge (and not kDepthTie)
   double max_geometry_error_subpx = 0;  // max |traced − double-projected| over vertices
@@ -98,9 +120,13 @@ struct ReferenceOptions {
   // 65535) and the distance of n·l or −l·s from its discontinuity.
   double depth_tie_tolerance = 2.0;
   double discontinuity_tolerance = 1.0 / 1024;
+  // Textures: texels (of the level sampled) and log2 units of ρ (see kTexelEdge).
+  double texel_edge_tolerance = 1.0 / 64;
+  double mip_edge_tolerance = 1.0 / 64;
+  bool ideal_textures = true;  // render ideal_color for textured scenes
 };
 
-inline constexpr uint8_t kDepthTie = 1, kLightingEdge = 2;
+inline constexpr uint8_t kDepthTie = 1, kLightingEdge = 2, kTexelEdge = 4;
 
 // Renders scene (its shading, dither and clear settings) from the traced triangles, which
 // the fixed pipeline produced for the same scene (normally FixedScene::snapped, the inputs
