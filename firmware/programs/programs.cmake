@@ -16,6 +16,10 @@ fw_program(fault_unaligned SOURCES fault.cpp EXPECT_EXIT 3 FIRMWARE_ONLY DEFINIT
 fw_program(frame SOURCES frame.cpp OUTPUTS frame.rgb565)
 fw_program(band SOURCES band.cpp OUTPUTS frame.rgb565 REFERENCE frame RAM_SIZE 0x10000 STACK_SIZE 8192
            FIRMWARE_ONLY)
+# A 2,048-vertex mesh (the library's torus, 4,096 triangles) at 320×240 with everything in 64 KiB
+# of RAM: vertex scratch, Prepared, colour and depth band, stack and runtime; streamed in bands
+# on the cores, it must equal the host's full-frame render of the same draw.
+fw_program(mesh_2k SOURCES mesh_2k.cpp OUTPUTS frame.rgb565 RAM_SIZE 0x10000 STACK_SIZE 6144)
 # The benchmark scene at 320×240 in 16 KiB of RAM, streamed in bands (stream.hpp): with the
 # sphere at 16×8 (114 vertices) it fits and must equal the host's; on the MPS2 boards the same
 # 16 KiB budget is enforced by the link. The 32×16 benchmark sphere itself (482 vertices) does
