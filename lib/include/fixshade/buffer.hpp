@@ -4,10 +4,12 @@
 // A view borrows a pointer, a width, a height and a stride (in pixels, ≥ width). Rows are
 // top to bottom; pixel (x, y) is data[y·stride + x]. Hot code takes views, so it is compiled
 // once for every buffer size. Owning wrappers (ColorBuffer<W,H>, DepthBuffer<W,H>) add
-// fixed storage and hand out views; they never allocate.
+// fixed storage and hand out views; they never allocate. The library writes only inside the
+// views it is given; that a view's pointer, width, height and stride describe memory the
+// caller owns is the caller's promise, which no view can check.
 //
-// RGB565: bits 15..11 red, 10..5 green, 4..0 blue (the order of most SPI displays; byte
-// swapping for the wire is the display driver's job). Depth: uint16, 0 nearest, 65535
+// RGB565: bits 15..11 red, 10..5 green, 4..0 blue (the order of most SPI displays), in the
+// CPU's byte order; stream.hpp writes big-endian bytes for panels fed 8 bits at a time. Depth: uint16, 0 nearest, 65535
 // farthest; clear to 65535.
 #pragma once
 
