@@ -2,6 +2,7 @@
 // Lights: validation and the move to eye space.
 #include "fixshade/light.hpp"
 
+#include "fixshade/features.hpp"
 #include "fixshade/internal/math.hpp"
 #include "fixshade/shadow.hpp"
 
@@ -58,7 +59,10 @@ Status validate_light(const Light& l) {
     return Status::kBadLight;
   if (!non_negative(l.ambient) || !non_negative(l.diffuse) || !non_negative(l.specular)) return Status::kBadLight;
   if (l.shadow != nullptr && (l.type == LightType::kPoint || !shadow_map_valid(*l.shadow))) return Status::kBadLight;
-  if (l.type == LightType::kRectangle || l.type == LightType::kDisc) return validate_area(l);
+  // Without the area_light feature an area light is checked no further: prepare() refuses its
+  // draw with kFeatureNotCompiled, and the checks are not linked.
+  if (l.type == LightType::kRectangle || l.type == LightType::kDisc)
+    return compiled(feature::kAreaLight) ? validate_area(l) : Status::kOk;
   if (l.type == LightType::kDirectional) return unit(l.direction) ? Status::kOk : Status::kBadLight;
   if (l.kc.raw() < 0 || l.kl.raw() < 0 || l.kq.raw() < 0) return Status::kBadLight;
   if (l.kc.raw() == 0 && l.kl.raw() == 0 && l.kq.raw() == 0) return Status::kBadLight;
@@ -107,6 +111,7 @@ Status to_eye_space(const Light& world, const Mat4& view, Light* eye) {
   if (world.type == LightType::kDirectional) {
     if (!move_direction(view, world.direction, &e.direction)) return Status::kBadLight;
   } else if (world.type == LightType::kRectangle || world.type == LightType::kDisc) {
+    if constexpr (!compiled(feature::kAreaLight)) return Status::kFeatureNotCompiled;
     const Vec4q q = transform_point(view, world.position);
     if (saturated(q.x) || saturated(q.y) || saturated(q.z)) return Status::kOutOfRange;
     e.position = {q.x, q.y, q.z};

@@ -163,13 +163,23 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
     L.diffuse = any(L.dif);
     L.specular = any(L.spe);
     const bool shadowed = src.shadow != nullptr && (L.diffuse || L.specular);
-    if (is_area(L.type) || shadowed) {
+    if constexpr (!kHasArea || !kHasShadow) {
+      // A light this build cannot shade: only its feature is recorded (prepare() refuses the
+      // draw naming it), so none of the area or shadow set-up below is linked without them.
+      const bool area_missing = !kHasArea && is_area(L.type), shadow_missing = !kHasShadow && shadowed;
+      if (area_missing || shadow_missing) {
+        if (is_area(L.type)) fx |= feature::kAreaLight;
+        if (shadowed) fx |= feature::kShadow;
+        continue;
+      }
+    }
+    if ((kHasArea && is_area(L.type)) || (kHasShadow && shadowed)) {
       if (st.extra_count >= kMaxAreaLights) return Status::kTooManyLights;
       ExtraLight& X = st.extra[st.extra_count < kExtraSlots ? st.extra_count : 0];
       X = ExtraLight{};
       if (shadowed) fx |= feature::kShadow;
       X.shadow = shadowed ? src.shadow : nullptr;
-      if (is_area(L.type)) {
+      if (kHasArea && is_area(L.type)) {
         fx |= feature::kAreaLight;
         // Unattenuated ambient: a constant of the draw.
         for (int c = 0; c < 3; ++c) st.base[c] = add_sat_u32(st.base[c], L.amb[c]), L.amb[c] = 0;
@@ -218,7 +228,7 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
     }
     oriented = oriented || L.diffuse || L.specular;
     specular = specular || L.specular;
-    if (shadowed) {
+    if (kHasShadow && shadowed) {
       positional = true;  // the visibility depends on the point
       extra_light(st, st.extra_count) = L;
       ++st.extra_count;

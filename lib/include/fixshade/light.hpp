@@ -117,7 +117,8 @@ struct LightingParams {
 // The light moved from world to eye space by the view matrix: positions are transformed
 // as points, directions by the view's rotation (the view matrix from look_at is
 // orthonormal, so no normal matrix is needed) and renormalised; an area light's half-edges
-// are transformed as directions and keep their length (not renormalised).
+// are transformed as directions and keep their length (not renormalised). An area light in a
+// build without the area_light feature: kFeatureNotCompiled.
 [[nodiscard]] Status to_eye_space(const Light& world, const Mat4& view, Light* eye);
 
 // kOk, kTooManyLights, kBadLight or kBadMaterial: checks every range stated above.
