@@ -247,28 +247,23 @@ void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, 
   packed_span_body(cp, zp, n, z, &st, s);
 }
 
+#if defined(FIXSHADE_SPAN_V7M)
+// The span pass over one batch of rows (RowWalker::next): everything a row needs is recomputed
+// from the triangle's constants, so the loop keeps nothing in memory between rows and the
+// pixel loop has the core's registers to itself.
 void packed_rows(const PackedTriangle& t, const RowBatch& batch) {
   uint16_t* cp = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
   uint16_t* zp = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
   uint32_t row = static_cast<uint32_t>(batch.row0);
   if (!compiled(feature::kNoDepthTest) || t.depth_test) {
-    [[maybe_unused]] ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
+    ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
     for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
       const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
       if (x0 >= x1) continue;
       const uint32_t x = static_cast<uint32_t>(x0);
       const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
-#if defined(FIXSHADE_SPAN_V6M) || defined(FIXSHADE_SPAN_V7M)
       st.r = at(t.v[1]), st.g = at(t.v[2]), st.b = at(t.v[3]);
       packed_span_body(cp + x0, zp + x0, x1 - x0, at(t.v[0]), &st, t.steps);
-#else
-      const int32_t n = x1 - x0;
-      if (n <= kChunk)  // one chunk: inline
-        packed_chunk_c(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
-                       t.steps.dz, t.steps.dw);
-      else
-        packed_span(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps);
-#endif
     }
     return;
   }
@@ -280,6 +275,90 @@ void packed_rows(const PackedTriangle& t, const RowBatch& batch) {
     span_packed(cp + x0, zp + x0, x1 - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, false);
   }
 }
+#else
+namespace {
+// Rows [from, to) of a packed triangle between edges l and r (positioned at row `from`; both
+// are left at row `to`). A row's values come from the triangle's constants at its first
+// covered column, so nothing accumulates from row to row; the edges step exactly as
+// RowWalker's do, so the covered pixels are the same.
+inline uint32_t packed_part(const PackedTriangle& t, scanline::Edge& le, scanline::Edge& re, int32_t from, int32_t to,
+                            int32_t width) {
+  scanline::Edge l = le, r = re;
+  uint16_t* cp = t.color + static_cast<intptr_t>(from - t.band_y) * t.color_stride;
+  uint16_t* zp = t.depth + static_cast<intptr_t>(from - t.band_y) * t.depth_stride;
+  uint32_t covered = 0;
+  const bool depth_test = !compiled(feature::kNoDepthTest) || t.depth_test;
+  [[maybe_unused]] ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
+  for (uint32_t row = static_cast<uint32_t>(from); row != static_cast<uint32_t>(to);
+       ++row, cp += t.color_stride, zp += t.depth_stride) {
+    const int32_t x0 = l.q < 0 ? 0 : l.q;
+    const int32_t x1 = r.q > width ? width : r.q;
+    l.advance();
+    r.advance();
+    if (x0 >= x1) continue;
+    const int32_t n = x1 - x0;
+    covered += static_cast<uint32_t>(n);
+    const uint32_t x = static_cast<uint32_t>(x0);
+    const auto at = [&](const PackedTriangle::Linear& v) { return v.a + x * v.dx + row * v.dy; };
+    if (depth_test) {
+#if defined(FIXSHADE_SPAN_V6M)
+      st.r = at(t.v[1]), st.g = at(t.v[2]), st.b = at(t.v[3]);
+      packed_span_body(cp + x0, zp + x0, n, at(t.v[0]), &st, t.steps);
+#else
+      if (n <= kChunk)  // one chunk: inline
+        packed_chunk_c(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
+                       t.steps.dz, t.steps.dw);
+      else
+        packed_span(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps);
+#endif
+    } else {
+      span_packed(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, false);
+    }
+  }
+  le = l;
+  re = r;
+  return covered;
+}
+}  // namespace
+
+#endif
+
+namespace {
+// Draws the packed Gouraud triangle t over the rows of tri inside [row_begin, row_end), columns
+// clipped to [0, width); returns the pixels covered. Both forms step the edges exactly as
+// RowWalker does, so they cover the pixels every other shader covers. On Armv7-M the row batch
+// keeps the edge walk and the span loop apart: the span loop needs every register, and the edge
+// walk stays in registers in its own loop. Elsewhere edge walk and spans share one loop, which
+// saves storing and reloading the columns.
+inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& tri, int32_t row_begin, int32_t row_end,
+                            int32_t width) {
+#if defined(FIXSHADE_SPAN_V7M)
+  RowWalker w;
+  if (!w.start(tri, row_begin, row_end, width)) return 0;
+  uint32_t covered = 0;
+  RowBatch b;
+  while (w.next(&b, &covered)) packed_rows(t, b);
+  return covered;
+#else
+  const int32_t lo = tri.row_top > row_begin ? tri.row_top : row_begin;
+  const int32_t hi = tri.row_bottom < row_end ? tri.row_bottom : row_end;
+  if (lo >= hi) return 0;
+  scanline::Edge lng, shrt;
+  scanline::start_edge(lng, tri.x[0], tri.y[0], tri.x[2], tri.y[2], lo);
+  const int32_t mid = tri.row_mid < lo ? lo : (tri.row_mid > hi ? hi : tri.row_mid);
+  uint32_t covered = 0;
+  if (lo < mid) {
+    scanline::start_edge(shrt, tri.x[0], tri.y[0], tri.x[1], tri.y[1], lo);
+    covered += tri.long_left ? packed_part(t, lng, shrt, lo, mid, width) : packed_part(t, shrt, lng, lo, mid, width);
+  }
+  if (mid < hi) {
+    scanline::start_edge(shrt, tri.x[1], tri.y[1], tri.x[2], tri.y[2], mid);
+    covered += tri.long_left ? packed_part(t, lng, shrt, mid, hi, width) : packed_part(t, shrt, lng, mid, hi, width);
+  }
+  return covered;
+#endif
+}
+}  // namespace
 
 #undef FIXSHADE_SPAN_V6M
 #undef FIXSHADE_SPAN_V7M
@@ -986,7 +1065,7 @@ struct Mode {
         covered = walk_rows(t, ctx, sh);
       } else if (kPacked && !kFlat && !g.clamped && !ctx.dither) {
         PackedShader sh(ctx, g, pl);
-        covered = walk_rows(t, ctx, sh);
+        covered = packed_walk(sh.tri, t, ctx.row_begin, ctx.row_end, ctx.width);
       } else {
         WideShader<Wide> sh{ctx, g, pl};
         covered = walk_rows(t, ctx, sh);

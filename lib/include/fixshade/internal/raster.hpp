@@ -268,9 +268,8 @@ struct PackedTriangle {
   bool depth_test;
 };
 
-// The span pass of a packed Gouraud triangle over one batch of rows. Compiled once, out of line
-// (raster.cpp): everything a row needs is recomputed from the triangle's constants, so the loop
-// keeps nothing in memory between rows, and the pixel loop has the core's registers to itself.
+// The span pass of a packed Gouraud triangle over one batch of rows (RowWalker, on cores whose
+// span loop needs every register: raster.cpp).
 void packed_rows(const PackedTriangle& t, const RowBatch& batch);
 
 struct PackedShader {
@@ -288,8 +287,6 @@ struct PackedShader {
     tri.steps = make_packed_steps(pl.depth.dx, pl.r.dx, pl.g.dx, pl.b.dx);
     tri.depth_test = ctx.depth_test;
   }
-  void start(int32_t) {}
-  void rows(const RowBatch& batch) { packed_rows(tri, batch); }
 };
 
 // ---- textured spans ------------------------------------------------------------------------------
