@@ -251,7 +251,8 @@ void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, 
 // The span pass over one batch of rows (RowWalker::next): everything a row needs is recomputed
 // from the triangle's constants, so the loop keeps nothing in memory between rows and the
 // pixel loop has the core's registers to itself.
-void packed_rows(const PackedTriangle& t, const RowBatch& batch) {
+uint32_t packed_rows(const PackedTriangle& t, const RowBatch& batch) {
+  uint32_t covered = 0;
   uint16_t* cp = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
   uint16_t* zp = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
   uint32_t row = static_cast<uint32_t>(batch.row0);
@@ -260,20 +261,23 @@ void packed_rows(const PackedTriangle& t, const RowBatch& batch) {
     for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
       const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
       if (x0 >= x1) continue;
+      covered += static_cast<uint32_t>(x1 - x0);
       const uint32_t x = static_cast<uint32_t>(x0);
       const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
       st.r = at(t.v[1]), st.g = at(t.v[2]), st.b = at(t.v[3]);
       packed_span_body(cp + x0, zp + x0, x1 - x0, at(t.v[0]), &st, t.steps);
     }
-    return;
+    return covered;
   }
   for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
     const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
     if (x0 >= x1) continue;
     const uint32_t x = static_cast<uint32_t>(x0);
+    covered += static_cast<uint32_t>(x1 - x0);
     const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
     span_packed(cp + x0, zp + x0, x1 - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, false);
   }
+  return covered;
 }
 #else
 namespace {
@@ -337,7 +341,7 @@ inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& t
   if (!w.start(tri, row_begin, row_end, width)) return 0;
   uint32_t covered = 0;
   RowBatch b;
-  while (w.next(&b, &covered)) packed_rows(t, b);
+  while (w.next(&b)) covered += packed_rows(t, b);
   return covered;
 #else
   const int32_t lo = tri.row_top > row_begin ? tri.row_top : row_begin;
@@ -382,16 +386,18 @@ bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t ro
 }
 
 namespace {
-// Rows [from, to) between edges l and r (both plain locals of the caller's loop).
+// Rows [from, to) between edges l and r (both plain locals of the caller's loop); with kCount,
+// returns the pixels they cover.
+template <bool kCount>
 inline uint32_t edge_rows(scanline::Edge& l, scanline::Edge& r, int32_t from, int32_t to, int32_t width, int16_t* x0,
                           int16_t* x1) {
   uint32_t c = 0;
-  for (int32_t row = from; row < to; ++row) {
+  for (int32_t n = to - from; n > 0; --n) {
     const int32_t xl = l.q < 0 ? 0 : l.q;
     const int32_t xr = r.q > width ? width : r.q;
     *x0++ = static_cast<int16_t>(xl);
     *x1++ = static_cast<int16_t>(xr);
-    if (xl < xr) c += static_cast<uint32_t>(xr - xl);
+    if (kCount && xl < xr) c += static_cast<uint32_t>(xr - xl);
     l.advance();
     r.advance();
   }
@@ -399,7 +405,8 @@ inline uint32_t edge_rows(scanline::Edge& l, scanline::Edge& r, int32_t from, in
 }
 }  // namespace
 
-bool RowWalker::next(RowBatch* b, uint32_t* covered) {
+template <bool kCount>
+bool RowWalker::next_rows(RowBatch* b, uint32_t* covered) {
   if (row_ >= hi_) return false;
   const int32_t end = hi_ - row_ < kRowBatch ? hi_ : row_ + kRowBatch;
   const int32_t mid = t_->row_mid;
@@ -409,7 +416,7 @@ bool RowWalker::next(RowBatch* b, uint32_t* covered) {
   uint32_t c = 0;
   int32_t row = row_;
   if (mid > lo_ && mid >= row && mid < end) {  // the middle vertex's row lies in this batch
-    c += edge_rows(l, r, row, mid, width_, b->x0, b->x1);
+    c += edge_rows<kCount>(l, r, row, mid, width_, b->x0, b->x1);
     scanline::Edge e;  // the short edge v1→v2 starts at its row
     scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
     if (t_->long_left)
@@ -418,12 +425,19 @@ bool RowWalker::next(RowBatch* b, uint32_t* covered) {
       l = e;
     row = mid;
   }
-  c += edge_rows(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
+  c += edge_rows<kCount>(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
   left_ = l;
   right_ = r;
   row_ = end;
-  *covered += c;
+  if (kCount) *covered += c;
   return true;
+}
+
+bool RowWalker::next(RowBatch* b, uint32_t* covered) {
+  return next_rows<true>(b, covered);
+}
+bool RowWalker::next(RowBatch* b) {
+  return next_rows<false>(b, nullptr);
 }
 
 namespace {
@@ -1101,19 +1115,21 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
     const PreparedVertex& v0 = vs[idx[0]];
     const PreparedVertex& v1 = vs[idx[1]];
     const PreparedVertex& v2 = vs[idx[2]];
-    const bool inside = v0.sy >= kInside && v1.sy >= kInside && v2.sy >= kInside;
+    const int32_t y0 = v0.sy, y1 = v1.sy, y2 = v2.sy;
+    const bool inside = y0 >= kInside && y1 >= kInside && y2 >= kInside;
     if (inside) {
-      ScreenTriangle st{{v0.sx, v1.sx, v2.sx}, {v0.sy, v1.sy, v2.sy}, 0};
       // y down: a counter-clockwise (front) triangle in GL's y-up NDC has area2 < 0 here.
-      st.area2 = cross2(st.x[1] - st.x[0], st.y[2] - st.y[0], st.x[2] - st.x[0], st.y[1] - st.y[0]);
-      if (st.area2 == 0 || (ctx.cull && st.area2 > 0)) {
+      const int32_t x0 = v0.sx, x1 = v1.sx, x2 = v2.sx;
+      const int64_t area2 = cross2(x1 - x0, y2 - y0, x2 - x0, y1 - y0);
+      if (area2 == 0 || (ctx.cull && area2 > 0)) {
         ++culled;
         continue;
       }
-      int32_t ymin = st.y[0], ymax = st.y[0];
-      ymin = st.y[1] < ymin ? st.y[1] : ymin, ymax = st.y[1] > ymax ? st.y[1] : ymax;
-      ymin = st.y[2] < ymin ? st.y[2] : ymin, ymax = st.y[2] > ymax ? st.y[2] : ymax;
+      int32_t ymin = y0, ymax = y0;
+      ymin = y1 < ymin ? y1 : ymin, ymax = y1 > ymax ? y1 : ymax;
+      ymin = y2 < ymin ? y2 : ymin, ymax = y2 > ymax ? y2 : ymax;
       if (ymax + scanline::kHalf <= band_top || ymin - scanline::kHalf >= band_bottom) continue;
+      const ScreenTriangle st{{x0, x1, x2}, {y0, y1, y2}, area2};
       typename Md::Source s;
       Md::light_source(p, idx, s);
       s.var[0].depth = static_cast<int32_t>(v0.z);

@@ -222,9 +222,12 @@ class RowWalker {
   bool start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width);
   // The next batch of rows (false when none is left); adds its covered pixels to *covered.
   bool next(RowBatch* b, uint32_t* covered);
+  bool next(RowBatch* b);  // the same, not counting (Armv7-M's packed spans count their own)
   int32_t first_row() const { return lo_; }
 
  private:
+  template <bool kCount>
+  bool next_rows(RowBatch* b, uint32_t* covered);
   scanline::Edge left_, right_;
   const scanline::Triangle* t_ = nullptr;
   int32_t row_ = 0, lo_ = 0, hi_ = 0, width_ = 0;
@@ -270,7 +273,8 @@ struct PackedTriangle {
 
 // The span pass of a packed Gouraud triangle over one batch of rows (RowWalker, on cores whose
 // span loop needs every register: raster.cpp).
-void packed_rows(const PackedTriangle& t, const RowBatch& batch);
+// Returns the pixels the batch covers.
+uint32_t packed_rows(const PackedTriangle& t, const RowBatch& batch);
 
 struct PackedShader {
   PackedTriangle tri;

@@ -58,11 +58,13 @@ constexpr int32_t first_row(int32_t y) {
 // row (first_row(y0)). q is the first pixel whose centre is at or right of the edge in the
 // current row: q = ceil(N / D) with N = (x0 − kHalf)·dy + (y_c − y0)·dx and D = kSubpixel·dy,
 // and r = q·D − N ∈ [0, D).
+// Set by init() before anything reads it (no default values: a triangle's edges are set up once
+// per triangle, and zeroing them first is a memset on some cores).
 struct Edge {
-  int32_t q = 0, r = 0;  // current column and remainder
-  int32_t step = 0;      // floor(dx / dy): columns per row
-  int32_t rem = 0;       // kSubpixel·(dx − step·dy) ∈ [0, D)
-  int32_t den = 0;       // D = kSubpixel·dy ≤ 2^29
+  int32_t q, r;  // current column and remainder
+  int32_t step;  // floor(dx / dy): columns per row
+  int32_t rem;   // kSubpixel·(dx − step·dy) ∈ [0, D)
+  int32_t den;   // D = kSubpixel·dy ≤ 2^29
 
   // Set up at row first_row(y0). With x0 − kHalf = S·xi + xf (xf ∈ [0, S)) and
   // f = y_c − y0 ∈ [0, S): q = xi + ceil((xf·dy + f·dx) / D), every term below 2^30.

@@ -120,21 +120,22 @@ inline int32_t scale_down(int64_t v, int e, bool* clamped) {
 inline Plane make_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2) {
   using setup_detail::scale_down;
   Plane pl;
-  const int64_t d1 = int64_t{a1} - a0, d2 = int64_t{a2} - a0;
-  if (g.e == 32 && d1 >= INT32_MIN && d1 <= INT32_MAX && d2 >= INT32_MIN && d2 <= INT32_MAX) {
+  // The differences in 32 bits where they fit (a subtraction and an overflow test each).
+  int32_t e1, e2;
+  const bool fits = !__builtin_sub_overflow(a1, a0, &e1) && !__builtin_sub_overflow(a2, a0, &e2);
+  if (g.e == 32 && fits) {
     // The common case: each step is the high word of a rounded 64-bit sum (modulo 2^64; the true
     // sum is below 2^62 in magnitude).
-    const int32_t e1 = static_cast<int32_t>(d1), e2 = static_cast<int32_t>(d2);
     const int64_t half = int64_t{1} << 31;
     pl.dx = static_cast<int32_t>((half + mul64(e1, g.mx1) + mul64(e2, g.mx2)) >> 32);  // arithmetic shift: floor
     pl.dy = static_cast<int32_t>((half + mul64(e1, g.my1) + mul64(e2, g.my2)) >> 32);
   } else {
     int64_t sx, sy;
-    if (d1 >= INT32_MIN && d1 <= INT32_MAX && d2 >= INT32_MIN && d2 <= INT32_MAX) {
-      const int32_t e1 = static_cast<int32_t>(d1), e2 = static_cast<int32_t>(d2);
+    if (fits) {
       sx = mul64(e1, g.mx1) + mul64(e2, g.mx2);  // each < 2^61
       sy = mul64(e1, g.my1) + mul64(e2, g.my2);
     } else {
+      const int64_t d1 = int64_t{a1} - a0, d2 = int64_t{a2} - a0;
       // Differences up to 2^32: the products are split so no sum passes int64 (a rare path).
       const int32_t h1 = static_cast<int32_t>(d1 >> 1), h2 = static_cast<int32_t>(d2 >> 1);
       const int32_t l1 = static_cast<int32_t>(d1 & 1), l2 = static_cast<int32_t>(d2 & 1);
