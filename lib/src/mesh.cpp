@@ -8,8 +8,11 @@ namespace fixshade {
 
 Status Mesh::validate() const {
   if (positions == nullptr || indices == nullptr || vertex_count == 0 || triangle_count == 0) return Status::kBadMesh;
-  for (uint32_t i = 0; i < uint32_t{triangle_count} * 3; ++i)
-    if (indices[i] >= vertex_count) return Status::kBadMesh;
+  // A triangle's three indices per iteration (a third of the loop's branches).
+  for (uint32_t t = 0; t < triangle_count; ++t) {
+    const uint16_t* idx = indices + 3 * t;
+    if (idx[0] >= vertex_count || idx[1] >= vertex_count || idx[2] >= vertex_count) return Status::kBadMesh;
+  }
   return fixshade::validate(material);
 }
 

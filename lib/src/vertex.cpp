@@ -81,6 +81,7 @@ void apply_rows(const TransformRow* rows, Vec3q p, int32_t* out) {
     out[i] = static_cast<int32_t>(acc + (low >> 16));
   }
 #else
+#pragma GCC unroll 4
   for (int i = 0; i < N; ++i) out[i] = dot3_q16_wrap(rows[i].m, p.x.raw(), p.y.raw(), p.z.raw(), rows[i].t);
 #endif
 }
@@ -117,13 +118,20 @@ void make_vertex_transform(const Mat4& mv, const Mat4& proj, int32_t width, int3
   t.ratio_bits = f;
 }
 
-void clip_coords(const VertexTransform& t, Vec3q p, int32_t c[4]) {
-  if (max_abs(p) <= t.fast_limit) {
-    apply_rows<4>(t.mvp, p, c);
-    return;
-  }
+namespace {
+// Points beyond fast_limit: the saturating general transform, out of line so the common path
+// keeps a small stack frame.
+[[gnu::noinline]] void clip_coords_general(const VertexTransform& t, Vec3q p, int32_t c[4]) {
   const Vec4q q = transform_point(to_mat4(t.mvp, 4), p);  // saturates where the sums leave Q16.16
   c[0] = q.x.raw(), c[1] = q.y.raw(), c[2] = q.z.raw(), c[3] = q.w.raw();
+}
+}  // namespace
+
+void clip_coords(const VertexTransform& t, Vec3q p, int32_t c[4]) {
+  if (max_abs(p) <= t.fast_limit)
+    apply_rows<4>(t.mvp, p, c);
+  else
+    clip_coords_general(t, p, c);
 }
 
 Vec3q eye_position(const VertexTransform& t, Vec3q p) {
@@ -171,23 +179,6 @@ bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u*
   int32_t v[3];
   for (int i = 0; i < 3; ++i) v[i] = t.nm[i][0] * m[0] + t.nm[i][1] * m[1] + t.nm[i][2] * m[2];
   return normalize(v[0], v[1], v[2], out);
-}
-
-uint8_t outcode(const VertexTransform& t, const int32_t c[4]) {
-  const int32_t x = c[0], y = c[1], z = c[2], w = c[3];
-  uint8_t oc = 0;
-  if (w <= 0 || z < -w) oc |= kClipNear;  // w = 0 with x = y = z = 0 passes every plane test
-  if (z > w) oc |= kClipFar;
-  // The side planes x ≥ −g·w, x ≤ g·w (likewise y) in 32 bits: where |g·w| > 2^31 − 1 ≥ |x|,
-  // the sign of w decides (inside both, or outside both).
-  if (w > t.guard_w_max) return oc;
-  if (w < -t.guard_w_max) return oc | kClipLeft | kClipRight | kClipBottom | kClipTop;
-  const int32_t gw = w * t.guard;
-  if (x < -gw) oc |= kClipLeft;
-  if (x > gw) oc |= kClipRight;
-  if (y < -gw) oc |= kClipBottom;
-  if (y > gw) oc |= kClipTop;
-  return oc;
 }
 
 ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {

@@ -60,7 +60,22 @@ bool eye_normal(const VertexTransform& t, Vec3u n, Vec3u* out);
 bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u* out);
 
 // Bit per clip plane the point is outside of (a vertex with w ≤ 0 is outside the near plane).
-uint8_t outcode(const VertexTransform& t, const int32_t c[4]);
+inline uint8_t outcode(const VertexTransform& t, const int32_t c[4]) {
+  const int32_t x = c[0], y = c[1], z = c[2], w = c[3];
+  uint8_t oc = 0;
+  if (w <= 0 || z < -w) oc |= kClipNear;  // w = 0 with x = y = z = 0 passes every plane test
+  if (z > w) oc |= kClipFar;
+  // The side planes x ≥ −g·w, x ≤ g·w (likewise y) in 32 bits: where |g·w| > 2^31 − 1 ≥ |x|,
+  // the sign of w decides (inside both, or outside both).
+  if (w > t.guard_w_max) return oc;
+  if (w < -t.guard_w_max) return oc | kClipLeft | kClipRight | kClipBottom | kClipTop;
+  const int32_t gw = w * t.guard;
+  if (x < -gw) oc |= kClipLeft;
+  if (x > gw) oc |= kClipRight;
+  if (y < -gw) oc |= kClipBottom;
+  if (y > gw) oc |= kClipTop;
+  return oc;
+}
 
 struct ScreenVertex {
   int32_t x, y;  // subpixels, |x|, |y| ≤ scanline::kMaxCoord
