@@ -430,53 +430,26 @@ bool load_obj_impl(std::string_view raw, const std::string& path, const ReadFile
   return true;
 }
 
-// Messages quote input; keep control bytes and broken UTF-8 out of the terminal.
-void sanitise(std::string* error) {
-  for (char& ch : *error)
-    if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
-}
-
-// Runs f (which appends to *out only on success), turning every exception and every
-// allocation failure — caught or not — into an error message.
+// guarded for a step that appends meshes to *out: when it fails, also drops what it appended
+// (it appends only on success, but can throw halfway through appending, or succeed after an
+// allocation failure it swallowed).
 template <typename F>
-bool guarded(const std::string& path, std::vector<MeshD>* out, std::string* error, F&& f) {
+bool guarded_append(const std::string& path, std::vector<MeshD>* out, std::string* error, F&& f) {
   const size_t before = out->size();
-  bool ok = false;
-  {
-    OutOfMemoryWatch watch;  // also failures that iostreams inside the parser swallow
-    try {
-      ok = f();
-    } catch (const std::bad_alloc&) {
-      ok = false;
-    } catch (const std::exception& e) {
-      ok = false;
-      try {
-        *error = path + ": internal error while loading: " + e.what();
-      } catch (...) {
-        *error = "out of memory";
-      }
-    }
-    if (watch.seen()) {
-      ok = false;
-      out_of_memory_error(path, error);
-    }
-  }
-  if (!ok) {
+  return guarded(path, error, f, [&] {
     while (out->size() > before) out->pop_back();
-    sanitise(error);
-  }
-  return ok;
+  });
 }
 
 }  // namespace
 
 bool load_obj_text(const std::string& text, const std::string& path, const ReadFile& read_mtl, std::vector<MeshD>* out,
                    std::string* error) {
-  return guarded(path, out, error, [&] { return load_obj_impl(text, path, read_mtl, out, error); });
+  return guarded_append(path, out, error, [&] { return load_obj_impl(text, path, read_mtl, out, error); });
 }
 
 bool load_obj(const std::string& path, std::vector<MeshD>* out, std::string* error) {
-  return guarded(path, out, error, [&] {
+  return guarded_append(path, out, error, [&] {
     std::string text;
     return read_text_file(path, kMaxObjBytes, &text, error) && load_obj_impl(text, path, read_text_file, out, error);
   });

@@ -1058,36 +1058,6 @@ bool load_impl(std::string_view text, const std::string& path, const WorkBudget&
   return true;
 }
 
-// Runs f, turning every exception and every allocation failure (caught or not) into an
-// error message, and keeps control bytes and broken UTF-8 out of the message.
-template <typename F>
-bool guarded(const std::string& path, std::string* error, F&& f) {
-  bool ok = false;
-  {
-    OutOfMemoryWatch watch;  // also failures that iostreams inside the parsers swallow
-    try {
-      ok = f();
-    } catch (const std::bad_alloc&) {
-      ok = false;
-    } catch (const std::exception& e) {
-      ok = false;
-      try {
-        *error = path + ": internal error while loading: " + e.what();
-      } catch (...) {
-        *error = "out of memory";
-      }
-    }
-    if (watch.seen()) {
-      ok = false;
-      out_of_memory_error(path, error);
-    }
-  }
-  if (!ok)
-    for (char& ch : *error)
-      if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
-  return ok;
-}
-
 // Pixels of a width × height frame that the screen box of clip-space points covers.
 uint64_t box_pixels(const double (*clip)[4], int n, int width, int height) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // host_sim/text.hpp — line numbers, quoting and out-of-memory reporting for the loaders'
-// messages.
+// messages, and guarded(), which turns a loading step's exceptions and allocation failures
+// into such a message.
 //
 // The loaders never read a file's text a second time to check it; they only map what the
 // parser reports (a byte offset, a number of lines) to the line a person sees, with the line
@@ -9,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <exception>
 #include <new>
 #include <string>
 #include <string_view>
@@ -57,14 +59,18 @@ inline size_t end_of_lines(std::string_view text, size_t lines) {
   return text.size();
 }
 
+// ch, or '?' for a control or non-ASCII byte: what a message may show of input, so control
+// bytes and broken UTF-8 stay out of the terminal.
+inline char printable(char ch) {
+  const unsigned char c = static_cast<unsigned char>(ch);
+  return c < 0x20 || c >= 0x7f ? '?' : ch;
+}
+
 // s for a message, in single quotes: at most max bytes of it (then "..." and its size), so
 // a message never echoes unbounded input. Control and non-ASCII bytes become '?'.
 inline std::string quote(std::string_view s, size_t max = 48) {
   std::string q = "'";
-  for (size_t i = 0; i < s.size() && i < max; ++i) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    q += c < 0x20 || c >= 0x7f ? '?' : static_cast<char>(c);
-  }
+  for (size_t i = 0; i < s.size() && i < max; ++i) q += printable(s[i]);
   q += '\'';
   if (s.size() > max) q += "... (" + std::to_string(s.size()) + " bytes)";
   return q;
@@ -107,6 +113,48 @@ inline void out_of_memory_error(const std::string& path, std::string* error) noe
   } catch (...) {
     *error = "out of memory";
   }
+}
+
+// Runs the loading step step() → ok, turning every std::exception and every allocation
+// failure — also one that code inside the step catches and carries on from — into a failure
+// with *error set: the message of out_of_memory_error for an allocation failure (replacing
+// whatever the step wrote), "<path>: internal error while loading: <what()>" for any other
+// exception, else what the step wrote. On failure it then calls undo() (which must not
+// throw; it drops what the step left half-made) and makes every control and non-ASCII byte
+// of *error '?' (messages quote input). Returns ok.
+template <typename Step, typename Undo>
+bool guarded(const std::string& path, std::string* error, Step&& step, Undo&& undo) {
+  bool ok = false;
+  {
+    OutOfMemoryWatch watch;  // also failures that iostreams inside the parsers swallow
+    try {
+      ok = step();
+    } catch (const std::bad_alloc&) {
+      ok = false;
+    } catch (const std::exception& e) {
+      ok = false;
+      try {
+        *error = path + ": internal error while loading: " + e.what();
+      } catch (...) {
+        *error = "out of memory";
+      }
+    }
+    if (watch.seen()) {
+      ok = false;
+      out_of_memory_error(path, error);
+    }
+  }
+  if (!ok) {
+    undo();
+    for (char& ch : *error) ch = printable(ch);
+  }
+  return ok;
+}
+
+// guarded for a step that leaves nothing to undo when it fails.
+template <typename Step>
+bool guarded(const std::string& path, std::string* error, Step&& step) {
+  return guarded(path, error, step, [] {});
 }
 
 }  // namespace fixshade::host
