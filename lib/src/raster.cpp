@@ -982,7 +982,7 @@ struct Mode {
     scanline::Triangle t;
     scanline::sort_triangle(st.x, st.y, st.area2, &t);
     Slots<Plane> pl;
-    for (Slot k : List::kSlots) pl[k] = make_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k]);
+    for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
     if (p.coverage_counts != nullptr) count_coverage(ctx, t);
     const TextureSetup& tex = p.texture;
     TexturedTriangle tri{};
@@ -1056,9 +1056,9 @@ struct Mode {
     Slots<Plane> pl;
     const bool constant = s.constant;
     if (constant)
-      pl.depth = make_plane(g, a[0]->depth, a[1]->depth, a[2]->depth);
+      set_plane(g, a[0]->depth, a[1]->depth, a[2]->depth, pl.depth);
     else
-      for (Slot k : List::kSlots) pl[k] = make_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k]);
+      for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
     if (ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
     uint32_t covered = 0;
     if (constant && !ctx.dither) {

@@ -44,14 +44,16 @@ inline constexpr int32_t kMaxCoord = 4096 << kSubpixelBits;
 // Edge set-up products xf·dy and f·dx stay below 2^(14 + 2·kSubpixelBits) ≤ 2^30.
 static_assert(kSubpixelBits <= 8, "32-bit edge set-up needs subpixel_bits ≤ 8");
 
-// floor(n / d) for d > 0 (rounds towards −∞).
-constexpr int32_t floor_div(int32_t n, int32_t d) {
-  const int32_t q = n / d;
-  return (q * d > n) ? q - 1 : q;
+// floor(n / kSubpixel), rounding towards −∞: an arithmetic shift (kSubpixel is a power of two).
+// C++17 leaves >> of a negative value to the implementation; GCC and Clang, the compilers
+// fixshade supports, shift arithmetically (C++20 requires it), and the assertion checks it.
+static_assert((-3 >> 1) == -2, "signed >> must shift arithmetically");
+constexpr int32_t floor_subpixel(int32_t n) {
+  return n >> kSubpixelBits;
 }
 // The first pixel row whose centre lies at or below y: ceil((y − kHalf) / kSubpixel).
 constexpr int32_t first_row(int32_t y) {
-  return -floor_div(kHalf - y, kSubpixel);
+  return -floor_subpixel(kHalf - y);
 }
 
 // One edge from (x0, y0) to (x1, y1), y1 > y0, walked one pixel row at a time from its first
@@ -71,7 +73,7 @@ struct Edge {
   constexpr void init(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
     const int32_t dx = x1 - x0, dy = y1 - y0;
     den = dy * kSubpixel;
-    const int32_t xi = floor_div(x0 - kHalf, kSubpixel);
+    const int32_t xi = floor_subpixel(x0 - kHalf);
     const int32_t xf = x0 - kHalf - xi * kSubpixel;
     const int32_t f = first_row(y0) * kSubpixel + kHalf - y0;
     const int32_t n = xf * dy + f * dx;

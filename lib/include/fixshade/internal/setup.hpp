@@ -61,8 +61,8 @@ inline void make_gradients(const int32_t x[3], const int32_t y[3], int64_t area2
   constexpr int kB = scanline::kSubpixelBits;
   g->x0 = x[0];
   g->y0 = y[0];
-  g->px_ref = scanline::floor_div(x[0], scanline::kSubpixel);
-  g->py_ref = scanline::floor_div(y[0], scanline::kSubpixel);
+  g->px_ref = scanline::floor_subpixel(x[0]);
+  g->py_ref = scanline::floor_subpixel(y[0]);
   g->ox = g->px_ref * scanline::kSubpixel + scanline::kHalf - x[0];
   g->oy = g->py_ref * scanline::kSubpixel + scanline::kHalf - y[0];
   g->clamped = false;
@@ -116,10 +116,10 @@ inline int32_t scale_down(int64_t v, int e, bool* clamped) {
 }
 }  // namespace setup_detail
 
-// The plane of a varying with vertex values a0, a1, a2 (raw int32) over the triangle g.
-inline Plane make_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2) {
+// Sets pl to the plane of a varying with vertex values a0, a1, a2 (raw int32) over the
+// triangle g (written in place: a triangle's planes are set up without copies).
+inline void set_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2, Plane& pl) {
   using setup_detail::scale_down;
-  Plane pl;
   // The differences in 32 bits where they fit (a subtraction and an overflow test each).
   int32_t e1, e2;
   const bool fits = !__builtin_sub_overflow(a1, a0, &e1) && !__builtin_sub_overflow(a2, a0, &e2);
@@ -165,6 +165,12 @@ inline Plane make_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2
   lo = a2 < lo ? a2 : lo, hi = a2 > hi ? a2 : hi;
   pl.lo = lo;
   pl.hi = hi;
+}
+
+// The same, as a value.
+inline Plane make_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2) {
+  Plane pl;
+  set_plane(g, a0, a1, a2, pl);
   return pl;
 }
 
