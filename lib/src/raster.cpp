@@ -258,7 +258,9 @@ uint32_t packed_rows(const PackedTriangle& t, const RowBatch& batch) {
   uint32_t row = static_cast<uint32_t>(batch.row0);
   if (!compiled(feature::kNoDepthTest) || t.depth_test) {
     ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
-    for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
+    // Locals: the span loop's memory clobber would reload the batch's fields every row.
+    const uint32_t row_end = row + static_cast<uint32_t>(batch.n);
+    for (int i = 0; row != row_end; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
       const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
       if (x0 >= x1) continue;
       covered += static_cast<uint32_t>(x1 - x0);
@@ -374,14 +376,13 @@ bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t ro
   t_ = &t;
   row_ = lo_;
   width_ = width;
-  scanline::Edge lng, shrt;
+  scanline::Edge& lng = t.long_left ? left_ : right_;  // set up in place
+  scanline::Edge& shrt = t.long_left ? right_ : left_;
   scanline::start_edge(lng, t.x[0], t.y[0], t.x[2], t.y[2], lo_);
   if (lo_ < t.row_mid)
     scanline::start_edge(shrt, t.x[0], t.y[0], t.x[1], t.y[1], lo_);
   else
     scanline::start_edge(shrt, t.x[1], t.y[1], t.x[2], t.y[2], lo_);
-  left_ = t.long_left ? lng : shrt;
-  right_ = t.long_left ? shrt : lng;
   return true;
 }
 
