@@ -346,20 +346,13 @@ inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& t
   while (w.next(&b)) covered += packed_rows(t, b);
   return covered;
 #else
-  const int32_t lo = tri.row_top > row_begin ? tri.row_top : row_begin;
-  const int32_t hi = tri.row_bottom < row_end ? tri.row_bottom : row_end;
-  if (lo >= hi) return 0;
-  scanline::Edge lng, shrt;
-  scanline::start_edge(lng, tri.x[0], tri.y[0], tri.x[2], tri.y[2], lo);
-  const int32_t mid = tri.row_mid < lo ? lo : (tri.row_mid > hi ? hi : tri.row_mid);
-  uint32_t covered = 0;
-  if (lo < mid) {
-    scanline::start_edge(shrt, tri.x[0], tri.y[0], tri.x[1], tri.y[1], lo);
-    covered += tri.long_left ? packed_part(t, lng, shrt, lo, mid, width) : packed_part(t, shrt, lng, lo, mid, width);
-  }
+  RowWalker w;  // its set-up and the short edge's switch, shared with the other shaders
+  if (!w.start(tri, row_begin, row_end, width)) return 0;
+  const int32_t mid = w.split(), hi = w.end();
+  uint32_t covered = packed_part(t, w.left(), w.right(), w.first_row(), mid, width);
   if (mid < hi) {
-    scanline::start_edge(shrt, tri.x[1], tri.y[1], tri.x[2], tri.y[2], mid);
-    covered += tri.long_left ? packed_part(t, lng, shrt, mid, hi, width) : packed_part(t, shrt, lng, mid, hi, width);
+    w.switch_short();
+    covered += packed_part(t, w.left(), w.right(), mid, hi, width);
   }
   return covered;
 #endif
@@ -384,6 +377,10 @@ bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t ro
   else
     scanline::start_edge(shrt, t.x[1], t.y[1], t.x[2], t.y[2], lo_);
   return true;
+}
+
+void RowWalker::switch_short() {
+  scanline::start_edge(t_->long_left ? right_ : left_, t_->x[1], t_->y[1], t_->x[2], t_->y[2], t_->row_mid);
 }
 
 namespace {

@@ -45,6 +45,9 @@ FeatureMask texture_features(const TextureStage& t) {
 
 Status validate_stage(const TextureStage& t, const Mesh& mesh) {
   if (t.texture == nullptr) return Status::kOk;
+  // Without the texture feature the draw is refused by the feature check (kFeatureNotCompiled,
+  // naming kTexture), so the texture's validation is not linked.
+  if constexpr (!compiled(feature::kTexture)) return Status::kOk;
   if (t.function != TextureFunction::kModulate && t.function != TextureFunction::kReplace) return Status::kBadTexture;
   if (const Status s = t.texture->validate(); s != Status::kOk) return s;
   if (mesh.texcoords == nullptr) return Status::kBadMesh;

@@ -225,6 +225,15 @@ class RowWalker {
   bool next(RowBatch* b);  // the same, not counting (Armv7-M's packed spans count their own)
   int32_t first_row() const { return lo_; }
 
+  // For a caller that walks the rows itself (a fused edge and span loop): the edges at
+  // first_row(), which stay valid up to split(); at split() (if it is before end()) the short
+  // edge changes, and switch_short() sets it up there.
+  scanline::Edge& left() { return left_; }
+  scanline::Edge& right() { return right_; }
+  int32_t end() const { return hi_; }
+  int32_t split() const { return lo_ < t_->row_mid && t_->row_mid < hi_ ? t_->row_mid : hi_; }
+  void switch_short();
+
  private:
   template <bool kCount>
   bool next_rows(RowBatch* b, uint32_t* covered);
