@@ -58,9 +58,12 @@ Status validate_light(const Light& l) {
       l.type != LightType::kRectangle && l.type != LightType::kDisc)
     return Status::kBadLight;
   if (!non_negative(l.ambient) || !non_negative(l.diffuse) || !non_negative(l.specular)) return Status::kBadLight;
-  if (l.shadow != nullptr && (l.type == LightType::kPoint || !shadow_map_valid(*l.shadow))) return Status::kBadLight;
-  // Without the area_light feature an area light is checked no further: prepare() refuses its
-  // draw with kFeatureNotCompiled, and the checks are not linked.
+  // Without the shadow feature a light's shadow map, and without the area_light feature an area
+  // light, is checked no further: prepare() refuses the draw with kFeatureNotCompiled, and the
+  // checks are not linked.
+  if (compiled(feature::kShadow) && l.shadow != nullptr &&
+      (l.type == LightType::kPoint || !shadow_map_valid(*l.shadow)))
+    return Status::kBadLight;
   if (l.type == LightType::kRectangle || l.type == LightType::kDisc)
     return compiled(feature::kAreaLight) ? validate_area(l) : Status::kOk;
   if (l.type == LightType::kDirectional) return unit(l.direction) ? Status::kOk : Status::kBadLight;

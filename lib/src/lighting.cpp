@@ -372,9 +372,8 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   return static_cast<uint32_t>(sq > cap ? cap : sq);
 }
 
-}  // namespace
-
-AreaTerms area_terms(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v, bool want_specular) {
+AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v,
+                        bool want_specular) {
   AreaTerms out;
   const int64_t rel[3] = {int64_t{a.centre.x.raw()} - p.x.raw(), int64_t{a.centre.y.raw()} - p.y.raw(),
                           int64_t{a.centre.z.raw()} - p.z.raw()};
@@ -441,7 +440,7 @@ AreaTerms area_terms(const LightingSetup& setup, const AreaGeometry& a, Vec3q p,
   return out;
 }
 
-uint32_t shadow_visibility(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
+uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
   const Vec4q q = transform_point(m.eye_to_light, p);
   const int64_t x = q.x.raw(), y = q.y.raw(), w = -int64_t{q.z.raw()};
   const int64_t near = m.near.raw(), fn = int64_t{m.far.raw()} - near;
@@ -531,6 +530,25 @@ uint32_t shadow_visibility(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
                                            static_cast<uint64_t>(wb));  // raw
   const int64_t rp = clampr(pen * 32768 / (tw > 0 ? tw : 1));           // half the penumbra, texels Q16.16
   return visibility(k, rp);
+}
+
+}  // namespace
+
+// Without their features nothing calls these (prepare_lighting keeps no area or shadowed light),
+// and their bodies are not compiled: no flash, and no out-of-line copy of the normalisation they
+// share with shade().
+AreaTerms area_terms(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v, bool want_specular) {
+  if constexpr (kHasArea)
+    return area_terms_of(setup, a, p, n, v, want_specular);
+  else
+    return {};
+}
+
+uint32_t shadow_visibility(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
+  if constexpr (kHasShadow)
+    return shadow_visibility_of(m, p, ndl16);
+  else
+    return 65536;
 }
 
 }  // namespace lighting_detail
