@@ -2,6 +2,7 @@
 // host_sim/fixed_scene.cpp — see fixed_scene.hpp.
 #include "fixed_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -468,6 +469,13 @@ bool make_fixed_scene(const SceneD& scene, FixedScene* out, std::string* error, 
     f.draws.push_back(dc);
   }
   if (!make_shadow_maps(scene, view, &f, error, where)) return false;
+  const auto is_area = [](const fixshade::Light& l) {
+    return l.type == fixshade::LightType::kRectangle || l.type == fixshade::LightType::kDisc;
+  };
+  f.area_states.assign(static_cast<size_t>(std::count_if(f.lights.begin(), f.lights.end(), is_area)), {});
+  size_t next_state = 0;
+  for (fixshade::Light& l : f.lights)
+    if (is_area(l)) l.area_state = &f.area_states[next_state++];
   for (fixshade::DrawCall& dc : f.draws) dc.lighting.lights = f.lights.empty() ? nullptr : f.lights.data();
   return true;
 }

@@ -68,6 +68,9 @@ struct FixedScene {
   std::vector<fixshade::ShadowMap> shadow_maps;
   std::vector<std::vector<uint16_t>> shadow_texels;
   std::vector<ShadowLookupD> shadow_lookups;
+  // Area lights: one state each, in the order of lights[] (their area_state points here; the
+  // library fills them when a draw is prepared).
+  std::vector<fixshade::AreaLightState> area_states;
 };
 
 // The value make_fixed_scene refused, as the scene file names it (the loader turns it into

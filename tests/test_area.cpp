@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -48,8 +49,10 @@ V3 rgb(Rgb c) {
   return {c.r.raw() / 65536.0, c.g.raw() / 65536.0, c.b.raw() / 65536.0};
 }
 
-// One area light of radiance (L, L, L) on a grey material, in both worlds.
+// One area light of radiance (L, L, L) on a grey material, in both worlds. The light's state is
+// shared by copies of the case (setup points at it).
 struct Case {
+  std::shared_ptr<AreaLightState> state = std::make_shared<AreaLightState>();
   Light light{};
   Material material{};
   LightingSetup setup{};
@@ -59,6 +62,7 @@ struct Case {
 Case make_case(const Light& l, double kd, double ks, uint16_t shiny, bool blinn = true) {
   Case c;
   c.light = l;
+  c.light.area_state = c.state.get();
   c.material.diffuse = {q16(kd), q16(kd), q16(kd)};
   c.material.specular = {q16(ks), q16(ks), q16(ks)};
   c.material.shininess = shiny;
@@ -350,4 +354,44 @@ TEST_CASE(
   CHECK(disc_worst <= 2e-3);
   CHECK(sampled_worst[8] < sampled_worst[1]);
   CHECK(sampled_worst[8] <= 5e-3);
+}
+
+TEST_CASE("area lights: the geometry lives in the caller's AreaLightState, and a light without one is refused") {
+  Light l = rectangle({0.2, 2, 0.1}, {0.4, 0, 0}, {0, 0, 0.4}, 2.5);
+  l.area_diffuse = AreaDiffuse::kSampled;
+  l.area_samples = 3;
+  Material m{};
+  m.diffuse = {q16(0.7), q16(0.7), q16(0.7)};
+  LightingParams params{};
+  params.lights = &l;
+  params.light_count = 1;
+  LightingSetup setup{};
+  CHECK(prepare_lighting(params, m, &setup) == Status::kBadArgument);
+  CHECK(setup.extra_count == 0);
+  // Without products the light is dropped, but it still needs its state (one rule for every area light).
+  m.diffuse = {};
+  CHECK(prepare_lighting(params, m, &setup) == Status::kBadArgument);
+  m.diffuse = {q16(0.7), q16(0.7), q16(0.7)};
+
+  // Two draws sharing the light share its state: both point at it, and the second prepare writes
+  // the bytes the first wrote.
+  AreaLightState state{};
+  l.area_state = &state;
+  REQUIRE(prepare_lighting(params, m, &setup) == Status::kOk);
+  REQUIRE(setup.extra_count == 1);
+  CHECK(setup.extra[0].area == &state.geometry);
+  CHECK(state.geometry.k == 3);
+  CHECK(!state.geometry.exact);
+  CHECK(state.geometry.centre == l.position);
+  const Rgb first = shade(setup, qp({0, 0, 0}), qu({0, 1, 0}));
+  CHECK(first.r.raw() > 0);
+  Material other = m;
+  other.shininess = 40;
+  LightingSetup second{};
+  REQUIRE(prepare_lighting(params, other, &second) == Status::kOk);
+  CHECK(second.extra[0].area == &state.geometry);
+  CHECK(shade(setup, qp({0, 0, 0}), qu({0, 1, 0})) == first);
+  // A LightingSetup (and so a Prepared) holds no area geometry, only a pointer per extra light.
+  static_assert(sizeof(ExtraLight) == sizeof(const ShadowMap*) + sizeof(const internal::AreaGeometry*),
+                "an extra light is two pointers");
 }

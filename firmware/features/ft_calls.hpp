@@ -53,6 +53,21 @@ inline constexpr fixshade::Light kAttenuatedPoint = [] {
   return l;
 }();
 
+// The area light's state (RAM: prepare() fills it; light.hpp AreaLightState).
+inline fixshade::AreaLightState g_panel_state;
+// A 0.5 × 0.5 rectangle light above the sphere (eye space centre (0, 2, 0)), emitting downwards
+// (edge_u × edge_v = x × z = −y).
+inline constexpr fixshade::Light kPanel = [] {
+  fixshade::Light l{};
+  l.type = fixshade::LightType::kRectangle;
+  l.position = fixshade::raw3(0, 131072, 0);
+  l.edge_u = fixshade::raw3(16384, 0, 0);
+  l.edge_v = fixshade::raw3(0, 0, 16384);
+  l.diffuse = fixshade::rgb_ratio(4, 4, 4, 1);
+  l.area_state = &g_panel_state;
+  return l;
+}();
+
 // The benchmark's draw call, changed to base.
 inline fixshade::Status make_call(Base base, fixshade::Camera* camera, fixshade::DrawCall* call) {
   const fixshade::Status s = bench::make_call(camera, call);

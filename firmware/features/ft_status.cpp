@@ -47,6 +47,7 @@ enum class Change {
   kFlatShading,
   kDither,
   kNoDepthTest,
+  kAreaLight,   // the rectangle light instead
   kEverything,  // flat, no depth test, dither, Phong model, local viewer, attenuated spot
 };
 
@@ -72,6 +73,7 @@ const Case kCases[] = {
     {"flat shading, matte", ft::Base::kMatte, Change::kFlatShading, feat::kFlatShading},
     {"dither, matte", ft::Base::kMatte, Change::kDither, G | feat::kDither},
     {"depth test off, matte", ft::Base::kMatte, Change::kNoDepthTest, G | feat::kNoDepthTest},
+    {"rectangle light, matte", ft::Base::kMatte, Change::kAreaLight, G | feat::kAreaLight},
     {"everything at once", ft::Base::kBench, Change::kEverything,
      feat::kFlatShading | feat::kNoDepthTest | feat::kDither | feat::kSpecular | feat::kPhongSpecular |
          feat::kLocalViewer | feat::kPointLight | feat::kSpotLight | feat::kAttenuation},
@@ -108,6 +110,9 @@ void apply(Change c, fs::DrawCall* call) {
       break;
     case Change::kNoDepthTest:
       call->options.depth_test = false;
+      break;
+    case Change::kAreaLight:
+      call->lighting.lights = &ft::kPanel;
       break;
     case Change::kEverything:
       call->options.shading = fs::ShadingMode::kFlat;

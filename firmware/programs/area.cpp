@@ -58,6 +58,7 @@ fs::DepthBuffer<kWidth, kBandRows> g_depth;
 fs::DepthBuffer<64, 64> g_shadow_texels;  // 8 KiB
 fs::PreparedVertex g_scratch[kMeshes][kMaxVertices];
 fs::Prepared g_prepared[kMeshes];
+fs::AreaLightState g_panel_state;  // the panel's geometry and sample points: prepare() fills it, raster() reads it
 
 }  // namespace
 
@@ -107,6 +108,7 @@ int fw_main() {
     return 1;
   }
   eye_panel.shadow = &map;
+  eye_panel.area_state = &g_panel_state;  // one state for the three draws: each prepare() writes the same bytes
 
   t0 = fw_icount();
   FW_PIN(t0);
@@ -160,7 +162,10 @@ int fw_main() {
   fw::print_value("pixels_covered", covered);
   fw::print_value("stack used", fw::stack_used());
   fw::print_value("shadow map bytes", static_cast<uint32_t>(sizeof g_shadow_texels));
-  fw::print_value("static RAM bytes", static_cast<uint32_t>(sizeof g_color + sizeof g_depth + sizeof g_shadow_texels +
-                                                            sizeof g_scratch + sizeof g_prepared));
+  fw::print_value("Prepared bytes", static_cast<uint32_t>(sizeof(fs::Prepared)));
+  fw::print_value("area light state bytes", static_cast<uint32_t>(sizeof g_panel_state));
+  fw::print_value("static RAM bytes",
+                  static_cast<uint32_t>(sizeof g_color + sizeof g_depth + sizeof g_shadow_texels + sizeof g_scratch +
+                                        sizeof g_prepared + sizeof g_panel_state));
   return 0;
 }

@@ -9,6 +9,8 @@
 
 namespace fixshade {
 
+using internal::AreaGeometry;
+
 namespace {
 
 uint32_t u(Q16_16 v) {
@@ -50,7 +52,7 @@ internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
   return internal::fl_from_u64(static_cast<uint64_t>(x * x + y * y + z * z), 2 * sh);
 }
 
-// Sample coefficients and area of an area light (lighting.hpp AreaGeometry); false if degenerate.
+// Sample coefficients and area of an area light (internal/area.hpp AreaGeometry); false if degenerate.
 bool make_area(const Light& src, AreaGeometry* a) {
   using namespace internal;
   a->centre = src.position;
@@ -138,8 +140,6 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
   if (const Status s = validate(params); s != Status::kOk) return s;
   if (const Status s = validate(material); s != Status::kOk) return s;
   LightingSetup& st = *::new (static_cast<void*>(out)) LightingSetup{};  // reset in place
-  st.params = params;
-  st.material = material;
   st.blinn = params.specular == SpecularModel::kBlinnPhong;
   st.local_viewer = params.viewer == Viewer::kLocal;
   make_specular_pow(material.shininess, &st.shiny);
@@ -154,6 +154,7 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
   bool specular = false, positional = false, oriented = false;
   for (int i = 0; i < params.light_count; ++i) {
     const Light& src = params.lights[i];
+    if (kHasArea && is_area(src.type) && src.area_state == nullptr) return Status::kBadArgument;
     PreparedLight L{};
     L.type = src.type;
     products(material.ambient, src.ambient, L.amb);
@@ -183,8 +184,10 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
         fx |= feature::kAreaLight;
         // Unattenuated ambient: a constant of the draw.
         for (int c = 0; c < 3; ++c) st.base[c] = add_sat_u32(st.base[c], L.amb[c]), L.amb[c] = 0;
-        X.area = true;
-        if (kExtraSlots > 1 && !make_area(src, &X.geo)) return Status::kBadLight;
+        // The geometry goes into the caller's state: the setup only points at it.
+        AreaGeometry& geo = src.area_state->geometry;
+        if (kExtraSlots > 1 && !make_area(src, &geo)) return Status::kBadLight;
+        X.area = &geo;
         // The lobe's solid angle 8π/(n + 4) for the representative-point estimate (only here: a
         // draw without area lights does not compute it).
         if (kExtraSlots > 1 && L.specular && st.lobe.m == 0)
@@ -633,11 +636,11 @@ template <bool kShadowed>
   for (int i = 0; i < setup.extra_count && i < kExtraSlots; ++i) {
     const ExtraLight& X = setup.extra[i];
     const PreparedLight& L = extra_light(setup, i);
-    if (X.area) {
+    if (X.area != nullptr) {
       if constexpr (kHasArea) {
         if (!L.diffuse && !L.specular) continue;
         const lighting_detail::AreaTerms at =
-            lighting_detail::area_terms(setup, X.geo, p, n, v, kHasSpecular && L.specular);
+            lighting_detail::area_terms(setup, *X.area, p, n, v, kHasSpecular && L.specular);
         if (!at.front || (at.g == 0 && at.s == 0)) continue;
         uint32_t vis = 65536;
         if constexpr (kHasShadow) {

@@ -239,6 +239,14 @@ std::string header(const FixedScene& f, const SceneD& scene, const std::string& 
     << "inline constexpr fixshade::Rgb kGlobalAmbient = " << rgb(f.global_ambient) << ";\n"
     << "inline constexpr uint8_t kLightCount = " << f.lights.size() << ";\n";
   if (!f.lights.empty()) {
+    const auto is_area = [](const fixshade::Light& l) {
+      return l.type == fixshade::LightType::kRectangle || l.type == fixshade::LightType::kDisc;
+    };
+    const auto area_count = std::count_if(f.lights.begin(), f.lights.end(), is_area);
+    if (area_count > 0)
+      o << "// RAM: each area light's state, which prepare() fills (fixshade::AreaLightState).\n"
+        << "inline fixshade::AreaLightState kAreaStates[" << area_count << "];\n";
+    int next_state = 0;
     o << "// Eye space.\ninline constexpr fixshade::Light kLights[] = {\n";
     for (const fixshade::Light& l : f.lights) {
       const char* type = l.type == fixshade::LightType::kDirectional ? "kDirectional"
@@ -271,6 +279,7 @@ std::string header(const FixedScene& f, const SceneD& scene, const std::string& 
         << "      l.area_specular = fixshade::AreaSpecular::"
         << (l.area_specular == fixshade::AreaSpecular::kSampled ? "kSampled" : "kRepresentative") << ";\n"
         << "      l.area_samples = " << int{l.area_samples} << ";\n"
+        << (is_area(l) ? "      l.area_state = &kAreaStates[" + std::to_string(next_state++) + "];\n" : std::string())
         << "      return l;\n"
         << "    }(),\n";
     }

@@ -29,6 +29,7 @@
 // First: the toolchain check (requirements.hpp) before any other header is parsed.
 #include "fixshade/config.hpp"
 #include "fixshade/fixed.hpp"
+#include "fixshade/internal/area.hpp"
 #include "fixshade/mat.hpp"
 #include "fixshade/status.hpp"
 #include "fixshade/vec.hpp"
@@ -68,6 +69,17 @@ enum class AreaSpecular : uint8_t {
 
 struct ShadowMap;  // shadow.hpp
 
+// Caller memory for one area light's set-up: its eye-space frame, area and stratified sample
+// points, which shade() reads at every lit point. An area light (kRectangle, kDisc) names one in
+// Light::area_state; prepare() fills it from the light alone (not the material) and the Prepared
+// points at it, so it must outlive the draw's raster() calls. Draws that share the light may
+// share its state: each prepare() writes the same bytes (so does required_features()). A draw
+// without area lights needs none, and its Prepared has no room for one. The layout is not part
+// of the API, only sizeof(AreaLightState).
+struct AreaLightState {
+  internal::AreaGeometry geometry{};
+};
+
 struct Light {
   LightType type = LightType::kDirectional;
   Vec3q position{};        // kPoint, kSpot: eye-space position
@@ -90,6 +102,9 @@ struct Light {
   AreaDiffuse area_diffuse = AreaDiffuse::kExact;
   AreaSpecular area_specular = AreaSpecular::kRepresentative;
   uint8_t area_samples = 4;  // sampled estimates use area_samples² points, [1, kMaxAreaSamples]
+  // kRectangle, kDisc: the caller's state for this light (above); prepare() refuses an area light
+  // without one (kBadArgument). Not read for other lights.
+  AreaLightState* area_state = nullptr;
   // kDirectional, kSpot, kRectangle, kDisc: the light's shadow map (shadow.hpp: rendered and bound
   // to the camera before the draw), or none. A kPoint light casts no shadow (kBadLight).
   const ShadowMap* shadow = nullptr;

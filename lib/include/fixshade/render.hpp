@@ -9,9 +9,10 @@
 // draw() is prepare() followed by raster() for a full-frame target.
 //
 // Memory: nothing is allocated. Scratch is one PreparedVertex (16 bytes) per mesh vertex;
-// Prepared itself is about 1.2 KiB (the lighting setup for up to kMaxLights lights), plus the
-// sampling set-up of each texture level a build can sample (features.hpp): 60 bytes with the
-// texture feature, 13 × 60 with mipmaps, nothing without textures.
+// Prepared itself holds the lighting setup for up to kMaxLights lights, plus the sampling set-up
+// of each texture level a build can sample (features.hpp): 60 bytes with the texture feature,
+// 13 × 60 with mipmaps, nothing without textures. An area light's geometry and sample points are
+// not in it but in the caller's AreaLightState (light.hpp), one per area light.
 //
 // Cost: only the shading mode, the depth test and the colour path (packed, per-pixel or
 // dithered) change the inner loops, and each has its own compiled loop; everything else a draw
@@ -109,9 +110,9 @@ inline FeatureMask missing_features(const DrawCall& call) {
 // Transform mesh vertices into scratch[0 .. mesh->vertex_count) (lighting happens later, for
 // vertices of triangles that survive culling). Statuses: kBadMesh (also: a texture and no
 // texcoords), kBadCamera, kBadBuffer (frame size), kTooManyLights, kBadLight, kBadMaterial,
-// kBadTexture (Texture::validate), kScratchTooSmall,
-// kFeatureNotCompiled (missing_features names which). On error *out is unusable and nothing
-// was drawn.
+// kBadArgument (an area light without its Light::area_state), kBadTexture (Texture::validate),
+// kScratchTooSmall, kFeatureNotCompiled (missing_features names which). On error *out is
+// unusable and nothing was drawn.
 [[nodiscard]] Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, PreparedVertex* scratch,
                              uint32_t scratch_count, Prepared* out);
 

@@ -29,7 +29,7 @@ enum class Status : uint8_t {
   kFeatureNotCompiled,  // the draw needs a feature this build left out (features.hpp, missing_features)
   kOutOfRange,          // a value the fixed formats cannot represent (e.g. |coordinate| ≥ 32768)
   kBadCamera,           // a draw call without a camera
-  kBadArgument,         // a null output pointer
+  kBadArgument,         // a null output pointer, or an area light without its state (light.hpp)
   kBadBand,             // the band's rows lie outside the frame, or its width is not the frame's
   kSinkFailed,          // a band sink (stream.hpp) could not send a band to the display
   kBadTexture,          // null texels or palette, a level of the wrong size, an unknown mode (texture.hpp)
@@ -66,7 +66,7 @@ constexpr const char* to_string(Status s) {
     case Status::kBadCamera:
       return "draw call without a camera";
     case Status::kBadArgument:
-      return "null output pointer";
+      return "null output pointer, or an area light without its area_state";
     case Status::kBadBand:
       return "band outside the frame (rows past its height, or not as wide as the frame)";
     case Status::kSinkFailed:

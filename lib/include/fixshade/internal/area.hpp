@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// fixshade/internal/area.hpp — the numerics of area lights: the angle table, atan2, and the
-// closed-form irradiance of a polygon (Lambert's formula) with horizon clipping.
+// fixshade/internal/area.hpp — the numerics of area lights: the angle table, atan2, the
+// closed-form irradiance of a polygon (Lambert's formula) with horizon clipping, and the geometry
+// an area light's state (light.hpp AreaLightState) holds.
 //
 // Every quantity here is integer. Directions from the shaded point are kept as int32 vectors of
 // any positive scale (each rescaled by a power of two so its largest component has 29 bits):
@@ -217,5 +218,27 @@ inline uint32_t polygon_irradiance(const Dir* d, int m, Vec3u n) {
   if (g <= 0) return 0;
   return g > int64_t{kPiQ30} ? kPiQ30 : static_cast<uint32_t>(g);
 }
+
+// An area light's geometry in eye space, as shade() reads it: what prepare() writes into the
+// caller's AreaLightState (light.hpp). Every field follows from the light alone (not the material).
+struct AreaGeometry {
+  Vec3q centre{};
+  Vec3q u{}, w{};        // rectangle: the half-edges; disc: orthogonal radius vectors, w = e × u
+  Vec3u e{};             // unit emitting normal
+  Vec3u uhat{}, what{};  // u/|u|, w/|w|
+  // |u|, |w| (raw; a disc's radius), ≥ 1 once make_area has set them. Zero by default: GCC
+  // stores a non-zero 64-bit constant through VFP registers on M4F and M7.
+  int64_t ulen = 0, wlen = 0;
+  bool disc = false;
+  bool exact = true;          // AreaDiffuse::kExact, else sampled
+  bool spec_sampled = false;  // AreaSpecular::kSampled, else the representative point
+  uint8_t k = 4;              // sampled: k² points
+  Fl area{};                  // A in raw Q16.16² units (2^32 per square scene unit)
+  Fl area_n{};                // A / k²
+  // Sample coefficients, Q.14: a rectangle's point (i, j) is centre + ca[i]·u + ca[j]·w
+  // (ca[i] = (2i + 1 − k)/k); a disc's centre + ring[i]·(ca[j]·u + cb[j]·w) (ring[i] =
+  // sqrt((i + ½)/k), (ca, cb)[j] = (cos, sin)(2π(j + ½)/k)): the centres of k² equal-area strata.
+  int16_t ring[kMaxAreaSamples]{}, ca[kMaxAreaSamples]{}, cb[kMaxAreaSamples]{};
+};
 
 }  // namespace fixshade::internal

@@ -57,45 +57,22 @@ struct PreparedLight {
   uint32_t spe[3] = {0, 0, 0};          // s_m·s_i
 };
 
-// An area light's geometry in eye space, as shade() reads it (area lights: light.hpp).
-struct AreaGeometry {
-  Vec3q centre{};
-  Vec3q u{}, w{};        // rectangle: the half-edges; disc: orthogonal radius vectors, w = e × u
-  Vec3u e{};             // unit emitting normal
-  Vec3u uhat{}, what{};  // u/|u|, w/|w|
-  // |u|, |w| (raw; a disc's radius), ≥ 1 once make_area has set them. Zero by default: GCC
-  // stores a non-zero 64-bit constant through VFP registers on M4F and M7.
-  int64_t ulen = 0, wlen = 0;
-  bool disc = false;
-  bool exact = true;          // AreaDiffuse::kExact, else sampled
-  bool spec_sampled = false;  // AreaSpecular::kSampled, else the representative point
-  uint8_t k = 4;              // sampled: k² points
-  internal::Fl area{};        // A in raw Q16.16² units (2^32 per square scene unit)
-  internal::Fl area_n{};      // A / k²
-  // Sample coefficients, Q.14: a rectangle's point (i, j) is centre + ca[i]·u + ca[j]·w
-  // (ca[i] = (2i + 1 − k)/k); a disc's centre + ring[i]·(ca[j]·u + cb[j]·w) (ring[i] =
-  // sqrt((i + ½)/k), (ca, cb)[j] = (cos, sin)(2π(j + ½)/k)): the centres of k² equal-area strata.
-  int16_t ring[kMaxAreaSamples]{}, ca[kMaxAreaSamples]{}, cb[kMaxAreaSamples]{};
-};
-
 // A light shade() evaluates in its second loop: an area light, or a light with a shadow map. Its
 // colour products, flags and point/spot/directional fields are LightingSetup::lights[kMaxLights −
 // 1 − i] (extra_light()): the top of the array, which the count lights of the first loop never
 // reach (count + extra_count ≤ light_count ≤ kMaxLights).
 struct ExtraLight {
-  const ShadowMap* shadow = nullptr;  // null: unshadowed (an area light)
-  bool area = false;
-  AreaGeometry geo{};
+  const ShadowMap* shadow = nullptr;             // null: unshadowed (an area light)
+  const internal::AreaGeometry* area = nullptr;  // an area light: its Light::area_state; null: a shadowed light
 };
 inline constexpr bool kAreaCompiled = compiled(feature::kAreaLight);
 inline constexpr bool kShadowCompiled = compiled(feature::kShadow);
 inline constexpr int kExtraSlots = (kAreaCompiled || kShadowCompiled) ? kMaxAreaLights : 1;
 
-// Per-draw precomputed lighting state. params and material are copies of the inputs
-// (params.lights still points at the caller's array; shade() never reads it).
+// Per-draw precomputed lighting state: what shade() reads, nothing of the inputs it does not.
+// An area light's geometry is not here but in the caller's AreaLightState (light.hpp), which
+// extra[] points at, so a draw without area lights carries no room for them.
 struct LightingSetup {
-  LightingParams params{};
-  Material material{};
   uint32_t base[3] = {0, 0, 0};        // e + a_m·a_global + Σ_directional a_m·a_i, saturated
   PreparedLight lights[kMaxLights]{};  // [0, count): the first loop's; the top extra_count: extra[]'s
   uint8_t count = 0;                   // lights with a non-zero product (others are dropped)
@@ -123,12 +100,15 @@ constexpr const PreparedLight& extra_light(const LightingSetup& s, int i) {
   return s.lights[kMaxLights - 1 - i];
 }
 
-// Validates params and material and fills *out in place (no copy of the setup on the stack).
-// kBadLight, kBadMaterial from validating the inputs leave *out untouched; kTooManyLights (more
-// than kMaxAreaLights area or shadowed lights) and kBadLight for an area light whose geometry the
-// fixed formats cannot hold leave *out reset, without lights. A light whose three products with the material are all
-// zero contributes exactly nothing and is dropped; so is the shadow map of a light whose diffuse and specular products
-// are zero (it could darken nothing).
+// Validates params and material and fills *out in place (no copy of the setup on the stack), and
+// each contributing area light's AreaLightState (light.hpp). kBadLight, kBadMaterial from
+// validating the inputs leave *out untouched; kBadArgument (an area light without its
+// area_state; not checked without the area_light feature, whose absence prepare() reports),
+// kTooManyLights (more than kMaxAreaLights area or shadowed lights) and kBadLight for an area
+// light whose geometry the fixed formats cannot hold leave *out reset, without lights. A light
+// whose three products with the material are all zero contributes exactly nothing and is dropped;
+// so is the shadow map of a light whose diffuse and specular products are zero (it could darken
+// nothing).
 [[nodiscard]] Status prepare_lighting(const LightingParams& params, const Material& material, LightingSetup* out);
 
 // The lighting features (features.hpp) this setup uses: kSpecular if some light's specular
@@ -221,7 +201,8 @@ struct AreaTerms {
   Vec3u l_centre{};    // unit vector towards the light's centre (the shadow bias's slope)
   bool front = false;  // p strictly on the emitting side
 };
-AreaTerms area_terms(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v, bool want_specular);
+AreaTerms area_terms(const LightingSetup& setup, const internal::AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v,
+                     bool want_specular);
 
 }  // namespace lighting_detail
 
