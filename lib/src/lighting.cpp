@@ -165,12 +165,12 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
     L.specular = any(L.spe);
     const bool shadowed = src.shadow != nullptr && (L.diffuse || L.specular);
     if constexpr (!kHasArea || !kHasShadow) {
-      // A light this build cannot shade: only its feature is recorded (prepare() refuses the
-      // draw naming it), so none of the area or shadow set-up below is linked without them.
-      const bool area_missing = !kHasArea && is_area(L.type), shadow_missing = !kHasShadow && shadowed;
-      if (area_missing || shadow_missing) {
-        if (is_area(L.type)) fx |= feature::kAreaLight;
-        if (shadowed) fx |= feature::kShadow;
+      // Without its feature a light's shadow map is only recorded (prepare() refuses the draw
+      // naming it) and an area light is skipped once its feature is, so none of the area or
+      // shadow set-up below is linked without them.
+      if (shadowed) fx |= feature::kShadow;
+      if (!kHasArea && is_area(L.type)) {
+        fx |= feature::kAreaLight;
         continue;
       }
     }
