@@ -247,39 +247,122 @@ void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, 
   packed_span_body(cp, zp, n, z, &st, s);
 }
 
-void packed_rows(const PackedTriangle& t, const RowBatch& batch) {
+#if defined(FIXSHADE_SPAN_V7M)
+// The span pass over one batch of rows (RowWalker::next): everything a row needs is recomputed
+// from the triangle's constants, so the loop keeps nothing in memory between rows and the
+// pixel loop has the core's registers to itself.
+uint32_t packed_rows(const PackedTriangle& t, const RowBatch& batch) {
+  uint32_t covered = 0;
   uint16_t* cp = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
   uint16_t* zp = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
   uint32_t row = static_cast<uint32_t>(batch.row0);
   if (!compiled(feature::kNoDepthTest) || t.depth_test) {
-    [[maybe_unused]] ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
+    ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
     for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
       const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
       if (x0 >= x1) continue;
+      covered += static_cast<uint32_t>(x1 - x0);
       const uint32_t x = static_cast<uint32_t>(x0);
       const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
-#if defined(FIXSHADE_SPAN_V6M) || defined(FIXSHADE_SPAN_V7M)
       st.r = at(t.v[1]), st.g = at(t.v[2]), st.b = at(t.v[3]);
       packed_span_body(cp + x0, zp + x0, x1 - x0, at(t.v[0]), &st, t.steps);
+    }
+    return covered;
+  }
+  for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
+    const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
+    if (x0 >= x1) continue;
+    const uint32_t x = static_cast<uint32_t>(x0);
+    covered += static_cast<uint32_t>(x1 - x0);
+    const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
+    span_packed(cp + x0, zp + x0, x1 - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, false);
+  }
+  return covered;
+}
 #else
-      const int32_t n = x1 - x0;
+namespace {
+// Rows [from, to) of a packed triangle between edges l and r (positioned at row `from`; both
+// are left at row `to`). A row's values come from the triangle's constants at its first
+// covered column, so nothing accumulates from row to row; the edges step exactly as
+// RowWalker's do, so the covered pixels are the same.
+inline uint32_t packed_part(const PackedTriangle& t, scanline::Edge& le, scanline::Edge& re, int32_t from, int32_t to,
+                            int32_t width) {
+  scanline::Edge l = le, r = re;
+  uint16_t* cp = t.color + static_cast<intptr_t>(from - t.band_y) * t.color_stride;
+  uint16_t* zp = t.depth + static_cast<intptr_t>(from - t.band_y) * t.depth_stride;
+  uint32_t covered = 0;
+  const bool depth_test = !compiled(feature::kNoDepthTest) || t.depth_test;
+  [[maybe_unused]] ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
+  for (uint32_t row = static_cast<uint32_t>(from); row != static_cast<uint32_t>(to);
+       ++row, cp += t.color_stride, zp += t.depth_stride) {
+    const int32_t x0 = l.q < 0 ? 0 : l.q;
+    const int32_t x1 = r.q > width ? width : r.q;
+    l.advance();
+    r.advance();
+    if (x0 >= x1) continue;
+    const int32_t n = x1 - x0;
+    covered += static_cast<uint32_t>(n);
+    const uint32_t x = static_cast<uint32_t>(x0);
+    const auto at = [&](const PackedTriangle::Linear& v) { return v.a + x * v.dx + row * v.dy; };
+    if (depth_test) {
+#if defined(FIXSHADE_SPAN_V6M)
+      st.r = at(t.v[1]), st.g = at(t.v[2]), st.b = at(t.v[3]);
+      packed_span_body(cp + x0, zp + x0, n, at(t.v[0]), &st, t.steps);
+#else
       if (n <= kChunk)  // one chunk: inline
         packed_chunk_c(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
                        t.steps.dz, t.steps.dw);
       else
         packed_span(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps);
 #endif
+    } else {
+      span_packed(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, false);
     }
-    return;
   }
-  for (int i = 0; i < batch.n; ++i, ++row, cp += t.color_stride, zp += t.depth_stride) {
-    const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
-    if (x0 >= x1) continue;
-    const uint32_t x = static_cast<uint32_t>(x0);
-    const auto at = [&](const PackedTriangle::Linear& l) { return l.a + x * l.dx + row * l.dy; };
-    span_packed(cp + x0, zp + x0, x1 - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, false);
-  }
+  le = l;
+  re = r;
+  return covered;
 }
+}  // namespace
+
+#endif
+
+namespace {
+// Draws the packed Gouraud triangle t over the rows of tri inside [row_begin, row_end), columns
+// clipped to [0, width); returns the pixels covered. Both forms step the edges exactly as
+// RowWalker does, so they cover the pixels every other shader covers. On Armv7-M the row batch
+// keeps the edge walk and the span loop apart: the span loop needs every register, and the edge
+// walk stays in registers in its own loop. Elsewhere edge walk and spans share one loop, which
+// saves storing and reloading the columns.
+inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& tri, int32_t row_begin, int32_t row_end,
+                            int32_t width) {
+#if defined(FIXSHADE_SPAN_V7M)
+  RowWalker w;
+  if (!w.start(tri, row_begin, row_end, width)) return 0;
+  uint32_t covered = 0;
+  RowBatch b;
+  while (w.next(&b)) covered += packed_rows(t, b);
+  return covered;
+#else
+  const int32_t lo = tri.row_top > row_begin ? tri.row_top : row_begin;
+  const int32_t hi = tri.row_bottom < row_end ? tri.row_bottom : row_end;
+  if (lo >= hi) return 0;
+  scanline::Edge lng, shrt;
+  scanline::start_edge(lng, tri.x[0], tri.y[0], tri.x[2], tri.y[2], lo);
+  const int32_t mid = tri.row_mid < lo ? lo : (tri.row_mid > hi ? hi : tri.row_mid);
+  uint32_t covered = 0;
+  if (lo < mid) {
+    scanline::start_edge(shrt, tri.x[0], tri.y[0], tri.x[1], tri.y[1], lo);
+    covered += tri.long_left ? packed_part(t, lng, shrt, lo, mid, width) : packed_part(t, shrt, lng, lo, mid, width);
+  }
+  if (mid < hi) {
+    scanline::start_edge(shrt, tri.x[1], tri.y[1], tri.x[2], tri.y[2], mid);
+    covered += tri.long_left ? packed_part(t, lng, shrt, mid, hi, width) : packed_part(t, shrt, lng, mid, hi, width);
+  }
+  return covered;
+#endif
+}
+}  // namespace
 
 #undef FIXSHADE_SPAN_V6M
 #undef FIXSHADE_SPAN_V7M
@@ -303,16 +386,18 @@ bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t ro
 }
 
 namespace {
-// Rows [from, to) between edges l and r (both plain locals of the caller's loop).
+// Rows [from, to) between edges l and r (both plain locals of the caller's loop); with kCount,
+// returns the pixels they cover.
+template <bool kCount>
 inline uint32_t edge_rows(scanline::Edge& l, scanline::Edge& r, int32_t from, int32_t to, int32_t width, int16_t* x0,
                           int16_t* x1) {
   uint32_t c = 0;
-  for (int32_t row = from; row < to; ++row) {
+  for (int32_t n = to - from; n > 0; --n) {
     const int32_t xl = l.q < 0 ? 0 : l.q;
     const int32_t xr = r.q > width ? width : r.q;
     *x0++ = static_cast<int16_t>(xl);
     *x1++ = static_cast<int16_t>(xr);
-    if (xl < xr) c += static_cast<uint32_t>(xr - xl);
+    if (kCount && xl < xr) c += static_cast<uint32_t>(xr - xl);
     l.advance();
     r.advance();
   }
@@ -320,7 +405,8 @@ inline uint32_t edge_rows(scanline::Edge& l, scanline::Edge& r, int32_t from, in
 }
 }  // namespace
 
-bool RowWalker::next(RowBatch* b, uint32_t* covered) {
+template <bool kCount>
+bool RowWalker::next_rows(RowBatch* b, uint32_t* covered) {
   if (row_ >= hi_) return false;
   const int32_t end = hi_ - row_ < kRowBatch ? hi_ : row_ + kRowBatch;
   const int32_t mid = t_->row_mid;
@@ -330,7 +416,7 @@ bool RowWalker::next(RowBatch* b, uint32_t* covered) {
   uint32_t c = 0;
   int32_t row = row_;
   if (mid > lo_ && mid >= row && mid < end) {  // the middle vertex's row lies in this batch
-    c += edge_rows(l, r, row, mid, width_, b->x0, b->x1);
+    c += edge_rows<kCount>(l, r, row, mid, width_, b->x0, b->x1);
     scanline::Edge e;  // the short edge v1→v2 starts at its row
     scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
     if (t_->long_left)
@@ -339,12 +425,19 @@ bool RowWalker::next(RowBatch* b, uint32_t* covered) {
       l = e;
     row = mid;
   }
-  c += edge_rows(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
+  c += edge_rows<kCount>(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
   left_ = l;
   right_ = r;
   row_ = end;
-  *covered += c;
+  if (kCount) *covered += c;
   return true;
+}
+
+bool RowWalker::next(RowBatch* b, uint32_t* covered) {
+  return next_rows<true>(b, covered);
+}
+bool RowWalker::next(RowBatch* b) {
+  return next_rows<false>(b, nullptr);
 }
 
 namespace {
@@ -986,7 +1079,7 @@ struct Mode {
         covered = walk_rows(t, ctx, sh);
       } else if (kPacked && !kFlat && !g.clamped && !ctx.dither) {
         PackedShader sh(ctx, g, pl);
-        covered = walk_rows(t, ctx, sh);
+        covered = packed_walk(sh.tri, t, ctx.row_begin, ctx.row_end, ctx.width);
       } else {
         WideShader<Wide> sh{ctx, g, pl};
         covered = walk_rows(t, ctx, sh);
@@ -1022,19 +1115,21 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
     const PreparedVertex& v0 = vs[idx[0]];
     const PreparedVertex& v1 = vs[idx[1]];
     const PreparedVertex& v2 = vs[idx[2]];
-    const bool inside = v0.sy >= kInside && v1.sy >= kInside && v2.sy >= kInside;
+    const int32_t y0 = v0.sy, y1 = v1.sy, y2 = v2.sy;
+    const bool inside = y0 >= kInside && y1 >= kInside && y2 >= kInside;
     if (inside) {
-      ScreenTriangle st{{v0.sx, v1.sx, v2.sx}, {v0.sy, v1.sy, v2.sy}, 0};
       // y down: a counter-clockwise (front) triangle in GL's y-up NDC has area2 < 0 here.
-      st.area2 = cross2(st.x[1] - st.x[0], st.y[2] - st.y[0], st.x[2] - st.x[0], st.y[1] - st.y[0]);
-      if (st.area2 == 0 || (ctx.cull && st.area2 > 0)) {
+      const int32_t x0 = v0.sx, x1 = v1.sx, x2 = v2.sx;
+      const int64_t area2 = cross2(x1 - x0, y2 - y0, x2 - x0, y1 - y0);
+      if (area2 == 0 || (ctx.cull && area2 > 0)) {
         ++culled;
         continue;
       }
-      int32_t ymin = st.y[0], ymax = st.y[0];
-      ymin = st.y[1] < ymin ? st.y[1] : ymin, ymax = st.y[1] > ymax ? st.y[1] : ymax;
-      ymin = st.y[2] < ymin ? st.y[2] : ymin, ymax = st.y[2] > ymax ? st.y[2] : ymax;
+      int32_t ymin = y0, ymax = y0;
+      ymin = y1 < ymin ? y1 : ymin, ymax = y1 > ymax ? y1 : ymax;
+      ymin = y2 < ymin ? y2 : ymin, ymax = y2 > ymax ? y2 : ymax;
       if (ymax + scanline::kHalf <= band_top || ymin - scanline::kHalf >= band_bottom) continue;
+      const ScreenTriangle st{{x0, x1, x2}, {y0, y1, y2}, area2};
       typename Md::Source s;
       Md::light_source(p, idx, s);
       s.var[0].depth = static_cast<int32_t>(v0.z);

@@ -222,9 +222,12 @@ class RowWalker {
   bool start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width);
   // The next batch of rows (false when none is left); adds its covered pixels to *covered.
   bool next(RowBatch* b, uint32_t* covered);
+  bool next(RowBatch* b);  // the same, not counting (Armv7-M's packed spans count their own)
   int32_t first_row() const { return lo_; }
 
  private:
+  template <bool kCount>
+  bool next_rows(RowBatch* b, uint32_t* covered);
   scanline::Edge left_, right_;
   const scanline::Triangle* t_ = nullptr;
   int32_t row_ = 0, lo_ = 0, hi_ = 0, width_ = 0;
@@ -268,10 +271,10 @@ struct PackedTriangle {
   bool depth_test;
 };
 
-// The span pass of a packed Gouraud triangle over one batch of rows. Compiled once, out of line
-// (raster.cpp): everything a row needs is recomputed from the triangle's constants, so the loop
-// keeps nothing in memory between rows, and the pixel loop has the core's registers to itself.
-void packed_rows(const PackedTriangle& t, const RowBatch& batch);
+// The span pass of a packed Gouraud triangle over one batch of rows (RowWalker, on cores whose
+// span loop needs every register: raster.cpp).
+// Returns the pixels the batch covers.
+uint32_t packed_rows(const PackedTriangle& t, const RowBatch& batch);
 
 struct PackedShader {
   PackedTriangle tri;
@@ -288,8 +291,6 @@ struct PackedShader {
     tri.steps = make_packed_steps(pl.depth.dx, pl.r.dx, pl.g.dx, pl.b.dx);
     tri.depth_test = ctx.depth_test;
   }
-  void start(int32_t) {}
-  void rows(const RowBatch& batch) { packed_rows(tri, batch); }
 };
 
 // ---- textured spans ------------------------------------------------------------------------------
