@@ -9,6 +9,8 @@
 
 namespace fixshade {
 
+using internal::AreaGeometry;
+
 namespace {
 
 uint32_t u(Q16_16 v) {
@@ -50,7 +52,7 @@ internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
   return internal::fl_from_u64(static_cast<uint64_t>(x * x + y * y + z * z), 2 * sh);
 }
 
-// Sample coefficients and area of an area light (lighting.hpp AreaGeometry); false if degenerate.
+// Sample coefficients and area of an area light (internal/area.hpp AreaGeometry); false if degenerate.
 bool make_area(const Light& src, AreaGeometry* a) {
   using namespace internal;
   a->centre = src.position;
@@ -138,8 +140,6 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
   if (const Status s = validate(params); s != Status::kOk) return s;
   if (const Status s = validate(material); s != Status::kOk) return s;
   LightingSetup& st = *::new (static_cast<void*>(out)) LightingSetup{};  // reset in place
-  st.params = params;
-  st.material = material;
   st.blinn = params.specular == SpecularModel::kBlinnPhong;
   st.local_viewer = params.viewer == Viewer::kLocal;
   make_specular_pow(material.shininess, &st.shiny);
@@ -154,6 +154,7 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
   bool specular = false, positional = false, oriented = false;
   for (int i = 0; i < params.light_count; ++i) {
     const Light& src = params.lights[i];
+    if (kHasArea && is_area(src.type) && src.area_state == nullptr) return Status::kBadArgument;
     PreparedLight L{};
     L.type = src.type;
     products(material.ambient, src.ambient, L.amb);
@@ -164,12 +165,12 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
     L.specular = any(L.spe);
     const bool shadowed = src.shadow != nullptr && (L.diffuse || L.specular);
     if constexpr (!kHasArea || !kHasShadow) {
-      // A light this build cannot shade: only its feature is recorded (prepare() refuses the
-      // draw naming it), so none of the area or shadow set-up below is linked without them.
-      const bool area_missing = !kHasArea && is_area(L.type), shadow_missing = !kHasShadow && shadowed;
-      if (area_missing || shadow_missing) {
-        if (is_area(L.type)) fx |= feature::kAreaLight;
-        if (shadowed) fx |= feature::kShadow;
+      // Without its feature a light's shadow map is only recorded (prepare() refuses the draw
+      // naming it) and an area light is skipped once its feature is, so none of the area or
+      // shadow set-up below is linked without them.
+      if (shadowed) fx |= feature::kShadow;
+      if (!kHasArea && is_area(L.type)) {
+        fx |= feature::kAreaLight;
         continue;
       }
     }
@@ -183,8 +184,10 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
         fx |= feature::kAreaLight;
         // Unattenuated ambient: a constant of the draw.
         for (int c = 0; c < 3; ++c) st.base[c] = add_sat_u32(st.base[c], L.amb[c]), L.amb[c] = 0;
-        X.area = true;
-        if (kExtraSlots > 1 && !make_area(src, &X.geo)) return Status::kBadLight;
+        // The geometry goes into the caller's state: the setup only points at it.
+        AreaGeometry& geo = src.area_state->geometry;
+        if (kExtraSlots > 1 && !make_area(src, &geo)) return Status::kBadLight;
+        X.area = &geo;
         // The lobe's solid angle 8π/(n + 4) for the representative-point estimate (only here: a
         // draw without area lights does not compute it).
         if (kExtraSlots > 1 && L.specular && st.lobe.m == 0)
@@ -372,9 +375,8 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   return static_cast<uint32_t>(sq > cap ? cap : sq);
 }
 
-}  // namespace
-
-AreaTerms area_terms(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v, bool want_specular) {
+AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v,
+                        bool want_specular) {
   AreaTerms out;
   const int64_t rel[3] = {int64_t{a.centre.x.raw()} - p.x.raw(), int64_t{a.centre.y.raw()} - p.y.raw(),
                           int64_t{a.centre.z.raw()} - p.z.raw()};
@@ -441,7 +443,7 @@ AreaTerms area_terms(const LightingSetup& setup, const AreaGeometry& a, Vec3q p,
   return out;
 }
 
-uint32_t shadow_visibility(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
+uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
   const Vec4q q = transform_point(m.eye_to_light, p);
   const int64_t x = q.x.raw(), y = q.y.raw(), w = -int64_t{q.z.raw()};
   const int64_t near = m.near.raw(), fn = int64_t{m.far.raw()} - near;
@@ -533,6 +535,25 @@ uint32_t shadow_visibility(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
   return visibility(k, rp);
 }
 
+}  // namespace
+
+// Without their features nothing calls these (prepare_lighting keeps no area or shadowed light),
+// and their bodies are not compiled: no flash, and no out-of-line copy of the normalisation they
+// share with shade().
+AreaTerms area_terms(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v, bool want_specular) {
+  if constexpr (kHasArea)
+    return area_terms_of(setup, a, p, n, v, want_specular);
+  else
+    return {};
+}
+
+uint32_t shadow_visibility(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
+  if constexpr (kHasShadow)
+    return shadow_visibility_of(m, p, ndl16);
+  else
+    return 65536;
+}
+
 }  // namespace lighting_detail
 
 namespace {
@@ -615,11 +636,11 @@ template <bool kShadowed>
   for (int i = 0; i < setup.extra_count && i < kExtraSlots; ++i) {
     const ExtraLight& X = setup.extra[i];
     const PreparedLight& L = extra_light(setup, i);
-    if (X.area) {
+    if (X.area != nullptr) {
       if constexpr (kHasArea) {
         if (!L.diffuse && !L.specular) continue;
         const lighting_detail::AreaTerms at =
-            lighting_detail::area_terms(setup, X.geo, p, n, v, kHasSpecular && L.specular);
+            lighting_detail::area_terms(setup, *X.area, p, n, v, kHasSpecular && L.specular);
         if (!at.front || (at.g == 0 && at.s == 0)) continue;
         uint32_t vis = 65536;
         if constexpr (kHasShadow) {
