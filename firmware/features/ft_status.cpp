@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "fixshade/render.hpp"
+#include "fixshade/shadow.hpp"
 #include "ft_calls.hpp"
 #include "fw.hpp"
 
@@ -35,6 +36,11 @@ fs::ColorBuffer<bench::kWidth, bench::kHeight> g_color;
 fs::DepthBuffer<bench::kWidth, bench::kHeight> g_depth;
 fs::PreparedVertex g_scratch[bench::kVertices];
 fs::Prepared g_prepared;
+// An 8×8 shadow map that occludes nothing (every texel at the far plane), bound by hand, and the
+// benchmark's directional light casting it (set up by apply()).
+fs::DepthBuffer<8, 8> g_shadow_texels;
+fs::ShadowMap g_shadow;
+fs::Light g_shadowed_sun;
 
 enum class Change {
   kNone,
@@ -48,6 +54,7 @@ enum class Change {
   kDither,
   kNoDepthTest,
   kAreaLight,   // the rectangle light instead
+  kShadowed,    // the directional light with a shadow map
   kEverything,  // flat, no depth test, dither, Phong model, local viewer, attenuated spot
 };
 
@@ -74,6 +81,7 @@ const Case kCases[] = {
     {"dither, matte", ft::Base::kMatte, Change::kDither, G | feat::kDither},
     {"depth test off, matte", ft::Base::kMatte, Change::kNoDepthTest, G | feat::kNoDepthTest},
     {"rectangle light, matte", ft::Base::kMatte, Change::kAreaLight, G | feat::kAreaLight},
+    {"shadowed directional light, matte", ft::Base::kMatte, Change::kShadowed, G | feat::kShadow},
     {"everything at once", ft::Base::kBench, Change::kEverything,
      feat::kFlatShading | feat::kNoDepthTest | feat::kDither | feat::kSpecular | feat::kPhongSpecular |
          feat::kLocalViewer | feat::kPointLight | feat::kSpotLight | feat::kAttenuation},
@@ -113,6 +121,15 @@ void apply(Change c, fs::DrawCall* call) {
       break;
     case Change::kAreaLight:
       call->lighting.lights = &ft::kPanel;
+      break;
+    case Change::kShadowed:
+      g_shadow_texels.view().fill(fs::kDepthClear);
+      g_shadow = fs::ShadowMap{};
+      g_shadow.depth = g_shadow_texels.view();
+      g_shadow.bound = true;
+      g_shadowed_sun = call->lighting.lights[0];
+      g_shadowed_sun.shadow = &g_shadow;
+      call->lighting.lights = &g_shadowed_sun;
       break;
     case Change::kEverything:
       call->options.shading = fs::ShadingMode::kFlat;
