@@ -20,29 +20,11 @@ bool render_ideal(const SceneD& scene, const TraceLog& traces, IdealFrame* out, 
   };
   if (traces.size() != scene.meshes.size()) return fail("trace has a different number of meshes than the scene");
   const int w = scene.width, h = scene.height;
-  M4 view;
-  if (options.view != nullptr)
-    view = *options.view;
-  else if (!m4_look_at(scene.camera.eye, scene.camera.target, scene.camera.up, &view))
-    return fail("degenerate camera");
-  const CameraD& cam = scene.camera;
-  const M4 proj = options.projection != nullptr ? *options.projection
-                  : cam.orthographic
-                      ? m4_orthographic(cam.ortho_half_width, cam.ortho_half_width * h / w, cam.near, cam.far)
-                      : m4_perspective(cam.fov_x_deg, w, h, cam.near, cam.far);
+  M4 view, proj;
+  if (!reference_camera(scene, options, &view, &proj)) return fail("degenerate camera");
   // Lights in eye space (the snapped scene's are already), and every triangle for the ray casts.
   std::vector<LightD> eye_lights;
-  for (LightD l : scene.lights) {
-    if (!l.view_space) {
-      l.position = transform_point(view, l.position);
-      l.direction = normalize(transform_dir(view, l.direction));
-      l.spot_direction = normalize(transform_dir(view, l.spot_direction));
-      l.edge_u = transform_dir(view, l.edge_u);
-      l.edge_v = transform_dir(view, l.edge_v);
-      l.view_space = true;
-    }
-    eye_lights.push_back(l);
-  }
+  for (const LightD& l : scene.lights) eye_lights.push_back(light_to_eye(l, view));
   std::vector<std::array<V3, 3>> tris;
   for (const MeshD& m : scene.meshes) {
     const M4 mv = view * m.model;

@@ -63,17 +63,6 @@ Rgbd operator+(Rgbd a, Rgbd c) {
   return {a.r + c.r, a.g + c.g, a.b + c.b};
 }
 
-// A light moved to eye space by the double view matrix.
-LightD light_to_eye(const LightD& l, const M4& view) {
-  if (l.view_space) return l;
-  LightD e = l;
-  e.view_space = true;
-  e.position = transform_point(view, l.position);
-  e.direction = normalize(transform_dir(view, l.direction));
-  e.spot_direction = normalize(transform_dir(view, l.spot_direction));
-  return e;
-}
-
 Rgbd to_rgbd(V3 c) {
   return {c.x, c.y, c.z};
 }
@@ -85,6 +74,31 @@ uint16_t rgb565(Rgbd c) {
 
 }  // namespace
 
+LightD light_to_eye(const LightD& l, const M4& view) {
+  if (l.view_space) return l;
+  LightD e = l;
+  e.view_space = true;
+  e.position = transform_point(view, l.position);
+  e.direction = normalize(transform_dir(view, l.direction));
+  e.spot_direction = normalize(transform_dir(view, l.spot_direction));
+  e.edge_u = transform_dir(view, l.edge_u);
+  e.edge_v = transform_dir(view, l.edge_v);
+  return e;
+}
+
+bool reference_camera(const SceneD& scene, const ReferenceOptions& options, M4* view, M4* proj) {
+  if (options.view != nullptr)
+    *view = *options.view;
+  else if (!m4_look_at(scene.camera.eye, scene.camera.target, scene.camera.up, view))
+    return false;
+  const CameraD& cam = scene.camera;
+  const int w = scene.width, h = scene.height;
+  *proj = options.projection != nullptr ? *options.projection
+          : cam.orthographic ? m4_orthographic(cam.ortho_half_width, cam.ortho_half_width * h / w, cam.near, cam.far)
+                             : m4_perspective(cam.fov_x_deg, w, h, cam.near, cam.far);
+  return true;
+}
+
 bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFrame* out, std::string* error,
                       const ReferenceOptions& options) {
   auto fail = [&](const std::string& what) {
@@ -94,16 +108,8 @@ bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFram
   if (traces.size() != scene.meshes.size()) return fail("trace has a different number of meshes than the scene");
   const int w = scene.width, h = scene.height;
   if (w < 1 || h < 1) return fail("empty frame");
-  M4 view;
-  if (options.view != nullptr)
-    view = *options.view;
-  else if (!m4_look_at(scene.camera.eye, scene.camera.target, scene.camera.up, &view))
-    return fail("degenerate camera");
-  const CameraD& cam = scene.camera;
-  const M4 proj = options.projection != nullptr ? *options.projection
-                  : cam.orthographic
-                      ? m4_orthographic(cam.ortho_half_width, cam.ortho_half_width * h / w, cam.near, cam.far)
-                      : m4_perspective(cam.fov_x_deg, w, h, cam.near, cam.far);
+  M4 view, proj;
+  if (!reference_camera(scene, options, &view, &proj)) return fail("degenerate camera");
   std::vector<LightD> eye_lights;
   for (const LightD& l : scene.lights) eye_lights.push_back(light_to_eye(l, view));
 

@@ -135,6 +135,14 @@ inline constexpr uint8_t kDepthTie = 1, kLightingEdge = 2, kTexelEdge = 4;
 // as the library sees them, so that only arithmetic differs).
 // Returns false with *error set if the traces do not fit the scene (wrong mesh count,
 // out-of-range indices) or the camera is degenerate.
+// The view and projection a reference renders with: the options' matrices where given, else the
+// scene camera's (look-at, and perspective or orthographic for the frame's aspect). False for a
+// degenerate camera.
+bool reference_camera(const SceneD& scene, const ReferenceOptions& options, M4* view, M4* proj);
+// A light in eye space: a world-space light's position, directions and an area light's
+// half-edges moved by view (directions renormalised); an eye-space light unchanged.
+LightD light_to_eye(const LightD& l, const M4& view);
+
 bool render_reference(const SceneD& scene, const TraceLog& traces, ReferenceFrame* out, std::string* error,
                       const ReferenceOptions& options = {});
 
