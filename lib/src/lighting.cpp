@@ -282,21 +282,31 @@ constexpr DiscPolygon make_disc_polygon() {
 }
 constexpr DiscPolygon kDiscPolygon = make_disc_polygon();
 
-// (n⊙h)^s (Blinn, h = normalize(l + v)) or (r⊙v)^s (Phong) in Q.16, for n·l > 0 (ndl16 = n·l Q.16).
-uint32_t lobe(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
+// The pow table's argument t = |n − h|²/2 (Blinn, h = normalize(l + v)) or |r − v|²/2 (Phong,
+// r = 2(n·l)n − l), for n·l > 0 (ndl16 = n·l Q.16); 2^29 (cos = 0) where h is undefined.
+inline uint32_t lobe_t(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
   uint32_t t = 1u << 29;
   if (!kHasPhongSpecular || setup.blinn) {
+    // l and v are unit only within ~2^-14; h = normalize(l + v) amplifies that by
+    // 1/|l + v|, so both are rescaled to unit length first (first order, in Q.28).
     const Vec3i28 lu = unit_q28(l), vu = unit_q28(v);
     Vec3u h{};
     if (normalize(lu.x + vu.x, lu.y + vu.y, lu.z + vu.z, &h)) t = dist2(n, h);
   } else {
+    // ndl16·n_i ≤ (2^16 + 64)(2^15) < 2^31 (ndl16 ≤ 2^16 + 16 for near-unit input; the clamp
+    // only keeps garbage input defined).
     const int32_t k = static_cast<int32_t>(min_u32(ndl16, 65600));
     const auto refl = [k](Q2_14 nc, Q2_14 lc) {
       return static_cast<int16_t>(((k * nc.raw() + (1 << 14)) >> 15) - lc.raw());
     };
     t = dist2(raw3u(refl(n.x, l.x), refl(n.y, l.y), refl(n.z, l.z)), v);
   }
-  return pow_t(setup.shiny, t);
+  return t;
+}
+
+// (n⊙h)^s (Blinn) or (r⊙v)^s (Phong) in Q.16, for n·l > 0.
+uint32_t lobe(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
+  return pow_t(setup.shiny, lobe_t(setup, n, l, v, ndl16));
 }
 
 uint32_t q16_of_q28(int32_t c) {
@@ -606,26 +616,11 @@ template <bool kShadowed>
   if (L.diffuse) add3_acc(acc, L.dif, mul_q16_small(s, min_u32(ndl16, 65536)));
   if constexpr (kHasSpecular) {
     if (!L.specular) return;
-    uint32_t t = 1u << 29;  // cos = 0 where h is undefined
-    if (!kHasPhongSpecular || setup.blinn) {
-      if (!positional && !(kHasLocalViewer && setup.local_viewer)) {
-        if (L.h_valid) t = dist2(n, L.h);
-      } else {
-        // l and v are unit only within ~2^-14; h = normalize(l + v) amplifies that by
-        // 1/|l + v|, so both are rescaled to unit length first (first order, in Q.28).
-        const Vec3i28 lu = unit_q28(l), vu = unit_q28(v);
-        Vec3u h{};
-        if (normalize(lu.x + vu.x, lu.y + vu.y, lu.z + vu.z, &h)) t = dist2(n, h);
-      }
-    } else {
-      // r = 2(n·l)n − l: ndl16·n_i ≤ (2^16 + 64)(2^15) < 2^31 (ndl16 ≤ 2^16 + 16 for
-      // near-unit input; the clamp only keeps garbage input defined).
-      const int32_t k = static_cast<int32_t>(min_u32(ndl16, 65600));
-      const auto refl = [k](Q2_14 nc, Q2_14 lc) {
-        return static_cast<int16_t>(((k * nc.raw() + (1 << 14)) >> 15) - lc.raw());
-      };
-      t = dist2(raw3u(refl(n.x, l.x), refl(n.y, l.y), refl(n.z, l.z)), v);
-    }
+    uint32_t t;
+    if ((!kHasPhongSpecular || setup.blinn) && !positional && !(kHasLocalViewer && setup.local_viewer))
+      t = L.h_valid ? dist2(n, L.h) : 1u << 29;  // h precomputed (directional light, infinite viewer)
+    else
+      t = lobe_t(setup, n, l, v, ndl16);
     add3_acc(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
   }
 }
