@@ -227,3 +227,65 @@ TEST_CASE("raster: the pipeline's batched row walk covers exactly what for_each_
   CHECK(walked > 3000);
   CHECK(bad == 0);
 }
+
+TEST_CASE("raster: a packed Gouraud span draws its definition pixel for pixel, at every length and row end") {
+  // packed_span's definition (internal/raster.hpp): pixel i of the span has depth z + i·dz and
+  // the packed word pack(c + ⌊i/kChunk⌋·c_chunk) + (i mod kChunk)·dw for each channel c, and
+  // passes GL_LESS against the buffer's depth. Whatever loop the build compiles (C, the Arm
+  // chunks, x86's blocks of 8 with a masked last block), the pixels of the span must be exactly
+  // these, and no pixel outside it may change, also where the row has room past the span and
+  // where it ends with the span. Colour words take any 32-bit value (the pixel is a function of
+  // the word); depth stays below 2^(16+kDepthFrac), as the rasterizer keeps it.
+  using fixshade::internal::kChunk;
+  using fixshade::internal::kDepthFrac;
+  using fixshade::internal::PackedColor;
+  using fixshade::internal::PackedSteps;
+  std::mt19937 rng(4242);
+  const auto u32 = [&rng] { return static_cast<uint32_t>(rng()); };
+  constexpr int32_t kRow = 72;
+  int bad = 0, spans = 0, drawn = 0, kept = 0;
+  int32_t bad_n = 0, bad_x0 = 0, bad_room = 0;  // the first bad span
+  for (int it = 0; it < 6000; ++it) {
+    const int32_t n = 1 + it % 64;
+    const int32_t x0 = it % 3 == 0 ? kRow - n : static_cast<int32_t>(u32() % static_cast<uint32_t>(kRow - n + 1));
+    const int32_t room = it % 5 == 0 ? n : kRow - x0;  // the row's end right after the span, or the row's
+    const uint32_t zmax = (1u << (16 + kDepthFrac)) - 1;
+    const uint32_t za = u32() % zmax, zb = u32() % zmax;  // depth from za at the first pixel to zb at the last
+    const int32_t dz = n > 1 ? static_cast<int32_t>((int64_t{zb} - int64_t{za}) / (n - 1)) : 0;
+    PackedSteps s;
+    s.dz = static_cast<uint32_t>(dz);
+    s.dw = u32(), s.r_chunk = u32(), s.g_chunk = u32(), s.b_chunk = u32();
+    const uint32_t r = u32(), g = u32(), b = u32();
+    std::vector<uint16_t> color(kRow), depth(kRow);
+    for (int32_t i = 0; i < kRow; ++i) {
+      color[static_cast<size_t>(i)] = static_cast<uint16_t>(u32());
+      // around the span's depths, so that about half its pixels pass
+      depth[static_cast<size_t>(i)] =
+          static_cast<uint16_t>(((za >> kDepthFrac) + (zb >> kDepthFrac)) / 2 + (u32() % 4096) - 2048);
+    }
+    std::vector<uint16_t> want_color = color, want_depth = depth;
+    for (int32_t i = 0; i < n; ++i) {
+      const uint32_t k = static_cast<uint32_t>(i / kChunk), j = static_cast<uint32_t>(i % kChunk);
+      const uint32_t zi = za + static_cast<uint32_t>(i) * s.dz;
+      const uint32_t w = PackedColor::pack(r + k * s.r_chunk, g + k * s.g_chunk, b + k * s.b_chunk) + j * s.dw;
+      const size_t px = static_cast<size_t>(x0 + i);
+      if ((zi >> kDepthFrac) < want_depth[px]) {
+        want_depth[px] = static_cast<uint16_t>(zi >> kDepthFrac);
+        want_color[px] = PackedColor::pixel(w);
+        ++drawn;
+      } else {
+        ++kept;
+      }
+    }
+    fixshade::internal::packed_span(color.data() + x0, depth.data() + x0, n, room, za, r, g, b, s);
+    if (color != want_color || depth != want_depth) {
+      if (bad++ == 0) bad_n = n, bad_x0 = x0, bad_room = room;
+    }
+    ++spans;
+  }
+  CHECK(spans == 6000);
+  CHECK(drawn > 50000);  // both outcomes of the depth test are exercised
+  CHECK(kept > 50000);
+  INFO("first bad span: n " << bad_n << " x0 " << bad_x0 << " room " << bad_room);
+  CHECK(bad == 0);
+}

@@ -7,6 +7,10 @@
 #include "fixshade/internal/clip.hpp"
 #include "fixshade/internal/imath.hpp"
 
+#if defined(__SSE2__) && !defined(FIXSHADE_NO_SIMD)
+#include <emmintrin.h>
+#endif
+
 namespace fixshade::internal {
 
 namespace {
@@ -26,6 +30,10 @@ struct ChunkColor {
 #define FIXSHADE_SPAN_V6M 1
 #elif (defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__)) && defined(__OPTIMIZE__)
 #define FIXSHADE_SPAN_V7M 1
+#elif defined(__SSE2__) && !defined(FIXSHADE_NO_SIMD)
+// x86 (SSE2 is part of x86-64): the packed Gouraud span in blocks of 8 pixels. Defining
+// FIXSHADE_NO_SIMD compiles the C loop instead.
+#define FIXSHADE_SPAN_SSE2 1
 #endif
 
 #if defined(FIXSHADE_SPAN_V6M)
@@ -110,6 +118,89 @@ __attribute__((always_inline)) inline void packed_chunk_c(uint16_t* cp, uint16_t
     z += dz, w += dw;
   }
 }
+
+#if defined(FIXSHADE_SPAN_SSE2)
+// SSE2: a span in blocks of 8 pixels, lane k holding pixel k of the block. Depth: the lanes hold
+// z − 2^(15+kDepthFrac) as int32 (z < 2^(16+kDepthFrac), so it fits), and an arithmetic shift
+// gives depth − 2^15, which packs to int16 exactly; flipping bit 15 of the buffer's depth makes
+// the unsigned GL_LESS test a signed compare. Colour: lane k holds the packed word at pixel k,
+// the pixel is (W >> 5 & kPixelMask) | its high half, as in the scalar loop. A lane that fails the test or lies past
+// the span keeps the buffer's value: a block past the span's end is read and rewritten
+// unchanged, so it must lie inside the row (room ≥ 8); when it would not, the last pixels take
+// the scalar loop. Blocks of a span start at its first pixel, so when kChunk is a multiple of 8
+// each block lies inside one chunk, and its words are the chunk's exact start word plus k·dw,
+// the same words the scalar loop computes.
+// A span of one pixel takes the scalar loop: it costs less than a block.
+constexpr int kSseMin = 1;
+struct SseSteps {
+  __m128i z0, w0;  // lane k (0..3): k·dz, k·dw
+  __m128i z4, w4;  // every lane: 4·dz, 4·dw
+  __m128i z8, w8;  // every lane: 8·dz, 8·dw
+};
+inline __m128i lanes(uint32_t d) {
+  return _mm_setr_epi32(0, static_cast<int32_t>(d), static_cast<int32_t>(2 * d), static_cast<int32_t>(3 * d));
+}
+inline __m128i splat(uint32_t v) {
+  return _mm_set1_epi32(static_cast<int32_t>(v));
+}
+inline SseSteps sse_steps(const PackedSteps& s) {
+  return {lanes(s.dz), lanes(s.dw), splat(4 * s.dz), splat(4 * s.dw), splat(8 * s.dz), splat(8 * s.dw)};
+}
+// The 8 pixels of the colour lanes a (pixels 0..3) and b (4..7). y = W >> 5 & kPixelMask has
+// its halves' bits apart, so the pixel y_lo | y_hi is y_lo + y_hi, which _mm_madd_epi16 forms
+// with weights 1 sign-extended from bit 15 (y_hi < 2^11): the pack to int16 is then exact.
+inline __m128i sse_pixels(__m128i a, __m128i b) {
+  const __m128i mask = splat(PackedColor::kPixelMask), ones = _mm_set1_epi16(1);
+  a = _mm_madd_epi16(_mm_and_si128(_mm_srli_epi32(a, 5), mask), ones);
+  b = _mm_madd_epi16(_mm_and_si128(_mm_srli_epi32(b, 5), mask), ones);
+  return _mm_packs_epi32(a, b);
+}
+// where m: a, else b (per 16-bit lane; m is all ones or zero there).
+inline __m128i select(__m128i m, __m128i a, __m128i b) {
+  return _mm_or_si128(_mm_and_si128(m, a), _mm_andnot_si128(m, b));
+}
+
+// A packed Gouraud span of n ≥ 1 pixels with the depth test, as packed_span(), with room ≥ n
+// pixels of the row from cp/zp on.
+__attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16_t* zp, int32_t n, int32_t room,
+                                                            uint32_t z, uint32_t r, uint32_t g, uint32_t b,
+                                                            const PackedSteps& s, const SseSteps& v) {
+  static_assert(kDepthFrac <= 15, "z − 2^(15+kDepthFrac) must fit in int32");
+  const __m128i flip = _mm_set1_epi16(static_cast<int16_t>(0x8000));
+  __m128i z0 = _mm_add_epi32(splat(z - (1u << (15 + kDepthFrac))), v.z0);
+  __m128i w0, w1;
+  // The block at cp/zp, its lanes in `live` (all, or the first n of a span's last block).
+  const auto block = [&](__m128i live) {
+    const __m128i zv =
+        _mm_packs_epi32(_mm_srai_epi32(z0, kDepthFrac), _mm_srai_epi32(_mm_add_epi32(z0, v.z4), kDepthFrac));
+    const __m128i zold = _mm_loadu_si128(reinterpret_cast<const __m128i*>(zp));
+    const __m128i pass = _mm_and_si128(live, _mm_cmpgt_epi16(_mm_xor_si128(zold, flip), zv));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(zp), select(pass, _mm_xor_si128(zv, flip), zold));
+    const __m128i cold = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cp));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(cp), select(pass, sse_pixels(w0, w1), cold));
+  };
+  for (;;) {  // a chunk
+    w0 = _mm_add_epi32(splat(PackedColor::pack(r, g, b)), v.w0);
+    w1 = _mm_add_epi32(w0, v.w4);
+    for (int k = 0; k < kChunk / 8; ++k) {  // a block
+      if (n < 8) {                          // the span's last
+        if (room < 8)
+          packed_chunk_c(cp, zp, n, static_cast<uint32_t>(_mm_cvtsi128_si32(z0)) + (1u << (15 + kDepthFrac)),
+                         static_cast<uint32_t>(_mm_cvtsi128_si32(w0)), s.dz, s.dw);
+        else
+          block(_mm_cmpgt_epi16(_mm_set1_epi16(static_cast<int16_t>(n)), _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7)));
+        return;
+      }
+      block(_mm_set1_epi32(-1));
+      if ((n -= 8) == 0) return;
+      room -= 8, cp += 8, zp += 8;
+      z0 = _mm_add_epi32(z0, v.z8);
+      w0 = _mm_add_epi32(w0, v.w8), w1 = _mm_add_epi32(w1, v.w8);
+    }
+    r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
+  }
+}
+#endif
 
 // The span of packed_span() with its colour in *stp (r, g, b at the first pixel and the chunk
 // steps; updated), inlined where the caller keeps *stp from span to span.
@@ -241,8 +332,14 @@ __attribute__((always_inline)) inline void packed_span_body(uint16_t* cp, uint16
 }
 #undef FIXSHADE_CHUNK
 
-void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, uint32_t g, uint32_t b,
-                 const PackedSteps& s) {
+void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, [[maybe_unused]] int32_t room, uint32_t z, uint32_t r,
+                 uint32_t g, uint32_t b, const PackedSteps& s) {
+#if defined(FIXSHADE_SPAN_SSE2)
+  if constexpr (kChunk % 8 == 0) {
+    packed_span_sse2(cp, zp, n, room, z, r, g, b, s, sse_steps(s));
+    return;
+  }
+#endif
   ChunkColor st{r, g, s.r_chunk, s.g_chunk, b, s.b_chunk};
   packed_span_body(cp, zp, n, z, &st, s);
 }
@@ -295,6 +392,9 @@ inline uint32_t packed_part(const PackedTriangle& t, scanline::Edge& le, scanlin
   uint32_t covered = 0;
   const bool depth_test = !compiled(feature::kNoDepthTest) || t.depth_test;
   [[maybe_unused]] ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
+#if defined(FIXSHADE_SPAN_SSE2)
+  const SseSteps sse = sse_steps(t.steps);
+#endif
   for (uint32_t row = static_cast<uint32_t>(from); row != static_cast<uint32_t>(to);
        ++row, cp += t.color_stride, zp += t.depth_stride) {
     const int32_t x0 = l.q < 0 ? 0 : l.q;
@@ -310,12 +410,20 @@ inline uint32_t packed_part(const PackedTriangle& t, scanline::Edge& le, scanlin
 #if defined(FIXSHADE_SPAN_V6M)
       st.r = at(t.v[1]), st.g = at(t.v[2]), st.b = at(t.v[3]);
       packed_span_body(cp + x0, zp + x0, n, at(t.v[0]), &st, t.steps);
+#elif defined(FIXSHADE_SPAN_SSE2)
+      if (kChunk % 8 == 0 && n > kSseMin)
+        packed_span_sse2(cp + x0, zp + x0, n, width - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, sse);
+      else if (n <= kChunk)
+        packed_chunk_c(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
+                       t.steps.dz, t.steps.dw);
+      else
+        packed_span(cp + x0, zp + x0, n, width - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps);
 #else
       if (n <= kChunk)  // one chunk: inline
         packed_chunk_c(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
                        t.steps.dz, t.steps.dw);
       else
-        packed_span(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps);
+        packed_span(cp + x0, zp + x0, n, width - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps);
 #endif
     } else {
       span_packed(cp + x0, zp + x0, n, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, false);

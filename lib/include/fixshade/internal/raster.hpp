@@ -165,16 +165,19 @@ inline PackedSteps make_packed_steps(int32_t dz, int32_t dr, int32_t dg, int32_t
 
 // A packed Gouraud span of n ≥ 1 pixels from zp/cp on with the depth test (GL_LESS): depth z
 // and r, g, b (16 fraction bits) at the first pixel, stepping by s.dz and s.dw; the packed word
-// restarts from the exact r, g, b every kChunk pixels (truncated = round of k·c). Compiled once,
-// out of line (raster.cpp): the loop then has every register of the core to itself.
-void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, uint32_t g, uint32_t b,
+// restarts from the exact r, g, b every kChunk pixels (truncated = round of k·c); z stays below
+// 2^(16+kDepthFrac) over the span. room ≥ n pixels of the row lie from cp/zp on: the loop may
+// read and rewrite, unchanged, those past the span (x86's SSE2 loop ends a span with a whole
+// block of 8 where the row has them). Compiled once, out of line (raster.cpp): the loop then has
+// every register of the core to itself.
+void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, int32_t room, uint32_t z, uint32_t r, uint32_t g, uint32_t b,
                  const PackedSteps& s);
 
 // A packed Gouraud span, with or without the depth test.
 inline void span_packed(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t r, uint32_t g, uint32_t b,
                         const PackedSteps& s, bool depth_test) {
   if (!compiled(feature::kNoDepthTest) || depth_test) {
-    packed_span(cp, zp, n, z, r, g, b, s);
+    packed_span(cp, zp, n, n, z, r, g, b, s);
     return;
   }
   for (;;) {
