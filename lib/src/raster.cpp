@@ -124,27 +124,56 @@ __attribute__((always_inline)) inline void packed_chunk_c(uint16_t* cp, uint16_t
 // z − 2^(15+kDepthFrac) as int32 (z < 2^(16+kDepthFrac), so it fits), and an arithmetic shift
 // gives depth − 2^15, which packs to int16 exactly; flipping bit 15 of the buffer's depth makes
 // the unsigned GL_LESS test a signed compare. Colour: lane k holds the packed word at pixel k,
-// the pixel is (W >> 5 & kPixelMask) | its high half, as in the scalar loop. A lane that fails the test or lies past
-// the span keeps the buffer's value: a block past the span's end is read and rewritten
-// unchanged, so it must lie inside the row (room ≥ 8); when it would not, the last pixels take
-// the scalar loop. Blocks of a span start at its first pixel, so when kChunk is a multiple of 8
+// the pixel is (W >> 5 & kPixelMask) | its high half, as in the scalar loop. A lane that fails
+// the test or lies past the span keeps the buffer's value: a block past the span's end is read
+// and rewritten unchanged, so it must lie inside the row (room ≥ 8); when it would not, the
+// last pixels take the scalar loop. Blocks of a span start at its first pixel, so when kChunk is a multiple of 8
 // each block lies inside one chunk, and its words are the chunk's exact start word plus k·dw,
 // the same words the scalar loop computes.
-// A span of one pixel takes the scalar loop: it costs less than a block.
-constexpr int kSseMin = 1;
 struct SseSteps {
-  __m128i z0, w0;  // lane k (0..3): k·dz, k·dw
+  __m128i z0, w0;  // lane k (0..3): k·dz − 2^(15+kDepthFrac), k·dw
   __m128i z4, w4;  // every lane: 4·dz, 4·dw
   __m128i z8, w8;  // every lane: 8·dz, 8·dw
+  __m128i chunk;   // (0, r, g, b) steps over kChunk pixels
 };
-inline __m128i lanes(uint32_t d) {
-  return _mm_setr_epi32(0, static_cast<int32_t>(d), static_cast<int32_t>(2 * d), static_cast<int32_t>(3 * d));
+inline __m128i lanes(uint32_t d, uint32_t base = 0) {
+  return _mm_setr_epi32(static_cast<int32_t>(base), static_cast<int32_t>(base + d), static_cast<int32_t>(base + 2 * d),
+                        static_cast<int32_t>(base + 3 * d));
 }
 inline __m128i splat(uint32_t v) {
   return _mm_set1_epi32(static_cast<int32_t>(v));
 }
+inline __m128i vec4(uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+  return _mm_setr_epi32(static_cast<int32_t>(a), static_cast<int32_t>(b), static_cast<int32_t>(c),
+                        static_cast<int32_t>(d));
+}
 inline SseSteps sse_steps(const PackedSteps& s) {
-  return {lanes(s.dz), lanes(s.dw), splat(4 * s.dz), splat(4 * s.dw), splat(8 * s.dz), splat(8 * s.dw)};
+  static_assert(kDepthFrac <= 15, "z − 2^(15+kDepthFrac) must fit in int32");
+  return {lanes(s.dz, 0u - (1u << (15 + kDepthFrac))),
+          lanes(s.dw),
+          splat(4 * s.dz),
+          splat(4 * s.dw),
+          splat(8 * s.dz),
+          splat(8 * s.dw),
+          vec4(0, s.r_chunk, s.g_chunk, s.b_chunk)};
+}
+// The lanes (z, r, g, b) at column x ∈ [0, 2^16) of a row whose column-0 values are `base`:
+// base + x·dx lane by lane, mod 2^32. SSE2 has no 32-bit lane multiply; with dx = h·2^16 + l,
+// x·dx mod 2^32 is the low 32 bits of x·l plus (x·h mod 2^16)·2^16: mullo gives x·l's low half
+// and x·h's, mulhi x·l's high half.
+inline __m128i sse_at(__m128i base, __m128i dx, int32_t x) {
+  const __m128i xv = _mm_set1_epi16(static_cast<int16_t>(x));
+  return _mm_add_epi32(base, _mm_add_epi32(_mm_mullo_epi16(xv, dx), _mm_slli_epi32(_mm_mulhi_epu16(xv, dx), 16)));
+}
+// PackedColor::pack() of the lanes (·, r, g, b) of c, in every lane: each of its three terms
+// formed in its own lane, then the lanes summed (mod 2^32, as the scalar sum).
+inline __m128i sse_pack(__m128i c) {
+  const __m128i s11 = _mm_srli_epi32(c, 11);
+  const __m128i r = _mm_and_si128(c, vec4(0, ~0x3FFu, 0, 0));                                  // r >> 10 << 10
+  const __m128i g = _mm_and_si128(_mm_slli_epi32(s11, 21), vec4(0, 0, ~0u, 0));                // g >> 11 << 21
+  const __m128i t = _mm_or_si128(r, _mm_or_si128(g, _mm_and_si128(s11, vec4(0, 0, 0, ~0u))));  // b >> 11
+  const __m128i t2 = _mm_add_epi32(t, _mm_shuffle_epi32(t, _MM_SHUFFLE(1, 0, 3, 2)));
+  return _mm_add_epi32(t2, _mm_shuffle_epi32(t2, _MM_SHUFFLE(2, 3, 0, 1)));
 }
 // The 8 pixels of the colour lanes a (pixels 0..3) and b (4..7). y = W >> 5 & kPixelMask has
 // its halves' bits apart, so the pixel y_lo | y_hi is y_lo + y_hi, which _mm_madd_epi16 forms
@@ -160,14 +189,12 @@ inline __m128i select(__m128i m, __m128i a, __m128i b) {
   return _mm_or_si128(_mm_and_si128(m, a), _mm_andnot_si128(m, b));
 }
 
-// A packed Gouraud span of n ≥ 1 pixels with the depth test, as packed_span(), with room ≥ n
-// pixels of the row from cp/zp on.
+// A packed Gouraud span of n ≥ 1 pixels with the depth test, as packed_span(), its first
+// pixel's z, r, g, b in the lanes of c, with room ≥ n pixels of the row from cp/zp on.
 __attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16_t* zp, int32_t n, int32_t room,
-                                                            uint32_t z, uint32_t r, uint32_t g, uint32_t b,
-                                                            const PackedSteps& s, const SseSteps& v) {
-  static_assert(kDepthFrac <= 15, "z − 2^(15+kDepthFrac) must fit in int32");
+                                                            __m128i c, const PackedSteps& s, const SseSteps& v) {
   const __m128i flip = _mm_set1_epi16(static_cast<int16_t>(0x8000));
-  __m128i z0 = _mm_add_epi32(splat(z - (1u << (15 + kDepthFrac))), v.z0);
+  __m128i z0 = _mm_add_epi32(_mm_shuffle_epi32(c, 0), v.z0);
   __m128i w0, w1;
   // The block at cp/zp, its lanes in `live` (all, or the first n of a span's last block).
   const auto block = [&](__m128i live) {
@@ -180,7 +207,7 @@ __attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16
     _mm_storeu_si128(reinterpret_cast<__m128i*>(cp), select(pass, sse_pixels(w0, w1), cold));
   };
   for (;;) {  // a chunk
-    w0 = _mm_add_epi32(splat(PackedColor::pack(r, g, b)), v.w0);
+    w0 = _mm_add_epi32(sse_pack(c), v.w0);
     w1 = _mm_add_epi32(w0, v.w4);
     for (int k = 0; k < kChunk / 8; ++k) {  // a block
       if (n < 8) {                          // the span's last
@@ -197,7 +224,7 @@ __attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16
       z0 = _mm_add_epi32(z0, v.z8);
       w0 = _mm_add_epi32(w0, v.w8), w1 = _mm_add_epi32(w1, v.w8);
     }
-    r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
+    c = _mm_add_epi32(c, v.chunk);
   }
 }
 #endif
@@ -336,7 +363,7 @@ void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, [[maybe_unused]] int32_t
                  uint32_t g, uint32_t b, const PackedSteps& s) {
 #if defined(FIXSHADE_SPAN_SSE2)
   if constexpr (kChunk % 8 == 0) {
-    packed_span_sse2(cp, zp, n, room, z, r, g, b, s, sse_steps(s));
+    packed_span_sse2(cp, zp, n, room, vec4(z, r, g, b), s, sse_steps(s));
     return;
   }
 #endif
@@ -380,6 +407,51 @@ uint32_t packed_rows(const PackedTriangle& t, const RowBatch& batch) {
 }
 #else
 namespace {
+#if defined(FIXSHADE_SPAN_SSE2)
+// packed_part() below with x86's blocks (kChunk a multiple of 8): the four values of a row's
+// first covered pixel are formed in one register from the row's column-0 values, which step by
+// dy (exactly, mod 2^32: the same values as the plane's at the row).
+inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, scanline::Edge& re, int32_t from,
+                                 int32_t to, int32_t width) {
+  scanline::Edge l = le, r = re;
+  uint16_t* cp = t.color + static_cast<intptr_t>(from - t.band_y) * t.color_stride;
+  uint16_t* zp = t.depth + static_cast<intptr_t>(from - t.band_y) * t.depth_stride;
+  uint32_t covered = 0;
+  const bool depth_test = !compiled(feature::kNoDepthTest) || t.depth_test;
+  const SseSteps sse = sse_steps(t.steps);
+  const __m128i dx = vec4(t.v[0].dx, t.v[1].dx, t.v[2].dx, t.v[3].dx);
+  const __m128i dy = vec4(t.v[0].dy, t.v[1].dy, t.v[2].dy, t.v[3].dy);
+  const uint32_t f = static_cast<uint32_t>(from);
+  __m128i base = vec4(t.v[0].a + f * t.v[0].dy, t.v[1].a + f * t.v[1].dy, t.v[2].a + f * t.v[2].dy,
+                      t.v[3].a + f * t.v[3].dy);  // the values at column 0 of the row
+  for (int32_t row = from; row != to;
+       ++row, cp += t.color_stride, zp += t.depth_stride, base = _mm_add_epi32(base, dy)) {
+    const int32_t x0 = l.q < 0 ? 0 : l.q;
+    const int32_t x1 = r.q > width ? width : r.q;
+    l.advance();
+    r.advance();
+    if (x0 >= x1) continue;
+    const int32_t n = x1 - x0;
+    covered += static_cast<uint32_t>(n);
+    const __m128i c = sse_at(base, dx, x0);
+    if (depth_test) {
+      if (n > 1)  // a single pixel costs less in the scalar loop
+        packed_span_sse2(cp + x0, zp + x0, n, width - x0, c, t.steps, sse);
+      else
+        packed_chunk_c(cp + x0, zp + x0, n, static_cast<uint32_t>(_mm_cvtsi128_si32(c)),
+                       static_cast<uint32_t>(_mm_cvtsi128_si32(sse_pack(c))), t.steps.dz, t.steps.dw);
+    } else {
+      alignas(16) uint32_t v[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(v), c);
+      span_packed(cp + x0, zp + x0, n, v[0], v[1], v[2], v[3], t.steps, false);
+    }
+  }
+  le = l;
+  re = r;
+  return covered;
+}
+#endif
+
 // Rows [from, to) of a packed triangle between edges l and r (positioned at row `from`; both
 // are left at row `to`). A row's values come from the triangle's constants at its first
 // covered column, so nothing accumulates from row to row; the edges step exactly as
@@ -392,9 +464,6 @@ inline uint32_t packed_part(const PackedTriangle& t, scanline::Edge& le, scanlin
   uint32_t covered = 0;
   const bool depth_test = !compiled(feature::kNoDepthTest) || t.depth_test;
   [[maybe_unused]] ChunkColor st{0, 0, t.steps.r_chunk, t.steps.g_chunk, 0, t.steps.b_chunk};
-#if defined(FIXSHADE_SPAN_SSE2)
-  const SseSteps sse = sse_steps(t.steps);
-#endif
   for (uint32_t row = static_cast<uint32_t>(from); row != static_cast<uint32_t>(to);
        ++row, cp += t.color_stride, zp += t.depth_stride) {
     const int32_t x0 = l.q < 0 ? 0 : l.q;
@@ -410,14 +479,6 @@ inline uint32_t packed_part(const PackedTriangle& t, scanline::Edge& le, scanlin
 #if defined(FIXSHADE_SPAN_V6M)
       st.r = at(t.v[1]), st.g = at(t.v[2]), st.b = at(t.v[3]);
       packed_span_body(cp + x0, zp + x0, n, at(t.v[0]), &st, t.steps);
-#elif defined(FIXSHADE_SPAN_SSE2)
-      if (kChunk % 8 == 0 && n > kSseMin)
-        packed_span_sse2(cp + x0, zp + x0, n, width - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps, sse);
-      else if (n <= kChunk)
-        packed_chunk_c(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
-                       t.steps.dz, t.steps.dw);
-      else
-        packed_span(cp + x0, zp + x0, n, width - x0, at(t.v[0]), at(t.v[1]), at(t.v[2]), at(t.v[3]), t.steps);
 #else
       if (n <= kChunk)  // one chunk: inline
         packed_chunk_c(cp + x0, zp + x0, n, at(t.v[0]), PackedColor::pack(at(t.v[1]), at(t.v[2]), at(t.v[3])),
@@ -457,6 +518,16 @@ inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& t
   RowWalker w;  // its set-up and the short edge's switch, shared with the other shaders
   if (!w.start(tri, row_begin, row_end, width)) return 0;
   const int32_t mid = w.split(), hi = w.end();
+#if defined(FIXSHADE_SPAN_SSE2)
+  if constexpr (kChunk % 8 == 0) {
+    uint32_t covered = packed_part_sse2(t, w.left(), w.right(), w.first_row(), mid, width);
+    if (mid < hi) {
+      w.switch_short();
+      covered += packed_part_sse2(t, w.left(), w.right(), mid, hi, width);
+    }
+    return covered;
+  }
+#endif
   uint32_t covered = packed_part(t, w.left(), w.right(), w.first_row(), mid, width);
   if (mid < hi) {
     w.switch_short();
