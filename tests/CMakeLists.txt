@@ -15,6 +15,19 @@ foreach(src ${fixshade_test_sources})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
+# On x86 the library's packed Gouraud spans are SSE2 blocks; test_raster.portable runs the
+# raster tests against the portable C loop, raster.cpp compiled with FIXSHADE_NO_SIMD and linked
+# ahead of the library (whose raster.o is then never pulled in).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i[3-6]86")
+  add_library(fixshade_raster_portable OBJECT ${PROJECT_SOURCE_DIR}/lib/src/raster.cpp)
+  target_compile_definitions(fixshade_raster_portable PRIVATE FIXSHADE_NO_SIMD)
+  target_compile_options(fixshade_raster_portable PRIVATE -fno-exceptions -fno-rtti)
+  target_link_libraries(fixshade_raster_portable PRIVATE fixshade fixshade_warnings)
+  add_executable(test_raster_portable test_raster.cpp $<TARGET_OBJECTS:fixshade_raster_portable>)
+  target_link_libraries(test_raster_portable PRIVATE fixshade fixshade_test_main fixshade_warnings)
+  target_include_directories(test_raster_portable PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME test_raster.portable COMMAND test_raster_portable)
+endif()
 # The area-light scenes against the ideal reference (skipped in test_scenes' default run).
 add_test(NAME test_scenes.model_error COMMAND test_scenes --no-skip
          "--test-case=scenes: the area-light scenes' model error against the ideal reference")

@@ -17,6 +17,11 @@
 //       The feature set compiled into this build, a mask of fixshade::feature bits
 //       (features.hpp); draws needing another feature return Status::kFeatureNotCompiled.
 //       Default: every feature. CMake: -DFIXSHADE_FEATURES="gouraud_shading;specular".
+//   FIXSHADE_NO_SIMD
+//       Defined: x86 builds compile the portable C loop for packed Gouraud spans instead of
+//       SSE2 blocks of 8 pixels (the frames are the same; only lib/src/raster.cpp reads it).
+//       Armv6-M and Armv7-M have their own span loops in Thumb assembly at -O1 and above
+//       (Armv6-M: not at -Os, where GCC reserves the high registers they need).
 #pragma once
 
 // clang-format off
