@@ -49,6 +49,16 @@
 #define FIXSHADE_ASSERT(expr) static_cast<void>(0)
 #endif
 
+// Internal: marks a helper that Armv6-M builds (Cortex-M0, M0+: the parts with the least flash)
+// keep out of line, one copy instead of one per call site; other cores inline it. Used where
+// the copy saves flash at no cost to the benchmark frame (a 64-bit product or division, set-up
+// arithmetic, an edge's start).
+#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && defined(__OPTIMIZE__)
+#define FIXSHADE_V6M_OUTLINE __attribute__((noinline))
+#else
+#define FIXSHADE_V6M_OUTLINE
+#endif
+
 namespace fixshade {
 
 inline constexpr int kMaxLights = 8;             // lights per draw

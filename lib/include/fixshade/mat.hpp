@@ -114,7 +114,7 @@ struct Mat4 {
 };
 
 // M·(p, 1). Each component exact in 64 bits, rounded half up, saturated to ±32768.
-constexpr Vec4q transform_point(const Mat4& a, Vec3q p) {
+FIXSHADE_V6M_OUTLINE constexpr Vec4q transform_point(const Mat4& a, Vec3q p) {
   Q16_16 out[4];
   for (int i = 0; i < 4; ++i) {
     // Entries below 2^29 in magnitude (|value| < 8192, as in every usual MVP): each product

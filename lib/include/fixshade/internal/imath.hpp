@@ -9,7 +9,7 @@
 namespace fixshade::internal {
 
 // floor(sqrt(v)) for v < 2^64, exact. Bit-by-bit, 32 iterations: setup only.
-constexpr uint32_t isqrt64(uint64_t v) {
+FIXSHADE_V6M_OUTLINE constexpr uint32_t isqrt64(uint64_t v) {
   uint64_t res = 0;
   uint64_t bit = uint64_t{1} << 62;
   while (bit > v) bit >>= 2;
@@ -33,7 +33,7 @@ constexpr uint32_t isqrt64_round(uint64_t v) {
 }
 
 // Division rounding to nearest, ties away from zero; d != 0: sign · floor((|n| + floor(|d|/2)) / |d|).
-constexpr int64_t div_round(int64_t n, int64_t d) {
+FIXSHADE_V6M_OUTLINE constexpr int64_t div_round(int64_t n, int64_t d) {
   const bool neg = (n < 0) != (d < 0);
   const uint64_t an = static_cast<uint64_t>(n < 0 ? -n : n);
   const uint64_t ad = static_cast<uint64_t>(d < 0 ? -d : d);
@@ -52,11 +52,11 @@ inline constexpr bool kNoLongMultiply = false;
 #endif
 
 // a·b, 32×32 → 64 bits unsigned, exact. On ARMv6-M (no UMULL) from four 16×16 products
-// inline instead of a __aeabi_lmul call, which multiplies 64×64 (umul32x32_split, also
+// (in one out-of-line copy) instead of a __aeabi_lmul call, which multiplies 64×64 (umul32x32_split, also
 // compiled and tested on hosts). Measured on the benchmark frame: the split form saves 3% of
 // the M0+ frame in the divisions below; for signed products (transform_point) the libgcc
 // call stays cheaper than a split with sign fixes, so it is only used here.
-constexpr uint64_t umul32x32_split(uint32_t a, uint32_t b) {
+FIXSHADE_V6M_OUTLINE constexpr uint64_t umul32x32_split(uint32_t a, uint32_t b) {
   const uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
   const uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;  // each < 2^32
   const uint32_t mid = (ll >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);      // < 3·2^16
@@ -74,7 +74,7 @@ constexpr uint64_t umul32x32(uint32_t a, uint32_t b) {
 
 // a·b exactly, int32 × int32 → int64, from four 16×16 products (the ARMv6-M form of mul64: no
 // __aeabi_lmul call, which multiplies 64 × 64). Compiled everywhere, so tests compare it.
-constexpr int64_t mul64_split(int32_t a, int32_t b) {
+FIXSHADE_V6M_OUTLINE constexpr int64_t mul64_split(int32_t a, int32_t b) {
   const uint32_t al = static_cast<uint32_t>(a) & 0xFFFFu, bl = static_cast<uint32_t>(b) & 0xFFFFu;
   const int32_t ah = a >> 16, bh = b >> 16;
   const uint32_t ll = al * bl;

@@ -169,7 +169,7 @@ inline int64_t area2_of(const int32_t x[3], const int32_t y[3]) {
 // The edges of the current part of a triangle walk, positioned at row `row` (≥ the part's
 // first row). Used by for_each_span and by the pipeline's row walkers, so that both cover the
 // same pixels.
-inline void start_edge(Edge& e, int32_t x0, int32_t y0, int32_t x1, int32_t y1, int32_t row) {
+FIXSHADE_V6M_OUTLINE inline void start_edge(Edge& e, int32_t x0, int32_t y0, int32_t x1, int32_t y1, int32_t row) {
   e.init(x0, y0, x1, y1);
   const int32_t k = row - first_row(y0);
   if (k > 0) e.jump(k);
