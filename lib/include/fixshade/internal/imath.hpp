@@ -51,9 +51,9 @@ inline constexpr bool kNoLongMultiply = true;
 inline constexpr bool kNoLongMultiply = false;
 #endif
 
-// a·b, 32×32 → 64 bits unsigned, exact. On ARMv6-M (no UMULL) from four 16×16 products
-// (in one out-of-line copy) instead of a __aeabi_lmul call, which multiplies 64×64 (umul32x32_split, also
-// compiled and tested on hosts). Measured on the benchmark frame: the split form saves 3% of
+// a·b, 32×32 → 64 bits unsigned, exact. On ARMv6-M (no UMULL) from four 16×16 products, in
+// one out-of-line copy, instead of a __aeabi_lmul call, which multiplies 64×64
+// (umul32x32_split, also compiled and tested on hosts). Measured on the benchmark frame: the split form saves 3% of
 // the M0+ frame in the divisions below; for signed products (transform_point) the libgcc
 // call stays cheaper than a split with sign fixes, so it is only used here.
 FIXSHADE_V6M_OUTLINE constexpr uint64_t umul32x32_split(uint32_t a, uint32_t b) {
