@@ -655,7 +655,7 @@ int clip_triangle(const Prepared& p, const uint16_t idx[3], uint8_t oc_or, ClipV
 
 // round(Σ w_j·a_j / 2^30) for Q2.30 weights summing to 2^30.
 int32_t combine(const int32_t w[3], int32_t a0, int32_t a1, int32_t a2) {
-  const int64_t s = mul64(w[0], a0) + mul64(w[1], a1) + mul64(w[2], a2);
+  const int64_t s = mul64_setup(w[0], a0) + mul64_setup(w[1], a1) + mul64_setup(w[2], a2);
   return static_cast<int32_t>(detail::shift_round(s, 30));
 }
 

@@ -190,7 +190,7 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
   const int f = t.ratio_bits;
   const auto ratio = [y, s](int32_t v, int frac) {
     const int sh = 62 - frac - s;  // ≥ 1
-    return static_cast<int32_t>((mul64(v, static_cast<int32_t>(y)) + (int64_t{1} << (sh - 1))) >> sh);
+    return static_cast<int32_t>((mul64_setup(v, static_cast<int32_t>(y)) + (int64_t{1} << (sh - 1))) >> sh);
   };
   const int32_t rx = ratio(c[0], f), ry = ratio(c[1], f);
   // screen = (1 ± ratio)·W·S/2, rounded: (W·u + 2^(sh−1)) >> sh with u = 2^F ± r (|u| < 2^31)
@@ -205,7 +205,7 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
       const uint32_t lo = static_cast<uint32_t>(dim) * (static_cast<uint32_t>(u) & 0xFFFFu) + (1u << (sh - 1));
       v = (hi + static_cast<int32_t>(lo >> 16)) >> (sh - 16);
     } else {
-      v = static_cast<int32_t>((mul64(dim, u) + (int64_t{1} << (sh - 1))) >> sh);
+      v = static_cast<int32_t>((mul64_setup(dim, u) + (int64_t{1} << (sh - 1))) >> sh);
     }
     return v < -scanline::kMaxCoord ? -scanline::kMaxCoord : (v > scanline::kMaxCoord ? scanline::kMaxCoord : v);
   };

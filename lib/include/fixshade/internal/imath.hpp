@@ -51,12 +51,12 @@ inline constexpr bool kNoLongMultiply = true;
 inline constexpr bool kNoLongMultiply = false;
 #endif
 
-// a·b, 32×32 → 64 bits unsigned, exact. On ARMv6-M (no UMULL) from four 16×16 products, in
-// one out-of-line copy, instead of a __aeabi_lmul call, which multiplies 64×64
-// (umul32x32_split, also compiled and tested on hosts). Measured on the benchmark frame: the split form saves 3% of
+// a·b, 32×32 → 64 bits unsigned, exact. On ARMv6-M (no UMULL) from four 16×16 products
+// inline instead of a __aeabi_lmul call, which multiplies 64×64 (umul32x32_split, also
+// compiled and tested on hosts). Measured on the benchmark frame: the split form saves 3% of
 // the M0+ frame in the divisions below; for signed products (transform_point) the libgcc
 // call stays cheaper than a split with sign fixes, so it is only used here.
-FIXSHADE_V6M_OUTLINE constexpr uint64_t umul32x32_split(uint32_t a, uint32_t b) {
+constexpr uint64_t umul32x32_split(uint32_t a, uint32_t b) {
   const uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
   const uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;  // each < 2^32
   const uint32_t mid = (ll >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);      // < 3·2^16
@@ -74,7 +74,7 @@ constexpr uint64_t umul32x32(uint32_t a, uint32_t b) {
 
 // a·b exactly, int32 × int32 → int64, from four 16×16 products (the ARMv6-M form of mul64: no
 // __aeabi_lmul call, which multiplies 64 × 64). Compiled everywhere, so tests compare it.
-FIXSHADE_V6M_OUTLINE constexpr int64_t mul64_split(int32_t a, int32_t b) {
+constexpr int64_t mul64_split(int32_t a, int32_t b) {
   const uint32_t al = static_cast<uint32_t>(a) & 0xFFFFu, bl = static_cast<uint32_t>(b) & 0xFFFFu;
   const int32_t ah = a >> 16, bh = b >> 16;
   const uint32_t ll = al * bl;
@@ -97,6 +97,13 @@ constexpr int64_t mul64(int32_t a, int32_t b) {
 #else
   return int64_t{a} * b;
 #endif
+}
+
+// mul64 for set-up code (per triangle or per vertex): on ARMv6-M one out-of-line copy of the
+// split product, which is smaller than a split at each call site and, there, no slower (the
+// split needs as many registers as a call clobbers). Loops over pixels call mul64 itself.
+FIXSHADE_V6M_OUTLINE inline int64_t mul64_setup(int32_t a, int32_t b) {
+  return mul64(a, b);
 }
 
 // round(Σ_{j<3} m[j]·p[j] / 2^16) + t, modulo 2^32: bits 16..47 of the exact sum + 2^15, plus t.
@@ -133,7 +140,7 @@ constexpr int32_t dot3_q16_wrap(const int32_t m[3], int32_t x, int32_t y, int32_
 // Newton step y += y·(2^62 − u·y)/2^62 in 64 bits. Within 2 units of the exact quotient, and
 // below 2^31 (u = 2^31 gives 2^31 − 1). Cost: one table read, six 32-bit multiplies and two
 // 32×32 → 64-bit products.
-constexpr uint32_t recip62(uint32_t u) {
+FIXSHADE_V6M_OUTLINE constexpr uint32_t recip62(uint32_t u) {
   uint32_t y = math_detail::recip_core(u);                                        // (2^30, 2^31]
   const int64_t e = static_cast<int64_t>((uint64_t{1} << 62) - umul32x32(u, y));  // |e| < 2^43
   y = static_cast<uint32_t>(static_cast<int64_t>(y) +

@@ -79,7 +79,7 @@ inline void make_gradients(const int32_t x[3], const int32_t y[3], int64_t area2
   int64_t p[4];
   uint64_t m = 0;
   for (int i = 0; i < 4; ++i) {
-    p[i] = mul64(d[i], inv);  // |p| < 2^52
+    p[i] = mul64_setup(d[i], inv);  // |p| < 2^52
     m |= math_detail::abs_u64(p[i]);
   }
   // Per pixel (× S = 2^B): L = p·2^(B − 62 − k) = M·2^-e with M = p·2^(e + B − 62 − k), |M| < 2^30
@@ -127,20 +127,21 @@ inline void set_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2, 
     // The common case: each step is the high word of a rounded 64-bit sum (modulo 2^64; the true
     // sum is below 2^62 in magnitude).
     const int64_t half = int64_t{1} << 31;
-    pl.dx = static_cast<int32_t>((half + mul64(e1, g.mx1) + mul64(e2, g.mx2)) >> 32);  // arithmetic shift: floor
-    pl.dy = static_cast<int32_t>((half + mul64(e1, g.my1) + mul64(e2, g.my2)) >> 32);
+    pl.dx = static_cast<int32_t>((half + mul64_setup(e1, g.mx1) + mul64_setup(e2, g.mx2)) >>
+                                 32);  // arithmetic shift: floor
+    pl.dy = static_cast<int32_t>((half + mul64_setup(e1, g.my1) + mul64_setup(e2, g.my2)) >> 32);
   } else {
     int64_t sx, sy;
     if (fits) {
-      sx = mul64(e1, g.mx1) + mul64(e2, g.mx2);  // each < 2^61
-      sy = mul64(e1, g.my1) + mul64(e2, g.my2);
+      sx = mul64_setup(e1, g.mx1) + mul64_setup(e2, g.mx2);  // each < 2^61
+      sy = mul64_setup(e1, g.my1) + mul64_setup(e2, g.my2);
     } else {
       const int64_t d1 = int64_t{a1} - a0, d2 = int64_t{a2} - a0;
       // Differences up to 2^32: the products are split so no sum passes int64 (a rare path).
       const int32_t h1 = static_cast<int32_t>(d1 >> 1), h2 = static_cast<int32_t>(d2 >> 1);
       const int32_t l1 = static_cast<int32_t>(d1 & 1), l2 = static_cast<int32_t>(d2 & 1);
-      sx = (mul64(h1, g.mx1) + mul64(h2, g.mx2)) * 2 + l1 * int64_t{g.mx1} + l2 * int64_t{g.mx2};
-      sy = (mul64(h1, g.my1) + mul64(h2, g.my2)) * 2 + l1 * int64_t{g.my1} + l2 * int64_t{g.my2};
+      sx = (mul64_setup(h1, g.mx1) + mul64_setup(h2, g.mx2)) * 2 + l1 * int64_t{g.mx1} + l2 * int64_t{g.mx2};
+      sy = (mul64_setup(h1, g.my1) + mul64_setup(h2, g.my2)) * 2 + l1 * int64_t{g.my1} + l2 * int64_t{g.my2};
     }
     pl.dx = scale_down(sx, g.e, &g.clamped);
     pl.dy = scale_down(sy, g.e, &g.clamped);
@@ -155,7 +156,7 @@ inline void set_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2, 
     const int32_t off_lo = g.ox * (pl.dx & 0xFFFF) + g.oy * (pl.dy & 0xFFFF) + (scanline::kSubpixel >> 1);  // < 2^24
     off = int64_t{off_hi} * (int64_t{1} << (16 - scanline::kSubpixelBits)) + (off_lo >> scanline::kSubpixelBits);
   } else {
-    off = (mul64(g.ox, pl.dx) + mul64(g.oy, pl.dy) + (scanline::kSubpixel >> 1)) >> scanline::kSubpixelBits;
+    off = (mul64_setup(g.ox, pl.dx) + mul64_setup(g.oy, pl.dy) + (scanline::kSubpixel >> 1)) >> scanline::kSubpixelBits;
   }
   const int64_t ref = a0 + off;
   if (ref > INT32_MAX || ref < INT32_MIN) g.clamped = true;
