@@ -284,7 +284,10 @@ constexpr DiscPolygon kDiscPolygon = make_disc_polygon();
 
 // The pow table's argument t = |n − h|²/2 (Blinn, h = normalize(l + v)) or |r − v|²/2 (Phong,
 // r = 2(n·l)n − l), for n·l > 0 (ndl16 = n·l Q.16); 2^29 (cos = 0) where h is undefined.
-inline uint32_t lobe_t(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
+// Always inlined into its two callers: it runs per pixel and per area-light sample, where a
+// call costs more than the body.
+__attribute__((always_inline)) inline uint32_t lobe_t(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v,
+                                                      uint32_t ndl16) {
   uint32_t t = 1u << 29;
   if (!kHasPhongSpecular || setup.blinn) {
     // l and v are unit only within ~2^-14; h = normalize(l + v) amplifies that by
