@@ -518,22 +518,18 @@ inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& t
   RowWalker w;  // its set-up and the short edge's switch, shared with the other shaders
   if (!w.start(tri, row_begin, row_end, width)) return 0;
   const int32_t mid = w.split(), hi = w.end();
-#if defined(FIXSHADE_SPAN_SSE2)
-  if constexpr (kChunk % 8 == 0) {
-    uint32_t covered = packed_part_sse2(t, w.left(), w.right(), w.first_row(), mid, width);
+  const auto parts = [&](auto part) {  // the rows above the middle vertex's, then those below
+    uint32_t covered = part(t, w.left(), w.right(), w.first_row(), mid, width);
     if (mid < hi) {
       w.switch_short();
-      covered += packed_part_sse2(t, w.left(), w.right(), mid, hi, width);
+      covered += part(t, w.left(), w.right(), mid, hi, width);
     }
     return covered;
-  }
+  };
+#if defined(FIXSHADE_SPAN_SSE2)
+  if constexpr (kChunk % 8 == 0) return parts(packed_part_sse2);
 #endif
-  uint32_t covered = packed_part(t, w.left(), w.right(), w.first_row(), mid, width);
-  if (mid < hi) {
-    w.switch_short();
-    covered += packed_part(t, w.left(), w.right(), mid, hi, width);
-  }
-  return covered;
+  return parts(packed_part);
 #endif
 }
 }  // namespace
