@@ -198,7 +198,9 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
   // so W·u_hi and W·u_lo fit; floor(floor(a/2^16)/2^k) = floor(a/2^(16+k)) keeps it exact).
   const int sh = f + 1 - scanline::kSubpixelBits;
   const auto screen = [f, sh](int32_t dim, int32_t r) {
-    const int32_t u = r + (int32_t{1} << f);
+    // Wraps (defined) only where a hostile vertex makes r ≥ 2^31 − 2^F; the clamp below keeps
+    // even that result a coordinate.
+    const int32_t u = static_cast<int32_t>(static_cast<uint32_t>(r) + (uint32_t{1} << f));
     int32_t v;
     if (sh >= 16) {
       const int32_t hi = dim * (u >> 16);
