@@ -88,7 +88,9 @@ bool render_fixed(const std::vector<fixshade::DrawCall>& calls, int width, int h
     }
     f.stats.push_back(st);
     add_stats(f.total, st);
-    f.features.push_back(prepared.features);
+    // What the scene calls for: the simulator's own trace and coverage counts (the diagnostics
+    // feature) are instrumentation, not part of the scene.
+    f.features.push_back(prepared.features & ~feature::kDiagnostics);
     if (options.coverage) {
       f.overdraw_pixels[i] = count_over_one(counts.data(), npix);
       f.overdraw_total += f.overdraw_pixels[i];

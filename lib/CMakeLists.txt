@@ -26,7 +26,7 @@ set(FIXSHADE_FEATURES "" CACHE STRING
 if(FIXSHADE_FEATURES)
   set(fixshade_feature_names flat_shading gouraud_shading phong_shading no_depth_test dither specular
       phong_specular local_viewer point_light spot_light attenuation texture texture_bilinear texture_formats mipmap
-      area_light shadow)
+      area_light shadow diagnostics)
   set(fixshade_feature_expr "")
   foreach(f ${FIXSHADE_FEATURES})
     list(FIND fixshade_feature_names ${f} fixshade_feature_index)

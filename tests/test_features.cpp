@@ -116,6 +116,17 @@ TEST_CASE("features: zero terms call for nothing, the options for their own feat
   call.options.dither = true;
   CHECK((required_features(call) & (feature::kPhongShading | feature::kNoDepthTest | feature::kDither)) ==
         (feature::kPhongShading | feature::kNoDepthTest | feature::kDither));
+  // The host tools' instrumentation is a feature of its own: either option calls for it.
+  CHECK((required_features(call) & feature::kDiagnostics) == 0);
+  uint8_t counts[4] = {};
+  call.options.coverage_counts = counts;
+  CHECK((required_features(call) & feature::kDiagnostics) == feature::kDiagnostics);
+  call.options.coverage_counts = nullptr;
+  struct Sink final : TriangleSink {
+    void triangle(const TracedTriangle&) override {}
+  } sink;
+  call.options.trace = &sink;
+  CHECK((required_features(call) & feature::kDiagnostics) == feature::kDiagnostics);
   call.camera = nullptr;
   CHECK(required_features(call) == 0);
 }

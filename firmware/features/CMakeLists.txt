@@ -215,7 +215,7 @@ if(FT_RESTRICTED)
   ft_program(ft_status_full ft_status.cpp ${full} RUN OUTPUTS compiled.rgb565 REFERENCE ft_status)
   ft_program(ft_fill_restricted ft_fill.cpp fixshade RUN)
   # Each check on the restricted ELF, then on the full one, where it must fail naming what it found.
-  foreach(check no_pow_tables no_other_modes no_positional_lights no_area_shadow smaller)
+  foreach(check no_pow_tables no_other_modes no_positional_lights no_area_shadow no_diagnostics smaller)
     add_test(NAME ${ft_target}.ft.${check}
              COMMAND ${CMAKE_COMMAND} -DCHECK=${check} -DNM=${CMAKE_NM} -DSIZE=${CMAKE_SIZE}
                      -DELF=$<TARGET_FILE:ft_status> -DFULL_ELF=$<TARGET_FILE:ft_status_full> -P ${checks})

@@ -14,6 +14,8 @@
 #   no_area_shadow        no area-light or shadow-map code (lighting_detail::area_terms, the
 #                         polygon irradiance, lighting_detail::shadow_visibility): their flash
 #                         comes only with the features area_light and shadow compiled in
+#   no_diagnostics        no triangle trace or coverage counting (raster.cpp's trace and
+#                         count_coverage, kept out of line so that they have symbols)
 #   smaller               ELF's flash (text + data) is smaller than FULL_ELF's
 cmake_minimum_required(VERSION 3.20)
 function(symbols elf out)
@@ -72,6 +74,10 @@ elseif(CHECK STREQUAL "no_area_shadow")
                 "fixshade::(lighting_detail::area_terms|internal::polygon_irradiance|lighting_detail::shadow_visibility)\\([^\n]*"
                 "area-light or shadow code")
   message("no area-light or shadow code in ${ELF}")
+elseif(CHECK STREQUAL "no_diagnostics")
+  fail_if_found("${syms}" "fixshade::internal::\\(anonymous namespace\\)::(trace|count_coverage)\\([^\n]*"
+                "diagnostics code")
+  message("no diagnostics code (trace, count_coverage) in ${ELF}")
 else()
   message(FATAL_ERROR "unknown CHECK '${CHECK}'")
 endif()

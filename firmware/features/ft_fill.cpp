@@ -3,9 +3,10 @@
 // fill): the spans of an ambient-only scene, where no lighting term varies and every pixel of a
 // triangle gets one colour, against a plain depth-tested fill of the same pixels.
 //
-// The reference fill walks the very screen triangles the library rasterised (captured with a
-// TriangleSink in an unmeasured pass) with the library's edge walker (scanline::for_each_span)
-// and, per pixel, does what any depth-tested fill must: step z, compare with the depth
+// The reference fill walks the screen triangles the library rasterises (the front faces of the
+// mesh at the screen positions an unmeasured prepare() snapped; no triangle of these scenes
+// reaches a clip plane, and the program fails if one does) with the library's edge walker
+// (scanline::for_each_span) and, per pixel, does what any depth-tested fill must: step z, compare with the depth
 // buffer, store depth and one constant colour. Both are measured on
 //   - two quads over the same 160 rows, 80 and 240 px wide (as programs/span.cpp): the
 //     difference divided by the pixel difference is the marginal instructions per pixel, i.e.
@@ -35,23 +36,19 @@ constexpr fs::Vec3q kNarrow[4] = {fs::raw3(-32768, -65536, 0), fs::raw3(32768, -
 constexpr fs::Vec3q kWide[4] = {fs::raw3(-98304, -65536, 0), fs::raw3(98304, -65536, 0), fs::raw3(98304, 65536, 0),
                                 fs::raw3(-98304, 65536, 0)};
 
-constexpr int kMaxTraced = 1024;
+constexpr int kMaxTriangles = 1024;
 constexpr int kW = bench::kWidth, kH = bench::kHeight;
 
 fs::ColorBuffer<kW, kH> g_color;
 fs::DepthBuffer<kW, kH> g_depth;
 fs::PreparedVertex g_scratch[bench::kVertices];
 fs::Prepared g_prepared;
-fs::TracedTriangle g_traced[kMaxTraced];
-int g_traced_n = 0;
-uint32_t g_dz = 0;  // the reference's depth step, unknown to the compiler (set at run time)
-
-class Capture final : public fs::TriangleSink {
- public:
-  void triangle(const fs::TracedTriangle& t) override {
-    if (g_traced_n < kMaxTraced) g_traced[g_traced_n++] = t;
-  }
+struct ScreenTriangle {
+  int32_t x[3], y[3];  // subpixels, frame coordinates
 };
+ScreenTriangle g_triangles[kMaxTriangles];
+int g_triangle_count = 0;
+uint32_t g_dz = 0;  // the reference's depth step, unknown to the compiler (set at run time)
 
 struct Cost {
   uint32_t instructions = 0;
@@ -69,17 +66,32 @@ fs::Target target() {
   return t;
 }
 
-// The library: prepare + raster of call, after an unmeasured traced pass.
-bool library(const fs::DrawCall& call, uint32_t overhead, Cost* cost) {
-  {
-    Capture cap;
-    fs::DrawCall traced = call;
-    traced.options.trace = &cap;
-    g_traced_n = 0;
-    const fs::Target t = target();
-    if (fs::draw(traced, t, g_scratch, bench::kVertices, nullptr) != fs::Status::kOk) return false;
-    if (g_traced_n >= kMaxTraced) return false;
+// The screen triangles of call as raster() draws them: from an unmeasured prepare(), every
+// triangle with its three vertices inside the clip volume that the cull keeps (the pipeline's
+// orientation test: area2 < 0 is front-facing, y down). False if a triangle would be clipped.
+bool screen_triangles(const fs::DrawCall& call) {
+  if (fs::prepare(call, kW, kH, g_scratch, bench::kVertices, &g_prepared) != fs::Status::kOk) return false;
+  const fs::Mesh& mesh = *call.mesh;
+  g_triangle_count = 0;
+  for (uint32_t i = 0; i < mesh.triangle_count; ++i) {
+    ScreenTriangle st;
+    for (int k = 0; k < 3; ++k) {
+      const fs::PreparedVertex& v = g_scratch[mesh.indices[3 * i + k]];
+      if (v.sy < -fs::scanline::kMaxCoord) return false;  // outside: the triangle would be clipped
+      st.x[k] = v.sx, st.y[k] = v.sy;
+    }
+    const int64_t area2 =
+        int64_t{st.x[1] - st.x[0]} * (st.y[2] - st.y[0]) - int64_t{st.x[2] - st.x[0]} * (st.y[1] - st.y[0]);
+    if (area2 == 0 || (call.options.cull_back && area2 > 0)) continue;
+    if (g_triangle_count == kMaxTriangles) return false;
+    g_triangles[g_triangle_count++] = st;
   }
+  return true;
+}
+
+// The library: prepare + raster of call, after collecting its screen triangles.
+bool library(const fs::DrawCall& call, uint32_t overhead, Cost* cost) {
+  if (!screen_triangles(call)) return false;
   const fs::Target t = target();
   fs::DrawStats stats;
   uint32_t t0 = fw_icount();
@@ -93,12 +105,12 @@ bool library(const fs::DrawCall& call, uint32_t overhead, Cost* cost) {
   return s == fs::Status::kOk;
 }
 
-// The plain fill of the traced triangles: edge walk, then z step, depth test, constant store.
+// The plain fill of the screen triangles: edge walk, then z step, depth test, constant store.
 __attribute__((noinline)) uint32_t reference_fill(uint16_t colour) {
   uint32_t pixels = 0;
   const uint32_t dz = g_dz;
-  for (int i = 0; i < g_traced_n; ++i) {
-    const fs::TracedTriangle& tt = g_traced[i];
+  for (int i = 0; i < g_triangle_count; ++i) {
+    const ScreenTriangle& tt = g_triangles[i];
     fs::scanline::for_each_span(tt.x, tt.y, kW, 0, kH, [&](int32_t py, int32_t x0, int32_t x1) {
       uint16_t* cp = g_color.pixels + py * kW + x0;
       uint16_t* zp = g_depth.depth + py * kW + x0;

@@ -41,6 +41,14 @@ fs::Prepared g_prepared;
 fs::DepthBuffer<8, 8> g_shadow_texels;
 fs::ShadowMap g_shadow;
 fs::Light g_shadowed_sun;
+// The host tools' instrumentation (the diagnostics feature): a sink counting traced triangles
+// and a coverage counter per pixel.
+struct TriangleCounter final : fs::TriangleSink {
+  uint32_t n = 0;
+  void triangle(const fs::TracedTriangle&) override { ++n; }
+};
+TriangleCounter g_traced;
+uint8_t g_coverage[bench::kWidth * bench::kHeight];
 
 enum class Change {
   kNone,
@@ -55,6 +63,8 @@ enum class Change {
   kNoDepthTest,
   kAreaLight,   // the rectangle light instead
   kShadowed,    // the directional light with a shadow map
+  kTrace,       // every rasterised triangle to a TriangleSink
+  kCoverage,    // coverage counts per pixel
   kEverything,  // flat, no depth test, dither, Phong model, local viewer, attenuated spot
 };
 
@@ -82,6 +92,8 @@ const Case kCases[] = {
     {"depth test off, matte", ft::Base::kMatte, Change::kNoDepthTest, G | feat::kNoDepthTest},
     {"rectangle light, matte", ft::Base::kMatte, Change::kAreaLight, G | feat::kAreaLight},
     {"shadowed directional light, matte", ft::Base::kMatte, Change::kShadowed, G | feat::kShadow},
+    {"benchmark, triangles traced", ft::Base::kBench, Change::kTrace, G | feat::kSpecular | feat::kDiagnostics},
+    {"matte sphere, coverage counted", ft::Base::kMatte, Change::kCoverage, G | feat::kDiagnostics},
     {"everything at once", ft::Base::kBench, Change::kEverything,
      feat::kFlatShading | feat::kNoDepthTest | feat::kDither | feat::kSpecular | feat::kPhongSpecular |
          feat::kLocalViewer | feat::kPointLight | feat::kSpotLight | feat::kAttenuation},
@@ -130,6 +142,12 @@ void apply(Change c, fs::DrawCall* call) {
       g_shadowed_sun = call->lighting.lights[0];
       g_shadowed_sun.shadow = &g_shadow;
       call->lighting.lights = &g_shadowed_sun;
+      break;
+    case Change::kTrace:
+      call->options.trace = &g_traced;
+      break;
+    case Change::kCoverage:
+      call->options.coverage_counts = g_coverage;
       break;
     case Change::kEverything:
       call->options.shading = fs::ShadingMode::kFlat;
@@ -191,13 +209,21 @@ int fw_main() {
 
     target.color.fill(kUntouched);
     target.depth.fill(fs::kDepthClear);
+    g_traced.n = 0;
+    for (uint8_t& n : g_coverage) n = 0;
     const fs::Status prepared =
         fs::prepare(call, bench::kWidth, bench::kHeight, g_scratch, bench::kVertices, &g_prepared);
     const fs::Status s = fs::draw(call, target, g_scratch, bench::kVertices, nullptr);
     const bool frame_ok = s == fs::Status::kOk ? !untouched() : untouched();
     const bool prepared_ok = prepared != fs::Status::kOk || g_prepared.features == c.required;
-    const bool ok =
-        required == c.required && missing == want_missing && prepared == want && s == want && frame_ok && prepared_ok;
+    // An accepted instrumented draw reports what it drew; a refused one (or any other) nothing.
+    bool counted = false;
+    for (uint8_t n : g_coverage) counted = counted || n != 0;
+    const bool drew = s == fs::Status::kOk;
+    const bool diagnostics_ok =
+        (g_traced.n != 0) == (drew && c.change == Change::kTrace) && counted == (drew && c.change == Change::kCoverage);
+    const bool ok = required == c.required && missing == want_missing && prepared == want && s == want && frame_ok &&
+                    prepared_ok && diagnostics_ok;
     fw::print(ok ? "ok   " : "FAIL ");
     fw::print(c.name);
     fw::print(": ");
@@ -211,6 +237,7 @@ int fw_main() {
       if (!frame_ok)
         fw::print(s == fs::Status::kOk ? "  nothing was drawn\n" : "  a refused draw changed the target\n");
       if (!prepared_ok) print_features("  Prepared::features", g_prepared.features);
+      if (!diagnostics_ok) fw::print("  the trace or coverage counts do not match the draw\n");
     }
     failures += ok ? 0 : 1;
     (s == fs::Status::kOk ? drawn : refused) += 1;

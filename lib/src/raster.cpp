@@ -680,8 +680,12 @@ struct ScreenTriangle {
   int64_t area2;
 };
 
-void trace(const Prepared& p, uint32_t tri, const uint16_t idx[3], const ScreenTriangle& st, const ClipVertex* poly,
-           const int corner[3]) {
+// Without the diagnostics feature prepare() refuses a draw asking for either, so neither is linked.
+constexpr bool kDiagnostics = compiled(feature::kDiagnostics);
+
+// Out of line: host instrumentation, kept out of the triangle loop's code.
+[[gnu::noinline]] void trace(const Prepared& p, uint32_t tri, const uint16_t idx[3], const ScreenTriangle& st,
+                             const ClipVertex* poly, const int corner[3]) {
   TriangleSink* sink = static_cast<TriangleSink*>(const_cast<void*>(p.trace));
   TracedTriangle tt{};
   tt.source_triangle = tri;
@@ -697,7 +701,7 @@ void trace(const Prepared& p, uint32_t tri, const uint16_t idx[3], const ScreenT
 
 // Host diagnostics: the pixels the drawing walk covers (the same RowWalker the spans use, so the
 // reference's exact coverage check tests what is drawn), counted before the depth test.
-void count_coverage(const RasterContext& ctx, const scanline::Triangle& t) {
+[[gnu::noinline]] void count_coverage(const RasterContext& ctx, const scanline::Triangle& t) {
   uint8_t* const counts = ctx.p->coverage_counts;
   const int32_t fw = ctx.p->frame_width;
   RowWalker w;
@@ -1156,7 +1160,7 @@ struct Mode {
     scanline::sort_triangle(st.x, st.y, st.area2, &t);
     Slots<Plane> pl;
     for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
-    if (p.coverage_counts != nullptr) count_coverage(ctx, t);
+    if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
     const TextureSetup& tex = p.texture;
     TexturedTriangle tri{};
     const auto lin = [&g](const Plane& q) {
@@ -1232,7 +1236,7 @@ struct Mode {
       set_plane(g, a[0]->depth, a[1]->depth, a[2]->depth, pl.depth);
     else
       for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
-    if (ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
+    if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
     uint32_t covered = 0;
     if (constant && !ctx.dither) {
       ConstantShader sh{ctx, g, pl.depth, s.color};
@@ -1317,7 +1321,7 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
         }
         s.q_shift = Md::premultiply_list(s.var, w, 3);
       }
-      if (p.trace != nullptr) {
+      if (kDiagnostics && p.trace != nullptr) {
         static constexpr int kCorner[3] = {0, 1, 2};
         trace(p, tri, idx, st, nullptr, kCorner);
       }
@@ -1365,7 +1369,7 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
         if constexpr (Md::kPerspective) s.q_shift = Md::premultiply_list(a, w, n);
         lit = true;
       }
-      if (p.trace != nullptr) trace(p, tri, idx, st, poly, corner);
+      if (kDiagnostics && p.trace != nullptr) trace(p, tri, idx, st, poly, corner);
       const Varyings* const a3[3] = {&a[corner[0]], &a[corner[1]], &a[corner[2]]};
       Md::draw(ctx, s, st, a3);
     }

@@ -30,6 +30,7 @@ FeatureMask option_features(const DrawOptions& o) {
   }
   if (!o.depth_test) f |= feature::kNoDepthTest;
   if (o.dither) f |= feature::kDither;
+  if (o.trace != nullptr || o.coverage_counts != nullptr) f |= feature::kDiagnostics;
   return f;
 }
 

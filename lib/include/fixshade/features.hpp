@@ -27,6 +27,8 @@
 //   kMipmap             textures with more than one level
 //   kAreaLight          rectangle and disc lights (LightType::kRectangle, kDisc; light.hpp)
 //   kShadow             shadow-map lookups (Light::shadow; shadow.hpp) and rendering shadow maps
+//   kDiagnostics        the host tools' instrumentation of a draw: DrawOptions::trace (every
+//                       rasterised triangle to a TriangleSink) and DrawOptions::coverage_counts
 #pragma once
 
 // First: the toolchain check (requirements.hpp) before any other header is parsed.
@@ -56,7 +58,8 @@ inline constexpr FeatureMask kTextureFormats = 1u << 13;
 inline constexpr FeatureMask kMipmap = 1u << 14;
 inline constexpr FeatureMask kAreaLight = 1u << 15;
 inline constexpr FeatureMask kShadow = 1u << 16;
-inline constexpr int kCount = 17;
+inline constexpr FeatureMask kDiagnostics = 1u << 17;
+inline constexpr int kCount = 18;
 inline constexpr FeatureMask kAll = (1u << kCount) - 1;
 }  // namespace feature
 
@@ -112,6 +115,8 @@ constexpr const char* feature_name(FeatureMask single) {
       return "area_light";
     case feature::kShadow:
       return "shadow";
+    case feature::kDiagnostics:
+      return "diagnostics";
     default:
       return "unknown";
   }
