@@ -742,14 +742,14 @@ struct ConstantShader {
       if (g.clamped) {  // a sliver: each value clamped to the vertices' range
         for (int32_t k = 0; k < x1 - x0; ++k, zz += z.dx) {
           const uint16_t zv = static_cast<uint16_t>(depth.clamp(static_cast<int32_t>(zz)) >> kDepthFrac);
-          if (!ctx.depth_test || zv < zp[k]) {
-            if (ctx.depth_test) zp[k] = zv;
+          if (!ctx.tested() || zv < zp[k]) {
+            if (ctx.tested()) zp[k] = zv;
             cp[k] = color;
           }
         }
         continue;
       }
-      span_constant(cp, zp, x1 - x0, zz, z.dx, color, ctx.depth_test);
+      span_constant(cp, zp, x1 - x0, zz, z.dx, color, ctx.tested());
     }
   }
 };
@@ -880,15 +880,15 @@ struct WideShader {
       uint16_t* zp = ctx.rows.depth_row(row);
       for (int32_t x = x0; x < x1; ++x) {
         const uint16_t zv = static_cast<uint16_t>(pl.depth.clamp(static_cast<int32_t>(v.depth)) >> kDepthFrac);
-        if (!ctx.depth_test || zv < zp[x]) {
-          if (ctx.depth_test) zp[x] = zv;
+        if (!ctx.tested() || zv < zp[x]) {
+          if (ctx.tested()) zp[x] = zv;
           const auto colour = [&](Slot k) {
             int32_t a = static_cast<int32_t>(v[k]);
             if constexpr (L::contains(Slot::kQ)) a = perspective_correct(a, static_cast<int32_t>(v.q));
             return pl[k].clamp(a);
           };
           const int32_t r = colour(Slot::kR), gg = colour(Slot::kG), b = colour(Slot::kB);
-          cp[x] = ctx.dither ? pack565_dither<kColorFrac>(r, gg, b, x, row) : pack565_frac<kColorFrac>(r, gg, b);
+          cp[x] = ctx.dithered() ? pack565_dither<kColorFrac>(r, gg, b, x, row) : pack565_frac<kColorFrac>(r, gg, b);
         }
         for (Slot k : L::kSlots) v[k] += e[k].dx;
       }
@@ -929,8 +929,8 @@ struct PhongShader {
       for (int32_t x = x0; x < x1; ++x) {
         const int32_t zz = g.clamped ? pl.depth.clamp(static_cast<int32_t>(v.depth)) : static_cast<int32_t>(v.depth);
         const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
-        if (!ctx.depth_test || zv < zp[x]) {
-          if (ctx.depth_test) zp[x] = zv;
+        if (!ctx.tested() || zv < zp[x]) {
+          if (ctx.tested()) zp[x] = zv;
           if (tex != nullptr && !shaded) {
             cp[x] = textured_pixel(*tex, *lv, x, row, tex_color);
             for (Slot k : L::kSlots) v[k] += e[k].dx;
@@ -959,7 +959,7 @@ struct PhongShader {
             cp[x] = textured_pixel(*tex, *lv, x, row, tex_color_of(shade(lit, pos, nn)));
           } else {
             const ColorUnits c = to_units(shade(lit, pos, nn));
-            cp[x] = ctx.dither ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
+            cp[x] = ctx.dithered() ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
           }
         }
         for (Slot k : L::kSlots) v[k] += e[k].dx;
@@ -1183,8 +1183,8 @@ struct Mode {
     tri.perspective = kPerspective && kTexPersp != precision::Perspective::kAffine;
     tri.q_shift = s.q_shift;
     tri.color_perspective = kPerspective && kPerspOn && !kPhong;
-    tri.depth_test = ctx.depth_test;
-    tri.dither = ctx.dither;
+    tri.depth_test = ctx.tested();
+    tri.dither = ctx.dithered();
     tri.clamped = g.clamped;
     if (tex.level_count == 1) {
       tri.level = 0;
@@ -1204,7 +1204,7 @@ struct Mode {
       PhongShader<List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
       covered = walk_rows(t, ctx, sh);
     } else {
-      const bool fast = tex.fast && ctx.depth_test && !ctx.dither && !g.clamped;
+      const bool fast = tex.fast && ctx.tested() && !ctx.dithered() && !g.clamped;
       if (fast && tex.filter == TextureFilter::kNearest) {
         TexturedShader<TexLoop::kFastNearest> sh{tri};
         covered = walk_rows(t, ctx, sh);
@@ -1238,7 +1238,7 @@ struct Mode {
       for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
     if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
     uint32_t covered = 0;
-    if (constant && !ctx.dither) {
+    if (constant && !ctx.dithered()) {
       ConstantShader sh{ctx, g, pl.depth, s.color};
       covered = walk_rows(t, ctx, sh);
     } else if constexpr (kPhong) {
@@ -1254,7 +1254,7 @@ struct Mode {
         pl.b = flat(s.flat_units.b >> (16 - kColorFrac));
         WideShader<Colour> sh{ctx, g, pl};
         covered = walk_rows(t, ctx, sh);
-      } else if (kPacked && !kFlat && !g.clamped && !ctx.dither) {
+      } else if (kPacked && !kFlat && !g.clamped && !ctx.dithered()) {
         PackedShader sh(ctx, g, pl);
         covered = packed_walk(sh.tri, t, ctx.row_begin, ctx.row_end, ctx.width);
       } else {

@@ -124,6 +124,10 @@ struct RasterContext {
   bool depth_test, dither, cull;
   uint32_t covered = 0;
   uint32_t drawn = 0;
+  // The flags as the compiled feature set allows them: constant where a feature is compiled
+  // out, so that code for the other case is not linked.
+  bool dithered() const { return compiled(feature::kDither) && dither; }
+  bool tested() const { return !compiled(feature::kNoDepthTest) || depth_test; }
 };
 
 // ---- span loops --------------------------------------------------------------------------------
