@@ -657,6 +657,14 @@ int32_t combine(const int32_t w[3], int32_t a0, int32_t a1, int32_t a2) {
 
 // ---- vertices -----------------------------------------------------------------------------------
 
+// Whether a draw's lighting reads eye positions. Only positional lights, the local viewer, area
+// lights and shadows do (prepare_lighting), so without all of them no position is formed or linked.
+constexpr bool kEyePositions = compiled(feature::kPointLight) || compiled(feature::kSpecular | feature::kLocalViewer) ||
+                               compiled(feature::kAreaLight) || compiled(feature::kShadow);
+bool needs_position(const LightingSetup& lit) {
+  return kEyePositions && lit.needs_position;
+}
+
 // The eye-space normal of a source vertex, or the face normal when the mesh has none.
 Vec3u vertex_normal(const Prepared& p, uint16_t i, Vec3u face) {
   if (p.mesh->normals == nullptr) return face;
@@ -1035,7 +1043,7 @@ struct Mode {
     source_texcoords(p, idx, s.var);
     const LightingSetup& lit = p.lighting;
     const bool modulate = p.texture.function == TextureFunction::kModulate;
-    const bool varies = modulate && (lit.needs_normal || lit.needs_position);
+    const bool varies = modulate && (lit.needs_normal || needs_position(lit));
     s.constant = false;
     if (!modulate)
       s.tex_color = {65536, 65536, 65536};
@@ -1061,7 +1069,7 @@ struct Mode {
             continue;
           }
           const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
-          const Vec3q e = lit.needs_position ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+          const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
           const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
           if (!per_face) v.color = w;
           c[k] = decode_tex_color(w);
@@ -1081,7 +1089,7 @@ struct Mode {
     Vec3u n{};
     if (lit.needs_normal) n = face_normal(p, idx);
     Vec3q centre{};
-    if (lit.needs_position) {
+    if (needs_position(lit)) {
       const Vec3q* pos = p.mesh->positions;
       auto avg = [](Q16_16 a, Q16_16 b, Q16_16 c) {
         return Q16_16::from_raw(static_cast<int32_t>(div_round(int64_t{a.raw()} + b.raw() + c.raw(), 3)));
@@ -1101,7 +1109,7 @@ struct Mode {
       s.color = pack565(s.flat_units);
       s.constant = true;
     } else if constexpr (kGouraud) {
-      if (!lit.needs_normal && !lit.needs_position) {
+      if (!lit.needs_normal && !needs_position(lit)) {
         s.flat_units = to_units(shade(lit, {}, {}));
         s.color = pack565(s.flat_units);
         s.constant = true;
@@ -1118,7 +1126,7 @@ struct Mode {
           continue;
         }
         const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
-        const Vec3q e = lit.needs_position ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+        const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
         w[k] = PackedColor::pack(to_units(shade(lit, e, n)));
         if (!per_face) v.color = w[k];
       }
@@ -1134,7 +1142,7 @@ struct Mode {
         s.var[k].b = u.b >> (16 - kColorFrac);
       }
     } else {
-      if (!lit.needs_normal && !lit.needs_position) {
+      if (!lit.needs_normal && !needs_position(lit)) {
         s.flat_units = to_units(shade(lit, {}, {}));
         s.color = pack565(s.flat_units);
         s.constant = !p.dither;  // dithered spans shade per pixel
@@ -1145,7 +1153,7 @@ struct Mode {
         s.var[k].nx = n.x.raw() * (1 << 14);
         s.var[k].ny = n.y.raw() * (1 << 14);
         s.var[k].nz = n.z.raw() * (1 << 14);
-        const Vec3q e = lit.needs_position ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+        const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
         s.var[k].ex = e.x.raw(), s.var[k].ey = e.y.raw(), s.var[k].ez = e.z.raw();
       }
     }
