@@ -52,7 +52,7 @@
 // Internal: marks a helper that Armv6-M builds (Cortex-M0, M0+: the parts with the least flash)
 // keep out of line, one copy instead of one per call site; other cores inline it. Used where
 // the copy saves flash at no cost to the benchmark frame (a 64-bit product or division, set-up
-// arithmetic, an edge's start).
+// arithmetic, an edge's start, a matrix product).
 #if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && defined(__OPTIMIZE__)
 #define FIXSHADE_V6M_OUTLINE __attribute__((noinline))
 #else

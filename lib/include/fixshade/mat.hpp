@@ -101,7 +101,7 @@ struct Mat4 {
   }
 
   // Exact 64-bit dot products, each entry rounded half up and saturated.
-  friend constexpr Mat4 operator*(const Mat4& a, const Mat4& b) {
+  FIXSHADE_V6M_OUTLINE friend constexpr Mat4 operator*(const Mat4& a, const Mat4& b) {
     Mat4 r{};
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
