@@ -157,28 +157,36 @@ bool eye_normal(const VertexTransform& t, Vec3u n, Vec3u* out) {
 
 bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u* out) {
   *out = {};
-  int64_t e1[3] = {int64_t{b.x.raw()} - a.x.raw(), int64_t{b.y.raw()} - a.y.raw(), int64_t{b.z.raw()} - a.z.raw()};
-  int64_t e2[3] = {int64_t{c.x.raw()} - a.x.raw(), int64_t{c.y.raw()} - a.y.raw(), int64_t{c.z.raw()} - a.z.raw()};
-  // Edges (< 2^33) scaled below 2^24 so the cross product (< 2^49) fits int64 with room.
+  const int32_t pa[3] = {a.x.raw(), a.y.raw(), a.z.raw()}, pb[3] = {b.x.raw(), b.y.raw(), b.z.raw()},
+                pc[3] = {c.x.raw(), c.y.raw(), c.z.raw()};
+  int64_t e1[3], e2[3];
   uint64_t mx = 0;
   for (int i = 0; i < 3; ++i) {
-    mx |= math_detail::abs_u64(e1[i]);
-    mx |= math_detail::abs_u64(e2[i]);
+    e1[i] = int64_t{pb[i]} - pa[i];
+    e2[i] = int64_t{pc[i]} - pa[i];
+    mx |= math_detail::abs_u64(e1[i]) | math_detail::abs_u64(e2[i]);
   }
+  // Edges (< 2^33) scaled below 2^24 so the cross product (< 2^49) fits int64 with room.
   int sh = 0;
   while ((mx >> sh) >= (uint64_t{1} << 24)) ++sh;
-  for (int i = 0; i < 3; ++i) e1[i] >>= sh, e2[i] >>= sh;
-  int64_t cr[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  int32_t u[3], v[3];
+  for (int i = 0; i < 3; ++i) u[i] = static_cast<int32_t>(e1[i] >> sh), v[i] = static_cast<int32_t>(e2[i] >> sh);
+  int64_t cr[3];
+  uint64_t cm = 0;
+  for (int i = 0; i < 3; ++i) {  // cr_i = u_j·v_k − u_k·v_j for (i, j, k) a cyclic order
+    const int j = i == 2 ? 0 : i + 1, k = j == 2 ? 0 : j + 1;
+    cr[i] = mul64_setup(u[j], v[k]) - mul64_setup(u[k], v[j]);
+    cm |= math_detail::abs_u64(cr[i]);
+  }
   // Then below 2^15, so the normal-matrix products (≤ 2^14 each) stay in 32 bits.
-  uint64_t cm = math_detail::abs_u64(cr[0]) | math_detail::abs_u64(cr[1]) | math_detail::abs_u64(cr[2]);
   if (cm == 0) return false;
   int s2 = 0;
   while ((cm >> s2) >= (uint64_t{1} << 15)) ++s2;
-  const int32_t m[3] = {static_cast<int32_t>(cr[0] >> s2), static_cast<int32_t>(cr[1] >> s2),
-                        static_cast<int32_t>(cr[2] >> s2)};
-  int32_t v[3];
-  for (int i = 0; i < 3; ++i) v[i] = t.nm[i][0] * m[0] + t.nm[i][1] * m[1] + t.nm[i][2] * m[2];
-  return normalize(v[0], v[1], v[2], out);
+  int32_t m[3];
+  for (int i = 0; i < 3; ++i) m[i] = static_cast<int32_t>(cr[i] >> s2);
+  int32_t n[3];
+  for (int i = 0; i < 3; ++i) n[i] = t.nm[i][0] * m[0] + t.nm[i][1] * m[1] + t.nm[i][2] * m[2];
+  return normalize(n[0], n[1], n[2], out);
 }
 
 ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
