@@ -71,4 +71,13 @@ inline constexpr int kMaxShadowFilter = 3;       // PCF radius: up to (2·3 + 1)
 inline constexpr int kMaxBufferDim = 4096;       // width and height of a colour/depth view
 inline constexpr uint32_t kMaxVertices = 65535;  // uint16 indices
 
+// Internal: true in a build optimised for size (-Os and -Oz define __OPTIMIZE_SIZE__ in GCC and
+// Clang). Set-up code with a fast path beside a general one of the same result keeps only the
+// general one there.
+#if defined(__OPTIMIZE_SIZE__)
+inline constexpr bool kOptimizeSize = true;
+#else
+inline constexpr bool kOptimizeSize = false;
+#endif
+
 }  // namespace fixshade
