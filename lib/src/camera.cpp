@@ -6,78 +6,88 @@
 namespace fixshade {
 namespace {
 
-struct V64 {
-  int64_t x, y, z;
-};
-
-V64 sub(Vec3q a, Vec3q b) {
-  return {int64_t{a.x.raw()} - b.x.raw(), int64_t{a.y.raw()} - b.y.raw(), int64_t{a.z.raw()} - b.z.raw()};
+// Components of a Q16.16 vector, as three raw values (loops below index them).
+void raw3(Vec3q v, int32_t out[3]) {
+  out[0] = v.x.raw();
+  out[1] = v.y.raw();
+  out[2] = v.z.raw();
 }
 
-// Cross product of Q16.16 vectors (differences may reach 2^17): components up to 2^35
-// before the shift; shifted back to Q16.16 with rounding. Overflow-free for |v| < 2^23.
-V64 cross16(V64 a, V64 b) {
-  return {detail::shift_round(a.y * b.z - a.z * b.y, 16), detail::shift_round(a.z * b.x - a.x * b.z, 16),
-          detail::shift_round(a.x * b.y - a.y * b.x, 16)};
+// |v[0]| | |v[1]| | |v[2]| (bitwise or): it has the highest set bit of the largest magnitude,
+// so it compares with any power of two as max |v[i]| does, and is 0 only for v == 0.
+FIXSHADE_V6M_OUTLINE uint64_t magnitude_bits(const int64_t v[3]) {
+  uint64_t m = 0;
+  for (int i = 0; i < 3; ++i) m |= static_cast<uint64_t>(internal::abs64(v[i]));
+  return m;
 }
 
-// Unit vector in Q16.16 along v (v in Q16.16 units, |v| < 2^23): each component within
-// 2^-16 of exact (isqrt is exact; one rounding per division). False for v == 0.
-bool unit16(V64 v, Q16_16 out[3]) {
+// Unit vector in Q16.16 along v (raw Q16.16 components of magnitude < 2^63; look_at passes
+// differences of points, < 2^32): each component within 2^-16 of exact (isqrt is exact; one
+// rounding per division). False for v == 0. Odd: unit16(−v) is −unit16(v) exactly (the
+// halving and div_round are symmetric in sign).
+bool unit16(const int64_t v[3], int32_t out[3]) {
   // Differences of two Q16.16 points reach 2^32 raw, whose square passes int64: halve all
-  // three (the direction is unchanged up to 2^-30) until each is below 2^30.
-  while (internal::abs64(v.x) >= (int64_t{1} << 30) || internal::abs64(v.y) >= (int64_t{1} << 30) ||
-         internal::abs64(v.z) >= (int64_t{1} << 30))
-    v = {v.x / 2, v.y / 2, v.z / 2};
-  const uint64_t len2 = static_cast<uint64_t>(v.x * v.x + v.y * v.y + v.z * v.z);  // Q32
-  if (len2 == 0) return false;
-  const int64_t len = internal::isqrt64_round(len2);  // Q16
-  if (len == 0) return false;
-  const int64_t c[3] = {v.x, v.y, v.z};
-  for (int i = 0; i < 3; ++i) out[i] = Q16_16::from_raw(static_cast<int32_t>(internal::div_round(c[i] * 65536, len)));
+  // three, rounding towards zero (the direction is unchanged up to 2^-30), until each is
+  // below 2^30; k such halvings are one division by 2^k.
+  const uint64_t m = magnitude_bits(v);
+  if (m == 0) return false;
+  int k = 0;
+  while ((m >> k) >= (uint64_t{1} << 30)) ++k;
+  int32_t c[3];
+  uint64_t len2 = 0;  // Q32, < 3·2^60
+  for (int i = 0; i < 3; ++i) {
+    c[i] = static_cast<int32_t>(v[i] / (int64_t{1} << k));
+    len2 += static_cast<uint64_t>(internal::mul64_setup(c[i], c[i]));
+  }
+  const int64_t len = internal::isqrt64_round(len2);  // Q16, ≥ 1 since v ≠ 0
+  for (int i = 0; i < 3; ++i) out[i] = static_cast<int32_t>(internal::div_round(int64_t{c[i]} * 65536, len));
   return true;
 }
 
-int64_t abs_max(V64 v) {
-  const int64_t a = internal::abs64(v.x), b = internal::abs64(v.y), c = internal::abs64(v.z);
-  return a > b ? (a > c ? a : c) : (b > c ? b : c);
+// Unit vector along a × b for unit Q16.16 vectors a, b: the cross product rounded to Q16.16
+// (exact products, one rounding half up per component), then unit16. False when every
+// component of the rounded product is below 2^-12 (a, b parallel within ~2^-12 rad).
+bool cross_unit(const int32_t a[3], const int32_t b[3], int32_t out[3]) {
+  int64_t s[3];
+  for (int i = 0; i < 3; ++i) {
+    const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
+    s[i] = detail::shift_round(internal::mul64_setup(a[j], b[k]) - internal::mul64_setup(a[k], b[j]), 16);
+  }
+  if (magnitude_bits(s) < (uint64_t{1} << 4)) return false;  // < 2^-12
+  return unit16(s, out);
 }
 
 }  // namespace
 
 Status look_at(Vec3q eye, Vec3q target, Vec3q up, Mat4* out) {
-  const V64 f = sub(target, eye);
-  if (f.x == 0 && f.y == 0 && f.z == 0) return Status::kDegenerateCamera;
-  Q16_16 fu[3];
-  if (!unit16(f, fu)) return Status::kDegenerateCamera;
-  const V64 u0{up.x.raw(), up.y.raw(), up.z.raw()};
-  if (u0.x == 0 && u0.y == 0 && u0.z == 0) return Status::kDegenerateCamera;
-  Q16_16 uu[3];
-  if (!unit16(u0, uu)) return Status::kDegenerateCamera;
-  // s = f × up with unit inputs: |s| = sin(angle). Reject angles below ~2^-12 rad.
-  const V64 fv{fu[0].raw(), fu[1].raw(), fu[2].raw()};
-  const V64 uv{uu[0].raw(), uu[1].raw(), uu[2].raw()};
-  const V64 s = cross16(fv, uv);
-  if (abs_max(s) < (int64_t{1} << 4)) return Status::kDegenerateCamera;  // < 2^-12
-  Q16_16 su[3];
-  if (!unit16(s, su)) return Status::kDegenerateCamera;
-  const V64 sv{su[0].raw(), su[1].raw(), su[2].raw()};
-  const V64 u = cross16(sv, fv);  // unit within rounding, since s ⟂ f
-  Q16_16 uun[3];
-  if (!unit16(u, uun)) return Status::kDegenerateCamera;
-
-  Mat4 m = Mat4::identity();
-  for (int j = 0; j < 3; ++j) {
-    m.m[0][j] = su[j];
-    m.m[1][j] = uun[j];
-    m.m[2][j] = -fu[j];
-  }
-  // Translation: −R·eye, exact in 64 bits then rounded.
-  const int64_t e[3] = {eye.x.raw(), eye.y.raw(), eye.z.raw()};
+  int32_t e[3], t[3], u[3];
+  raw3(eye, e);
+  raw3(target, t);
+  raw3(up, u);
+  int64_t back[3], up64[3];  // eye − target (raw, |.| < 2^32) and up
   for (int i = 0; i < 3; ++i) {
-    int64_t t = 0;
-    for (int j = 0; j < 3; ++j) t += int64_t{m.m[i][j].raw()} * e[j];
-    const int64_t v = -detail::shift_round(t, 16);
+    back[i] = int64_t{e[i]} - t[i];
+    up64[i] = u[i];
+  }
+  // Rows of the rotation: s = f × up, u = s × f, −f, with f the unit forward vector. Since
+  // unit16 is odd and a × (−b) = −(a × b) exactly in integers, −f = unit16(eye − target),
+  // s = up × (−f) and u = (−f) × s give exactly the values of the forms with f. The second
+  // cross_unit cannot fail: the rounded s is at least 2^-12 and within 2^-17 per component
+  // of the exact f × up, which is ⟂ f; so s ⟂ f within 0.06 rad and |u| > 0.99.
+  int32_t r[3][3], up_unit[3];
+  if (!unit16(back, r[2]) || !unit16(up64, up_unit) || !cross_unit(up_unit, r[2], r[0]) ||
+      !cross_unit(r[2], r[0], r[1]))
+    return Status::kDegenerateCamera;
+  Mat4 m{};
+  m.m[3][3] = Q16_16::one();
+  // Translation: −R·eye, exact in 64 bits then rounded.
+  for (int i = 0; i < 3; ++i) {
+    int64_t dot = 0;
+    for (int j = 0; j < 3; ++j) {
+      m.m[i][j] = Q16_16::from_raw(r[i][j]);
+      dot += internal::mul64_setup(r[i][j], e[j]);
+    }
+    const int64_t v = -detail::shift_round(dot, 16);
     if (v > INT32_MAX || v < INT32_MIN) return Status::kOutOfRange;
     m.m[i][3] = Q16_16::from_raw(static_cast<int32_t>(v));
   }
