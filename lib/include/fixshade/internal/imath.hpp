@@ -194,9 +194,9 @@ constexpr int64_t sin_quadrant(int64_t k) {
   const int64_t x = (k * pi_q30) >> 15;  // Q30, ≤ π/2·2^30 < 2^31
   const int64_t x2 = (x * x) >> 30;      // Q30
   // Horner: x(1 − x²/6(1 − x²/20(1 − x²/42(1 − x²/72(1 − x²/110(1 − x²/156))))))
+  // The divisors 156, 110, 72, 42, 20, 6 are 2n·(2n + 1) for n = 6 … 1 (no table in flash).
   int64_t t = (int64_t{1} << 30);
-  const int64_t den[6] = {156, 110, 72, 42, 20, 6};
-  for (int i = 0; i < 6; ++i) t = (int64_t{1} << 30) - ((x2 * t) >> 30) / den[i];
+  for (int32_t n = 6; n >= 1; --n) t = (int64_t{1} << 30) - ((x2 * t) >> 30) / (2 * n * (2 * n + 1));
   return (x * t) >> 30;
 }
 }  // namespace detail_sincos
