@@ -11,7 +11,7 @@ constexpr int64_t shift_round_any(int64_t v, int s) {
   return (v >> s) + ((v >> (s - 1)) & 1);
 }
 // v·2^-s: rounded half up (shift_round_any) for s > 0, exact for s ≤ 0 (|v|·2^-s < 2^63).
-constexpr int64_t scale_pow2(int64_t v, int s) {
+FIXSHADE_V6M_OUTLINE constexpr int64_t scale_pow2(int64_t v, int s) {
   return s > 0 ? shift_round_any(v, s) : v * (int64_t{1} << -s);
 }
 }  // namespace
@@ -20,11 +20,12 @@ NormalMatrix normal_matrix(const Mat4& a) {
   // Cofactors of the 3×3 block, exact in 64 bits (Q32 values).
   int64_t c[3][3];
   auto e = [&](int r, int col) { return int64_t{a.m[r][col].raw()}; };
-  auto next = [](int k) { return k == 2 ? 0 : k + 1; };  // (k + 1) mod 3 without a division
-  uint64_t mags = 0;                                     // or of the magnitudes: the highest set bit of the largest
+  static constexpr uint8_t kNext[4] = {1, 2, 0, 1};  // (k + 1) mod 3 for k < 4
+  // mags: the or of the magnitudes, which has the highest set bit of the largest.
+  uint64_t mags = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      const int r0 = next(i), r1 = next(r0), c0 = next(j), c1 = next(c0);
+      const int r0 = kNext[i], r1 = kNext[i + 1], c0 = kNext[j], c1 = kNext[j + 1];
       c[i][j] = e(r0, c0) * e(r1, c1) - e(r0, c1) * e(r1, c0);
       mags |= static_cast<uint64_t>(internal::abs64(c[i][j]));
     }
