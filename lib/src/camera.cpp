@@ -12,13 +12,6 @@ FIXSHADE_V6M_OUTLINE int64_t mul(int32_t a, int32_t b) {
   return int64_t{a} * b;
 }
 
-// Components of a Q16.16 vector, as three raw values (loops below index them).
-void raw3(Vec3q v, int32_t out[3]) {
-  out[0] = v.x.raw();
-  out[1] = v.y.raw();
-  out[2] = v.z.raw();
-}
-
 // |v[0]| | |v[1]| | |v[2]| (bitwise or): it has the highest set bit of the largest magnitude,
 // so it compares with any power of two as max |v[i]| does, and is 0 only for v == 0.
 FIXSHADE_V6M_OUTLINE uint64_t magnitude_bits(const int64_t v[3]) {
@@ -66,15 +59,11 @@ bool cross_unit(const int32_t a[3], const int32_t b[3], int32_t out[3]) {
 }  // namespace
 
 Status look_at(Vec3q eye, Vec3q target, Vec3q up, Mat4* out) {
-  int32_t e[3], t[3], u[3];
-  raw3(eye, e);
-  raw3(target, t);
-  raw3(up, u);
-  int64_t back[3], up64[3];  // eye − target (raw, |.| < 2^32) and up
-  for (int i = 0; i < 3; ++i) {
-    back[i] = int64_t{e[i]} - t[i];
-    up64[i] = u[i];
-  }
+  const int32_t e[3] = {eye.x.raw(), eye.y.raw(), eye.z.raw()};
+  // eye − target (raw, |.| < 2^32) and up.
+  const int64_t back[3] = {int64_t{e[0]} - target.x.raw(), int64_t{e[1]} - target.y.raw(),
+                           int64_t{e[2]} - target.z.raw()};
+  const int64_t up64[3] = {up.x.raw(), up.y.raw(), up.z.raw()};
   // Rows of the rotation: s = f × up, u = s × f, −f, with f the unit forward vector. Since
   // unit16 is odd and a × (−b) = −(a × b) exactly in integers, −f = unit16(eye − target),
   // s = up × (−f) and u = (−f) × s give exactly the values of the forms with f. The second
