@@ -408,16 +408,16 @@ uint32_t packed_rows(const PackedTriangle& t, const RowBatch& batch) {
 #else
 namespace {
 #if defined(FIXSHADE_SPAN_SSE2)
-// packed_part() below with x86's blocks (kChunk a multiple of 8): the four values of a row's
-// first covered pixel are formed in one register from the row's column-0 values, which step by
-// dy (exactly, mod 2^32: the same values as the plane's at the row).
+// packed_part() below with x86's blocks (kChunk a multiple of 8), for depth-tested triangles
+// (packed_walk gives the others to packed_part): the four values of a row's first covered pixel
+// are formed in one register from the row's column-0 values, which step by dy (exactly, mod
+// 2^32: the same values as the plane's at the row).
 inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, scanline::Edge& re, int32_t from,
                                  int32_t to, int32_t width) {
   scanline::Edge l = le, r = re;
   uint16_t* cp = t.color + static_cast<intptr_t>(from - t.band_y) * t.color_stride;
   uint16_t* zp = t.depth + static_cast<intptr_t>(from - t.band_y) * t.depth_stride;
   uint32_t covered = 0;
-  const bool depth_test = !compiled(feature::kNoDepthTest) || t.depth_test;
   const SseSteps sse = sse_steps(t.steps);
   const __m128i dx = vec4(t.v[0].dx, t.v[1].dx, t.v[2].dx, t.v[3].dx);
   const __m128i dy = vec4(t.v[0].dy, t.v[1].dy, t.v[2].dy, t.v[3].dy);
@@ -434,17 +434,11 @@ inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, sc
     const int32_t n = x1 - x0;
     covered += static_cast<uint32_t>(n);
     const __m128i c = sse_at(base, dx, x0);
-    if (depth_test) {
-      if (n > 1)  // a single pixel costs less in the scalar loop
-        packed_span_sse2(cp + x0, zp + x0, n, width - x0, c, t.steps, sse);
-      else
-        packed_chunk_c(cp + x0, zp + x0, n, static_cast<uint32_t>(_mm_cvtsi128_si32(c)),
-                       static_cast<uint32_t>(_mm_cvtsi128_si32(sse_pack(c))), t.steps.dz, t.steps.dw);
-    } else {
-      alignas(16) uint32_t v[4];
-      _mm_store_si128(reinterpret_cast<__m128i*>(v), c);
-      span_packed(cp + x0, zp + x0, n, v[0], v[1], v[2], v[3], t.steps, false);
-    }
+    if (n > 1)  // a single pixel costs less in the scalar loop
+      packed_span_sse2(cp + x0, zp + x0, n, width - x0, c, t.steps, sse);
+    else
+      packed_chunk_c(cp + x0, zp + x0, n, static_cast<uint32_t>(_mm_cvtsi128_si32(c)),
+                     static_cast<uint32_t>(_mm_cvtsi128_si32(sse_pack(c))), t.steps.dz, t.steps.dw);
   }
   le = l;
   re = r;
@@ -527,7 +521,8 @@ inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& t
     return covered;
   };
 #if defined(FIXSHADE_SPAN_SSE2)
-  if constexpr (kChunk % 8 == 0) return parts(packed_part_sse2);
+  if constexpr (kChunk % 8 == 0)
+    if (!compiled(feature::kNoDepthTest) || t.depth_test) return parts(packed_part_sse2);
 #endif
   return parts(packed_part);
 #endif
