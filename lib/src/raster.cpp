@@ -411,7 +411,9 @@ namespace {
 // packed_part() below with x86's blocks (kChunk a multiple of 8), for depth-tested triangles
 // (packed_walk gives the others to packed_part): the four values of a row's first covered pixel
 // are formed in one register from the row's column-0 values, which step by dy (exactly, mod
-// 2^32: the same values as the plane's at the row).
+// 2^32: the same values as the plane's at the row). kClamp: clamp the columns to [0, width)
+// (false where every vertex lies in [0, width] in x, so that every edge's column does).
+template <bool kClamp>
 inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, scanline::Edge& re, int32_t from,
                                  int32_t to, int32_t width) {
   scanline::Edge l = le, r = re;
@@ -426,8 +428,8 @@ inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, sc
                       t.v[3].a + f * t.v[3].dy);  // the values at column 0 of the row
   for (int32_t row = from; row != to;
        ++row, cp += t.color_stride, zp += t.depth_stride, base = _mm_add_epi32(base, dy)) {
-    const int32_t x0 = l.q < 0 ? 0 : l.q;
-    const int32_t x1 = r.q > width ? width : r.q;
+    const int32_t x0 = kClamp && l.q < 0 ? 0 : l.q;
+    const int32_t x1 = kClamp && r.q > width ? width : r.q;
     l.advance();
     r.advance();
     if (x0 >= x1) continue;
@@ -521,8 +523,15 @@ inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& t
     return covered;
   };
 #if defined(FIXSHADE_SPAN_SSE2)
-  if constexpr (kChunk % 8 == 0)
-    if (!compiled(feature::kNoDepthTest) || t.depth_test) return parts(packed_part_sse2);
+  if constexpr (kChunk % 8 == 0) {
+    if (!compiled(feature::kNoDepthTest) || t.depth_test) {
+      // Every edge lies between its vertices: inside [0, width] in x, its columns need no clamp.
+      int32_t x_lo = tri.x[0], x_hi = tri.x[0];
+      for (int k = 1; k < 3; ++k) x_lo = tri.x[k] < x_lo ? tri.x[k] : x_lo, x_hi = tri.x[k] > x_hi ? tri.x[k] : x_hi;
+      if (x_lo >= 0 && x_hi <= width * scanline::kSubpixel) return parts(packed_part_sse2<false>);
+      return parts(packed_part_sse2<true>);
+    }
+  }
 #endif
   return parts(packed_part);
 #endif
