@@ -426,16 +426,38 @@ inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, sc
   const uint32_t f = static_cast<uint32_t>(from);
   __m128i base = vec4(t.v[0].a + f * t.v[0].dy, t.v[1].a + f * t.v[1].dy, t.v[2].a + f * t.v[2].dy,
                       t.v[3].a + f * t.v[3].dy);  // the values at column 0 of the row
-  for (int32_t row = from; row != to;
-       ++row, cp += t.color_stride, zp += t.depth_stride, base = _mm_add_epi32(base, dy)) {
-    const int32_t x0 = kClamp && l.q < 0 ? 0 : l.q;
-    const int32_t x1 = kClamp && r.q > width ? width : r.q;
-    l.advance();
-    r.advance();
-    if (x0 >= x1) continue;
+  // Unclamped, a row's first column is the left edge's, which moves by step or, on a carry,
+  // step + 1 columns per row: the values there step by dy + step·dx, plus dx on a carry.
+  [[maybe_unused]] __m128i left{}, on_step{}, on_carry{};
+  if constexpr (!kClamp) {
+    left = sse_at(base, dx, l.q);  // 0 ≤ l.q ≤ width
+    const uint32_t s = static_cast<uint32_t>(l.step);
+    on_step = vec4(t.v[0].dy + s * t.v[0].dx, t.v[1].dy + s * t.v[1].dx, t.v[2].dy + s * t.v[2].dx,
+                   t.v[3].dy + s * t.v[3].dx);
+    on_carry = _mm_add_epi32(on_step, dx);
+  }
+  for (int32_t row = from; row != to; ++row, cp += t.color_stride, zp += t.depth_stride) {
+    int32_t x0, x1;
+    __m128i c;
+    if constexpr (kClamp) {
+      x0 = l.q < 0 ? 0 : l.q;
+      x1 = r.q > width ? width : r.q;
+      l.advance();
+      r.advance();
+      const __m128i row_base = base;
+      base = _mm_add_epi32(base, dy);
+      if (x0 >= x1) continue;
+      c = sse_at(row_base, dx, x0);
+    } else {
+      x0 = l.q;
+      x1 = r.q;
+      c = left;
+      left = _mm_add_epi32(left, l.advance() != 0 ? on_carry : on_step);
+      r.advance();
+      if (x0 >= x1) continue;
+    }
     const int32_t n = x1 - x0;
     covered += static_cast<uint32_t>(n);
-    const __m128i c = sse_at(base, dx, x0);
     if (n > 1)  // a single pixel costs less in the scalar loop
       packed_span_sse2(cp + x0, zp + x0, n, width - x0, c, t.steps, sse);
     else
