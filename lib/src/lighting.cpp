@@ -45,6 +45,16 @@ int64_t iabs(int64_t v) {
   return v < 0 ? -v : v;
 }
 
+// normalize64 (math.hpp) of a vector with components below 2^32 in magnitude, bit for bit, by the
+// 32-bit normalize (no 64-bit shifts: smaller code): when a component reaches 2^31 all are halved
+// first (towards zero), which drops one bit below the point where normalize rounds the magnitudes
+// to 15 bits (then at least 17 bits down), so the rounded magnitudes, the signs of the non-zero
+// ones and the result are normalize64's.
+bool normalize_below_2p32(int64_t x, int64_t y, int64_t z, Vec3u* out) {
+  if (iabs(x) > INT32_MAX || iabs(y) > INT32_MAX || iabs(z) > INT32_MAX) x /= 2, y /= 2, z /= 2;
+  return normalize(static_cast<int32_t>(x), static_cast<int32_t>(y), static_cast<int32_t>(z), out);
+}
+
 // |v|² and |v| of an int64 vector as Fl (raw units²; relative error ≤ 2^-28).
 internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
   int sh = 0;
@@ -208,11 +218,13 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
       L.l = src.direction;
       // h = normalize(l/|l| + (0,0,1)) with l made exactly unit first (in Q.30): the Q2.14 l
       // is only unit within 2^-12, and h is ill-conditioned when l is near −v.
-      const int64_t lx = src.direction.x.raw(), ly = src.direction.y.raw(), lz = src.direction.z.raw();
-      const uint64_t r = internal::isqrt64(static_cast<uint64_t>(lx * lx + ly * ly + lz * lz) << 32);  // |l|·2^16
-      const int64_t k = int64_t{1} << 46;
-      const auto unit30 = [&](int64_t c) { return c * k / static_cast<int64_t>(r); };  // l̂·2^30
-      L.h_valid = normalize64(unit30(lx), unit30(ly), unit30(lz) + (int64_t{1} << 30), &L.h);
+      const int32_t lx = src.direction.x.raw(), ly = src.direction.y.raw(), lz = src.direction.z.raw();
+      // Each square ≤ 2^30, their sum < 2^32: exact in uint32.
+      const uint32_t l2 =
+          static_cast<uint32_t>(lx * lx) + static_cast<uint32_t>(ly * ly) + static_cast<uint32_t>(lz * lz);
+      const auto r = static_cast<int64_t>(internal::isqrt64(uint64_t{l2} << 32));  // |l|·2^16
+      const auto unit30 = [&](int64_t c) { return c * (int64_t{1} << 46) / r; };   // l̂·2^30
+      L.h_valid = normalize_below_2p32(unit30(lx), unit30(ly), unit30(lz) + (int64_t{1} << 30), &L.h);
     } else {
       L.ambient = any(L.amb);
       L.position = src.position;
