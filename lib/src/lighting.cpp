@@ -226,20 +226,29 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
       const auto unit30 = [&](int64_t c) { return c * (int64_t{1} << 46) / r; };   // l̂·2^30
       L.h_valid = normalize_below_2p32(unit30(lx), unit30(ly), unit30(lz) + (int64_t{1} << 30), &L.h);
     } else {
-      L.ambient = any(L.amb);
-      L.position = src.position;
-      L.kc = u(src.kc), L.kl = u(src.kl), L.kq = u(src.kq);
-      L.attenuated = !(L.kc == 65536 && L.kl == 0 && L.kq == 0);
+      // The features are recorded in every build; without point_light (spot_light) the light's
+      // (cone's) fields are not filled: prepare() refuses the draw naming the feature, and
+      // nothing reads them.
       positional = true;
       fx |= feature::kPointLight;
-      if (L.attenuated) fx |= feature::kAttenuation;
+      if constexpr (kHasPositional) {
+        L.ambient = any(L.amb);
+        L.position = src.position;
+        L.kc = u(src.kc), L.kl = u(src.kl), L.kq = u(src.kq);
+        L.attenuated = !(L.kc == 65536 && L.kl == 0 && L.kq == 0);
+        if (L.attenuated) fx |= feature::kAttenuation;
+      } else if (!(src.kc.raw() == 65536 && src.kl.raw() == 0 && src.kq.raw() == 0)) {
+        fx |= feature::kAttenuation;
+      }
       if (L.type == LightType::kSpot) {
         fx |= feature::kSpotLight;
-        L.spot = true;
-        L.spot_dir = src.spot_direction;
-        // −l·s ≥ cos_cutoff ⇔ |l + s|²/2 ≤ 1 − cos_cutoff (unit vectors), in Q3.29.
-        L.spot_tcut = static_cast<uint32_t>(16384 - src.cos_cutoff.raw()) << 15;
-        L.spot_pow = make_pow(src.spot_exponent);
+        if constexpr (kHasSpot) {
+          L.spot = true;
+          L.spot_dir = src.spot_direction;
+          // −l·s ≥ cos_cutoff ⇔ |l + s|²/2 ≤ 1 − cos_cutoff (unit vectors), in Q3.29.
+          L.spot_tcut = static_cast<uint32_t>(16384 - src.cos_cutoff.raw()) << 15;
+          L.spot_pow = make_pow(src.spot_exponent);
+        }
       }
     }
     oriented = oriented || L.diffuse || L.specular;
