@@ -58,18 +58,20 @@ Status validate_light(const Light& l) {
       l.type != LightType::kRectangle && l.type != LightType::kDisc)
     return Status::kBadLight;
   if (!non_negative(l.ambient) || !non_negative(l.diffuse) || !non_negative(l.specular)) return Status::kBadLight;
-  // Without the shadow feature a light's shadow map, and without the area_light feature an area
-  // light, is checked no further: prepare() refuses the draw with kFeatureNotCompiled, and the
-  // checks are not linked.
+  // Without the shadow feature a light's shadow map, without the area_light feature an area
+  // light, without the point_light feature a point or spot light and without the spot_light
+  // feature a spot's cone, is checked no further: prepare() refuses the draw with
+  // kFeatureNotCompiled, and the checks are not linked.
   if (compiled(feature::kShadow) && l.shadow != nullptr &&
       (l.type == LightType::kPoint || !shadow_map_valid(*l.shadow)))
     return Status::kBadLight;
   if (l.type == LightType::kRectangle || l.type == LightType::kDisc)
     return compiled(feature::kAreaLight) ? validate_area(l) : Status::kOk;
   if (l.type == LightType::kDirectional) return unit(l.direction) ? Status::kOk : Status::kBadLight;
+  if constexpr (!compiled(feature::kPointLight)) return Status::kOk;
   if (l.kc.raw() < 0 || l.kl.raw() < 0 || l.kq.raw() < 0) return Status::kBadLight;
   if (l.kc.raw() == 0 && l.kl.raw() == 0 && l.kq.raw() == 0) return Status::kBadLight;
-  if (l.type == LightType::kSpot) {
+  if (compiled(feature::kSpotLight) && l.type == LightType::kSpot) {
     if (!unit(l.spot_direction)) return Status::kBadLight;
     if (l.cos_cutoff.raw() < 0 || l.cos_cutoff.raw() > 16384) return Status::kBadLight;
     if (l.spot_exponent > kMaxSpotExponent) return Status::kBadLight;

@@ -132,11 +132,15 @@ struct LightingParams {
 // The light moved from world to eye space by the view matrix: positions are transformed
 // as points, directions by the view's rotation (the view matrix from look_at is
 // orthonormal, so no normal matrix is needed) and renormalised; an area light's half-edges
-// are transformed as directions and keep their length (not renormalised). An area light in a
-// build without the area_light feature: kFeatureNotCompiled.
+// are transformed as directions and keep their length (not renormalised). The light is first
+// checked as validate() checks it (below). An area light in a build without the area_light
+// feature: kFeatureNotCompiled.
 [[nodiscard]] Status to_eye_space(const Light& world, const Mat4& view, Light* eye);
 
-// kOk, kTooManyLights, kBadLight or kBadMaterial: checks every range stated above.
+// kOk, kTooManyLights, kBadLight or kBadMaterial: checks every range stated above. A light whose
+// type or part needs a feature the build left out (features.hpp: area_light, point_light,
+// spot_light for a spot's cone, shadow for its shadow map) is checked only for what the build
+// compiles: prepare() refuses the draw with kFeatureNotCompiled naming the feature.
 [[nodiscard]] Status validate(const LightingParams& params);
 [[nodiscard]] Status validate(const Material& m);
 
