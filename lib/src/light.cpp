@@ -10,8 +10,10 @@ namespace fixshade {
 
 namespace {
 
-bool non_negative(Rgb c) {
-  return c.r.raw() >= 0 && c.g.raw() >= 0 && c.b.raw() >= 0;
+// The channels' raw values or-ed: negative iff some channel is (the sign bit survives an or), so
+// one test covers several colours.
+int32_t sign_bits(Rgb c) {
+  return c.r.raw() | c.g.raw() | c.b.raw();
 }
 
 // |v| within 2^-12 (4 LSB of Q2.14) of 1: |v|_raw in [16380, 16388], compared squared.
@@ -57,7 +59,7 @@ Status validate_light(const Light& l) {
   if (l.type != LightType::kDirectional && l.type != LightType::kPoint && l.type != LightType::kSpot &&
       l.type != LightType::kRectangle && l.type != LightType::kDisc)
     return Status::kBadLight;
-  if (!non_negative(l.ambient) || !non_negative(l.diffuse) || !non_negative(l.specular)) return Status::kBadLight;
+  if ((sign_bits(l.ambient) | sign_bits(l.diffuse) | sign_bits(l.specular)) < 0) return Status::kBadLight;
   // Without the shadow feature a light's shadow map, without the area_light feature an area
   // light, without the point_light feature a point or spot light and without the spot_light
   // feature a spot's cone, is checked no further: prepare() refuses the draw with
@@ -94,7 +96,7 @@ bool saturated(Q16_16 v) {
 Status validate(const LightingParams& params) {
   if (params.light_count > kMaxLights) return Status::kTooManyLights;
   if (params.light_count > 0 && params.lights == nullptr) return Status::kBadLight;
-  if (!non_negative(params.global_ambient)) return Status::kBadLight;
+  if (sign_bits(params.global_ambient) < 0) return Status::kBadLight;
   if (params.specular != SpecularModel::kPhong && params.specular != SpecularModel::kBlinnPhong)
     return Status::kBadLight;
   if (params.viewer != Viewer::kInfinite && params.viewer != Viewer::kLocal) return Status::kBadLight;
@@ -104,7 +106,7 @@ Status validate(const LightingParams& params) {
 }
 
 Status validate(const Material& m) {
-  if (!non_negative(m.emission) || !non_negative(m.ambient) || !non_negative(m.diffuse) || !non_negative(m.specular))
+  if ((sign_bits(m.emission) | sign_bits(m.ambient) | sign_bits(m.diffuse) | sign_bits(m.specular)) < 0)
     return Status::kBadMaterial;
   if (m.shininess > kMaxShininess) return Status::kBadMaterial;
   return Status::kOk;
