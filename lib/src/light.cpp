@@ -17,9 +17,11 @@ int32_t sign_bits(Rgb c) {
 }
 
 // |v| within 2^-12 (4 LSB of Q2.14) of 1: |v|_raw in [16380, 16388], compared squared.
+// Each square ≤ 2^30, so their sum (< 2^32) is exact in uint32.
 bool unit(Vec3u v) {
-  const int64_t s = int64_t{v.x.raw()} * v.x.raw() + int64_t{v.y.raw()} * v.y.raw() + int64_t{v.z.raw()} * v.z.raw();
-  return s >= int64_t{16380} * 16380 && s <= int64_t{16388} * 16388;
+  const auto sq = [](Q2_14 c) { return static_cast<uint32_t>(c.raw() * c.raw()); };
+  const uint32_t s = sq(v.x) + sq(v.y) + sq(v.z);
+  return s >= 16380u * 16380u && s <= 16388u * 16388u;
 }
 
 // Every component of c + Σ ±e_k inside Q16.16 (strictly below 2^31 raw in magnitude).
