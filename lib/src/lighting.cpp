@@ -45,16 +45,6 @@ int64_t iabs(int64_t v) {
   return v < 0 ? -v : v;
 }
 
-// normalize64 (math.hpp) of a vector with components below 2^32 in magnitude, bit for bit, by the
-// 32-bit normalize (no 64-bit shifts: smaller code): when a component reaches 2^31 all are halved
-// first (towards zero), which drops one bit below the point where normalize rounds the magnitudes
-// to 15 bits (then at least 17 bits down), so the rounded magnitudes, the signs of the non-zero
-// ones and the result are normalize64's.
-bool normalize_below_2p32(int64_t x, int64_t y, int64_t z, Vec3u* out) {
-  if (iabs(x) > INT32_MAX || iabs(y) > INT32_MAX || iabs(z) > INT32_MAX) x /= 2, y /= 2, z /= 2;
-  return normalize(static_cast<int32_t>(x), static_cast<int32_t>(y), static_cast<int32_t>(z), out);
-}
-
 // |v|² and |v| of an int64 vector as Fl (raw units²; relative error ≤ 2^-28).
 internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
   int sh = 0;
@@ -224,7 +214,16 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
           static_cast<uint32_t>(lx * lx) + static_cast<uint32_t>(ly * ly) + static_cast<uint32_t>(lz * lz);
       const auto r = static_cast<int64_t>(internal::isqrt64(uint64_t{l2} << 32));  // |l|·2^16
       const auto unit30 = [&](int64_t c) { return c * (int64_t{1} << 46) / r; };   // l̂·2^30
-      L.h_valid = normalize_below_2p32(unit30(lx), unit30(ly), unit30(lz) + (int64_t{1} << 30), &L.h);
+      // |l̂| ≤ 2^30 + 1 (r is |l|·2^16 rounded down, |l| ≥ 16380), so h's x and y fit int32 and
+      // only z (≤ 2^31 + 1) may not. Then all three are halved (towards zero), which drops a bit
+      // far below where normalize rounds magnitudes to 15 bits (17 bits down at least): the
+      // rounded magnitudes, the signs of the non-zero ones and h are normalize64's, bit for bit,
+      // by the 32-bit normalize.
+      auto x = static_cast<int32_t>(unit30(lx)), y = static_cast<int32_t>(unit30(ly));
+      const int64_t z = unit30(lz) + (int64_t{1} << 30);
+      const bool wide = z > INT32_MAX;
+      if (wide) x /= 2, y /= 2;
+      L.h_valid = normalize(x, y, static_cast<int32_t>(wide ? z / 2 : z), &L.h);
     } else {
       // The features are recorded in every build; without point_light (spot_light) the light's
       // (cone's) fields are not filled: prepare() refuses the draw naming the feature, and
