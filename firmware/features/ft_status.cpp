@@ -5,7 +5,9 @@
 //   - required_features(call) is exactly the stated set;
 //   - missing_features(call) is exactly the stated set less kCompiledFeatures;
 //   - prepare() and draw() return kOk when nothing is missing, else kFeatureNotCompiled, and a
-//     refused draw leaves the target untouched while an accepted one draws.
+//     refused draw leaves the target untouched while an accepted one draws;
+// and that an invalid spot light is refused with kBadLight where point and spot lights are
+// compiled, with kFeatureNotCompiled naming them where they are not.
 // The frames of the cases that the restricted build (kRestricted: gouraud_shading alone) can
 // draw are written to compiled.rgb565 in every build, so the restricted firmware's frames are
 // compared byte for byte with the full-feature host build's. FT_RESTRICTED: the program is
@@ -220,6 +222,31 @@ int fw_main() {
     }
   }
   fw::close(frames);
+  {
+    // A spot light whose cone is out of range (cos_cutoff > 1): kBadLight where point and spot
+    // lights are compiled; where they are not, its checks are not linked and the draw is refused
+    // naming them, as any draw with such a light.
+    fs::Camera camera;
+    fs::DrawCall call;
+    if (ft::make_call(ft::Base::kMatte, &camera, &call) != fs::Status::kOk) return 1;
+    fs::Light bad_spot = ft::kSpotLight;
+    bad_spot.cos_cutoff = fs::Q2_14::from_raw(16385);
+    call.lighting.lights = &bad_spot;
+    constexpr fs::FeatureMask kNeeds = feat::kPointLight | feat::kSpotLight;
+    constexpr bool kChecked = fs::compiled(kNeeds);
+    const fs::Status want = kChecked ? fs::Status::kBadLight : fs::Status::kFeatureNotCompiled;
+    const fs::FeatureMask want_missing = kChecked ? 0 : kNeeds & ~fs::kCompiledFeatures;
+    const fs::Status prepared =
+        fs::prepare(call, bench::kWidth, bench::kHeight, g_scratch, bench::kVertices, &g_prepared);
+    const fs::FeatureMask missing = fs::missing_features(call);
+    const bool ok = prepared == want && missing == want_missing;
+    fw::print(ok ? "ok   " : "FAIL ");
+    fw::print("spot light with cos_cutoff > 1, matte: ");
+    fw::print(fs::to_string(prepared));
+    fw::print("\n");
+    print_features("  missing", missing);
+    failures += ok ? 0 : 1;
+  }
   fw::print_value("drawn", static_cast<uint32_t>(drawn));
   fw::print_value("refused", static_cast<uint32_t>(refused));
   fw::print_value("failures", static_cast<uint32_t>(failures));
