@@ -657,6 +657,14 @@ int32_t combine(const int32_t w[3], int32_t a0, int32_t a1, int32_t a2) {
 
 // ---- vertices -----------------------------------------------------------------------------------
 
+// Whether a draw's lighting reads eye positions. Only positional lights, the local viewer, area
+// lights and shadows do (prepare_lighting), so without all of them no position is formed or linked.
+constexpr bool kEyePositions = compiled(feature::kPointLight) || compiled(feature::kSpecular | feature::kLocalViewer) ||
+                               compiled(feature::kAreaLight) || compiled(feature::kShadow);
+bool needs_position(const LightingSetup& lit) {
+  return kEyePositions && lit.needs_position;
+}
+
 // The eye-space normal of a source vertex, or the face normal when the mesh has none.
 Vec3u vertex_normal(const Prepared& p, uint16_t i, Vec3u face) {
   if (p.mesh->normals == nullptr) return face;
@@ -680,8 +688,12 @@ struct ScreenTriangle {
   int64_t area2;
 };
 
-void trace(const Prepared& p, uint32_t tri, const uint16_t idx[3], const ScreenTriangle& st, const ClipVertex* poly,
-           const int corner[3]) {
+// Without the diagnostics feature prepare() refuses a draw asking for either, so neither is linked.
+constexpr bool kDiagnostics = compiled(feature::kDiagnostics);
+
+// Out of line: host instrumentation, kept out of the triangle loop's code.
+[[gnu::noinline]] void trace(const Prepared& p, uint32_t tri, const uint16_t idx[3], const ScreenTriangle& st,
+                             const ClipVertex* poly, const int corner[3]) {
   TriangleSink* sink = static_cast<TriangleSink*>(const_cast<void*>(p.trace));
   TracedTriangle tt{};
   tt.source_triangle = tri;
@@ -697,7 +709,7 @@ void trace(const Prepared& p, uint32_t tri, const uint16_t idx[3], const ScreenT
 
 // Host diagnostics: the pixels the drawing walk covers (the same RowWalker the spans use, so the
 // reference's exact coverage check tests what is drawn), counted before the depth test.
-void count_coverage(const RasterContext& ctx, const scanline::Triangle& t) {
+[[gnu::noinline]] void count_coverage(const RasterContext& ctx, const scanline::Triangle& t) {
   uint8_t* const counts = ctx.p->coverage_counts;
   const int32_t fw = ctx.p->frame_width;
   RowWalker w;
@@ -738,14 +750,14 @@ struct ConstantShader {
       if (g.clamped) {  // a sliver: each value clamped to the vertices' range
         for (int32_t k = 0; k < x1 - x0; ++k, zz += z.dx) {
           const uint16_t zv = static_cast<uint16_t>(depth.clamp(static_cast<int32_t>(zz)) >> kDepthFrac);
-          if (!ctx.depth_test || zv < zp[k]) {
-            if (ctx.depth_test) zp[k] = zv;
+          if (!ctx.tested() || zv < zp[k]) {
+            if (ctx.tested()) zp[k] = zv;
             cp[k] = color;
           }
         }
         continue;
       }
-      span_constant(cp, zp, x1 - x0, zz, z.dx, color, ctx.depth_test);
+      span_constant(cp, zp, x1 - x0, zz, z.dx, color, ctx.tested());
     }
   }
 };
@@ -876,15 +888,15 @@ struct WideShader {
       uint16_t* zp = ctx.rows.depth_row(row);
       for (int32_t x = x0; x < x1; ++x) {
         const uint16_t zv = static_cast<uint16_t>(pl.depth.clamp(static_cast<int32_t>(v.depth)) >> kDepthFrac);
-        if (!ctx.depth_test || zv < zp[x]) {
-          if (ctx.depth_test) zp[x] = zv;
+        if (!ctx.tested() || zv < zp[x]) {
+          if (ctx.tested()) zp[x] = zv;
           const auto colour = [&](Slot k) {
             int32_t a = static_cast<int32_t>(v[k]);
             if constexpr (L::contains(Slot::kQ)) a = perspective_correct(a, static_cast<int32_t>(v.q));
             return pl[k].clamp(a);
           };
           const int32_t r = colour(Slot::kR), gg = colour(Slot::kG), b = colour(Slot::kB);
-          cp[x] = ctx.dither ? pack565_dither<kColorFrac>(r, gg, b, x, row) : pack565_frac<kColorFrac>(r, gg, b);
+          cp[x] = ctx.dithered() ? pack565_dither<kColorFrac>(r, gg, b, x, row) : pack565_frac<kColorFrac>(r, gg, b);
         }
         for (Slot k : L::kSlots) v[k] += e[k].dx;
       }
@@ -925,8 +937,8 @@ struct PhongShader {
       for (int32_t x = x0; x < x1; ++x) {
         const int32_t zz = g.clamped ? pl.depth.clamp(static_cast<int32_t>(v.depth)) : static_cast<int32_t>(v.depth);
         const uint16_t zv = static_cast<uint16_t>(zz >> kDepthFrac);
-        if (!ctx.depth_test || zv < zp[x]) {
-          if (ctx.depth_test) zp[x] = zv;
+        if (!ctx.tested() || zv < zp[x]) {
+          if (ctx.tested()) zp[x] = zv;
           if (tex != nullptr && !shaded) {
             cp[x] = textured_pixel(*tex, *lv, x, row, tex_color);
             for (Slot k : L::kSlots) v[k] += e[k].dx;
@@ -955,7 +967,7 @@ struct PhongShader {
             cp[x] = textured_pixel(*tex, *lv, x, row, tex_color_of(shade(lit, pos, nn)));
           } else {
             const ColorUnits c = to_units(shade(lit, pos, nn));
-            cp[x] = ctx.dither ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
+            cp[x] = ctx.dithered() ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
           }
         }
         for (Slot k : L::kSlots) v[k] += e[k].dx;
@@ -1031,7 +1043,7 @@ struct Mode {
     source_texcoords(p, idx, s.var);
     const LightingSetup& lit = p.lighting;
     const bool modulate = p.texture.function == TextureFunction::kModulate;
-    const bool varies = modulate && (lit.needs_normal || lit.needs_position);
+    const bool varies = modulate && (lit.needs_normal || needs_position(lit));
     s.constant = false;
     if (!modulate)
       s.tex_color = {65536, 65536, 65536};
@@ -1057,7 +1069,7 @@ struct Mode {
             continue;
           }
           const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
-          const Vec3q e = lit.needs_position ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+          const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
           const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
           if (!per_face) v.color = w;
           c[k] = decode_tex_color(w);
@@ -1077,7 +1089,7 @@ struct Mode {
     Vec3u n{};
     if (lit.needs_normal) n = face_normal(p, idx);
     Vec3q centre{};
-    if (lit.needs_position) {
+    if (needs_position(lit)) {
       const Vec3q* pos = p.mesh->positions;
       auto avg = [](Q16_16 a, Q16_16 b, Q16_16 c) {
         return Q16_16::from_raw(static_cast<int32_t>(div_round(int64_t{a.raw()} + b.raw() + c.raw(), 3)));
@@ -1097,7 +1109,7 @@ struct Mode {
       s.color = pack565(s.flat_units);
       s.constant = true;
     } else if constexpr (kGouraud) {
-      if (!lit.needs_normal && !lit.needs_position) {
+      if (!lit.needs_normal && !needs_position(lit)) {
         s.flat_units = to_units(shade(lit, {}, {}));
         s.color = pack565(s.flat_units);
         s.constant = true;
@@ -1114,7 +1126,7 @@ struct Mode {
           continue;
         }
         const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
-        const Vec3q e = lit.needs_position ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+        const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
         w[k] = PackedColor::pack(to_units(shade(lit, e, n)));
         if (!per_face) v.color = w[k];
       }
@@ -1130,7 +1142,7 @@ struct Mode {
         s.var[k].b = u.b >> (16 - kColorFrac);
       }
     } else {
-      if (!lit.needs_normal && !lit.needs_position) {
+      if (!lit.needs_normal && !needs_position(lit)) {
         s.flat_units = to_units(shade(lit, {}, {}));
         s.color = pack565(s.flat_units);
         s.constant = !p.dither;  // dithered spans shade per pixel
@@ -1141,7 +1153,7 @@ struct Mode {
         s.var[k].nx = n.x.raw() * (1 << 14);
         s.var[k].ny = n.y.raw() * (1 << 14);
         s.var[k].nz = n.z.raw() * (1 << 14);
-        const Vec3q e = lit.needs_position ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+        const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
         s.var[k].ex = e.x.raw(), s.var[k].ey = e.y.raw(), s.var[k].ez = e.z.raw();
       }
     }
@@ -1156,7 +1168,7 @@ struct Mode {
     scanline::sort_triangle(st.x, st.y, st.area2, &t);
     Slots<Plane> pl;
     for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
-    if (p.coverage_counts != nullptr) count_coverage(ctx, t);
+    if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
     const TextureSetup& tex = p.texture;
     TexturedTriangle tri{};
     const auto lin = [&g](const Plane& q) {
@@ -1179,8 +1191,8 @@ struct Mode {
     tri.perspective = kPerspective && kTexPersp != precision::Perspective::kAffine;
     tri.q_shift = s.q_shift;
     tri.color_perspective = kPerspective && kPerspOn && !kPhong;
-    tri.depth_test = ctx.depth_test;
-    tri.dither = ctx.dither;
+    tri.depth_test = ctx.tested();
+    tri.dither = ctx.dithered();
     tri.clamped = g.clamped;
     if (tex.level_count == 1) {
       tri.level = 0;
@@ -1200,7 +1212,7 @@ struct Mode {
       PhongShader<List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
       covered = walk_rows(t, ctx, sh);
     } else {
-      const bool fast = tex.fast && ctx.depth_test && !ctx.dither && !g.clamped;
+      const bool fast = tex.fast && ctx.tested() && !ctx.dithered() && !g.clamped;
       if (fast && tex.filter == TextureFilter::kNearest) {
         TexturedShader<TexLoop::kFastNearest> sh{tri};
         covered = walk_rows(t, ctx, sh);
@@ -1232,9 +1244,9 @@ struct Mode {
       set_plane(g, a[0]->depth, a[1]->depth, a[2]->depth, pl.depth);
     else
       for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
-    if (ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
+    if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
     uint32_t covered = 0;
-    if (constant && !ctx.dither) {
+    if (constant && !ctx.dithered()) {
       ConstantShader sh{ctx, g, pl.depth, s.color};
       covered = walk_rows(t, ctx, sh);
     } else if constexpr (kPhong) {
@@ -1250,7 +1262,7 @@ struct Mode {
         pl.b = flat(s.flat_units.b >> (16 - kColorFrac));
         WideShader<Colour> sh{ctx, g, pl};
         covered = walk_rows(t, ctx, sh);
-      } else if (kPacked && !kFlat && !g.clamped && !ctx.dither) {
+      } else if (kPacked && !kFlat && !g.clamped && !ctx.dithered()) {
         PackedShader sh(ctx, g, pl);
         covered = packed_walk(sh.tri, t, ctx.row_begin, ctx.row_end, ctx.width);
       } else {
@@ -1317,7 +1329,7 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
         }
         s.q_shift = Md::premultiply_list(s.var, w, 3);
       }
-      if (p.trace != nullptr) {
+      if (kDiagnostics && p.trace != nullptr) {
         static constexpr int kCorner[3] = {0, 1, 2};
         trace(p, tri, idx, st, nullptr, kCorner);
       }
@@ -1365,7 +1377,7 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
         if constexpr (Md::kPerspective) s.q_shift = Md::premultiply_list(a, w, n);
         lit = true;
       }
-      if (p.trace != nullptr) trace(p, tri, idx, st, poly, corner);
+      if (kDiagnostics && p.trace != nullptr) trace(p, tri, idx, st, poly, corner);
       const Varyings* const a3[3] = {&a[corner[0]], &a[corner[1]], &a[corner[2]]};
       Md::draw(ctx, s, st, a3);
     }
