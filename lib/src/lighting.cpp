@@ -17,8 +17,8 @@ uint32_t u(Q16_16 v) {
   return static_cast<uint32_t>(v.raw());
 }  // validated ≥ 0
 
-// Out of line: prepare_lighting forms four of these per light, once per draw.
-[[gnu::noinline]] void products(const Rgb& m, const Rgb& l, uint32_t out[3]) {
+// Out of line on Armv6-M: prepare_lighting forms four of these per light, once per draw.
+FIXSHADE_V6M_OUTLINE void products(const Rgb& m, const Rgb& l, uint32_t out[3]) {
   out[0] = mul_q16_sat(u(m.r), u(l.r));
   out[1] = mul_q16_sat(u(m.g), u(l.g));
   out[2] = mul_q16_sat(u(m.b), u(l.b));
