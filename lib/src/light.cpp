@@ -10,14 +10,18 @@ namespace fixshade {
 
 namespace {
 
-bool non_negative(Rgb c) {
-  return c.r.raw() >= 0 && c.g.raw() >= 0 && c.b.raw() >= 0;
+// The channels' raw values or-ed: negative iff some channel is (the sign bit survives an or), so
+// one test covers several colours.
+int32_t sign_bits(Rgb c) {
+  return c.r.raw() | c.g.raw() | c.b.raw();
 }
 
 // |v| within 2^-12 (4 LSB of Q2.14) of 1: |v|_raw in [16380, 16388], compared squared.
+// Each square ≤ 2^30, so their sum (< 2^32) is exact in uint32.
 bool unit(Vec3u v) {
-  const int64_t s = int64_t{v.x.raw()} * v.x.raw() + int64_t{v.y.raw()} * v.y.raw() + int64_t{v.z.raw()} * v.z.raw();
-  return s >= int64_t{16380} * 16380 && s <= int64_t{16388} * 16388;
+  const auto sq = [](Q2_14 c) { return static_cast<uint32_t>(c.raw() * c.raw()); };
+  const uint32_t s = sq(v.x) + sq(v.y) + sq(v.z);
+  return s >= 16380u * 16380u && s <= 16388u * 16388u;
 }
 
 // Every component of c + Σ ±e_k inside Q16.16 (strictly below 2^31 raw in magnitude).
@@ -57,19 +61,21 @@ Status validate_light(const Light& l) {
   if (l.type != LightType::kDirectional && l.type != LightType::kPoint && l.type != LightType::kSpot &&
       l.type != LightType::kRectangle && l.type != LightType::kDisc)
     return Status::kBadLight;
-  if (!non_negative(l.ambient) || !non_negative(l.diffuse) || !non_negative(l.specular)) return Status::kBadLight;
-  // Without the shadow feature a light's shadow map, and without the area_light feature an area
-  // light, is checked no further: prepare() refuses the draw with kFeatureNotCompiled, and the
-  // checks are not linked.
+  if ((sign_bits(l.ambient) | sign_bits(l.diffuse) | sign_bits(l.specular)) < 0) return Status::kBadLight;
+  // Without the shadow feature a light's shadow map, without the area_light feature an area
+  // light, without the point_light feature a point or spot light and without the spot_light
+  // feature a spot's cone, is checked no further: prepare() refuses the draw with
+  // kFeatureNotCompiled, and the checks are not linked.
   if (compiled(feature::kShadow) && l.shadow != nullptr &&
       (l.type == LightType::kPoint || !shadow_map_valid(*l.shadow)))
     return Status::kBadLight;
   if (l.type == LightType::kRectangle || l.type == LightType::kDisc)
     return compiled(feature::kAreaLight) ? validate_area(l) : Status::kOk;
   if (l.type == LightType::kDirectional) return unit(l.direction) ? Status::kOk : Status::kBadLight;
+  if constexpr (!compiled(feature::kPointLight)) return Status::kOk;
   if (l.kc.raw() < 0 || l.kl.raw() < 0 || l.kq.raw() < 0) return Status::kBadLight;
   if (l.kc.raw() == 0 && l.kl.raw() == 0 && l.kq.raw() == 0) return Status::kBadLight;
-  if (l.type == LightType::kSpot) {
+  if (compiled(feature::kSpotLight) && l.type == LightType::kSpot) {
     if (!unit(l.spot_direction)) return Status::kBadLight;
     if (l.cos_cutoff.raw() < 0 || l.cos_cutoff.raw() > 16384) return Status::kBadLight;
     if (l.spot_exponent > kMaxSpotExponent) return Status::kBadLight;
@@ -92,7 +98,7 @@ bool saturated(Q16_16 v) {
 Status validate(const LightingParams& params) {
   if (params.light_count > kMaxLights) return Status::kTooManyLights;
   if (params.light_count > 0 && params.lights == nullptr) return Status::kBadLight;
-  if (!non_negative(params.global_ambient)) return Status::kBadLight;
+  if (sign_bits(params.global_ambient) < 0) return Status::kBadLight;
   if (params.specular != SpecularModel::kPhong && params.specular != SpecularModel::kBlinnPhong)
     return Status::kBadLight;
   if (params.viewer != Viewer::kInfinite && params.viewer != Viewer::kLocal) return Status::kBadLight;
@@ -102,7 +108,7 @@ Status validate(const LightingParams& params) {
 }
 
 Status validate(const Material& m) {
-  if (!non_negative(m.emission) || !non_negative(m.ambient) || !non_negative(m.diffuse) || !non_negative(m.specular))
+  if ((sign_bits(m.emission) | sign_bits(m.ambient) | sign_bits(m.diffuse) | sign_bits(m.specular)) < 0)
     return Status::kBadMaterial;
   if (m.shininess > kMaxShininess) return Status::kBadMaterial;
   return Status::kOk;

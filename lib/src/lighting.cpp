@@ -17,7 +17,8 @@ uint32_t u(Q16_16 v) {
   return static_cast<uint32_t>(v.raw());
 }  // validated ≥ 0
 
-void products(Rgb m, Rgb l, uint32_t out[3]) {
+// Out of line on Armv6-M: prepare_lighting forms four of these per light, once per draw.
+FIXSHADE_V6M_OUTLINE void products(const Rgb& m, const Rgb& l, uint32_t out[3]) {
   out[0] = mul_q16_sat(u(m.r), u(l.r));
   out[1] = mul_q16_sat(u(m.g), u(l.g));
   out[2] = mul_q16_sat(u(m.b), u(l.b));
@@ -207,26 +208,46 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
       L.l = src.direction;
       // h = normalize(l/|l| + (0,0,1)) with l made exactly unit first (in Q.30): the Q2.14 l
       // is only unit within 2^-12, and h is ill-conditioned when l is near −v.
-      const int64_t lx = src.direction.x.raw(), ly = src.direction.y.raw(), lz = src.direction.z.raw();
-      const uint64_t r = internal::isqrt64(static_cast<uint64_t>(lx * lx + ly * ly + lz * lz) << 32);  // |l|·2^16
-      const int64_t k = int64_t{1} << 46;
-      const auto unit30 = [&](int64_t c) { return c * k / static_cast<int64_t>(r); };  // l̂·2^30
-      L.h_valid = normalize64(unit30(lx), unit30(ly), unit30(lz) + (int64_t{1} << 30), &L.h);
+      const int32_t lx = src.direction.x.raw(), ly = src.direction.y.raw(), lz = src.direction.z.raw();
+      // Each square ≤ 2^30, their sum < 2^32: exact in uint32.
+      const uint32_t l2 =
+          static_cast<uint32_t>(lx * lx) + static_cast<uint32_t>(ly * ly) + static_cast<uint32_t>(lz * lz);
+      const auto r = static_cast<int64_t>(internal::isqrt64(uint64_t{l2} << 32));  // |l|·2^16
+      const auto unit30 = [&](int64_t c) { return c * (int64_t{1} << 46) / r; };   // l̂·2^30
+      // |l̂| ≤ 2^30 + 1 (r is |l|·2^16 rounded down, |l| ≥ 16380), so h's x and y fit int32 and
+      // only z (≤ 2^31 + 1) may not. Then all three are halved (towards zero), which drops a bit
+      // far below where normalize rounds magnitudes to 15 bits (17 bits down at least): the
+      // rounded magnitudes, the signs of the non-zero ones and h are normalize64's, bit for bit,
+      // by the 32-bit normalize.
+      auto x = static_cast<int32_t>(unit30(lx)), y = static_cast<int32_t>(unit30(ly));
+      const int64_t z = unit30(lz) + (int64_t{1} << 30);
+      const bool wide = z > INT32_MAX;
+      if (wide) x /= 2, y /= 2;
+      L.h_valid = normalize(x, y, static_cast<int32_t>(wide ? z / 2 : z), &L.h);
     } else {
-      L.ambient = any(L.amb);
-      L.position = src.position;
-      L.kc = u(src.kc), L.kl = u(src.kl), L.kq = u(src.kq);
-      L.attenuated = !(L.kc == 65536 && L.kl == 0 && L.kq == 0);
+      // The features are recorded in every build; without point_light (spot_light) the light's
+      // (cone's) fields are not filled: prepare() refuses the draw naming the feature, and
+      // nothing reads them.
       positional = true;
       fx |= feature::kPointLight;
-      if (L.attenuated) fx |= feature::kAttenuation;
+      if constexpr (kHasPositional) {
+        L.ambient = any(L.amb);
+        L.position = src.position;
+        L.kc = u(src.kc), L.kl = u(src.kl), L.kq = u(src.kq);
+        L.attenuated = !(L.kc == 65536 && L.kl == 0 && L.kq == 0);
+        if (L.attenuated) fx |= feature::kAttenuation;
+      } else if (!(src.kc.raw() == 65536 && src.kl.raw() == 0 && src.kq.raw() == 0)) {
+        fx |= feature::kAttenuation;
+      }
       if (L.type == LightType::kSpot) {
         fx |= feature::kSpotLight;
-        L.spot = true;
-        L.spot_dir = src.spot_direction;
-        // −l·s ≥ cos_cutoff ⇔ |l + s|²/2 ≤ 1 − cos_cutoff (unit vectors), in Q3.29.
-        L.spot_tcut = static_cast<uint32_t>(16384 - src.cos_cutoff.raw()) << 15;
-        L.spot_pow = make_pow(src.spot_exponent);
+        if constexpr (kHasSpot) {
+          L.spot = true;
+          L.spot_dir = src.spot_direction;
+          // −l·s ≥ cos_cutoff ⇔ |l + s|²/2 ≤ 1 − cos_cutoff (unit vectors), in Q3.29.
+          L.spot_tcut = static_cast<uint32_t>(16384 - src.cos_cutoff.raw()) << 15;
+          L.spot_pow = make_pow(src.spot_exponent);
+        }
       }
     }
     oriented = oriented || L.diffuse || L.specular;
