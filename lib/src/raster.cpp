@@ -436,7 +436,7 @@ inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, sc
                    t.v[3].dy + s * t.v[3].dx);
     on_carry = _mm_add_epi32(on_step, dx);
   }
-  for (int32_t row = from; row != to; ++row, cp += t.color_stride, zp += t.depth_stride) {
+  for (int32_t rows = to - from; rows != 0; --rows, cp += t.color_stride, zp += t.depth_stride) {
     int32_t x0, x1;
     __m128i c;
     if constexpr (kClamp) {
