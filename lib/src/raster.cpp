@@ -206,25 +206,30 @@ __attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16
     const __m128i cold = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cp));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(cp), select(pass, sse_pixels(w0, w1), cold));
   };
-  for (;;) {  // a chunk
-    w0 = _mm_add_epi32(sse_pack(c), v.w0);
-    w1 = _mm_add_epi32(w0, v.w4);
-    for (int k = 0; k < kChunk / 8; ++k) {  // a block
-      if (n < 8) {                          // the span's last
-        if (room < 8)
-          packed_chunk_c(cp, zp, n, static_cast<uint32_t>(_mm_cvtsi128_si32(z0)) + (1u << (15 + kDepthFrac)),
-                         static_cast<uint32_t>(_mm_cvtsi128_si32(w0)), s.dz, s.dw);
-        else
-          block(_mm_cmpgt_epi16(_mm_set1_epi16(static_cast<int16_t>(n)), _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7)));
-        return;
-      }
-      block(_mm_set1_epi32(-1));
-      if ((n -= 8) == 0) return;
-      room -= 8, cp += 8, zp += 8;
-      z0 = _mm_add_epi32(z0, v.z8);
+  // One block per pass; every kChunk / 8 blocks a chunk starts, with its exact colour word.
+  w0 = _mm_add_epi32(sse_pack(c), v.w0);
+  w1 = _mm_add_epi32(w0, v.w4);
+  for (int blocks_left = kChunk / 8;;) {
+    if (n < 8) {  // the span's last
+      if (room < 8)
+        packed_chunk_c(cp, zp, n, static_cast<uint32_t>(_mm_cvtsi128_si32(z0)) + (1u << (15 + kDepthFrac)),
+                       static_cast<uint32_t>(_mm_cvtsi128_si32(w0)), s.dz, s.dw);
+      else
+        block(_mm_cmpgt_epi16(_mm_set1_epi16(static_cast<int16_t>(n)), _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7)));
+      return;
+    }
+    block(_mm_set1_epi32(-1));
+    if ((n -= 8) == 0) return;
+    room -= 8, cp += 8, zp += 8;
+    z0 = _mm_add_epi32(z0, v.z8);
+    if (--blocks_left == 0) {  // the next chunk
+      blocks_left = kChunk / 8;
+      c = _mm_add_epi32(c, v.chunk);
+      w0 = _mm_add_epi32(sse_pack(c), v.w0);
+      w1 = _mm_add_epi32(w0, v.w4);
+    } else {
       w0 = _mm_add_epi32(w0, v.w8), w1 = _mm_add_epi32(w1, v.w8);
     }
-    c = _mm_add_epi32(c, v.chunk);
   }
 }
 #endif
