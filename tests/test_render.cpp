@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "fixshade/render.hpp"
@@ -177,6 +179,90 @@ TEST_CASE("render: nothing is written outside the target (guard words around bot
         }
     }
   }
+}
+
+TEST_CASE(
+    "render: Gouraud colours are the same with and without the depth test, inside the frame and across its edges") {
+  // With the depth buffer clear every pixel passes the test, so both draws must write the same
+  // colours; they take different row loops where the instruction set has its own (x86: a triangle
+  // inside [0, width] in x steps its row values along the left edge, one crossing an edge
+  // clamps its columns), and the depth-off draw the portable one. Vertices land exactly on the
+  // frame's left and right edges, a subpixel either side of them, inside and outside.
+  const int32_t w = 64, h = 48;
+  Camera cam;
+  cam.view = Mat4::identity();
+  REQUIRE(orthographic(q16(1), q16(1), q16(-1), q16(1), &cam.projection) == Status::kOk);
+  Light light;
+  light.type = LightType::kDirectional;
+  light.direction = {q14(0), q14(0), q14(1)};
+  light.diffuse = rgb_ratio(1, 1, 1, 1);
+  light.specular = rgb_ratio(1, 1, 1, 1);
+  std::mt19937 rng(1234);
+  const auto coord = [&](int k) {
+    const int32_t edge = (rng() % 2 == 0 ? -65536 : 65536);
+    switch (k % 4) {
+      case 0:
+        return Q16_16::from_raw(edge);  // exactly on an edge (screen x = 0 or w)
+      case 1:
+        return Q16_16::from_raw(edge + static_cast<int32_t>(rng() % 3) - 1);  // a hair either side
+      case 2:
+        return Q16_16::from_raw(static_cast<int32_t>(rng() % 131072) - 65536);  // inside
+      default:
+        return Q16_16::from_raw(static_cast<int32_t>(rng() % 170000) - 85000);  // inside or out
+    }
+  };
+  int inside = 0, crossing = 0, drawn = 0, differ = 0, shaded = 0;
+  for (int n = 0; n < 600; ++n) {
+    Vec3q pos[3];
+    Vec3u nor[3];
+    bool all_in = true;
+    for (int k = 0; k < 3; ++k) {
+      pos[k] = {coord(static_cast<int>(rng() % 4)), Q16_16::from_raw(static_cast<int32_t>(rng() % 150000) - 75000),
+                Q16_16::from_raw(static_cast<int32_t>(rng() % 60000) - 30000)};
+      all_in = all_in && pos[k].x.raw() >= -65536 && pos[k].x.raw() <= 65536;
+      const double a = static_cast<double>(rng() % 1000) / 1000.0 - 0.5,
+                   b = static_cast<double>(rng() % 1000) / 1000.0 - 0.5;
+      const double c = std::sqrt(1.0 - a * a - b * b);
+      nor[k] = {q14(a), q14(b), q14(c)};
+    }
+    const uint16_t idx[3] = {0, 1, 2};
+    Mesh m;
+    m.positions = pos;
+    m.normals = nor;
+    m.indices = idx;
+    m.vertex_count = 3;
+    m.triangle_count = 1;
+    m.material.ambient = rgb_ratio(1, 1, 1, 10);
+    m.material.diffuse = rgb_ratio(7, 5, 3, 10);
+    m.material.specular = rgb_ratio(1, 1, 1, 2);
+    m.material.shininess = 16;
+    DrawCall call;
+    call.mesh = &m;
+    call.camera = &cam;
+    call.lighting.global_ambient = rgb_ratio(1, 1, 1, 1);
+    call.lighting.lights = &light;
+    call.lighting.light_count = 1;
+    call.options.cull_back = false;
+    Frame tested(w, h), untested(w, h);
+    PreparedVertex scratch[3];
+    DrawStats st;
+    REQUIRE(fixshade::draw(call, tested.target(), scratch, 3, &st) == Status::kOk);
+    call.options.depth_test = false;
+    REQUIRE(fixshade::draw(call, untested.target(), scratch, 3, nullptr) == Status::kOk);
+    if (st.pixels_covered == 0) continue;
+    ++drawn;
+    (all_in ? inside : crossing) += 1;
+    differ += tested.color != untested.color;
+    uint16_t lo = 0xFFFF, hi = 0;
+    for (uint16_t c : tested.color)
+      if (c != 0) lo = c < lo ? c : lo, hi = c > hi ? c : hi;
+    shaded += lo != hi;  // the colour varies across the triangle
+  }
+  CHECK(inside > 50);
+  CHECK(crossing > 50);
+  CHECK(drawn > 400);
+  CHECK(shaded > 300);
+  CHECK(differ == 0);
 }
 
 TEST_CASE("render: a triangle crossing the near plane is clipped, not dropped") {
