@@ -30,6 +30,28 @@ struct Frame {
   }
 };
 
+// A mesh over caller-owned arrays.
+Mesh mesh_of(const Vec3q* pos, const Vec3u* nor, const uint16_t* idx, uint16_t vertices, uint16_t triangles) {
+  Mesh m;
+  m.positions = pos;
+  m.normals = nor;
+  m.indices = idx;
+  m.vertex_count = vertices;
+  m.triangle_count = triangles;
+  return m;
+}
+
+// A Gouraud draw of mesh seen by cam, lit by one light and a white global ambient.
+DrawCall lit_call(const Mesh* mesh, const Camera* cam, const Light* light) {
+  DrawCall call;
+  call.mesh = mesh;
+  call.camera = cam;
+  call.lighting.global_ambient = rgb_ratio(1, 1, 1, 1);
+  call.lighting.lights = light;
+  call.lighting.light_count = 1;
+  return call;
+}
+
 struct Scene {
   testing::OwnedMesh owned;
   Mesh mesh;
@@ -52,11 +74,7 @@ struct Scene {
     light.direction = {q14(-s), q14(s), q14(s)};
     light.diffuse = rgb_ratio(1, 1, 1, 1);
     light.specular = rgb_ratio(1, 1, 1, 1);
-    call.mesh = &mesh;
-    call.camera = &cam;
-    call.lighting.global_ambient = rgb_ratio(1, 1, 1, 1);
-    call.lighting.lights = &light;
-    call.lighting.light_count = 1;
+    call = lit_call(&mesh, &cam, &light);
     call.options.shading = mode;
     scratch.resize(mesh.vertex_count);
   }
@@ -226,22 +244,12 @@ TEST_CASE(
       nor[k] = {q14(a), q14(b), q14(c)};
     }
     const uint16_t idx[3] = {0, 1, 2};
-    Mesh m;
-    m.positions = pos;
-    m.normals = nor;
-    m.indices = idx;
-    m.vertex_count = 3;
-    m.triangle_count = 1;
+    Mesh m = mesh_of(pos, nor, idx, 3, 1);
     m.material.ambient = rgb_ratio(1, 1, 1, 10);
     m.material.diffuse = rgb_ratio(7, 5, 3, 10);
     m.material.specular = rgb_ratio(1, 1, 1, 2);
     m.material.shininess = 16;
-    DrawCall call;
-    call.mesh = &m;
-    call.camera = &cam;
-    call.lighting.global_ambient = rgb_ratio(1, 1, 1, 1);
-    call.lighting.lights = &light;
-    call.lighting.light_count = 1;
+    DrawCall call = lit_call(&m, &cam, &light);
     call.options.cull_back = false;
     Frame tested(w, h), untested(w, h);
     PreparedVertex scratch[3];
@@ -270,12 +278,7 @@ TEST_CASE("render: a triangle crossing the near plane is clipped, not dropped") 
   std::vector<Vec3q> pos = {{q16(-5), q16(-1), q16(5)}, {q16(5), q16(-1), q16(5)}, {q16(0), q16(-1), q16(-20)}};
   std::vector<Vec3u> nor(3, Vec3u{q14(0), q14(1), q14(0)});
   std::vector<uint16_t> idx = {0, 1, 2};
-  Mesh m;
-  m.positions = pos.data();
-  m.normals = nor.data();
-  m.indices = idx.data();
-  m.vertex_count = 3;
-  m.triangle_count = 1;
+  Mesh m = mesh_of(pos.data(), nor.data(), idx.data(), 3, 1);
   m.material.ambient = rgb_ratio(1, 1, 1, 1);
   Camera cam;
   REQUIRE(look_at({}, {q16(0), q16(0), q16(-1)}, {q16(0), q16(1), q16(0)}, &cam.view) == Status::kOk);
