@@ -463,11 +463,7 @@ inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, sc
     }
     const int32_t n = x1 - x0;
     covered += static_cast<uint32_t>(n);
-    if (n > 1)  // a single pixel costs less in the scalar loop
-      packed_span_sse2(cp + x0, zp + x0, n, width - x0, c, t.steps, sse);
-    else
-      packed_chunk_c(cp + x0, zp + x0, n, static_cast<uint32_t>(_mm_cvtsi128_si32(c)),
-                     static_cast<uint32_t>(_mm_cvtsi128_si32(sse_pack(c))), t.steps.dz, t.steps.dw);
+    packed_span_sse2(cp + x0, zp + x0, n, width - x0, c, t.steps, sse);
   }
   le = l;
   re = r;
