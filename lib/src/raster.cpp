@@ -433,13 +433,12 @@ inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, sc
                       t.v[3].a + f * t.v[3].dy);  // the values at column 0 of the row
   // Unclamped, a row's first column is the left edge's, which moves by step or, on a carry,
   // step + 1 columns per row: the values there step by dy + step·dx, plus dx on a carry.
-  [[maybe_unused]] __m128i left{}, on_step{}, on_carry{};
+  [[maybe_unused]] __m128i left{}, on_step{};
   if constexpr (!kClamp) {
     left = sse_at(base, dx, l.q);  // 0 ≤ l.q ≤ width
     const uint32_t s = static_cast<uint32_t>(l.step);
     on_step = vec4(t.v[0].dy + s * t.v[0].dx, t.v[1].dy + s * t.v[1].dx, t.v[2].dy + s * t.v[2].dx,
                    t.v[3].dy + s * t.v[3].dx);
-    on_carry = _mm_add_epi32(on_step, dx);
   }
   for (int32_t rows = to - from; rows != 0; --rows, cp += t.color_stride, zp += t.depth_stride) {
     int32_t x0, x1;
@@ -457,7 +456,8 @@ inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, sc
       x0 = l.q;
       x1 = r.q;
       c = left;
-      left = _mm_add_epi32(left, l.advance() != 0 ? on_carry : on_step);
+      left = _mm_add_epi32(left, on_step);
+      if (l.advance() != 0) left = _mm_add_epi32(left, dx);
       r.advance();
       if (x0 >= x1) continue;
     }
