@@ -191,6 +191,9 @@ inline __m128i select(__m128i m, __m128i a, __m128i b) {
 
 // A packed Gouraud span of n ≥ 1 pixels with the depth test, as packed_span(), its first
 // pixel's z, r, g, b in the lanes of c, with room ≥ n pixels of the row from cp/zp on.
+// kRoomy: the caller guarantees 8 pixels of room from the start of the span's last block on,
+// so room is not tracked.
+template <bool kRoomy = false>
 __attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16_t* zp, int32_t n, int32_t room,
                                                             __m128i c, const PackedSteps& s, const SseSteps& v) {
   const __m128i flip = _mm_set1_epi16(static_cast<int16_t>(0x8000));
@@ -211,7 +214,7 @@ __attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16
   w1 = _mm_add_epi32(w0, v.w4);
   for (int blocks_left = kChunk / 8;;) {
     if (n < 8) {  // the span's last
-      if (room < 8)
+      if (!kRoomy && room < 8)
         packed_chunk_c(cp, zp, n, static_cast<uint32_t>(_mm_cvtsi128_si32(z0)) + (1u << (15 + kDepthFrac)),
                        static_cast<uint32_t>(_mm_cvtsi128_si32(w0)), s.dz, s.dw);
       else
@@ -220,7 +223,8 @@ __attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16
     }
     block(_mm_set1_epi32(-1));
     if ((n -= 8) == 0) return;
-    room -= 8, cp += 8, zp += 8;
+    if constexpr (!kRoomy) room -= 8;
+    cp += 8, zp += 8;
     z0 = _mm_add_epi32(z0, v.z8);
     if (--blocks_left == 0) {  // the next chunk
       blocks_left = kChunk / 8;
@@ -418,7 +422,9 @@ namespace {
 // are formed in one register from the row's column-0 values, which step by dy (exactly, mod
 // 2^32: the same values as the plane's at the row). kClamp: clamp the columns to [0, width)
 // (false where every vertex lies in [0, width] in x, so that every edge's column does).
-template <bool kClamp>
+// kRoomy: unclamped, and every vertex at least 9 pixels left of the row's end, so that a span's
+// last block (which starts left of the span's end) has 8 pixels of room (packed_span_sse2).
+template <bool kClamp, bool kRoomy>
 inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, scanline::Edge& re, int32_t from,
                                  int32_t to, int32_t width) {
   scanline::Edge l = le, r = re;
@@ -463,7 +469,7 @@ inline uint32_t packed_part_sse2(const PackedTriangle& t, scanline::Edge& le, sc
     }
     const int32_t n = x1 - x0;
     covered += static_cast<uint32_t>(n);
-    packed_span_sse2(cp + x0, zp + x0, n, width - x0, c, t.steps, sse);
+    packed_span_sse2<kRoomy>(cp + x0, zp + x0, n, kRoomy ? 0 : width - x0, c, t.steps, sse);
   }
   le = l;
   re = r;
@@ -551,8 +557,9 @@ inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& t
       // Every edge lies between its vertices: inside [0, width] in x, its columns need no clamp.
       int32_t x_lo = tri.x[0], x_hi = tri.x[0];
       for (int k = 1; k < 3; ++k) x_lo = tri.x[k] < x_lo ? tri.x[k] : x_lo, x_hi = tri.x[k] > x_hi ? tri.x[k] : x_hi;
-      if (x_lo >= 0 && x_hi <= width * scanline::kSubpixel) return parts(packed_part_sse2<false>);
-      return parts(packed_part_sse2<true>);
+      if (x_lo >= 0 && x_hi <= (width - 9) * scanline::kSubpixel) return parts(packed_part_sse2<false, true>);
+      if (x_lo >= 0 && x_hi <= width * scanline::kSubpixel) return parts(packed_part_sse2<false, false>);
+      return parts(packed_part_sse2<true, false>);
     }
   }
 #endif
