@@ -6,11 +6,7 @@
 namespace fixshade {
 namespace {
 
-// a·b exactly (int32 × int32 → int64), one out-of-line copy on Armv6-M: a libgcc long
-// multiply there, which this untimed set-up code can afford.
-FIXSHADE_V6M_OUTLINE int64_t mul(int32_t a, int32_t b) {
-  return int64_t{a} * b;
-}
+using internal::mul64_setup;  // a·b exactly, int32 × int32 → int64
 
 // |v[0]| | |v[1]| | |v[2]| (bitwise or): it has the highest set bit of the largest magnitude,
 // so it compares with any power of two as max |v[i]| does, and is 0 only for v == 0.
@@ -36,7 +32,7 @@ bool unit16(const int64_t v[3], int32_t out[3]) {
   uint64_t len2 = 0;  // Q32, < 3·2^60
   for (int i = 0; i < 3; ++i) {
     c[i] = static_cast<int32_t>(v[i] / (int64_t{1} << k));
-    len2 += static_cast<uint64_t>(mul(c[i], c[i]));
+    len2 += static_cast<uint64_t>(mul64_setup(c[i], c[i]));
   }
   const int64_t len = internal::isqrt64_round(len2);  // Q16, ≥ 1 since v ≠ 0
   for (int i = 0; i < 3; ++i) out[i] = static_cast<int32_t>(internal::div_round(int64_t{c[i]} * 65536, len));
@@ -50,7 +46,7 @@ bool cross_unit(const int32_t a[3], const int32_t b[3], int32_t out[3]) {
   int64_t s[3];
   for (int i = 0; i < 3; ++i) {
     const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
-    s[i] = detail::shift_round(mul(a[j], b[k]) - mul(a[k], b[j]), 16);
+    s[i] = detail::shift_round(mul64_setup(a[j], b[k]) - mul64_setup(a[k], b[j]), 16);
   }
   if (magnitude_bits(s) < (uint64_t{1} << 4)) return false;  // < 2^-12
   return unit16(s, out);
@@ -80,7 +76,7 @@ Status look_at(Vec3q eye, Vec3q target, Vec3q up, Mat4* out) {
     int64_t dot = 0;
     for (int j = 0; j < 3; ++j) {
       m.m[i][j] = Q16_16::from_raw(r[i][j]);
-      dot += mul(r[i][j], e[j]);
+      dot += mul64_setup(r[i][j], e[j]);
     }
     const int64_t v = -detail::shift_round(dot, 16);
     if (v > INT32_MAX || v < INT32_MIN) return Status::kOutOfRange;
