@@ -594,18 +594,37 @@ namespace {
 
 using lighting_detail::add3_acc;
 
+// add3_acc out of line, for the general form's copy of light_terms.
+[[gnu::noinline, maybe_unused]] void add3_acc_outline(uint64_t acc[3], const uint32_t col[3], uint32_t k) {
+  add3_acc(acc, col, k);
+}
+template <bool kOutline>
+[[gnu::always_inline]] inline void add3(uint64_t acc[3], const uint32_t col[3], uint32_t k) {
+  if constexpr (kOutline)
+    add3_acc_outline(acc, col, k);
+  else
+    add3_acc(acc, col, k);
+}
+
 // The terms of one point, spot or directional light at (p, n) seen from v, added to acc: the body
-// of shade()'s loop. kShadowed: the light's diffuse and specular terms are multiplied by its
-// shadow map's visibility (ambient is not).
-template <bool kShadowed>
+// of shade()'s loop, in one of three copies:
+//   kAll: every light, inline (shade() when its one form is inline);
+//   kDirectional: directional lights only, inline (shade()'s fast form, which passes its point and
+//     spot lights to the general copy);
+//   kGeneral: the one out-of-line copy: every light, and the light's diffuse and specular terms
+//     are multiplied by its shadow map's visibility (ambient is not) unless map is null; the
+//     specular lobe of a point light or a local viewer is lobe()'s out-of-line copy.
+enum class TermsCopy { kAll, kDirectional, kGeneral };
+template <TermsCopy kCopy>
 [[gnu::always_inline]] inline void light_terms(const LightingSetup& setup, const PreparedLight& L, Vec3q p, Vec3u n,
                                                Vec3u v, uint64_t acc[3], const ShadowMap* map) {
   using namespace lighting_detail;
+  constexpr bool kGeneralCopy = kCopy == TermsCopy::kGeneral;
   Vec3u l = L.l;
   bool l_valid = true;
   bool positional = false;
   uint32_t s = 65536;  // att·spot, Q16.16
-  if constexpr (kHasPositional) {
+  if constexpr (kHasPositional && kCopy != TermsCopy::kDirectional) {
     if (L.type != LightType::kDirectional) {
       positional = true;
       const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
@@ -624,7 +643,7 @@ template <bool kShadowed>
           s = mul_q16_small(s, spot);
         }
       }
-      if (L.ambient) add3_acc(acc, L.amb, s);
+      if (L.ambient) add3<kGeneralCopy>(acc, L.amb, s);
     }
   }
   if (!L.diffuse && !L.specular) return;
@@ -632,21 +651,41 @@ template <bool kShadowed>
   const int32_t ndl = dot_q28(n, l);
   if (ndl <= 0) return;                                                    // f_i = 0: no diffuse, no specular
   const uint32_t ndl16 = (static_cast<uint32_t>(ndl) + (1u << 11)) >> 12;  // Q.16
-  if constexpr (kShadowed) {
-    const uint32_t vis = lighting_detail::shadow_visibility(*map, p, min_u32(ndl16, 65536));
-    if (vis == 0) return;
-    s = mul_q16_small(s, vis);
+  if constexpr (kGeneralCopy && kHasShadow) {
+    if (map != nullptr) {
+      const uint32_t vis = lighting_detail::shadow_visibility(*map, p, min_u32(ndl16, 65536));
+      if (vis == 0) return;
+      s = mul_q16_small(s, vis);
+    }
   }
-  if (L.diffuse) add3_acc(acc, L.dif, mul_q16_small(s, min_u32(ndl16, 65536)));
+  if (L.diffuse) add3<kGeneralCopy>(acc, L.dif, mul_q16_small(s, min_u32(ndl16, 65536)));
   if constexpr (kHasSpecular) {
     if (!L.specular) return;
     uint32_t t;
-    if ((!kHasPhongSpecular || setup.blinn) && !positional && !(kHasLocalViewer && setup.local_viewer))
+    const bool h_precomputed =
+        (!kHasPhongSpecular || setup.blinn) && !positional && !(kHasLocalViewer && setup.local_viewer);
+    if constexpr (kGeneralCopy) {
+      if (!h_precomputed) {
+        add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, lobe(setup, n, l, v, ndl16)));
+        return;
+      }
+    }
+    if (h_precomputed)
       t = L.h_valid ? dist2(n, L.h) : 1u << 29;  // h precomputed (directional light, infinite viewer)
     else
       t = lobe_t(setup, n, l, v, ndl16);
-    add3_acc(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
+    add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
   }
+}
+
+// With area lights or shadows compiled in, shade() has a fast form (infinite viewer, first loop
+// only) and a general one out of line; the general one's lights, shadowed or not, all go through
+// this one out-of-line copy of light_terms (map null: unshadowed).
+constexpr bool kSplitShade = kHasArea || kHasShadow;
+
+[[gnu::noinline, maybe_unused]] void light_terms_general(const LightingSetup& setup, const PreparedLight& L, Vec3q p,
+                                                         Vec3u n, Vec3u v, uint64_t acc[3], const ShadowMap* map) {
+  light_terms<TermsCopy::kGeneral>(setup, L, p, n, v, acc, map);
 }
 
 // The second loop: area lights and shadowed lights (out of line: a draw without them only pays
@@ -678,7 +717,7 @@ template <bool kShadowed>
         }
       }
     } else if constexpr (kHasShadow) {
-      light_terms<true>(setup, L, p, n, v, acc, X.shadow);
+      light_terms_general(setup, L, p, n, v, acc, X.shadow);
     }
   }
 }
@@ -701,7 +740,19 @@ template <bool kGeneral>
     }
   }
   const int count = setup.count;
-  for (int i = 0; i < count; ++i) light_terms<false>(setup, setup.lights[i], p, n, v, acc, nullptr);
+  for (int i = 0; i < count; ++i) {
+    const PreparedLight& L = setup.lights[i];
+    if constexpr (!kSplitShade) {
+      light_terms<TermsCopy::kAll>(setup, L, p, n, v, acc, nullptr);
+    } else if constexpr (kGeneral) {
+      light_terms_general(setup, L, p, n, v, acc, nullptr);
+    } else {
+      if (kHasPositional && L.type != LightType::kDirectional)
+        light_terms_general(setup, L, p, n, v, acc, nullptr);
+      else
+        light_terms<TermsCopy::kDirectional>(setup, L, p, n, v, acc, nullptr);
+    }
+  }
   if constexpr (kGeneral && (kHasArea || kHasShadow)) {
     if (setup.extra_count != 0) shade_extra(setup, p, n, v, acc);
   }
