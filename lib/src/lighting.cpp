@@ -9,6 +9,9 @@
 
 namespace fixshade {
 
+// internal/area.hpp's angle table: its one definition (constant-initialised, read-only).
+const internal::area_detail::AtanTable internal::area_detail::kAtan = internal::area_detail::make_atan_table();
+
 using internal::AreaGeometry;
 
 namespace {

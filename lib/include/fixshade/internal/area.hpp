@@ -52,8 +52,12 @@ constexpr AtanTable make_atan_table() {
     t.v[i] = static_cast<uint32_t>(atan_series_q30((int64_t{i} << 30) >> kAtanBits));
   return t;
 }
-inline constexpr AtanTable kAtan = make_atan_table();  // 65 entries, 260 bytes
-static_assert(kAtan.v[0] == 0 && kAtan.v[64] >= 843314850 && kAtan.v[64] <= 843314864, "atan(1) = π/4");
+// The table, 65 entries (260 bytes), defined once in lighting.cpp: an inline constexpr table would
+// be emitted by every object that reads it. The check runs on the generator at compile time.
+extern const AtanTable kAtan;
+static_assert(make_atan_table().v[0] == 0 && make_atan_table().v[64] >= 843314850 &&
+                  make_atan_table().v[64] <= 843314864,
+              "atan(1) = π/4");
 
 }  // namespace area_detail
 
@@ -61,7 +65,7 @@ static_assert(kAtan.v[0] == 0 && kAtan.v[64] >= 843314850 && kAtan.v[64] <= 8433
 // Error ≤ 2.0e-5 rad (interpolation: max|atan''|/8·(1/64)² = 1.98e-5, entries 2^-28), and below
 // 8.2e-5·t + 2^-30 for t < 1/64 (the chord of the first interval; atan'' vanishes at 0), so small
 // angles keep their relative precision; tests/test_area.cpp sweeps it.
-constexpr uint32_t atan_unit(uint64_t t_q32) {
+inline uint32_t atan_unit(uint64_t t_q32) {
   const uint32_t i = static_cast<uint32_t>(t_q32 >> (32 - area_detail::kAtanBits));
   if (i >= (1u << area_detail::kAtanBits)) return area_detail::kAtan.v[1 << area_detail::kAtanBits];
   const uint64_t f = t_q32 & ((uint64_t{1} << (32 - area_detail::kAtanBits)) - 1);  // < 2^26
@@ -72,7 +76,7 @@ constexpr uint32_t atan_unit(uint64_t t_q32) {
 // atan2(y, x) in Q.30 for y ≥ 0 and any x: the angle in [0, π] (uint32: π·2^30 < 2^32) of the
 // vector (x, y). (0, 0) gives 0. Error ≤ 2.2e-5 rad: atan_unit's, plus the ratio's 1.5e-6
 // (recip) and 2^-31 (truncation).
-constexpr uint32_t atan2_q30(uint64_t y, int64_t x) {
+inline uint32_t atan2_q30(uint64_t y, int64_t x) {
   const uint64_t ax = x < 0 ? 0 - static_cast<uint64_t>(x) : static_cast<uint64_t>(x);
   if (y == 0) return x < 0 ? kPiQ30 : 0;
   if (ax == 0) return kHalfPiQ30;
