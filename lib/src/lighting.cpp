@@ -56,6 +56,19 @@ internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
   return internal::fl_from_u64(static_cast<uint64_t>(x * x + y * y + z * z), 2 * sh);
 }
 
+// normalize64 (math.hpp), one out-of-line copy for the set-up and area-light code here.
+[[gnu::noinline]] bool unit64(int64_t x, int64_t y, int64_t z, Vec3u* out) {
+  return normalize64(x, y, z, out);
+}
+
+// a × b of int32 vectors, exact in int64 (each product < 2^62).
+[[gnu::noinline]] void cross64(const int32_t a[3], const int32_t b[3], int64_t out[3]) {
+  for (int c = 0; c < 3; ++c) {
+    const int i = c == 2 ? 0 : c + 1, j = c == 0 ? 2 : c - 1;
+    out[c] = int64_t{a[i]} * b[j] - int64_t{a[j]} * b[i];
+  }
+}
+
 // Sample coefficients and area of an area light (internal/area.hpp AreaGeometry); false if degenerate.
 bool make_area(const Light& src, AreaGeometry* a) {
   using namespace internal;
@@ -70,9 +83,10 @@ bool make_area(const Light& src, AreaGeometry* a) {
     a->w = src.edge_v;
     const Vec3q& u = src.edge_u;
     const Vec3q& v = src.edge_v;
-    int64_t cx = int64_t{u.y.raw()} * v.z.raw() - int64_t{u.z.raw()} * v.y.raw();
-    int64_t cy = int64_t{u.z.raw()} * v.x.raw() - int64_t{u.x.raw()} * v.z.raw();
-    int64_t cz = int64_t{u.x.raw()} * v.y.raw() - int64_t{u.y.raw()} * v.x.raw();
+    const int32_t ur[3] = {u.x.raw(), u.y.raw(), u.z.raw()}, vr[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
+    int64_t uv[3];
+    cross64(ur, vr, uv);
+    int64_t cx = uv[0], cy = uv[1], cz = uv[2];
     const Fl c2 = length_sq(cx, cy, cz);  // |u × v|² in raw⁴
     if (c2.m == 0) return false;
     // A = 4·|u × v| = 4·sqrt(c2): sqrt of the mantissa with an even exponent.
@@ -82,7 +96,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
     a->area = fl_from_u64(uint64_t{isqrt64(m << 30)}, e / 2 - 15 + 2);
     while (iabs(cx) >= (int64_t{1} << 61) || iabs(cy) >= (int64_t{1} << 61) || iabs(cz) >= (int64_t{1} << 61))
       cx >>= 1, cy >>= 1, cz >>= 1;
-    if (!normalize64(cx, cy, cz, &a->e)) return false;
+    if (!unit64(cx, cy, cz, &a->e)) return false;
     VecLength lu{}, lw{};
     if (!normalize_len64(u.x.raw(), u.y.raw(), u.z.raw(), &a->uhat, &lu) ||
         !normalize_len64(v.x.raw(), v.y.raw(), v.z.raw(), &a->what, &lw))
@@ -100,28 +114,24 @@ bool make_area(const Light& src, AreaGeometry* a) {
   } else {
     a->e = src.spot_direction;
     // u = R·normalize(e × t) with t the axis least aligned with e; w = e × u (|w| = R).
-    const int32_t ex = a->e.x.raw(), ey = a->e.y.raw(), ez = a->e.z.raw();
-    const int32_t ax = ex < 0 ? -ex : ex, ay = ey < 0 ? -ey : ey, az = ez < 0 ? -ez : ez;
-    int64_t tx = 0, ty = 0, tz = 0;
-    if (ax <= ay && ax <= az)
-      tx = 1;
-    else if (ay <= az)
-      ty = 1;
-    else
-      tz = 1;
-    const int64_t px = ey * tz - ez * ty, py = ez * tx - ex * tz, pz = ex * ty - ey * tx;
+    const int32_t e[3] = {a->e.x.raw(), a->e.y.raw(), a->e.z.raw()};
+    const int32_t ax = e[0] < 0 ? -e[0] : e[0], ay = e[1] < 0 ? -e[1] : e[1], az = e[2] < 0 ? -e[2] : e[2];
+    int32_t t[3] = {0, 0, 0};
+    t[ax <= ay && ax <= az ? 0 : ay <= az ? 1 : 2] = 1;
+    int64_t pe[3];
+    cross64(e, t, pe);
     Vec3u pu{};
-    if (!normalize64(px, py, pz, &pu)) return false;
+    if (!unit64(pe[0], pe[1], pe[2], &pu)) return false;
     const int64_t r = src.radius.raw();
     a->ulen = a->wlen = r;
     a->uhat = pu;
     a->u = raw3(static_cast<int32_t>((r * pu.x.raw()) >> 14), static_cast<int32_t>((r * pu.y.raw()) >> 14),
                 static_cast<int32_t>((r * pu.z.raw()) >> 14));
-    const int64_t wx = int64_t{ey} * pu.z.raw() - int64_t{ez} * pu.y.raw();
-    const int64_t wy = int64_t{ez} * pu.x.raw() - int64_t{ex} * pu.z.raw();
-    const int64_t wz = int64_t{ex} * pu.y.raw() - int64_t{ey} * pu.x.raw();  // Q.28, |w| = 1
-    a->w = raw3(static_cast<int32_t>((r * wx) >> 28), static_cast<int32_t>((r * wy) >> 28),
-                static_cast<int32_t>((r * wz) >> 28));
+    const int32_t pr[3] = {pu.x.raw(), pu.y.raw(), pu.z.raw()};
+    int64_t w[3];  // e × u/|u|, Q.28, |w| = 1
+    cross64(e, pr, w);
+    a->w = raw3(static_cast<int32_t>((r * w[0]) >> 28), static_cast<int32_t>((r * w[1]) >> 28),
+                static_cast<int32_t>((r * w[2]) >> 28));
     // A = π·R² (the disc; the exact form's polygon has the same area).
     a->area = fl_mul(fl_from_u64(static_cast<uint64_t>(r * r)), fl_from_u64(kPiQ30, -30));
     for (int i = 0; i < k; ++i) {
@@ -393,7 +403,7 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
     for (int c = 0; c < 3; ++c) pt[c] = rel[c] + o[c];
   }
   Vec3u l{};
-  if (!normalize64(pt[0], pt[1], pt[2], &l)) return 0;
+  if (!unit64(pt[0], pt[1], pt[2], &l)) return 0;
   const uint32_t ndl16 = q16_of_q28(dot_q28(n, l));
   if (ndl16 == 0) return 0;
   const uint32_t lb = lobe(setup, n, l, v, ndl16);
@@ -419,7 +429,7 @@ AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q
                           int64_t{a.centre.z.raw()} - p.z.raw()};
   if (dot_e(rel, a.e) >= 0) return out;  // on the light's plane or behind it
   out.front = true;
-  normalize64(rel[0], rel[1], rel[2], &out.l_centre);
+  unit64(rel[0], rel[1], rel[2], &out.l_centre);
   const int64_t u[3] = {a.u.x.raw(), a.u.y.raw(), a.u.z.raw()}, w[3] = {a.w.x.raw(), a.w.y.raw(), a.w.z.raw()};
   const bool sample_spec = want_specular && a.spec_sampled;
   uint64_t gsum = 0, ssum = 0;  // Q.30
@@ -451,12 +461,11 @@ AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q
         } else {
           cu = (int64_t{a.ring[i]} * a.ca[j]) >> 14, cw = (int64_t{a.ring[i]} * a.cb[j]) >> 14;
         }
-        const int64_t rx = rel[0] + ((cu * u[0] + cw * w[0]) >> 14);
-        const int64_t ry = rel[1] + ((cu * u[1] + cw * w[1]) >> 14);
-        const int64_t rz = rel[2] + ((cu * u[2] + cw * w[2]) >> 14);
+        int64_t r[3];
+        for (int c = 0; c < 3; ++c) r[c] = rel[c] + ((cu * u[c] + cw * w[c]) >> 14);
         Vec3u l{};
         VecLength len{};
-        if (!normalize_len64(rx, ry, rz, &l, &len)) continue;
+        if (!normalize_len64(r[0], r[1], r[2], &l, &len)) continue;
         const uint32_t cl = q16_of_q28(-dot_q28(a.e, l));
         const uint32_t cs = q16_of_q28(dot_q28(n, l));
         if (cl == 0 || cs == 0) continue;
@@ -478,6 +487,31 @@ AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q
     }
   }
   return out;
+}
+
+// (2k+1)² taps of the depth map on a grid of radius R (texels, Q16.16) around (tx, ty) (texels,
+// Q16.16): counts the taps whose texel is below thr (a blocker) and adds their depths to
+// *blocked_sum (if not null). Out of line: shadow_visibility_of runs it once or twice.
+[[gnu::noinline]] int shadow_taps(const DepthView& depth, int64_t tx, int64_t ty, int k, int64_t radius16, int64_t thr,
+                                  int64_t* blocked_sum) {
+  const int64_t W = depth.width, H = depth.height;
+  const int64_t step = k > 0 ? radius16 / k : 0;
+  int blocked = 0;
+  for (int j = -k; j <= k; ++j) {
+    const int64_t sy = (ty + j * step) >> 16;
+    if (sy < 0 || sy >= H) continue;
+    const uint16_t* row = depth.row(static_cast<int32_t>(sy));
+    for (int i = -k; i <= k; ++i) {
+      const int64_t sx = (tx + i * step) >> 16;
+      if (sx < 0 || sx >= W) continue;
+      const int64_t t16 = int64_t{row[sx]} << 16;
+      if (t16 < thr) {
+        ++blocked;
+        if (blocked_sum != nullptr) *blocked_sum += row[sx];
+      }
+    }
+  }
+  return blocked;
 }
 
 uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
@@ -520,26 +554,8 @@ uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
     const int64_t slope = (((int64_t{m.bias_slope.raw()} * tau_d) >> 16) * static_cast<int64_t>(tan16)) >> 16;
     return bias_c + ((slope * (65536 + radius16)) >> 16);
   };
-  // (2k+1)² taps on a grid of radius R (texels, Q16.16); counts the taps whose texel is below thr
-  // (a blocker) and sums their depths.
   const auto taps = [&](int k, int64_t radius16, int64_t thr, int64_t* blocked_sum) {
-    const int64_t step = k > 0 ? radius16 / k : 0;
-    int blocked = 0;
-    for (int j = -k; j <= k; ++j) {
-      const int64_t sy = (ty + j * step) >> 16;
-      if (sy < 0 || sy >= H) continue;
-      const uint16_t* row = m.depth.row(static_cast<int32_t>(sy));
-      for (int i = -k; i <= k; ++i) {
-        const int64_t sx = (tx + i * step) >> 16;
-        if (sx < 0 || sx >= W) continue;
-        const int64_t t16 = int64_t{row[sx]} << 16;
-        if (t16 < thr) {
-          ++blocked;
-          if (blocked_sum != nullptr) *blocked_sum += row[sx];
-        }
-      }
-    }
-    return blocked;
+    return shadow_taps(m.depth, tx, ty, k, radius16, thr, blocked_sum);
   };
   const int64_t rmax = int64_t{kMaxShadowRadius} << 16;
   const auto visibility = [&](int k, int64_t radius16) -> uint32_t {
