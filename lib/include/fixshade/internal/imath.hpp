@@ -140,7 +140,7 @@ constexpr int32_t dot3_q16_wrap(const int32_t m[3], int32_t x, int32_t y, int32_
 // Newton step y += y·(2^62 − u·y)/2^62 in 64 bits. Within 2 units of the exact quotient, and
 // below 2^31 (u = 2^31 gives 2^31 − 1). Cost: one table read, six 32-bit multiplies and two
 // 32×32 → 64-bit products.
-FIXSHADE_V6M_OUTLINE constexpr uint32_t recip62(uint32_t u) {
+FIXSHADE_V6M_OUTLINE inline uint32_t recip62(uint32_t u) {
   uint32_t y = math_detail::recip_core(u);                                        // (2^30, 2^31]
   const int64_t e = static_cast<int64_t>((uint64_t{1} << 62) - umul32x32(u, y));  // |e| < 2^43
   y = static_cast<uint32_t>(static_cast<int64_t>(y) +

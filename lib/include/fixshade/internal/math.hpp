@@ -4,7 +4,8 @@
 //
 // Only 32×32→32 multiplies in rsqrt, recip and normalize (a Cortex-M0+ has nothing wider);
 // the 64-bit entry points (normalize64, normalize_len64) are for setup code and for
-// positional-light attenuation. No division anywhere. All functions are constexpr.
+// positional-light attenuation. No division anywhere. The table readers (rsqrt_core, recip_core
+// and what calls them) run at run time only: their tables are defined once, in math.cpp.
 //
 // Both approximations work the same way: normalise the input to X in [1/4, 1) (rsqrt,
 // even shift) or [1/2, 1) (recip), read a first guess y0 = k/2^m from a small table
@@ -89,11 +90,13 @@ constexpr int64_t rsqrt_b_max_residual() {
   }
   return m;
 }
-inline constexpr const RsqrtTableB<8>& kRsqrt = kRsqrtB<8>;  // the default table
+// The default table (B = 8) as run-time code reads it: one definition, in math.cpp, instead of
+// a copy in every object that normalises a vector. kRsqrtB<8> is its constant-evaluated twin.
+extern const RsqrtTableB<8> kRsqrt;
 // |e| < 2^-6.6: keeps the wrapped residual 2^36·e far inside int32 and the dropped series
 // term 5e³/16 below 3.1e-7.
 static_assert(rsqrt_b_max_residual<8>() < 166000, "rsqrt table residual too large");
-static_assert(kRsqrt.k[0] <= 511, "k<<22 must fit in 31 bits");
+static_assert(kRsqrtB<8>.k[0] <= 511, "k<<22 must fit in 31 bits");
 
 // Reciprocal first guesses: bin j in [128, 256) covers X in [j/256, (j+1)/256); k = y0·2^12.
 struct RecipTable {
@@ -108,11 +111,13 @@ constexpr RecipTable make_recip_table() {
   }
   return t;
 }
-inline constexpr RecipTable kRecip = make_recip_table();
+// The table as run-time code reads it: one definition, in math.cpp.
+extern const RecipTable kRecip;
 constexpr int64_t recip_table_max_residual() {  // max |1 − X·y0| · 2^20
+  constexpr RecipTable t = make_recip_table();
   int64_t m = 0;
   for (int64_t j = 128; j < 256; ++j) {
-    const int64_t k = kRecip.k[j - 128];
+    const int64_t k = t.k[j - 128];
     const int64_t a = (int64_t{1} << 20) - j * k, b = (int64_t{1} << 20) - (j + 1) * k;
     m = a > m ? a : m, m = -a > m ? -a : m, m = b > m ? b : m, m = -b > m ? -b : m;
   }
@@ -123,7 +128,7 @@ static_assert(recip_table_max_residual() < 4200, "recip residual must stay below
 // y·2^30 ≈ 1/sqrt(u/2^32) for u in [2^30, 2^32); y in (1, 2]. Relative error ≤ 2.5e-6
 // (measured 1.3e-6 over 10^6 random and all edge inputs; bound: u rounded to 20 bits
 // 2^-20, dropped 5e³/16 ≤ 3.1e-7, truncations ≤ 2^-22).
-constexpr uint32_t rsqrt_core(uint32_t u) {
+inline uint32_t rsqrt_core(uint32_t u) {
   const uint32_t k = kRsqrt.k[(u >> 24) - 64];                         // y0·2^8, k ≤ 511
   const uint32_t ut = (u >> 12) + ((u >> 11) & 1u);                    // round(u/2^12) ≤ 2^20
   const int32_t d = as_signed(0u - ut * (k * k));                      // 2^36·e, wrapped product
@@ -196,7 +201,7 @@ inline constexpr bool kUnitVectorsTight = kRsqrtSteps >= 1 && kUnitFracBits >= 1
 
 // y·2^30 ≈ 1/(u/2^32) for u in [2^31, 2^32); y in (1, 2]. Relative error ≤ 1.5e-6
 // (u rounded to 20 bits: 2^-20; dropped e³ ≤ 6.4e-8; truncations ≤ 2^-23).
-constexpr uint32_t recip_core(uint32_t u) {
+inline uint32_t recip_core(uint32_t u) {
   const uint32_t k = kRecip.k[(u >> 24) - 128];                 // y0·2^12, k ≤ 8192
   const uint32_t ut = (u >> 12) + ((u >> 11) & 1u);             // round(u/2^12) ≤ 2^20
   const int32_t d = as_signed(0u - ut * k);                     // 2^32·e, |d| < 2^24

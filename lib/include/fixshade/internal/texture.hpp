@@ -83,10 +83,7 @@ inline int32_t wrap_index(const TexAxis& a, int32_t i) {
   return static_cast<int32_t>(j - quot * static_cast<uint32_t>(a.size));
 }
 
-inline constexpr uint16_t kGrey4Rgb565[16] = {grey4_rgb565(0),  grey4_rgb565(1),  grey4_rgb565(2),  grey4_rgb565(3),
-                                              grey4_rgb565(4),  grey4_rgb565(5),  grey4_rgb565(6),  grey4_rgb565(7),
-                                              grey4_rgb565(8),  grey4_rgb565(9),  grey4_rgb565(10), grey4_rgb565(11),
-                                              grey4_rgb565(12), grey4_rgb565(13), grey4_rgb565(14), grey4_rgb565(15)};
+extern const uint16_t kGrey4Rgb565[16];  // grey4_rgb565 of 0..15 (texture_sample.cpp)
 
 // The RGB565 colour of texel (x, y), both inside the level.
 inline uint16_t texel(const TextureSetup& t, const TexLevel& l, int32_t x, int32_t y) {
@@ -165,15 +162,7 @@ inline ModulatedUnits modulate_units(uint32_t f, const TexColor& c) {
 
 // A point in one level, in that level's texels ·2^kTexFrac (bilinear: already moved by −½ texel).
 // The filtered texel there (fields ·32), for any format, size and wrap.
-inline uint32_t sample(const TextureSetup& t, const TexLevel& l, int32_t u, int32_t v) {
-  const int32_t iu = u >> kTexFrac, iv = v >> kTexFrac;  // floor
-  if (t.filter == TextureFilter::kNearest) return nearest_spread(texel(t, l, wrap_index(l.s, iu), wrap_index(l.t, iv)));
-  const uint32_t uf = static_cast<uint32_t>(u >> (kTexFrac - kWeight)) & (kWeightOne - 1);
-  const uint32_t vf = static_cast<uint32_t>(v >> (kTexFrac - kWeight)) & (kWeightOne - 1);
-  const int32_t x0 = wrap_index(l.s, iu), x1 = wrap_index(l.s, iu + 1);
-  const int32_t y0 = wrap_index(l.t, iv), y1 = wrap_index(l.t, iv + 1);
-  return bilinear(texel(t, l, x0, y0), texel(t, l, x1, y0), texel(t, l, x0, y1), texel(t, l, x1, y1), uf, vf);
-}
+uint32_t sample(const TextureSetup& t, const TexLevel& l, int32_t u, int32_t v);
 
 // Level-0 coordinate a on axis scale (scale30 = size_k·2^30/size_0) → level k, and the −½ texel
 // of bilinear. Error ≤ |a|·2^-31 + ½ raw unit.
