@@ -16,6 +16,42 @@ FIXSHADE_V6M_OUTLINE constexpr int64_t scale_pow2(int64_t v, int s) {
 }
 }  // namespace
 
+Mat4 operator*(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      detail::SumQ16 s;
+      for (int k = 0; k < 4; ++k) s.add(int64_t{a.m[i][k].raw()} * b.m[k][j].raw());
+      r.m[i][j] = Q16_16::from_raw(Q16_16::clamp_rep(s.rounded()));
+    }
+  return r;
+}
+
+Vec4q transform_point(const Mat4& a, Vec3q p) {
+  Q16_16 out[4];
+  for (int i = 0; i < 4; ++i) {
+    // Entries below 2^29 in magnitude (|value| < 8192, as in every usual MVP): each product
+    // is below 2^60, so the exact sum (< 3·2^60 + 2^47) fits int64 and the same rounding
+    // floor((Σ + 2^15)/2^16) needs no SumQ16 split — much cheaper without 64-bit hardware.
+    // A build optimised for size (GCC's -Os defines __OPTIMIZE_SIZE__) keeps only the general
+    // form, whose result is the same.
+    auto small = [](int32_t e) { return static_cast<uint32_t>(e) + (1u << 29) < (1u << 30); };
+    if (!kOptimizeSize && small(a.m[i][0].raw()) && small(a.m[i][1].raw()) && small(a.m[i][2].raw())) {
+      const int64_t sum = int64_t{a.m[i][0].raw()} * p.x.raw() + int64_t{a.m[i][1].raw()} * p.y.raw() +
+                          int64_t{a.m[i][2].raw()} * p.z.raw() + int64_t{a.m[i][3].raw()} * 65536 + 0x8000;
+      out[i] = Q16_16::from_raw(Q16_16::clamp_rep(sum >> 16));
+      continue;
+    }
+    detail::SumQ16 s;
+    s.add(int64_t{a.m[i][0].raw()} * p.x.raw());
+    s.add(int64_t{a.m[i][1].raw()} * p.y.raw());
+    s.add(int64_t{a.m[i][2].raw()} * p.z.raw());
+    s.hi += a.m[i][3].raw();  // the translation, exactly ·2^16
+    out[i] = Q16_16::from_raw(Q16_16::clamp_rep(s.rounded()));
+  }
+  return {out[0], out[1], out[2], out[3]};
+}
+
 NormalMatrix normal_matrix(const Mat4& a) {
   // Cofactors of the 3×3 block, exact in 64 bits (Q32 values).
   int64_t c[3][3];
