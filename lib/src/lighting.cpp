@@ -626,24 +626,18 @@ template <bool kOutline>
 }
 
 // The terms of one point, spot or directional light at (p, n) seen from v, added to acc: the body
-// of shade()'s loop, in one of three copies:
-//   kAll: every light, inline (shade() when its one form is inline);
-//   kDirectional: directional lights only, inline (shade()'s fast form, which passes its point and
-//     spot lights to the general copy);
-//   kGeneral: the one out-of-line copy: every light, and the light's diffuse and specular terms
-//     are multiplied by its shadow map's visibility (ambient is not) unless map is null; the
-//     specular lobe of a point light or a local viewer is lobe()'s out-of-line copy.
-enum class TermsCopy { kAll, kDirectional, kGeneral };
-template <TermsCopy kCopy>
+// of shade()'s loop. kGeneralCopy (the general form's one out-of-line copy): the light's diffuse
+// and specular terms are multiplied by its shadow map's visibility (ambient is not) unless map is
+// null, and the specular lobe of a point light or a local viewer is lobe()'s out-of-line copy.
+template <bool kGeneralCopy>
 [[gnu::always_inline]] inline void light_terms(const LightingSetup& setup, const PreparedLight& L, Vec3q p, Vec3u n,
                                                Vec3u v, uint64_t acc[3], const ShadowMap* map) {
   using namespace lighting_detail;
-  constexpr bool kGeneralCopy = kCopy == TermsCopy::kGeneral;
   Vec3u l = L.l;
   bool l_valid = true;
   bool positional = false;
   uint32_t s = 65536;  // att·spot, Q16.16
-  if constexpr (kHasPositional && kCopy != TermsCopy::kDirectional) {
+  if constexpr (kHasPositional) {
     if (L.type != LightType::kDirectional) {
       positional = true;
       const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
@@ -698,13 +692,14 @@ template <TermsCopy kCopy>
 }
 
 // With area lights or shadows compiled in, shade() has a fast form (infinite viewer, first loop
-// only) and a general one out of line; the general one's lights, shadowed or not, all go through
-// this one out-of-line copy of light_terms (map null: unshadowed).
+// only, its light_terms inline) and a general one out of line; the general one's lights,
+// shadowed or not, all go through this one out-of-line copy of light_terms (map null:
+// unshadowed).
 constexpr bool kSplitShade = kHasArea || kHasShadow;
 
 [[gnu::noinline, maybe_unused]] void light_terms_general(const LightingSetup& setup, const PreparedLight& L, Vec3q p,
                                                          Vec3u n, Vec3u v, uint64_t acc[3], const ShadowMap* map) {
-  light_terms<TermsCopy::kGeneral>(setup, L, p, n, v, acc, map);
+  light_terms<true>(setup, L, p, n, v, acc, map);
 }
 
 // The second loop: area lights and shadowed lights (out of line: a draw without them only pays
@@ -760,17 +755,10 @@ template <bool kGeneral>
   }
   const int count = setup.count;
   for (int i = 0; i < count; ++i) {
-    const PreparedLight& L = setup.lights[i];
-    if constexpr (!kSplitShade) {
-      light_terms<TermsCopy::kAll>(setup, L, p, n, v, acc, nullptr);
-    } else if constexpr (kGeneral) {
-      light_terms_general(setup, L, p, n, v, acc, nullptr);
-    } else {
-      if (kHasPositional && L.type != LightType::kDirectional)
-        light_terms_general(setup, L, p, n, v, acc, nullptr);
-      else
-        light_terms<TermsCopy::kDirectional>(setup, L, p, n, v, acc, nullptr);
-    }
+    if constexpr (kGeneral && kSplitShade)
+      light_terms_general(setup, setup.lights[i], p, n, v, acc, nullptr);
+    else
+      light_terms<false>(setup, setup.lights[i], p, n, v, acc, nullptr);
   }
   if constexpr (kGeneral && (kHasArea || kHasShadow)) {
     if (setup.extra_count != 0) shade_extra(setup, p, n, v, acc);

@@ -132,10 +132,7 @@ constexpr Fl fl_mul(Fl a, Fl b) {
   if (a.m == 0 || b.m == 0) return {};
   return fl_from_u64(umul32x32(a.m, b.m), a.e + b.e);
 }
-// fl_add and fl_recip are out of line: a few calls per area-lit point, where each inlined copy
-// cost more flash than the call costs time (fl_mul, once per sample of a sampled estimate, stays
-// inline).
-[[gnu::noinline]] constexpr Fl fl_add(Fl a, Fl b) {
+constexpr Fl fl_add(Fl a, Fl b) {
   if (a.m == 0) return b;
   if (b.m == 0) return a;
   if (a.e < b.e) {
@@ -148,7 +145,7 @@ constexpr Fl fl_mul(Fl a, Fl b) {
   return fl_from_u64(s, a.e);
 }
 // 1/a (a ≠ 0), relative error ≤ 1.5e-6 (recip).
-[[gnu::noinline]] constexpr Fl fl_recip(Fl a) {
+constexpr Fl fl_recip(Fl a) {
   const Mant r = recip(a.m);  // 1/m = mant·2^-shift
   return fl_from_u64(r.mant, -r.shift - a.e);
 }
