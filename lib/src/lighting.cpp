@@ -20,15 +20,18 @@ uint32_t u(Q16_16 v) {
   return static_cast<uint32_t>(v.raw());
 }  // validated ≥ 0
 
-// Out of line on Armv6-M: prepare_lighting forms four of these per light, once per draw.
-FIXSHADE_V6M_OUTLINE void products(const Rgb& m, const Rgb& l, uint32_t out[3]) {
+// out[c] = m_c·l_c (saturated); true if some channel is non-zero. Out of line on Armv6-M:
+// prepare_lighting forms four of these per light, once per draw.
+FIXSHADE_V6M_OUTLINE bool products(const Rgb& m, const Rgb& l, uint32_t out[3]) {
   out[0] = mul_q16_sat(u(m.r), u(l.r));
   out[1] = mul_q16_sat(u(m.g), u(l.g));
   out[2] = mul_q16_sat(u(m.b), u(l.b));
+  return (out[0] | out[1] | out[2]) != 0;
 }
 
-bool any(const uint32_t c[3]) {
-  return (c[0] | c[1] | c[2]) != 0;
+// base[c] += amb[c] saturated, and amb zeroed: an ambient product that is a constant of the draw.
+[[gnu::noinline]] void fold_ambient(uint32_t base[3], uint32_t amb[3]) {
+  for (int c = 0; c < 3; ++c) base[c] = add_sat_u32(base[c], amb[c]), amb[c] = 0;
 }
 
 constexpr bool kHasSpecular = compiled(feature::kSpecular);
@@ -69,6 +72,27 @@ internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
   }
 }
 
+// The set-up's floating-point forms, one out-of-line copy each (shade() keeps its inline ones).
+[[gnu::noinline]] internal::Fl fl_of(uint64_t v, int32_t e) {
+  return internal::fl_from_u64(v, e);
+}
+// a / d for an integer d ≠ 0, as a·fl_recip(d).
+[[gnu::noinline]] internal::Fl fl_over(internal::Fl a, uint64_t d) {
+  return internal::fl_mul(a, internal::fl_recip(internal::fl_from_u64(d)));
+}
+
+// make_pow, one out-of-line copy for the spot and (PowN) specular exponents.
+[[gnu::noinline]] PowN prepared_pow(uint32_t n) {
+  return make_pow(n);
+}
+void prepare_specular_pow(uint32_t n, PowN* out) {
+  *out = prepared_pow(n);
+}
+template <int N, bool Lerp>
+void prepare_specular_pow(uint32_t n, UniformPow<N, Lerp>* out) {
+  make_uniform_pow(n, out);
+}
+
 // Sample coefficients and area of an area light (internal/area.hpp AreaGeometry); false if degenerate.
 bool make_area(const Light& src, AreaGeometry* a) {
   using namespace internal;
@@ -93,19 +117,22 @@ bool make_area(const Light& src, AreaGeometry* a) {
     uint64_t m = c2.m;
     int e = c2.e;
     if (e & 1) m <<= 1, e -= 1;
-    a->area = fl_from_u64(uint64_t{isqrt64(m << 30)}, e / 2 - 15 + 2);
+    a->area = fl_of(uint64_t{isqrt64(m << 30)}, e / 2 - 15 + 2);
     while (iabs(cx) >= (int64_t{1} << 61) || iabs(cy) >= (int64_t{1} << 61) || iabs(cz) >= (int64_t{1} << 61))
       cx >>= 1, cy >>= 1, cz >>= 1;
     if (!unit64(cx, cy, cz, &a->e)) return false;
-    VecLength lu{}, lw{};
-    if (!normalize_len64(u.x.raw(), u.y.raw(), u.z.raw(), &a->uhat, &lu) ||
-        !normalize_len64(v.x.raw(), v.y.raw(), v.z.raw(), &a->what, &lw))
-      return false;
-    const auto len = [](const VecLength& l) {
-      return static_cast<int64_t>(l.exp >= 0 ? uint64_t{l.mant} << l.exp : uint64_t{l.mant} >> -l.exp);
-    };
-    a->ulen = len(lu) > 0 ? len(lu) : 1;
-    a->wlen = len(lw) > 0 ? len(lw) : 1;
+    // û, ŵ and |u|, |w| (at least 1), for the two edges in turn.
+    const Vec3q* const edge[2] = {&u, &v};
+    Vec3u* const hat[2] = {&a->uhat, &a->what};
+    int64_t len[2];
+    for (int j = 0; j < 2; ++j) {
+      VecLength l{};
+      if (!normalize_len64(edge[j]->x.raw(), edge[j]->y.raw(), edge[j]->z.raw(), hat[j], &l)) return false;
+      const auto d = static_cast<int64_t>(l.exp >= 0 ? uint64_t{l.mant} << l.exp : uint64_t{l.mant} >> -l.exp);
+      len[j] = d > 0 ? d : 1;
+    }
+    a->ulen = len[0];
+    a->wlen = len[1];
     for (int i = 0; i < k; ++i) {
       a->ca[i] = static_cast<int16_t>(div_round(int64_t{2 * i + 1 - k} * 16384, k));
       a->cb[i] = a->ca[i];
@@ -125,15 +152,16 @@ bool make_area(const Light& src, AreaGeometry* a) {
     const int64_t r = src.radius.raw();
     a->ulen = a->wlen = r;
     a->uhat = pu;
-    a->u = raw3(static_cast<int32_t>((r * pu.x.raw()) >> 14), static_cast<int32_t>((r * pu.y.raw()) >> 14),
-                static_cast<int32_t>((r * pu.z.raw()) >> 14));
     const int32_t pr[3] = {pu.x.raw(), pu.y.raw(), pu.z.raw()};
     int64_t w[3];  // e × u/|u|, Q.28, |w| = 1
     cross64(e, pr, w);
-    a->w = raw3(static_cast<int32_t>((r * w[0]) >> 28), static_cast<int32_t>((r * w[1]) >> 28),
-                static_cast<int32_t>((r * w[2]) >> 28));
+    int32_t ur[3], wr[3];
+    for (int c = 0; c < 3; ++c)
+      ur[c] = static_cast<int32_t>((r * pr[c]) >> 14), wr[c] = static_cast<int32_t>((r * w[c]) >> 28);
+    a->u = raw3(ur[0], ur[1], ur[2]);
+    a->w = raw3(wr[0], wr[1], wr[2]);
     // A = π·R² (the disc; the exact form's polygon has the same area).
-    a->area = fl_mul(fl_from_u64(static_cast<uint64_t>(r * r)), fl_from_u64(kPiQ30, -30));
+    a->area = fl_mul(fl_of(static_cast<uint64_t>(r * r), 0), fl_from_u64(kPiQ30, -30));
     for (int i = 0; i < k; ++i) {
       // sqrt((i + ½)/k) in Q.14 = sqrt((2i + 1)·2^27/k).
       a->ring[i] = static_cast<int16_t>(
@@ -144,7 +172,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
       a->cb[i] = static_cast<int16_t>(detail::shift_round(sc.sin_q30, 16));
     }
   }
-  a->area_n = fl_mul(a->area, fl_recip(fl_from_u64(static_cast<uint64_t>(k * k))));
+  a->area_n = fl_over(a->area, static_cast<uint64_t>(k * k));
   return true;
 }
 
@@ -156,68 +184,58 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
   LightingSetup& st = *::new (static_cast<void*>(out)) LightingSetup{};  // reset in place
   st.blinn = params.specular == SpecularModel::kBlinnPhong;
   st.local_viewer = params.viewer == Viewer::kLocal;
-  make_specular_pow(material.shininess, &st.shiny);
+  prepare_specular_pow(material.shininess, &st.shiny);
 
   uint32_t ag[3];
   products(material.ambient, params.global_ambient, ag);
-  st.base[0] = add_sat_u32(u(material.emission.r), ag[0]);
-  st.base[1] = add_sat_u32(u(material.emission.g), ag[1]);
-  st.base[2] = add_sat_u32(u(material.emission.b), ag[2]);
+  st.base[0] = u(material.emission.r), st.base[1] = u(material.emission.g), st.base[2] = u(material.emission.b);
+  fold_ambient(st.base, ag);
 
   FeatureMask fx = 0;
   bool specular = false, positional = false, oriented = false;
   for (int i = 0; i < params.light_count; ++i) {
     const Light& src = params.lights[i];
-    if (kHasArea && is_area(src.type) && src.area_state == nullptr) return Status::kBadArgument;
+    const bool area = kHasArea && is_area(src.type);
+    if (area && src.area_state == nullptr) return Status::kBadArgument;
     PreparedLight L{};
     L.type = src.type;
-    products(material.ambient, src.ambient, L.amb);
-    products(material.diffuse, src.diffuse, L.dif);
-    products(material.specular, src.specular, L.spe);
-    if (!any(L.amb) && !any(L.dif) && !any(L.spe)) continue;  // contributes exactly 0
-    L.diffuse = any(L.dif);
-    L.specular = any(L.spe);
-    const bool shadowed = src.shadow != nullptr && (L.diffuse || L.specular);
-    if constexpr (!kHasArea || !kHasShadow) {
-      // Without its feature a light's shadow map is only recorded (prepare() refuses the draw
-      // naming it) and an area light is skipped once its feature is, so none of the area or
-      // shadow set-up below is linked without them.
-      if (shadowed) fx |= feature::kShadow;
-      if (!kHasArea && is_area(L.type)) {
-        fx |= feature::kAreaLight;
-        continue;
-      }
+    const bool ambient = products(material.ambient, src.ambient, L.amb);
+    L.diffuse = products(material.diffuse, src.diffuse, L.dif);
+    L.specular = products(material.specular, src.specular, L.spe);
+    const bool lit = L.diffuse || L.specular;
+    if (!ambient && !lit) continue;  // contributes exactly 0
+    const bool shadowed = src.shadow != nullptr && lit;
+    // Without its feature a light's shadow map is only recorded (prepare() refuses the draw naming
+    // it) and an area light is skipped once its feature is, so none of the area or shadow set-up
+    // below is linked without them.
+    if (shadowed) fx |= feature::kShadow;
+    if (!kHasArea && is_area(L.type)) {
+      fx |= feature::kAreaLight;
+      continue;
     }
-    if ((kHasArea && is_area(L.type)) || (kHasShadow && shadowed)) {
+    // An area light or a shadowed light: shade()'s second loop (extra[], the top of lights[]).
+    const bool extra = area || (kHasShadow && shadowed);
+    ExtraLight* X = nullptr;
+    if (extra) {
       if (st.extra_count >= kMaxAreaLights) return Status::kTooManyLights;
-      ExtraLight& X = st.extra[st.extra_count < kExtraSlots ? st.extra_count : 0];
-      X = ExtraLight{};
-      if (shadowed) fx |= feature::kShadow;
-      X.shadow = shadowed ? src.shadow : nullptr;
-      if (kHasArea && is_area(L.type)) {
-        fx |= feature::kAreaLight;
-        // Unattenuated ambient: a constant of the draw.
-        for (int c = 0; c < 3; ++c) st.base[c] = add_sat_u32(st.base[c], L.amb[c]), L.amb[c] = 0;
-        // The geometry goes into the caller's state: the setup only points at it.
-        AreaGeometry& geo = src.area_state->geometry;
-        if (kExtraSlots > 1 && !make_area(src, &geo)) return Status::kBadLight;
-        X.area = &geo;
-        // The lobe's solid angle 8π/(n + 4) for the representative-point estimate (only here: a
-        // draw without area lights does not compute it).
-        if (kExtraSlots > 1 && L.specular && st.lobe.m == 0)
-          st.lobe = internal::fl_mul(internal::fl_from_u64(uint64_t{internal::kPiQ30} * 8, -30),
-                                     internal::fl_recip(internal::fl_from_u64(uint64_t{material.shininess} + 4)));
-        extra_light(st, st.extra_count) = L;
-        oriented = oriented || L.diffuse || L.specular;
-        specular = specular || L.specular;
-        positional = positional || L.diffuse || L.specular;
-        ++st.extra_count;
-        continue;
-      }
+      X = &st.extra[st.extra_count < kExtraSlots ? st.extra_count : 0];
+      *X = ExtraLight{};
+      X->shadow = shadowed ? src.shadow : nullptr;
     }
-    if (L.type == LightType::kDirectional) {
-      // att = spot = 1: the ambient product is a constant of the draw.
-      for (int c = 0; c < 3; ++c) st.base[c] = add_sat_u32(st.base[c], L.amb[c]), L.amb[c] = 0;
+    if (area) {
+      fx |= feature::kAreaLight;
+      fold_ambient(st.base, L.amb);  // unattenuated ambient: a constant of the draw
+      // The geometry goes into the caller's state: the setup only points at it.
+      AreaGeometry& geo = src.area_state->geometry;
+      if (kExtraSlots > 1 && !make_area(src, &geo)) return Status::kBadLight;
+      X->area = &geo;
+      // The lobe's solid angle 8π/(n + 4) for the representative-point estimate (only here: a
+      // draw without area lights does not compute it).
+      if (kExtraSlots > 1 && L.specular && st.lobe.m == 0)
+        st.lobe = fl_over(internal::fl_from_u64(uint64_t{internal::kPiQ30} * 8, -30), uint64_t{material.shininess} + 4);
+      positional = positional || lit;
+    } else if (L.type == LightType::kDirectional) {
+      fold_ambient(st.base, L.amb);  // att = spot = 1: the ambient product is a constant of the draw
       L.l = src.direction;
       // h = normalize(l/|l| + (0,0,1)) with l made exactly unit first (in Q.30): the Q2.14 l
       // is only unit within 2^-12, and h is ill-conditioned when l is near −v.
@@ -244,7 +262,7 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
       positional = true;
       fx |= feature::kPointLight;
       if constexpr (kHasPositional) {
-        L.ambient = any(L.amb);
+        L.ambient = ambient;
         L.position = src.position;
         L.kc = u(src.kc), L.kl = u(src.kl), L.kq = u(src.kq);
         L.attenuated = !(L.kc == 65536 && L.kl == 0 && L.kq == 0);
@@ -259,19 +277,18 @@ Status prepare_lighting(const LightingParams& params, const Material& material, 
           L.spot_dir = src.spot_direction;
           // −l·s ≥ cos_cutoff ⇔ |l + s|²/2 ≤ 1 − cos_cutoff (unit vectors), in Q3.29.
           L.spot_tcut = static_cast<uint32_t>(16384 - src.cos_cutoff.raw()) << 15;
-          L.spot_pow = make_pow(src.spot_exponent);
+          L.spot_pow = prepared_pow(src.spot_exponent);
         }
       }
     }
-    oriented = oriented || L.diffuse || L.specular;
+    oriented = oriented || lit;
     specular = specular || L.specular;
-    if (kHasShadow && shadowed) {
-      positional = true;  // the visibility depends on the point
-      extra_light(st, st.extra_count) = L;
-      ++st.extra_count;
-      continue;
+    if (extra) {
+      positional = positional || lit;  // a shadow's visibility depends on the point
+      extra_light(st, st.extra_count++) = L;
+    } else {
+      st.lights[st.count++] = L;
     }
-    st.lights[st.count++] = L;
   }
   if (specular) {
     fx |= feature::kSpecular;
