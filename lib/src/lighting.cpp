@@ -47,15 +47,16 @@ bool is_area(LightType t) {
   return t == LightType::kRectangle || t == LightType::kDisc;
 }
 
-int64_t iabs(int64_t v) {
-  return v < 0 ? -v : v;
+// Some |component| ≥ 2^bit.
+bool any_reaches(int64_t x, int64_t y, int64_t z, int bit) {
+  using math_detail::abs_u64;
+  return ((abs_u64(x) | abs_u64(y) | abs_u64(z)) >> bit) != 0;
 }
 
 // |v|² and |v| of an int64 vector as Fl (raw units²; relative error ≤ 2^-28).
 internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
   int sh = 0;
-  while (iabs(x) >= (int64_t{1} << 30) || iabs(y) >= (int64_t{1} << 30) || iabs(z) >= (int64_t{1} << 30))
-    x >>= 1, y >>= 1, z >>= 1, ++sh;
+  while (any_reaches(x, y, z, 30)) x >>= 1, y >>= 1, z >>= 1, ++sh;
   return internal::fl_from_u64(static_cast<uint64_t>(x * x + y * y + z * z), 2 * sh);
 }
 
@@ -118,8 +119,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
     int e = c2.e;
     if (e & 1) m <<= 1, e -= 1;
     a->area = fl_of(uint64_t{isqrt64(m << 30)}, e / 2 - 15 + 2);
-    while (iabs(cx) >= (int64_t{1} << 61) || iabs(cy) >= (int64_t{1} << 61) || iabs(cz) >= (int64_t{1} << 61))
-      cx >>= 1, cy >>= 1, cz >>= 1;
+    while (any_reaches(cx, cy, cz, 61)) cx >>= 1, cy >>= 1, cz >>= 1;
     if (!unit64(cx, cy, cz, &a->e)) return false;
     // û, ŵ and |u|, |w| (at least 1), for the two edges in turn.
     const Vec3q* const edge[2] = {&u, &v};
