@@ -94,6 +94,29 @@ void prepare_specular_pow(uint32_t n, UniformPow<N, Lerp>* out) {
   make_uniform_pow(n, out);
 }
 
+// A disc's stratum coefficients for every sample count k in 1 .. kMaxAreaSamples, row k at
+// k(k − 1)/2: ring[i] = sqrt((i + ½)/k) and (c, s)[i] = (cos, sin)(2π(i + ½)/k), Q.14 (rounded),
+// computed at compile time (make_area copies a row; 2·3·36 bytes instead of sincos code).
+constexpr int kStrataRows = kMaxAreaSamples * (kMaxAreaSamples + 1) / 2;
+struct DiscStrata {
+  int16_t ring[kStrataRows], c[kStrataRows], s[kStrataRows];
+};
+constexpr DiscStrata make_disc_strata() {
+  DiscStrata d{};
+  for (uint32_t k = 1; k <= kMaxAreaSamples; ++k) {
+    for (uint32_t i = 0; i < k; ++i) {
+      const uint32_t o = k * (k - 1) / 2 + i;
+      // sqrt((i + ½)/k) in Q.14 = sqrt((2i + 1)·2^27/k).
+      d.ring[o] = static_cast<int16_t>(internal::isqrt64_round((uint64_t{2u * i + 1u} << 27) / uint64_t{k}));
+      const internal::SinCos sc = internal::sincos_binary(static_cast<uint16_t>((65536u * (2u * i + 1u)) / (2u * k)));
+      d.c[o] = static_cast<int16_t>(detail::shift_round(sc.cos_q30, 16));
+      d.s[o] = static_cast<int16_t>(detail::shift_round(sc.sin_q30, 16));
+    }
+  }
+  return d;
+}
+constexpr DiscStrata kDiscStrata = make_disc_strata();
+
 // Sample coefficients and area of an area light (internal/area.hpp AreaGeometry); false if degenerate.
 bool make_area(const Light& src, AreaGeometry* a) {
   using namespace internal;
@@ -162,15 +185,9 @@ bool make_area(const Light& src, AreaGeometry* a) {
     a->w = raw3(wr[0], wr[1], wr[2]);
     // A = π·R² (the disc; the exact form's polygon has the same area).
     a->area = fl_mul(fl_of(static_cast<uint64_t>(r * r), 0), fl_from_u64(kPiQ30, -30));
-    for (int i = 0; i < k; ++i) {
-      // sqrt((i + ½)/k) in Q.14 = sqrt((2i + 1)·2^27/k).
-      a->ring[i] = static_cast<int16_t>(
-          isqrt64_round((uint64_t{2u * static_cast<uint32_t>(i) + 1u} << 27) / static_cast<uint64_t>(k)));
-      const SinCos sc = sincos_binary(
-          static_cast<uint16_t>((65536u * (2u * static_cast<uint32_t>(i) + 1u)) / (2u * static_cast<uint32_t>(k))));
-      a->ca[i] = static_cast<int16_t>(detail::shift_round(sc.cos_q30, 16));
-      a->cb[i] = static_cast<int16_t>(detail::shift_round(sc.sin_q30, 16));
-    }
+    const int o = k * (k - 1) / 2;  // the table's row for k
+    for (int i = 0; i < k; ++i)
+      a->ring[i] = kDiscStrata.ring[o + i], a->ca[i] = kDiscStrata.c[o + i], a->cb[i] = kDiscStrata.s[o + i];
   }
   a->area_n = fl_over(a->area, static_cast<uint64_t>(k * k));
   return true;
