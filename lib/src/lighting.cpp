@@ -569,7 +569,6 @@ uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
   const auto depth16 = [&](int64_t scene_raw) {
     return static_cast<int64_t>((static_cast<uint64_t>(scene_raw) * kScale) / static_cast<uint64_t>(fn));
   };
-  const int64_t dr = depth16(w - near);
   // One texel's width (scene raw) at depth w', the larger of x and y.
   const int64_t px = p00 * W, py = p11 * H;  // Q16.16 · texels
   const int64_t pmin = px < py ? px : py;
@@ -582,8 +581,10 @@ uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
   const uint64_t s2 = (uint64_t{65536} * 65536) - uint64_t{c} * c;
   uint64_t tan16 = (uint64_t{internal::isqrt64(s2)} << 16) / c;
   if (tan16 > (uint64_t{16} << 16)) tan16 = uint64_t{16} << 16;
+  const int64_t dr = depth16(w - near);
   const int64_t bias_c = depth16(m.bias_constant.raw());
-  const int64_t tau_d = depth16(texel(w));  // Q.16 depth units per texel
+  const int64_t tw = texel(w);
+  const int64_t tau_d = depth16(tw);  // Q.16 depth units per texel
   const auto bias = [&](int64_t radius16) {
     const int64_t slope = (((int64_t{m.bias_slope.raw()} * tau_d) >> 16) * static_cast<int64_t>(tan16)) >> 16;
     return bias_c + ((slope * (65536 + radius16)) >> 16);
@@ -592,34 +593,33 @@ uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
     return shadow_taps(m.depth, tx, ty, k, radius16, thr, blocked_sum);
   };
   const int64_t rmax = int64_t{kMaxShadowRadius} << 16;
-  const auto visibility = [&](int k, int64_t radius16) -> uint32_t {
-    const int n = (2 * k + 1) * (2 * k + 1);
-    const int blocked = taps(k, radius16, dr - bias(radius16), nullptr);
-    return static_cast<uint32_t>((static_cast<uint32_t>(n - blocked) * 65536u + static_cast<uint32_t>(n) / 2) /
-                                 static_cast<uint32_t>(n));
-  };
-  const int k0 = m.filter;
-  if (m.light_size.raw() == 0) return visibility(k0, int64_t{k0} << 16);
-  // PCSS: the blocker search, then the penumbra's filter radius.
-  const int k = k0 < 1 ? 1 : k0;
-  const int64_t L = m.light_size.raw();
-  const int64_t tau_near = texel(near);
-  const auto clampr = [&](int64_t r) { return r < (int64_t{k} << 16) ? (int64_t{k} << 16) : (r > rmax ? rmax : r); };
-  const int64_t rs = clampr(
-      static_cast<int64_t>((static_cast<uint64_t>(L) * static_cast<uint64_t>(w - near)) / static_cast<uint64_t>(w)) *
-      65536 / (tau_near > 0 ? tau_near : 1));
-  int64_t sum = 0;
-  const int nb = taps(k, rs, dr - bias(rs), &sum);
-  if (nb == 0) return 65536;
-  // Mean blocker depth (texel units) → its distance w_b (raw).
-  const int64_t wb = near + static_cast<int64_t>((static_cast<uint64_t>(sum) * static_cast<uint64_t>(fn)) /
-                                                 (uint64_t{65535} * static_cast<uint64_t>(nb)));
-  if (wb <= 0) return 0;
-  const int64_t tw = texel(w);
-  const int64_t pen = static_cast<int64_t>((static_cast<uint64_t>(L) * static_cast<uint64_t>(w > wb ? w - wb : 0)) /
-                                           static_cast<uint64_t>(wb));  // raw
-  const int64_t rp = clampr(pen * 32768 / (tw > 0 ? tw : 1));           // half the penumbra, texels Q16.16
-  return visibility(k, rp);
+  // The filter: (2k + 1)² taps over radius16 (texels, Q16.16); PCSS chooses both below.
+  int k = m.filter;
+  int64_t radius16 = int64_t{k} << 16;
+  if (m.light_size.raw() != 0) {
+    // PCSS: the blocker search, then the penumbra's filter radius.
+    k = k < 1 ? 1 : k;
+    const int64_t L = m.light_size.raw();
+    const int64_t tau_near = texel(near);
+    const auto clampr = [&](int64_t r) { return r < (int64_t{k} << 16) ? (int64_t{k} << 16) : (r > rmax ? rmax : r); };
+    const int64_t rs = clampr(
+        static_cast<int64_t>((static_cast<uint64_t>(L) * static_cast<uint64_t>(w - near)) / static_cast<uint64_t>(w)) *
+        65536 / (tau_near > 0 ? tau_near : 1));
+    int64_t sum = 0;
+    const int nb = taps(k, rs, dr - bias(rs), &sum);
+    if (nb == 0) return 65536;
+    // Mean blocker depth (texel units) → its distance w_b (raw).
+    const int64_t wb = near + static_cast<int64_t>((static_cast<uint64_t>(sum) * static_cast<uint64_t>(fn)) /
+                                                   (uint64_t{65535} * static_cast<uint64_t>(nb)));
+    if (wb <= 0) return 0;
+    const int64_t pen = static_cast<int64_t>((static_cast<uint64_t>(L) * static_cast<uint64_t>(w > wb ? w - wb : 0)) /
+                                             static_cast<uint64_t>(wb));  // raw
+    radius16 = clampr(pen * 32768 / (tw > 0 ? tw : 1));                   // half the penumbra, texels Q16.16
+  }
+  const int n = (2 * k + 1) * (2 * k + 1);
+  const int blocked = taps(k, radius16, dr - bias(radius16), nullptr);
+  return static_cast<uint32_t>((static_cast<uint32_t>(n - blocked) * 65536u + static_cast<uint32_t>(n) / 2) /
+                               static_cast<uint32_t>(n));
 }
 
 }  // namespace
