@@ -456,8 +456,9 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   return static_cast<uint32_t>(sq > cap ? cap : sq);
 }
 
-AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q p, Vec3u n, Vec3u v,
-                        bool want_specular) {
+// area_terms' body (inlined into it: one copy, no second call per point).
+[[gnu::always_inline]] inline AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q p,
+                                                      Vec3u n, Vec3u v, bool want_specular) {
   AreaTerms out;
   const int64_t rel[3] = {int64_t{a.centre.x.raw()} - p.x.raw(), int64_t{a.centre.y.raw()} - p.y.raw(),
                           int64_t{a.centre.z.raw()} - p.z.raw()};
@@ -548,7 +549,8 @@ AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q
   return blocked;
 }
 
-uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
+// shadow_visibility's body (inlined into it).
+[[gnu::always_inline]] inline uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
   const Vec4q q = transform_point(m.eye_to_light, p);
   const int64_t x = q.x.raw(), y = q.y.raw(), w = -int64_t{q.z.raw()};
   const int64_t near = m.near.raw(), fn = int64_t{m.far.raw()} - near;
