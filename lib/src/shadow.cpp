@@ -35,23 +35,44 @@ uint16_t acos_units(int64_t c) {
   return static_cast<uint16_t>(hi);
 }
 
-// |v| for a Q16.16 difference vector (raw units), exact floor of the square root.
-int64_t length_raw(int64_t x, int64_t y, int64_t z) {
-  int sh = 0;
-  while (iabs(x) >= (int64_t{1} << 30) || iabs(y) >= (int64_t{1} << 30) || iabs(z) >= (int64_t{1} << 30))
-    x /= 2, y /= 2, z /= 2, ++sh;
-  return int64_t{internal::isqrt64(static_cast<uint64_t>(x * x + y * y + z * z))} << sh;
+// v[i] halved (rounding towards zero) until every |v[i]| is below 2^bits; returns the number of
+// halvings k. k halvings are one truncating division by 2^k, and the or of the magnitudes
+// compares with a power of two as the largest magnitude does.
+int shrink_below(int64_t v[3], int bits) {
+  uint64_t m = 0;
+  for (int i = 0; i < 3; ++i) m |= math_detail::abs_u64(v[i]);
+  const int k = m >> bits == 0 ? 0 : 64 - math_detail::clz64(m) - bits;
+  for (int i = 0; i < 3; ++i) {
+    const uint64_t a = math_detail::abs_u64(v[i]) >> k;
+    v[i] = v[i] < 0 ? -static_cast<int64_t>(a) : static_cast<int64_t>(a);
+  }
+  return k;
 }
 
-Q16_16 q16(int64_t raw) {
+// |v| for a Q16.16 difference vector (raw units, |v[i]| < 2^62), exact floor of the square root
+// of the vector shrunk below 2^30 per component, scaled back.
+[[gnu::noinline]] int64_t length_raw(int64_t x, int64_t y, int64_t z) {
+  int64_t v[3] = {x, y, z};
+  const int sh = shrink_below(v, 30);
+  uint64_t s = 0;  // < 3·2^60
+  for (const int64_t c : v)
+    s += static_cast<uint64_t>(internal::mul64_setup(static_cast<int32_t>(c), static_cast<int32_t>(c)));
+  return int64_t{internal::isqrt64(s)} << sh;
+}
+
+// |v| > INT32_MAX (INT32_MIN included).
+bool beyond_int32(int64_t v) {
+  return v > INT32_MAX || v < -INT32_MAX;
+}
+
+[[gnu::noinline]] Q16_16 q16(int64_t raw) {
   return Q16_16::from_raw(Q16_16::clamp_rep(raw));
 }
 
 // A look-at from eye along the unit direction d (Q2.14), with an up vector not parallel to it.
 Status look_along(Vec3q eye, Vec3u d, Mat4* view) {
-  const Vec3q target = raw3(Q16_16::clamp_rep(int64_t{eye.x.raw()} + d.x.raw() * 4),
-                            Q16_16::clamp_rep(int64_t{eye.y.raw()} + d.y.raw() * 4),
-                            Q16_16::clamp_rep(int64_t{eye.z.raw()} + d.z.raw() * 4));
+  const Vec3q target = {q16(int64_t{eye.x.raw()} + d.x.raw() * 4), q16(int64_t{eye.y.raw()} + d.y.raw() * 4),
+                        q16(int64_t{eye.z.raw()} + d.z.raw() * 4)};
   const bool steep = iabs(d.y.raw()) > 14746;  // |d_y| > 0.9
   const Vec3q up = steep ? raw3(65536, 0, 0) : raw3(0, 65536, 0);
   return look_at(eye, target, up, view);
@@ -74,16 +95,21 @@ Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* ma
   one.light_count = 1;
   if (validate(one) != Status::kOk || L.type == LightType::kPoint) return Status::kBadLight;
   ShadowMap m = *map;
+  const int32_t c3[3] = {centre.x.raw(), centre.y.raw(), centre.z.raw()};
   const int64_t r = radius.raw();
   m.light_size = Q16_16::zero();
   m.bound = false;
   if (L.type == LightType::kDirectional) {
     const Vec3u d = L.direction;
-    const auto at = [&](Q16_16 c, Q2_14 dc) { return int64_t{c.raw()} + ((int64_t{dc.raw()} * 2 * r) >> 14); };
-    const int64_t ex = at(centre.x, d.x), ey = at(centre.y, d.y), ez = at(centre.z, d.z);
-    if (iabs(ex) > INT32_MAX || iabs(ey) > INT32_MAX || iabs(ez) > INT32_MAX || 7 * r / 2 > INT32_MAX)
-      return Status::kOutOfRange;
-    const Vec3q eye = raw3(static_cast<int32_t>(ex), static_cast<int32_t>(ey), static_cast<int32_t>(ez));
+    const int16_t d3[3] = {d.x.raw(), d.y.raw(), d.z.raw()};
+    int32_t e3[3];  // centre + 2·radius·direction
+    for (int i = 0; i < 3; ++i) {
+      const int64_t e = c3[i] + ((internal::mul64_setup(d3[i], radius.raw()) * 2) >> 14);
+      if (beyond_int32(e)) return Status::kOutOfRange;
+      e3[i] = static_cast<int32_t>(e);
+    }
+    if (7 * r / 2 > INT32_MAX) return Status::kOutOfRange;
+    const Vec3q eye = raw3(e3[0], e3[1], e3[2]);
     // The view looks from the light towards the scene: along −direction.
     if (const Status s = look_along(eye, -d, &m.view); s != Status::kOk) return s;
     m.perspective = false;
@@ -98,20 +124,27 @@ Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* ma
   if (L.type == LightType::kRectangle) {
     const Vec3q& u = L.edge_u;
     const Vec3q& v = L.edge_v;
-    const int64_t cx = int64_t{u.y.raw()} * v.z.raw() - int64_t{u.z.raw()} * v.y.raw();
-    const int64_t cy = int64_t{u.z.raw()} * v.x.raw() - int64_t{u.x.raw()} * v.z.raw();
-    const int64_t cz = int64_t{u.x.raw()} * v.y.raw() - int64_t{u.y.raw()} * v.x.raw();
-    int64_t a = cx, b = cy, c = cz;
-    while (iabs(a) >= (int64_t{1} << 61) || iabs(b) >= (int64_t{1} << 61) || iabs(c) >= (int64_t{1} << 61))
-      a /= 2, b /= 2, c /= 2;
-    if (!normalize64(a, b, c, &axis)) return Status::kBadLight;
+    const int32_t u3[3] = {u.x.raw(), u.y.raw(), u.z.raw()}, v3[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
+    int64_t n[3];  // u × v, exact
+    for (int i = 0; i < 3; ++i) {
+      const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
+      n[i] = internal::mul64_setup(u3[j], v3[k]) - internal::mul64_setup(u3[k], v3[j]);
+    }
+    shrink_below(n, 61);
+    if (!normalize64(n[0], n[1], n[2], &axis)) return Status::kBadLight;
     m.light_size = q16(length_raw(u.x.raw(), u.y.raw(), u.z.raw()) + length_raw(v.x.raw(), v.y.raw(), v.z.raw()));
   } else if (L.type == LightType::kDisc) {
     m.light_size = q16(2 * int64_t{L.radius.raw()});
   }
-  const int64_t dx = int64_t{centre.x.raw()} - L.position.x.raw(), dy = int64_t{centre.y.raw()} - L.position.y.raw(),
-                dz = int64_t{centre.z.raw()} - L.position.z.raw();
-  const int64_t dist = length_raw(dx, dy, dz);
+  const int32_t p3[3] = {L.position.x.raw(), L.position.y.raw(), L.position.z.raw()};
+  const int16_t a3[3] = {axis.x.raw(), axis.y.raw(), axis.z.raw()};
+  int64_t dv[3];      // centre − position
+  int64_t along = 0;  // dv·axis, Q16.16 × Q2.14
+  for (int i = 0; i < 3; ++i) {
+    dv[i] = int64_t{c3[i]} - p3[i];
+    along += dv[i] * a3[i];
+  }
+  const int64_t dist = length_raw(dv[0], dv[1], dv[2]);
   uint32_t half;  // half the field of view, binary units
   if (L.type == LightType::kSpot) {
     half = acos_units(int64_t{L.cos_cutoff.raw()} << 16);
@@ -119,7 +152,7 @@ Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* ma
     // The sphere seen from the light: its centre's offset along the axis (a) and across it (b);
     // the half-angle atan2(b + r, a), a at least r/4 (a light inside the sphere looks at the
     // part of it ahead).
-    const int64_t a = (dx * axis.x.raw() + dy * axis.y.raw() + dz * axis.z.raw()) >> 14;
+    const int64_t a = along >> 14;
     const int64_t b2 = dist * dist - a * a;
     const int64_t b = b2 > 0 ? static_cast<int64_t>(internal::isqrt64(static_cast<uint64_t>(b2))) : 0;
     const int64_t ahead = a > r / 4 ? a : r / 4;
