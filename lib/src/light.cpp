@@ -31,8 +31,8 @@ bool corners_fit(Vec3q c, const int64_t extent[3]) {
     if ((v[i] < 0 ? -v[i] : v[i]) + extent[i] > INT32_MAX) return false;
   return true;
 }
-int64_t abs64(Q16_16 v) {
-  return v.raw() < 0 ? -int64_t{v.raw()} : int64_t{v.raw()};
+int64_t abs64(int32_t v) {
+  return v < 0 ? -int64_t{v} : int64_t{v};
 }
 
 Status validate_area(const Light& l) {
@@ -40,20 +40,24 @@ Status validate_area(const Light& l) {
   if (l.area_specular != AreaSpecular::kRepresentative && l.area_specular != AreaSpecular::kSampled)
     return Status::kBadLight;
   if (l.area_samples < 1 || l.area_samples > kMaxAreaSamples) return Status::kBadLight;
+  int64_t ext[3];  // the corners' largest offset from the centre per axis
   if (l.type == LightType::kRectangle) {
     const Vec3q& u = l.edge_u;
     const Vec3q& v = l.edge_v;
-    const int64_t cx = int64_t{u.y.raw()} * v.z.raw() - int64_t{u.z.raw()} * v.y.raw();
-    const int64_t cy = int64_t{u.z.raw()} * v.x.raw() - int64_t{u.x.raw()} * v.z.raw();
-    const int64_t cz = int64_t{u.x.raw()} * v.y.raw() - int64_t{u.y.raw()} * v.x.raw();
-    if (cx == 0 && cy == 0 && cz == 0) return Status::kBadLight;  // zero area
-    const int64_t ext[3] = {abs64(u.x) + abs64(v.x), abs64(u.y) + abs64(v.y), abs64(u.z) + abs64(v.z)};
-    return corners_fit(l.position, ext) ? Status::kOk : Status::kBadLight;
+    const int32_t u3[3] = {u.x.raw(), u.y.raw(), u.z.raw()}, v3[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
+    bool flat = true;  // u × v = 0: zero area
+    for (int i = 0; i < 3; ++i) {
+      const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
+      flat = flat && int64_t{u3[j]} * v3[k] == int64_t{u3[k]} * v3[j];
+      ext[i] = abs64(u3[i]) + abs64(v3[i]);
+    }
+    if (flat) return Status::kBadLight;
+  } else {
+    if (l.radius.raw() <= 0 || !unit(l.spot_direction)) return Status::kBadLight;
+    // The equal-area polygon reaches 1.05·radius (lighting.hpp); 1.25 keeps a margin.
+    const int64_t r = int64_t{l.radius.raw()} * 5 / 4;
+    for (int64_t& e : ext) e = r;
   }
-  if (l.radius.raw() <= 0 || !unit(l.spot_direction)) return Status::kBadLight;
-  // The equal-area polygon reaches 1.05·radius (lighting.hpp); 1.25 keeps a margin.
-  const int64_t r = int64_t{l.radius.raw()} * 5 / 4;
-  const int64_t ext[3] = {r, r, r};
   return corners_fit(l.position, ext) ? Status::kOk : Status::kBadLight;
 }
 
@@ -83,14 +87,27 @@ Status validate_light(const Light& l) {
   return Status::kOk;
 }
 
+// transform_dir, one copy for the three uses below.
+[[gnu::noinline]] Vec3q move_vector(const Mat4& view, Vec3q v) {
+  return transform_dir(view, v);
+}
+
 // A Q2.14 direction through the upper 3×3 of view (in Q16.16), renormalised.
 bool move_direction(const Mat4& view, Vec3u d, Vec3u* out) {
   const Vec3q v{Q16_16::from_raw(d.x.raw() * 4), Q16_16::from_raw(d.y.raw() * 4), Q16_16::from_raw(d.z.raw() * 4)};
-  return normalize(transform_dir(view, v), out);
+  return normalize(move_vector(view, v), out);
 }
 
 bool saturated(Q16_16 v) {
   return v == Q16_16::max() || v == Q16_16::min();
+}
+
+// The point through view; false when a component saturated (left Q16.16).
+bool move_position(const Mat4& view, Vec3q p, Vec3q* out) {
+  const Vec4q q = transform_point(view, p);
+  if (saturated(q.x) || saturated(q.y) || saturated(q.z)) return false;
+  *out = {q.x, q.y, q.z};
+  return true;
 }
 
 }  // namespace
@@ -121,20 +138,16 @@ Status to_eye_space(const Light& world, const Mat4& view, Light* eye) {
     if (!move_direction(view, world.direction, &e.direction)) return Status::kBadLight;
   } else if (world.type == LightType::kRectangle || world.type == LightType::kDisc) {
     if constexpr (!compiled(feature::kAreaLight)) return Status::kFeatureNotCompiled;
-    const Vec4q q = transform_point(view, world.position);
-    if (saturated(q.x) || saturated(q.y) || saturated(q.z)) return Status::kOutOfRange;
-    e.position = {q.x, q.y, q.z};
+    if (!move_position(view, world.position, &e.position)) return Status::kOutOfRange;
     if (world.type == LightType::kRectangle) {
-      e.edge_u = transform_dir(view, world.edge_u);
-      e.edge_v = transform_dir(view, world.edge_v);
+      e.edge_u = move_vector(view, world.edge_u);
+      e.edge_v = move_vector(view, world.edge_v);
     } else if (!move_direction(view, world.spot_direction, &e.spot_direction)) {
       return Status::kBadLight;
     }
     if (validate_area(e) != Status::kOk) return Status::kOutOfRange;  // a corner left Q16.16
   } else {
-    const Vec4q q = transform_point(view, world.position);
-    if (saturated(q.x) || saturated(q.y) || saturated(q.z)) return Status::kOutOfRange;
-    e.position = {q.x, q.y, q.z};
+    if (!move_position(view, world.position, &e.position)) return Status::kOutOfRange;
     if (world.type == LightType::kSpot && !move_direction(view, world.spot_direction, &e.spot_direction))
       return Status::kBadLight;
   }
