@@ -17,10 +17,8 @@ Status Mesh::validate() const {
 }
 
 namespace {
-struct Cross {
-  int64_t x, y, z;
-};
-bool face_cross(const Vec3q* p, const uint16_t* idx, Cross* out) {
+// (b − a) × (c − a) of the face idx, exact; false when an edge component exceeds 2^24 raw.
+bool face_cross(const Vec3q* p, const uint16_t* idx, int64_t out[3]) {
   const Vec3q a = p[idx[0]], b = p[idx[1]], c = p[idx[2]];
   const int64_t e1[3] = {int64_t{b.x.raw()} - a.x.raw(), int64_t{b.y.raw()} - a.y.raw(),
                          int64_t{b.z.raw()} - a.z.raw()};
@@ -29,7 +27,12 @@ bool face_cross(const Vec3q* p, const uint16_t* idx, Cross* out) {
   constexpr int64_t kLim = int64_t{1} << 24;
   for (int i = 0; i < 3; ++i)
     if (internal::abs64(e1[i]) > kLim || internal::abs64(e2[i]) > kLim) return false;
-  *out = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  // Each edge component within ±2^24 fits int32, so the products are mul64_setup's.
+  for (int i = 0; i < 3; ++i) {
+    const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
+    out[i] = internal::mul64_setup(static_cast<int32_t>(e1[j]), static_cast<int32_t>(e2[k])) -
+             internal::mul64_setup(static_cast<int32_t>(e1[k]), static_cast<int32_t>(e2[j]));
+  }
   return true;
 }
 }  // namespace
@@ -43,11 +46,9 @@ Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uin
   // Pass 1: the largest cross-product component sets one common scale.
   int64_t mx = 0;
   for (uint32_t t = 0; t < triangle_count; ++t) {
-    Cross c;
-    if (!face_cross(positions, indices + 3 * t, &c)) return Status::kOutOfRange;
-    const int64_t m = internal::abs64(c.x) > internal::abs64(c.y) ? internal::abs64(c.x) : internal::abs64(c.y);
-    mx = m > mx ? m : mx;
-    mx = internal::abs64(c.z) > mx ? internal::abs64(c.z) : mx;
+    int64_t c[3];
+    if (!face_cross(positions, indices + 3 * t, c)) return Status::kOutOfRange;
+    for (const int64_t v : c) mx = internal::abs64(v) > mx ? internal::abs64(v) : mx;
   }
   // The busiest vertex bounds the per-vertex sum: with v faces each term must stay below
   // 2^31/v (a vertex may have up to 65535 faces), so no int32 sum can overflow.
@@ -63,10 +64,10 @@ Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uin
   for (uint32_t i = 0; i < vertex_count; ++i) scratch[i] = {0, 0, 0};
   // Pass 2: sum the scaled face vectors per vertex (each ≤ min(2^20, 2^31/valence)).
   for (uint32_t t = 0; t < triangle_count; ++t) {
-    Cross c;
-    (void)face_cross(positions, indices + 3 * t, &c);
-    const int32_t cx = static_cast<int32_t>(c.x >> shift), cy = static_cast<int32_t>(c.y >> shift),
-                  cz = static_cast<int32_t>(c.z >> shift);
+    int64_t c[3];
+    (void)face_cross(positions, indices + 3 * t, c);
+    const int32_t cx = static_cast<int32_t>(c[0] >> shift), cy = static_cast<int32_t>(c[1] >> shift),
+                  cz = static_cast<int32_t>(c[2] >> shift);
     for (uint32_t k = 0; k < 3; ++k) {
       Vec3<int32_t>& s = scratch[indices[3 * t + k]];
       s.x += cx;
