@@ -39,10 +39,34 @@ Status check(const StreamFrame& frame, const StreamBuffers& buffers) {
   return Status::kOk;
 }
 
-// The band loop. draw_band(target, stats) rasterises every draw into the cleared band.
-template <typename DrawBand>
-Status run(const StreamFrame& frame, const StreamBuffers& buffers, BandSink& sink, DrawStats* stats,
-           DrawBand&& draw_band) {
+// What a band draws: prepared draws (calls == nullptr), or draw calls prepared in turn into work.
+struct Draws {
+  const Prepared* prepared;
+  const DrawCall* calls;
+  uint32_t count;
+  PreparedVertex* scratch;
+  uint32_t scratch_count;
+  Prepared* work;
+};
+
+// Rasterises every draw into the cleared band.
+Status draw_band(const StreamFrame& frame, const Draws& d, const Target& target, DrawStats* total) {
+  for (uint32_t i = 0; i < d.count; ++i) {
+    const Prepared* p = d.work;
+    if (d.calls == nullptr)
+      p = &d.prepared[i];
+    else if (const Status s = prepare(d.calls[i], frame.width, frame.height, d.scratch, d.scratch_count, d.work);
+             s != Status::kOk)
+      return s;
+    DrawStats s;
+    if (const Status r = raster(*p, target, &s); r != Status::kOk) return r;
+    if (total != nullptr) add(total, s);
+  }
+  return Status::kOk;
+}
+
+// The band loop, one copy for both entry points.
+Status run(const StreamFrame& frame, const StreamBuffers& buffers, BandSink& sink, DrawStats* stats, const Draws& d) {
   if (const Status s = check(frame, buffers); s != Status::kOk) return s;
   if (stats != nullptr) *stats = DrawStats{};
   const bool two = buffers.color[1] != nullptr && buffers.color[1] != buffers.color[0];
@@ -70,7 +94,7 @@ Status run(const StreamFrame& frame, const StreamBuffers& buffers, BandSink& sin
     target.band_y = y;
     target.color.fill(frame.clear_color);
     target.depth.fill(kDepthClear);
-    if (const Status s = draw_band(target, stats); s != Status::kOk) return finish(s);
+    if (const Status s = draw_band(frame, d, target, stats); s != Status::kOk) return finish(s);
     const uint32_t pixels = static_cast<uint32_t>(frame.width) * static_cast<uint32_t>(rows);
     if (frame.order == PixelOrder::kBigEndian) store_big_endian(buffers.color[b], pixels);
     if (const Status s = finish(Status::kOk); s != Status::kOk) return s;
@@ -93,30 +117,14 @@ Status run(const StreamFrame& frame, const StreamBuffers& buffers, BandSink& sin
 Status stream_frame(const StreamFrame& frame, const Prepared* draws, uint32_t draw_count, const StreamBuffers& buffers,
                     BandSink& sink, DrawStats* stats) {
   if (draws == nullptr && draw_count > 0) return Status::kBadBuffer;
-  return run(frame, buffers, sink, stats, [&](const Target& target, DrawStats* total) {
-    for (uint32_t i = 0; i < draw_count; ++i) {
-      DrawStats s;
-      if (const Status r = raster(draws[i], target, &s); r != Status::kOk) return r;
-      if (total != nullptr) add(total, s);
-    }
-    return Status::kOk;
-  });
+  return run(frame, buffers, sink, stats, Draws{draws, nullptr, draw_count, nullptr, 0, nullptr});
 }
 
 Status stream_draws(const StreamFrame& frame, const DrawCall* calls, uint32_t call_count, PreparedVertex* scratch,
                     uint32_t scratch_count, Prepared* work, const StreamBuffers& buffers, BandSink& sink,
                     DrawStats* stats) {
   if ((calls == nullptr && call_count > 0) || work == nullptr) return Status::kBadBuffer;
-  return run(frame, buffers, sink, stats, [&](const Target& target, DrawStats* total) {
-    for (uint32_t i = 0; i < call_count; ++i) {
-      if (const Status p = prepare(calls[i], frame.width, frame.height, scratch, scratch_count, work); p != Status::kOk)
-        return p;
-      DrawStats s;
-      if (const Status r = raster(*work, target, &s); r != Status::kOk) return r;
-      if (total != nullptr) add(total, s);
-    }
-    return Status::kOk;
-  });
+  return run(frame, buffers, sink, stats, Draws{nullptr, calls, call_count, scratch, scratch_count, work});
 }
 
 }  // namespace fixshade
