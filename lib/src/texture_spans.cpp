@@ -19,9 +19,9 @@ inline int32_t clamp_range(int32_t v, TexturedTriangle::Range r) {
   return v < r.lo ? r.lo : (v > r.hi ? r.hi : v);
 }
 
-// The exact point at pixel (x, row) of level lv.
-template <bool kFast>
-TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row) {
+// The exact point at pixel (x, row) of level lv. `fast`: the fast loops' triangles (no slivers,
+// powers of two), where moving to level k is a rounding shift.
+TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row, bool fast) {
   const uint32_t ux = static_cast<uint32_t>(x), ur = static_cast<uint32_t>(row);
   int32_t u = static_cast<int32_t>(at(t.u, ux, ur)), v = static_cast<int32_t>(at(t.v, ux, ur));
   int32_t r = static_cast<int32_t>(at(t.r, ux, ur)), g = static_cast<int32_t>(at(t.g, ux, ur)),
@@ -32,10 +32,10 @@ TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, i
     v = q_correct(v, rq);
     if (kPerspOn && t.color_perspective) r = q_correct(r, rq), g = q_correct(g, rq), b = q_correct(b, rq);
   }
-  if (!kFast && t.clamped) u = clamp_range(u, t.ru), v = clamp_range(v, t.rv);
+  if (!fast && t.clamped) u = clamp_range(u, t.ru), v = clamp_range(v, t.rv);
   const auto unit = [](int32_t c) { return c < 0 ? 0 : (c > 65536 ? 65536 : c); };
   const bool bil = t.tex->filter == TextureFilter::kBilinear;
-  if constexpr (kFast) {
+  if (fast) {
     // Powers of two: level k's scale is exactly 2^-k, so to_level is a rounding shift.
     const int k = lv.index;
     const int32_t half = bil ? 1 << (kTexFrac - 1) : 0;
@@ -175,10 +175,10 @@ void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz
     fast_pixels<kBilinear, Lit::kConstant>(cp, zp, n, z, dz, p, s, fl);
 }
 
-}  // namespace
-
-template <TexLoop L>
-void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
+// The rows of a triangle: the general loop (kGeneric) or one of the fast ones (nearest or
+// bilinear, chosen per segment), so that both fast loops share one copy of the row code.
+template <bool kGeneric>
+void rows_of(const TexturedTriangle& t, const RowBatch& batch, bool bilinear) {
   uint16_t* crow = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
   uint16_t* zrow = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
   int32_t row = batch.row0;
@@ -187,22 +187,24 @@ void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
     if (x0 >= x1) continue;
     const TexLevel& lv = t.tex->levels[t.level >= 0 ? t.level : span_level_of(t, x0, row)];
     uint32_t z = at(t.z, static_cast<uint32_t>(x0), static_cast<uint32_t>(row));
-    constexpr bool kFast = L != TexLoop::kGeneric;
-    TexPoint a = endpoint_of<kFast>(t, lv, x0, row);
+    constexpr bool kFast = !kGeneric;
+    TexPoint a = endpoint_of(t, lv, x0, row, kFast);
     const FastLevel fl{reinterpret_cast<const uint16_t*>(lv.texels), lv.s.mask, lv.t.mask, lv.log2_width};
     for (int32_t x = x0; x < x1;) {
       const int32_t n = x1 - x < kTexSegment ? x1 - x : kTexSegment;
       Steps s{0, 0, 0, 0, 0, t.z.dx};
       TexPoint b = a;
       if (n > 1 || kTexSegment == 1) {
-        b = endpoint_of<kFast>(t, lv, x + n, row);
+        b = endpoint_of(t, lv, x + n, row, kFast);
         s.du = step_of(a.u, b.u, n), s.dv = step_of(a.v, b.v, n);
         s.dr = step_of(a.r, b.r, n), s.dg = step_of(a.g, b.g, n), s.db = step_of(a.b, b.b, n);
       }
-      if constexpr (L == TexLoop::kGeneric)
+      if constexpr (kGeneric)
         generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
+      else if (bilinear)
+        fast_segment<true>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
       else
-        fast_segment<L == TexLoop::kFastBilinear>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
+        fast_segment<false>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
       z += static_cast<uint32_t>(n) * t.z.dx;
       a = b;
       x += n;
@@ -210,8 +212,15 @@ void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
   }
 }
 
+}  // namespace
+
+template <TexLoop L>
+void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
+  rows_of<L == TexLoop::kGeneric>(t, batch, L == TexLoop::kFastBilinear);
+}
+
 TexPoint textured_point(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row) {
-  return endpoint_of<false>(t, lv, x, row);
+  return endpoint_of(t, lv, x, row, false);
 }
 int textured_span_level(const TexturedTriangle& t, int32_t x, int32_t row) {
   return span_level_of(t, x, row);
