@@ -46,29 +46,34 @@ TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, i
   }
 }
 
+// q_correct, one copy for the per-span level choice below (the segment ends keep it inline).
+[[gnu::noinline]] int32_t corrected(int32_t a, QRecip rq) {
+  return q_correct(a, rq);
+}
+
 // |∂a/∂x| for a premultiplied slot A (value a = A·2^qshift/q) with steps dA, dq: exactly
 // (dA·2^qshift − a·dq)/q, saturated.
 uint32_t derivative(int32_t a, int32_t dA, int32_t dq, QRecip rq, int qshift) {
   const int64_t num = (int64_t{dA} * (int64_t{1} << qshift)) - mul64(a, dq);
   int64_t n = num >> qshift;
   n = n > INT32_MAX / 2 ? INT32_MAX / 2 : (n < -(INT32_MAX / 2) ? -(INT32_MAX / 2) : n);
-  const int32_t d = q_correct(static_cast<int32_t>(n), rq);
+  const int32_t d = corrected(static_cast<int32_t>(n), rq);
   return static_cast<uint32_t>(d < 0 ? -d : d);
 }
 
 // The mipmap level of the span starting at (x, row): from ρ there (texture.hpp).
 int span_level_of(const TexturedTriangle& t, int32_t x, int32_t row) {
   const uint32_t ux = static_cast<uint32_t>(x), ur = static_cast<uint32_t>(row);
-  const int32_t U = static_cast<int32_t>(at(t.u, ux, ur)), V = static_cast<int32_t>(at(t.v, ux, ur));
   const QRecip rq = q_recip(static_cast<int32_t>(at(t.q, ux, ur)), t.q_shift);
-  const int32_t u = q_correct(U, rq), v = q_correct(V, rq);
   const int32_t dqx = static_cast<int32_t>(t.q.dx), dqy = static_cast<int32_t>(t.q.dy);
-  const int qs = t.q_shift;
-  uint32_t rho = derivative(u, static_cast<int32_t>(t.u.dx), dqx, rq, qs);
-  const uint32_t d[3] = {derivative(u, static_cast<int32_t>(t.u.dy), dqy, rq, qs),
-                         derivative(v, static_cast<int32_t>(t.v.dx), dqx, rq, qs),
-                         derivative(v, static_cast<int32_t>(t.v.dy), dqy, rq, qs)};
-  for (const uint32_t e : d) rho = e > rho ? e : rho;
+  uint32_t rho = 0;  // the largest of |∂u/∂x|, |∂u/∂y|, |∂v/∂x|, |∂v/∂y|
+  const TexturedTriangle::Linear* const coords[2] = {&t.u, &t.v};
+  for (const TexturedTriangle::Linear* c : coords) {
+    const int32_t a = corrected(static_cast<int32_t>(at(*c, ux, ur)), rq);
+    const uint32_t d[2] = {derivative(a, static_cast<int32_t>(c->dx), dqx, rq, t.q_shift),
+                           derivative(a, static_cast<int32_t>(c->dy), dqy, rq, t.q_shift)};
+    for (const uint32_t e : d) rho = e > rho ? e : rho;
+  }
   return mip_level(rho, t.tex->level_count);
 }
 
