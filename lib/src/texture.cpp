@@ -50,7 +50,8 @@ Status Texture::validate() const {
 namespace internal {
 
 namespace {
-TexAxis make_axis(int32_t size, Wrap wrap) {
+// One copy for both axes of every level.
+[[gnu::noinline]] TexAxis make_axis(int32_t size, Wrap wrap) {
   TexAxis a{};
   a.size = size;
   a.pow2 = is_pow2(size);
@@ -62,7 +63,7 @@ TexAxis make_axis(int32_t size, Wrap wrap) {
   return a;
 }
 // round(n_k·2^30/n_0).
-int32_t scale30(int32_t nk, int32_t n0) {
+[[gnu::noinline]] int32_t scale30(int32_t nk, int32_t n0) {
   return static_cast<int32_t>(((int64_t{nk} << 30) + n0 / 2) / n0);
 }
 }  // namespace
@@ -78,6 +79,7 @@ void prepare_texture(const TextureStage& stage, TextureSetup* out) {
   s.level_count = t.level_count <= kStoredLevels ? t.level_count : static_cast<uint8_t>(kStoredLevels);
   s.width0 = t.levels[0].width;
   s.height0 = t.levels[0].height;
+  s.fast = t.format == TexelFormat::kRgb565 && t.wrap_s == Wrap::kRepeat && t.wrap_t == Wrap::kRepeat;
   for (int k = 0; k < s.level_count; ++k) {
     const TextureLevel& l = t.levels[k];
     TexLevel& d = s.levels[k];
@@ -89,9 +91,8 @@ void prepare_texture(const TextureStage& stage, TextureSetup* out) {
     d.scale_t30 = scale30(l.height, s.height0);
     d.log2_width = static_cast<uint8_t>(31 - math_detail::clz32(l.width));
     d.index = static_cast<uint8_t>(k);
+    s.fast = s.fast && d.s.pow2 && d.t.pow2;
   }
-  s.fast = t.format == TexelFormat::kRgb565 && t.wrap_s == Wrap::kRepeat && t.wrap_t == Wrap::kRepeat;
-  for (int k = 0; k < s.level_count; ++k) s.fast = s.fast && s.levels[k].s.pow2 && s.levels[k].t.pow2;
 }
 
 }  // namespace internal
