@@ -64,6 +64,12 @@ bool valid_shading(ShadingMode m) {
   return m == ShadingMode::kFlat || m == ShadingMode::kGouraud || m == ShadingMode::kPhong;
 }
 
+// The features of a draw whose lighting is set up (setup) and texture stage validated.
+FeatureMask draw_features(const DrawCall& call, const LightingSetup& setup) {
+  return option_features(call.options) | (lit(call.texture) ? lighting_features(setup) : 0) |
+         texture_features(call.texture);
+}
+
 }  // namespace
 
 FeatureMask required_features(const DrawCall& call) {
@@ -71,8 +77,7 @@ FeatureMask required_features(const DrawCall& call) {
   LightingSetup setup;
   if (prepare_lighting(call.lighting, call.mesh->material, &setup) != Status::kOk) return 0;
   if (validate_stage(call.texture, *call.mesh) != Status::kOk) return 0;
-  return option_features(call.options) | (lit(call.texture) ? lighting_features(setup) : 0) |
-         texture_features(call.texture);
+  return draw_features(call, setup);
 }
 
 Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, PreparedVertex* scratch,
@@ -90,8 +95,7 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, 
   Prepared& p = *::new (static_cast<void*>(out)) Prepared{};  // reset in place (no Prepared on the stack)
   if (const Status s = prepare_lighting(call.lighting, mesh.material, &p.lighting); s != Status::kOk) return s;
   if (const Status s = validate_stage(call.texture, mesh); s != Status::kOk) return s;
-  p.features = option_features(call.options) | (lit(call.texture) ? lighting_features(p.lighting) : 0) |
-               texture_features(call.texture);
+  p.features = draw_features(call, p.lighting);
   if ((p.features & ~kCompiledFeatures) != 0) {
     p.fn = nullptr;
     return Status::kFeatureNotCompiled;
@@ -99,7 +103,8 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, 
   p.mesh = call.mesh;
   p.vertices = scratch;
   p.textured = call.texture.texture != nullptr;
-  if (p.textured) internal::prepare_texture(call.texture, &p.texture);
+  // (Without the texture feature a textured draw was refused above: no texture set-up is linked.)
+  if (compiled(feature::kTexture) && p.textured) internal::prepare_texture(call.texture, &p.texture);
   p.frame_width = frame_width;
   p.frame_height = frame_height;
   p.shading = call.options.shading;
