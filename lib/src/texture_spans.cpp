@@ -180,10 +180,10 @@ void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz
     fast_pixels<kBilinear, Lit::kConstant>(cp, zp, n, z, dz, p, s, fl);
 }
 
-// The rows of a triangle: the general loop (kGeneric) or one of the fast ones (nearest or
-// bilinear, chosen per segment), so that both fast loops share one copy of the row code.
-template <bool kGeneric>
-void rows_of(const TexturedTriangle& t, const RowBatch& batch, bool bilinear) {
+}  // namespace
+
+template <TexLoop L>
+void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
   uint16_t* crow = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
   uint16_t* zrow = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
   int32_t row = batch.row0;
@@ -192,7 +192,7 @@ void rows_of(const TexturedTriangle& t, const RowBatch& batch, bool bilinear) {
     if (x0 >= x1) continue;
     const TexLevel& lv = t.tex->levels[t.level >= 0 ? t.level : span_level_of(t, x0, row)];
     uint32_t z = at(t.z, static_cast<uint32_t>(x0), static_cast<uint32_t>(row));
-    constexpr bool kFast = !kGeneric;
+    constexpr bool kFast = L != TexLoop::kGeneric;
     TexPoint a = endpoint_of(t, lv, x0, row, kFast);
     const FastLevel fl{reinterpret_cast<const uint16_t*>(lv.texels), lv.s.mask, lv.t.mask, lv.log2_width};
     for (int32_t x = x0; x < x1;) {
@@ -204,24 +204,15 @@ void rows_of(const TexturedTriangle& t, const RowBatch& batch, bool bilinear) {
         s.du = step_of(a.u, b.u, n), s.dv = step_of(a.v, b.v, n);
         s.dr = step_of(a.r, b.r, n), s.dg = step_of(a.g, b.g, n), s.db = step_of(a.b, b.b, n);
       }
-      if constexpr (kGeneric)
+      if constexpr (L == TexLoop::kGeneric)
         generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
-      else if (bilinear)
-        fast_segment<true>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
       else
-        fast_segment<false>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
+        fast_segment<L == TexLoop::kFastBilinear>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
       z += static_cast<uint32_t>(n) * t.z.dx;
       a = b;
       x += n;
     }
   }
-}
-
-}  // namespace
-
-template <TexLoop L>
-void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
-  rows_of<L == TexLoop::kGeneric>(t, batch, L == TexLoop::kFastBilinear);
 }
 
 TexPoint textured_point(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row) {
