@@ -19,9 +19,9 @@ inline int32_t clamp_range(int32_t v, TexturedTriangle::Range r) {
   return v < r.lo ? r.lo : (v > r.hi ? r.hi : v);
 }
 
-// The exact point at pixel (x, row) of level lv.
-template <bool kFast>
-TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row) {
+// The exact point at pixel (x, row) of level lv. `fast`: the fast loops' triangles (no slivers,
+// powers of two), where moving to level k is a rounding shift.
+TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row, bool fast) {
   const uint32_t ux = static_cast<uint32_t>(x), ur = static_cast<uint32_t>(row);
   int32_t u = static_cast<int32_t>(at(t.u, ux, ur)), v = static_cast<int32_t>(at(t.v, ux, ur));
   int32_t r = static_cast<int32_t>(at(t.r, ux, ur)), g = static_cast<int32_t>(at(t.g, ux, ur)),
@@ -32,10 +32,10 @@ TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, i
     v = q_correct(v, rq);
     if (kPerspOn && t.color_perspective) r = q_correct(r, rq), g = q_correct(g, rq), b = q_correct(b, rq);
   }
-  if (!kFast && t.clamped) u = clamp_range(u, t.ru), v = clamp_range(v, t.rv);
+  if (!fast && t.clamped) u = clamp_range(u, t.ru), v = clamp_range(v, t.rv);
   const auto unit = [](int32_t c) { return c < 0 ? 0 : (c > 65536 ? 65536 : c); };
   const bool bil = t.tex->filter == TextureFilter::kBilinear;
-  if constexpr (kFast) {
+  if (fast) {
     // Powers of two: level k's scale is exactly 2^-k, so to_level is a rounding shift.
     const int k = lv.index;
     const int32_t half = bil ? 1 << (kTexFrac - 1) : 0;
@@ -46,29 +46,34 @@ TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, i
   }
 }
 
+// q_correct, one copy for the per-span level choice below (the segment ends keep it inline).
+[[gnu::noinline]] int32_t corrected(int32_t a, QRecip rq) {
+  return q_correct(a, rq);
+}
+
 // |∂a/∂x| for a premultiplied slot A (value a = A·2^qshift/q) with steps dA, dq: exactly
 // (dA·2^qshift − a·dq)/q, saturated.
 uint32_t derivative(int32_t a, int32_t dA, int32_t dq, QRecip rq, int qshift) {
   const int64_t num = (int64_t{dA} * (int64_t{1} << qshift)) - mul64(a, dq);
   int64_t n = num >> qshift;
   n = n > INT32_MAX / 2 ? INT32_MAX / 2 : (n < -(INT32_MAX / 2) ? -(INT32_MAX / 2) : n);
-  const int32_t d = q_correct(static_cast<int32_t>(n), rq);
+  const int32_t d = corrected(static_cast<int32_t>(n), rq);
   return static_cast<uint32_t>(d < 0 ? -d : d);
 }
 
 // The mipmap level of the span starting at (x, row): from ρ there (texture.hpp).
 int span_level_of(const TexturedTriangle& t, int32_t x, int32_t row) {
   const uint32_t ux = static_cast<uint32_t>(x), ur = static_cast<uint32_t>(row);
-  const int32_t U = static_cast<int32_t>(at(t.u, ux, ur)), V = static_cast<int32_t>(at(t.v, ux, ur));
   const QRecip rq = q_recip(static_cast<int32_t>(at(t.q, ux, ur)), t.q_shift);
-  const int32_t u = q_correct(U, rq), v = q_correct(V, rq);
   const int32_t dqx = static_cast<int32_t>(t.q.dx), dqy = static_cast<int32_t>(t.q.dy);
-  const int qs = t.q_shift;
-  uint32_t rho = derivative(u, static_cast<int32_t>(t.u.dx), dqx, rq, qs);
-  const uint32_t d[3] = {derivative(u, static_cast<int32_t>(t.u.dy), dqy, rq, qs),
-                         derivative(v, static_cast<int32_t>(t.v.dx), dqx, rq, qs),
-                         derivative(v, static_cast<int32_t>(t.v.dy), dqy, rq, qs)};
-  for (const uint32_t e : d) rho = e > rho ? e : rho;
+  uint32_t rho = 0;  // the largest of |∂u/∂x|, |∂u/∂y|, |∂v/∂x|, |∂v/∂y|
+  const TexturedTriangle::Linear* const coords[2] = {&t.u, &t.v};
+  for (const TexturedTriangle::Linear* c : coords) {
+    const int32_t a = corrected(static_cast<int32_t>(at(*c, ux, ur)), rq);
+    const uint32_t d[2] = {derivative(a, static_cast<int32_t>(c->dx), dqx, rq, t.q_shift),
+                           derivative(a, static_cast<int32_t>(c->dy), dqy, rq, t.q_shift)};
+    for (const uint32_t e : d) rho = e > rho ? e : rho;
+  }
   return mip_level(rho, t.tex->level_count);
 }
 
@@ -188,14 +193,14 @@ void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
     const TexLevel& lv = t.tex->levels[t.level >= 0 ? t.level : span_level_of(t, x0, row)];
     uint32_t z = at(t.z, static_cast<uint32_t>(x0), static_cast<uint32_t>(row));
     constexpr bool kFast = L != TexLoop::kGeneric;
-    TexPoint a = endpoint_of<kFast>(t, lv, x0, row);
+    TexPoint a = endpoint_of(t, lv, x0, row, kFast);
     const FastLevel fl{reinterpret_cast<const uint16_t*>(lv.texels), lv.s.mask, lv.t.mask, lv.log2_width};
     for (int32_t x = x0; x < x1;) {
       const int32_t n = x1 - x < kTexSegment ? x1 - x : kTexSegment;
       Steps s{0, 0, 0, 0, 0, t.z.dx};
       TexPoint b = a;
       if (n > 1 || kTexSegment == 1) {
-        b = endpoint_of<kFast>(t, lv, x + n, row);
+        b = endpoint_of(t, lv, x + n, row, kFast);
         s.du = step_of(a.u, b.u, n), s.dv = step_of(a.v, b.v, n);
         s.dr = step_of(a.r, b.r, n), s.dg = step_of(a.g, b.g, n), s.db = step_of(a.b, b.b, n);
       }
@@ -211,7 +216,7 @@ void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
 }
 
 TexPoint textured_point(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row) {
-  return endpoint_of<false>(t, lv, x, row);
+  return endpoint_of(t, lv, x, row, false);
 }
 int textured_span_level(const TexturedTriangle& t, int32_t x, int32_t row) {
   return span_level_of(t, x, row);
