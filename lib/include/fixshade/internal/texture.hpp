@@ -83,7 +83,7 @@ inline int32_t wrap_index(const TexAxis& a, int32_t i) {
   return static_cast<int32_t>(j - quot * static_cast<uint32_t>(a.size));
 }
 
-extern const uint16_t kGrey4Rgb565[16];  // grey4_rgb565 of 0..15 (texture_sample.cpp)
+extern const uint16_t kGrey4Rgb565[16];  // grey4_rgb565 of 0..15 (texture_spans.cpp)
 
 // The RGB565 colour of texel (x, y), both inside the level.
 inline uint16_t texel(const TextureSetup& t, const TexLevel& l, int32_t x, int32_t y) {
