@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The per-triangle pipeline (internal/raster.hpp): one instantiation per compiled shading mode.
+// The per-triangle pipeline (internal/raster.hpp): one triangle loop for every mode, which makes
+// the mode's per-triangle choices (lighting, drawing) at run time; the span passes are compiled
+// per mode.
 #include "fixshade/internal/raster.hpp"
 
 #include <type_traits>
@@ -851,26 +853,36 @@ struct ConstantShader {
   }
 }
 
-// Premultiplies the perspective-correct slots of a textured list: u, v (texture_perspective) and
-// the colours (perspective) by q/2^shift, normals and eye positions (perspective) by q/2^28; sets
-// q = 2^28·w_min/w. Returns the shift: the smallest in [0, kTexQShift] with every premultiplied
-// |a·q/2^shift| < 2^30 (|u| < 2^27 and q ≤ 2^28 make kTexQShift always enough).
-template <typename L>
-[[maybe_unused]] int premultiply_textured(Varyings* a, const int32_t* w, int count) {
+// A list of slots at run time: the per-triangle loops that visit the slots of a mode once per
+// vertex (the span loops keep compile-time lists).
+struct SlotSpan {
+  const Slot* slots;
+  int count;
+};
+
+// Premultiplies the perspective-correct slots of `list` of each of the count ≤ 12 vertices and
+// sets q = 2^28·w_min/w. Untextured: every slot but depth and q by q/2^28; returns kTexQShift.
+// Textured: u, v (texture_perspective) and the colours (perspective) by q/2^shift, normals and
+// eye positions (perspective) by q/2^28; returns the shift: the smallest in [0, kTexQShift] with
+// every premultiplied |a·q/2^shift| < 2^30 (|u| < 2^27 and q ≤ 2^28 make kTexQShift always enough).
+[[maybe_unused]] int premultiply(Varyings* a, const int32_t* w, int count, SlotSpan list, bool textured) {
   constexpr bool kTexPerspOn = kTexPersp != precision::Perspective::kAffine;
-  const auto by_shift = [](Slot s) {
+  const auto by_shift = [textured](Slot s) {
     const bool tex_slot = s == Slot::kU || s == Slot::kV;
     const bool colour = s == Slot::kR || s == Slot::kG || s == Slot::kB;
-    return (tex_slot && kTexPerspOn) || (colour && kPerspOn);
+    return textured && ((tex_slot && kTexPerspOn) || (colour && kPerspOn));
   };
+  // By q/2^28: the slots of an untextured list (premultiplied only in perspective-correct builds)
+  // and a textured list's normals and eye positions when `perspective` asks for it.
+  const bool by_q = kPerspOn || !textured;
   int32_t wmin = INT32_MAX;
   for (int k = 0; k < count; ++k) wmin = w[k] < wmin ? w[k] : wmin;
   int64_t q[12];
   uint64_t largest = 0;  // max |a·q| over the slots premultiplied by the shift
   for (int k = 0; k < count; ++k) {
     q[k] = (int64_t{wmin} << kQBits) / w[k];
-    for (Slot s : L::kSlots)
-      if (by_shift(s)) {
+    for (int j = 0; j < list.count; ++j)
+      if (const Slot s = list.slots[j]; by_shift(s)) {
         const int64_t p = int64_t{a[k][s]} * q[k];
         const uint64_t m = p < 0 ? 0u - static_cast<uint64_t>(p) : static_cast<uint64_t>(p);
         largest = m > largest ? m : largest;
@@ -879,15 +891,16 @@ template <typename L>
   int shift = 0;
   while (shift < kTexQShift && (largest >> shift) >= (uint64_t{1} << 30)) ++shift;
   for (int k = 0; k < count; ++k) {
-    for (Slot s : L::kSlots) {
+    for (int j = 0; j < list.count; ++j) {
+      const Slot s = list.slots[j];
       if (by_shift(s))
         a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q[k]) >> shift);
-      else if (s != Slot::kDepth && s != Slot::kQ && kPerspOn)
+      else if (s != Slot::kDepth && s != Slot::kQ && by_q)
         a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q[k]) >> kQBits);
     }
     a[k].q = static_cast<int32_t>(q[k]);
   }
-  return shift;
+  return textured ? shift : kTexQShift;
 }
 
 // The span pass of a textured triangle with loop L.
@@ -1010,23 +1023,158 @@ struct PhongShader {
   }
 };
 
-// Premultiplies the perspective-correct slots of list L (all but depth and q) of each vertex by
-// q = 2^28·w_min/w, and sets q.
-template <typename L>
-[[maybe_unused]] void premultiply(Varyings* a, const int32_t* w, int count) {
-  int32_t wmin = INT32_MAX;
-  for (int k = 0; k < count; ++k) wmin = w[k] < wmin ? w[k] : wmin;
-  for (int k = 0; k < count; ++k) {
-    const int64_t q = (int64_t{wmin} << kQBits) / w[k];
-    for (Slot s : L::kSlots)
-      if (s != Slot::kDepth && s != Slot::kQ) a[k][s] = static_cast<int32_t>((int64_t{a[k][s]} * q) >> kQBits);
-    a[k].q = static_cast<int32_t>(q);
+// Lighting of one source triangle, before clipping splits it (every mode's).
+struct Source {
+  uint16_t color = 0;       // flat colour, or a constant Gouraud/Phong colour
+  bool constant = false;    // one colour for the whole triangle
+  ColorUnits flat_units{};  // flat: the units (dithered spans)
+  Varyings var[3];          // per source vertex: the mode's slots (set by its light(), depth by the caller)
+  Vec3u face{};
+  bool shaded = true;        // textured Phong: lit per pixel (else tex_color everywhere)
+  TexColor tex_color{};      // textured: the constant lit colour
+  int q_shift = kTexQShift;  // textured, perspective: the premultiplication's shift
+};
+
+// ---- lighting of a source triangle, per mode ---------------------------------------------------
+
+// The flat lit colour of a source triangle: at its centroid, with the face normal.
+[[maybe_unused]] Rgb flat_rgb(const Prepared& p, const uint16_t idx[3]) {
+  const LightingSetup& lit = p.lighting;
+  Vec3u n{};
+  if (lit.needs_normal) n = face_normal(p, idx);
+  Vec3q centre{};
+  if (needs_position(lit)) {
+    const Vec3q* pos = p.mesh->positions;
+    auto avg = [](Q16_16 a, Q16_16 b, Q16_16 c) {
+      return Q16_16::from_raw(static_cast<int32_t>(div_round(int64_t{a.raw()} + b.raw() + c.raw(), 3)));
+    };
+    const Vec3q mc{avg(pos[idx[0]].x, pos[idx[1]].x, pos[idx[2]].x), avg(pos[idx[0]].y, pos[idx[1]].y, pos[idx[2]].y),
+                   avg(pos[idx[0]].z, pos[idx[1]].z, pos[idx[2]].z)};
+    centre = eye_position(p.transform, mc);
+  }
+  return shade(lit, centre, n);
+}
+
+// Flat: one colour for the triangle.
+[[maybe_unused]] void light_flat(const Prepared& p, const uint16_t idx[3], Source& s) {
+  s.flat_units = to_units(flat_rgb(p, idx));
+  s.color = pack565(s.flat_units);
+  s.constant = true;
+}
+
+// Gouraud: each vertex lit once (its packed colour cached in the vertex) unless the normals are
+// per face; r, g, b with kColorFrac fraction bits.
+[[maybe_unused]] void light_gouraud(const Prepared& p, const uint16_t idx[3], Source& s) {
+  const LightingSetup& lit = p.lighting;
+  const Mesh& mesh = *p.mesh;
+  if (!lit.needs_normal && !needs_position(lit)) {
+    s.flat_units = to_units(shade(lit, {}, {}));
+    s.color = pack565(s.flat_units);
+    s.constant = true;
+    return;
+  }
+  const bool per_face = mesh.normals == nullptr && lit.needs_normal;  // colours differ per triangle
+  Vec3u face{};
+  if (per_face) face = face_normal(p, idx);
+  uint32_t w[3];
+  for (int k = 0; k < 3; ++k) {
+    PreparedVertex& v = p.vertices[idx[k]];
+    if (!per_face && v.color != kUnlit) {
+      w[k] = v.color;
+      continue;
+    }
+    const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
+    const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+    w[k] = PackedColor::pack(to_units(shade(lit, e, n)));
+    if (!per_face) v.color = w[k];
+  }
+  if (w[0] == w[1] && w[0] == w[2]) {
+    s.color = PackedColor::pixel(w[0]);
+    s.flat_units = PackedColor::units(w[0]);
+    s.constant = true;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const ColorUnits u = PackedColor::units(w[k]);
+    s.var[k].r = u.r >> (16 - kColorFrac);
+    s.var[k].g = u.g >> (16 - kColorFrac);
+    s.var[k].b = u.b >> (16 - kColorFrac);
   }
 }
 
-// The shading mode's part of the pipeline.
+// Phong: the normals and eye positions of the vertices, and the face normal.
+[[maybe_unused]] void light_phong(const Prepared& p, const uint16_t idx[3], Source& s) {
+  const LightingSetup& lit = p.lighting;
+  const Mesh& mesh = *p.mesh;
+  if (!lit.needs_normal && !needs_position(lit)) {
+    s.flat_units = to_units(shade(lit, {}, {}));
+    s.color = pack565(s.flat_units);
+    s.constant = !p.dither;  // dithered spans shade per pixel
+  }
+  s.face = face_normal(p, idx);
+  for (int k = 0; k < 3; ++k) {
+    const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], s.face) : Vec3u{};
+    s.var[k].nx = n.x.raw() * (1 << 14);
+    s.var[k].ny = n.y.raw() * (1 << 14);
+    s.var[k].nz = n.z.raw() * (1 << 14);
+    const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+    s.var[k].ex = e.x.raw(), s.var[k].ey = e.y.raw(), s.var[k].ez = e.z.raw();
+  }
+}
+
+// Textured, every mode: the texture coordinates, and the lit colour as TexColor (1 for replace):
+// Phong's normals and eye positions, or the colours of the vertices (flat: of the centroid).
+[[maybe_unused]] void light_textured(const Prepared& p, const uint16_t idx[3], Source& s) {
+  source_texcoords(p, idx, s.var);
+  const LightingSetup& lit = p.lighting;
+  const bool modulate = p.texture.function == TextureFunction::kModulate;
+  const bool varies = modulate && (lit.needs_normal || needs_position(lit));
+  s.constant = false;
+  if (!modulate)
+    s.tex_color = {65536, 65536, 65536};
+  else if (!varies)
+    s.tex_color = tex_color_of(shade(lit, {}, {}));
+  if (compiled(feature::kPhongShading) && p.shading == ShadingMode::kPhong) {
+    s.shaded = varies;
+    if (varies) light_phong(p, idx, s);  // normals and eye positions
+    s.constant = false;
+    return;
+  }
+  TexColor c[3] = {s.tex_color, s.tex_color, s.tex_color};
+  if (varies && compiled(feature::kFlatShading) && p.shading == ShadingMode::kFlat) {
+    c[0] = c[1] = c[2] = tex_color_of(flat_rgb(p, idx));
+  } else if (varies) {
+    const Mesh& mesh = *p.mesh;
+    const bool per_face = mesh.normals == nullptr && lit.needs_normal;
+    Vec3u face{};
+    if (per_face) face = face_normal(p, idx);
+    for (int k = 0; k < 3; ++k) {
+      PreparedVertex& v = p.vertices[idx[k]];
+      if (!per_face && v.color != kUnlit) {
+        c[k] = decode_tex_color(v.color);
+        continue;
+      }
+      const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
+      const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+      const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
+      if (!per_face) v.color = w;
+      c[k] = decode_tex_color(w);
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    s.var[k].r = static_cast<int32_t>(c[k].r);
+    s.var[k].g = static_cast<int32_t>(c[k].g);
+    s.var[k].b = static_cast<int32_t>(c[k].b);
+  }
+}
+
+// ---- drawing a screen triangle ------------------------------------------------------------------
+//
+// Compiled per span pass: untextured colour (flat and Gouraud: a flat source is constant, so
+// only its depth is read), untextured Phong, textured colour (flat and Gouraud) and textured Phong.
+
+// The slots a mode interpolates.
 template <ShadingMode M, bool kTextured>
-struct Mode {
+struct ModeSlots {
   static constexpr bool kFlat = M == ShadingMode::kFlat;
   static constexpr bool kGouraud = M == ShadingMode::kGouraud;
   static constexpr bool kPhong = M == ShadingMode::kPhong;
@@ -1040,279 +1188,188 @@ struct Mode {
   static constexpr bool kPerspective =
       kTextured ? (kTexPersp != precision::Perspective::kAffine || kPerspOn) : kPerspOn && !kFlat;
   using Slots0 = std::conditional_t<kTextured, TexBase, Base>;
-  // The slots this mode interpolates.
   using List = std::conditional_t<kPerspective, typename Slots0::template Plus<Slot::kQ>, Slots0>;
+};
 
-  // Returns the textured premultiplication's shift (kTexQShift for untextured lists).
-  static int premultiply_list(Varyings* a, const int32_t* w, int count) {
-    if constexpr (kTextured) {
-      return premultiply_textured<List>(a, w, count);
-    } else {
-      premultiply<List>(a, w, count);
-      return kTexQShift;
-    }
-  }
-
-  // Lighting of one source triangle, before clipping splits it.
-  struct Source {
-    uint16_t color = 0;       // flat colour, or a constant Gouraud/Phong colour
-    bool constant = false;    // one colour for the whole triangle
-    ColorUnits flat_units{};  // flat: the units (dithered spans)
-    Varyings var[3];          // per source vertex: the slots of List (set by light_source, depth by the caller)
-    Vec3u face{};
-    bool shaded = true;        // textured Phong: lit per pixel (else tex_color everywhere)
-    TexColor tex_color{};      // textured: the constant lit colour
-    int q_shift = kTexQShift;  // textured, perspective: the premultiplication's shift
+// A textured screen triangle (kPhong: lit per pixel; else flat or Gouraud).
+template <bool kPhong>
+[[maybe_unused]] void draw_textured(RasterContext& ctx, const Source& s, const ScreenTriangle& st,
+                                    const Varyings* const a[3]) {
+  using Md = ModeSlots<kPhong ? ShadingMode::kPhong : ShadingMode::kGouraud, true>;
+  using List = typename Md::List;
+  constexpr bool kPerspective = Md::kPerspective;
+  const Prepared& p = *ctx.p;
+  TriangleGradients g;
+  make_gradients(st.x, st.y, st.area2, &g);
+  scanline::Triangle t;
+  scanline::sort_triangle(st.x, st.y, st.area2, &t);
+  Slots<Plane> pl;
+  for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+  if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
+  const TextureSetup& tex = p.texture;
+  TexturedTriangle tri{};
+  const auto lin = [&g](const Plane& q) {
+    return TexturedTriangle::Linear{static_cast<uint32_t>(q.at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(q.dx),
+                                    static_cast<uint32_t>(q.dy)};
   };
-
-  static void light_source(const Prepared& p, const uint16_t idx[3], Source& s) {
-    if constexpr (kTextured)
-      light_textured(p, idx, s);
-    else
-      light_untextured(p, idx, s);
+  tri.z = lin(pl.depth);
+  tri.u = lin(pl.u);
+  tri.v = lin(pl.v);
+  if constexpr (!kPhong) tri.r = lin(pl.r), tri.g = lin(pl.g), tri.b = lin(pl.b);
+  if constexpr (kPerspective) tri.q = lin(pl.q);
+  tri.ru = {pl.u.lo, pl.u.hi};
+  tri.rv = {pl.v.lo, pl.v.hi};
+  tri.color = ctx.rows.color;
+  tri.depth = ctx.rows.depth;
+  tri.color_stride = ctx.rows.color_stride;
+  tri.depth_stride = ctx.rows.depth_stride;
+  tri.band_y = ctx.rows.band_y;
+  tri.tex = &tex;
+  tri.perspective = kPerspective && kTexPersp != precision::Perspective::kAffine;
+  tri.q_shift = s.q_shift;
+  tri.color_perspective = kPerspective && kPerspOn && !kPhong;
+  tri.depth_test = ctx.tested();
+  tri.dither = ctx.dithered();
+  tri.clamped = g.clamped;
+  if (tex.level_count == 1) {
+    tri.level = 0;
+  } else if (!tri.perspective) {  // screen-linear coordinates: one level for the triangle
+    uint32_t rho = 0;
+    const int32_t steps[4] = {pl.u.dx, pl.u.dy, pl.v.dx, pl.v.dy};
+    for (const int32_t d : steps) {
+      const uint32_t m = d < 0 ? 0u - static_cast<uint32_t>(d) : static_cast<uint32_t>(d);
+      rho = m > rho ? m : rho;
+    }
+    tri.level = mip_level(rho, tex.level_count);
+  } else {
+    tri.level = -1;
   }
-
-  // Textured: the texture coordinates, and the lit colour as TexColor (1 for replace).
-  static void light_textured(const Prepared& p, const uint16_t idx[3], Source& s) {
-    source_texcoords(p, idx, s.var);
-    const LightingSetup& lit = p.lighting;
-    const bool modulate = p.texture.function == TextureFunction::kModulate;
-    const bool varies = modulate && (lit.needs_normal || needs_position(lit));
-    s.constant = false;
-    if (!modulate)
-      s.tex_color = {65536, 65536, 65536};
-    else if (!varies)
-      s.tex_color = tex_color_of(shade(lit, {}, {}));
-    if constexpr (kPhong) {
-      s.shaded = varies;
-      if (varies) light_untextured(p, idx, s);  // normals and eye positions
-      s.constant = false;
+  uint32_t covered = 0;
+  if constexpr (kPhong) {
+    PhongShader<List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
+    covered = walk_rows(t, ctx, sh);
+  } else {
+    const bool fast = tex.fast && ctx.tested() && !ctx.dithered() && !g.clamped;
+    if (fast && tex.filter == TextureFilter::kNearest) {
+      TexturedShader<TexLoop::kFastNearest> sh{tri};
+      covered = walk_rows(t, ctx, sh);
+    } else if (fast && compiled(feature::kTextureBilinear)) {
+      TexturedShader<TexLoop::kFastBilinear> sh{tri};
+      covered = walk_rows(t, ctx, sh);
     } else {
-      TexColor c[3] = {s.tex_color, s.tex_color, s.tex_color};
-      if (varies && kFlat) {
-        c[0] = c[1] = c[2] = tex_color_of(flat_rgb(p, idx));
-      } else if (varies) {
-        const Mesh& mesh = *p.mesh;
-        const bool per_face = mesh.normals == nullptr && lit.needs_normal;
-        Vec3u face{};
-        if (per_face) face = face_normal(p, idx);
-        for (int k = 0; k < 3; ++k) {
-          PreparedVertex& v = p.vertices[idx[k]];
-          if (!per_face && v.color != kUnlit) {
-            c[k] = decode_tex_color(v.color);
-            continue;
-          }
-          const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
-          const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
-          const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
-          if (!per_face) v.color = w;
-          c[k] = decode_tex_color(w);
-        }
-      }
-      for (int k = 0; k < 3; ++k) {
-        s.var[k].r = static_cast<int32_t>(c[k].r);
-        s.var[k].g = static_cast<int32_t>(c[k].g);
-        s.var[k].b = static_cast<int32_t>(c[k].b);
-      }
+      TexturedShader<TexLoop::kGeneric> sh{tri};
+      covered = walk_rows(t, ctx, sh);
     }
   }
+  ctx.covered += covered;
+  ++ctx.drawn;
+}
 
-  // The flat lit colour of a source triangle: at its centroid, with the face normal.
-  static Rgb flat_rgb(const Prepared& p, const uint16_t idx[3]) {
-    const LightingSetup& lit = p.lighting;
-    Vec3u n{};
-    if (lit.needs_normal) n = face_normal(p, idx);
-    Vec3q centre{};
-    if (needs_position(lit)) {
-      const Vec3q* pos = p.mesh->positions;
-      auto avg = [](Q16_16 a, Q16_16 b, Q16_16 c) {
-        return Q16_16::from_raw(static_cast<int32_t>(div_round(int64_t{a.raw()} + b.raw() + c.raw(), 3)));
-      };
-      const Vec3q mc{avg(pos[idx[0]].x, pos[idx[1]].x, pos[idx[2]].x), avg(pos[idx[0]].y, pos[idx[1]].y, pos[idx[2]].y),
-                     avg(pos[idx[0]].z, pos[idx[1]].z, pos[idx[2]].z)};
-      centre = eye_position(p.transform, mc);
-    }
-    return shade(lit, centre, n);
-  }
-
-  static void light_untextured(const Prepared& p, const uint16_t idx[3], Source& s) {
-    const LightingSetup& lit = p.lighting;
-    const Mesh& mesh = *p.mesh;
-    if constexpr (kFlat) {
-      s.flat_units = to_units(flat_rgb(p, idx));
-      s.color = pack565(s.flat_units);
-      s.constant = true;
-    } else if constexpr (kGouraud) {
-      if (!lit.needs_normal && !needs_position(lit)) {
-        s.flat_units = to_units(shade(lit, {}, {}));
-        s.color = pack565(s.flat_units);
-        s.constant = true;
-        return;
-      }
-      const bool per_face = mesh.normals == nullptr && lit.needs_normal;  // colours differ per triangle
-      Vec3u face{};
-      if (per_face) face = face_normal(p, idx);
-      uint32_t w[3];
-      for (int k = 0; k < 3; ++k) {
-        PreparedVertex& v = p.vertices[idx[k]];
-        if (!per_face && v.color != kUnlit) {
-          w[k] = v.color;
-          continue;
-        }
-        const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
-        const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
-        w[k] = PackedColor::pack(to_units(shade(lit, e, n)));
-        if (!per_face) v.color = w[k];
-      }
-      if (w[0] == w[1] && w[0] == w[2]) {
-        s.color = PackedColor::pixel(w[0]);
-        s.flat_units = PackedColor::units(w[0]);
-        s.constant = true;
-      }
-      for (int k = 0; k < 3; ++k) {
-        const ColorUnits u = PackedColor::units(w[k]);
-        s.var[k].r = u.r >> (16 - kColorFrac);
-        s.var[k].g = u.g >> (16 - kColorFrac);
-        s.var[k].b = u.b >> (16 - kColorFrac);
-      }
-    } else {
-      if (!lit.needs_normal && !needs_position(lit)) {
-        s.flat_units = to_units(shade(lit, {}, {}));
-        s.color = pack565(s.flat_units);
-        s.constant = !p.dither;  // dithered spans shade per pixel
-      }
-      s.face = face_normal(p, idx);
-      for (int k = 0; k < 3; ++k) {
-        const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], s.face) : Vec3u{};
-        s.var[k].nx = n.x.raw() * (1 << 14);
-        s.var[k].ny = n.y.raw() * (1 << 14);
-        s.var[k].nz = n.z.raw() * (1 << 14);
-        const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
-        s.var[k].ex = e.x.raw(), s.var[k].ey = e.y.raw(), s.var[k].ez = e.z.raw();
-      }
-    }
-  }
-
-  // A textured screen triangle.
-  static void draw_textured(RasterContext& ctx, const Source& s, const ScreenTriangle& st, const Varyings* const a[3]) {
-    const Prepared& p = *ctx.p;
-    TriangleGradients g;
-    make_gradients(st.x, st.y, st.area2, &g);
-    scanline::Triangle t;
-    scanline::sort_triangle(st.x, st.y, st.area2, &t);
-    Slots<Plane> pl;
+// An untextured screen triangle (kPhong: lit per pixel; else flat or Gouraud).
+template <bool kPhong>
+[[maybe_unused]] void draw_untextured(RasterContext& ctx, const Source& s, const ScreenTriangle& st,
+                                      const Varyings* const a[3]) {
+  using Md = ModeSlots<kPhong ? ShadingMode::kPhong : ShadingMode::kGouraud, false>;
+  using List = typename Md::List;
+  constexpr bool kPerspective = Md::kPerspective;
+  TriangleGradients g;
+  make_gradients(st.x, st.y, st.area2, &g);
+  scanline::Triangle t;
+  scanline::sort_triangle(st.x, st.y, st.area2, &t);
+  Slots<Plane> pl;
+  // Flat-only builds: every source is constant.
+  const bool constant = (!kPhong && !compiled(feature::kGouraudShading)) || s.constant;
+  if (constant)
+    set_plane(g, a[0]->depth, a[1]->depth, a[2]->depth, pl.depth);
+  else
     for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
-    if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
-    const TextureSetup& tex = p.texture;
-    TexturedTriangle tri{};
-    const auto lin = [&g](const Plane& q) {
-      return TexturedTriangle::Linear{static_cast<uint32_t>(q.at(0, 0, g.px_ref, g.py_ref)),
-                                      static_cast<uint32_t>(q.dx), static_cast<uint32_t>(q.dy)};
-    };
-    tri.z = lin(pl.depth);
-    tri.u = lin(pl.u);
-    tri.v = lin(pl.v);
-    if constexpr (!kPhong) tri.r = lin(pl.r), tri.g = lin(pl.g), tri.b = lin(pl.b);
-    if constexpr (kPerspective) tri.q = lin(pl.q);
-    tri.ru = {pl.u.lo, pl.u.hi};
-    tri.rv = {pl.v.lo, pl.v.hi};
-    tri.color = ctx.rows.color;
-    tri.depth = ctx.rows.depth;
-    tri.color_stride = ctx.rows.color_stride;
-    tri.depth_stride = ctx.rows.depth_stride;
-    tri.band_y = ctx.rows.band_y;
-    tri.tex = &tex;
-    tri.perspective = kPerspective && kTexPersp != precision::Perspective::kAffine;
-    tri.q_shift = s.q_shift;
-    tri.color_perspective = kPerspective && kPerspOn && !kPhong;
-    tri.depth_test = ctx.tested();
-    tri.dither = ctx.dithered();
-    tri.clamped = g.clamped;
-    if (tex.level_count == 1) {
-      tri.level = 0;
-    } else if (!tri.perspective) {  // screen-linear coordinates: one level for the triangle
-      uint32_t rho = 0;
-      const int32_t steps[4] = {pl.u.dx, pl.u.dy, pl.v.dx, pl.v.dy};
-      for (const int32_t d : steps) {
-        const uint32_t m = d < 0 ? 0u - static_cast<uint32_t>(d) : static_cast<uint32_t>(d);
-        rho = m > rho ? m : rho;
-      }
-      tri.level = mip_level(rho, tex.level_count);
-    } else {
-      tri.level = -1;
-    }
-    uint32_t covered = 0;
-    if constexpr (kPhong) {
-      PhongShader<List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
+  if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
+  uint32_t covered = 0;
+  if (constant && !ctx.dithered()) {
+    ConstantShader sh{ctx, g, pl.depth, s.color};
+    covered = walk_rows(t, ctx, sh);
+  } else if constexpr (kPhong) {
+    PhongShader<List> sh{ctx, g, pl, s.face};
+    covered = walk_rows(t, ctx, sh);
+  } else {
+    using Colour = SlotList<Slot::kDepth, Slot::kR, Slot::kG, Slot::kB>;
+    using Wide = std::conditional_t<kPerspective, Colour::Plus<Slot::kQ>, Colour>;
+    if (constant) {  // dithered constant colour: the per-pixel path with constant units
+      const auto flat = [](int32_t u) { return Plane{u, 0, 0, u, u}; };
+      pl.r = flat(s.flat_units.r >> (16 - kColorFrac));
+      pl.g = flat(s.flat_units.g >> (16 - kColorFrac));
+      pl.b = flat(s.flat_units.b >> (16 - kColorFrac));
+      WideShader<Colour> sh{ctx, g, pl};
       covered = walk_rows(t, ctx, sh);
+    } else if (kPacked && !g.clamped && !ctx.dithered()) {
+      PackedShader sh(ctx, g, pl);
+      covered = packed_walk(sh.tri, t, ctx.row_begin, ctx.row_end, ctx.width);
     } else {
-      const bool fast = tex.fast && ctx.tested() && !ctx.dithered() && !g.clamped;
-      if (fast && tex.filter == TextureFilter::kNearest) {
-        TexturedShader<TexLoop::kFastNearest> sh{tri};
-        covered = walk_rows(t, ctx, sh);
-      } else if (fast && compiled(feature::kTextureBilinear)) {
-        TexturedShader<TexLoop::kFastBilinear> sh{tri};
-        covered = walk_rows(t, ctx, sh);
-      } else {
-        TexturedShader<TexLoop::kGeneric> sh{tri};
-        covered = walk_rows(t, ctx, sh);
-      }
+      WideShader<Wide> sh{ctx, g, pl};
+      covered = walk_rows(t, ctx, sh);
     }
-    ctx.covered += covered;
-    ++ctx.drawn;
   }
+  ctx.covered += covered;
+  ++ctx.drawn;
+}
 
-  // Draws one screen triangle whose vertices carry the slots of List.
-  static void draw(RasterContext& ctx, const Source& s, const ScreenTriangle& st, const Varyings* const a[3]) {
-    if constexpr (kTextured) {
-      draw_textured(ctx, s, st, a);
-      return;
-    }
-    TriangleGradients g;
-    make_gradients(st.x, st.y, st.area2, &g);
-    scanline::Triangle t;
-    scanline::sort_triangle(st.x, st.y, st.area2, &t);
-    Slots<Plane> pl;
-    const bool constant = s.constant;
-    if (constant)
-      set_plane(g, a[0]->depth, a[1]->depth, a[2]->depth, pl.depth);
-    else
-      for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
-    if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
-    uint32_t covered = 0;
-    if (constant && !ctx.dithered()) {
-      ConstantShader sh{ctx, g, pl.depth, s.color};
-      covered = walk_rows(t, ctx, sh);
-    } else if constexpr (kPhong) {
-      PhongShader<List> sh{ctx, g, pl, s.face};
-      covered = walk_rows(t, ctx, sh);
-    } else {
-      using Colour = SlotList<Slot::kDepth, Slot::kR, Slot::kG, Slot::kB>;
-      using Wide = std::conditional_t<kPerspective, Colour::Plus<Slot::kQ>, Colour>;
-      if (constant) {  // dithered constant colour: the per-pixel path with constant units
-        const auto flat = [](int32_t u) { return Plane{u, 0, 0, u, u}; };
-        pl.r = flat(s.flat_units.r >> (16 - kColorFrac));
-        pl.g = flat(s.flat_units.g >> (16 - kColorFrac));
-        pl.b = flat(s.flat_units.b >> (16 - kColorFrac));
-        WideShader<Colour> sh{ctx, g, pl};
-        covered = walk_rows(t, ctx, sh);
-      } else if (kPacked && !kFlat && !g.clamped && !ctx.dithered()) {
-        PackedShader sh(ctx, g, pl);
-        covered = packed_walk(sh.tri, t, ctx.row_begin, ctx.row_end, ctx.width);
-      } else {
-        WideShader<Wide> sh{ctx, g, pl};
-        covered = walk_rows(t, ctx, sh);
-      }
-    }
-    ctx.covered += covered;
-    ++ctx.drawn;
-  }
+// A shading mode's per-triangle steps, chosen per draw.
+struct ModeOps {
+  void (*light)(const Prepared& p, const uint16_t idx[3], Source& s);  // sets the slots of `list` but depth
+  void (*draw)(RasterContext& ctx, const Source& s, const ScreenTriangle& st, const Varyings* const a[3]);
+  SlotSpan list;     // the slots the mode interpolates
+  bool perspective;  // list holds q: the slots are premultiplied
+  bool textured;
 };
 
 template <ShadingMode M, bool kTextured>
-Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
-  using Md = Mode<M, kTextured>;
-  using List = typename Md::List;
+constexpr ModeOps mode_ops() {
+  using Md = ModeSlots<M, kTextured>;
+  ModeOps ops{};
+  if constexpr (kTextured)
+    ops.light = &light_textured;
+  else if constexpr (Md::kFlat)
+    ops.light = &light_flat;
+  else if constexpr (Md::kGouraud)
+    ops.light = &light_gouraud;
+  else
+    ops.light = &light_phong;
+  if constexpr (kTextured)
+    ops.draw = &draw_textured<Md::kPhong>;
+  else
+    ops.draw = &draw_untextured<Md::kPhong>;
+  ops.list = {Md::List::kSlots, Md::List::kCount};
+  ops.perspective = Md::kPerspective;
+  ops.textured = kTextured;
+  return ops;
+}
+
+// The steps of a mode, textured or not (untextured where textures are not compiled).
+template <ShadingMode M>
+const ModeOps& ops_of(bool textured) {
+  static constexpr ModeOps kPlain = mode_ops<M, false>();
+  if constexpr (compiled(feature::kTexture)) {
+    static constexpr ModeOps kTextured = mode_ops<M, true>();
+    if (textured) return kTextured;
+  }
+  return kPlain;
+}
+
+// The steps of p's mode, which is compiled (raster_fn gives no other mode the raster): a build
+// with one shading mode has no choice to make.
+const ModeOps& ops_of(const Prepared& p) {
+  constexpr bool kFlat = compiled(feature::kFlatShading), kGouraud = compiled(feature::kGouraudShading),
+                 kPhong = compiled(feature::kPhongShading);
+  if constexpr (kFlat)
+    if (p.shading == ShadingMode::kFlat || (!kGouraud && !kPhong)) return ops_of<ShadingMode::kFlat>(p.textured);
+  if constexpr (kPhong)
+    if (p.shading == ShadingMode::kPhong || !kGouraud) return ops_of<ShadingMode::kPhong>(p.textured);
+  return ops_of<ShadingMode::kGouraud>(p.textured);
+}
+
+// The triangles of a draw: culling, clipping, and the steps of its mode.
+Status raster_triangles(const Prepared& p, const Target& target, DrawStats* stats) {
+  const ModeOps& ops = ops_of(p);
   RasterContext ctx{};
   ctx.p = &p;
   ctx.rows = {target.color.data, target.depth.data, target.color.stride, target.depth.stride, target.band_y};
@@ -1349,26 +1406,26 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
       ymin = y2 < ymin ? y2 : ymin, ymax = y2 > ymax ? y2 : ymax;
       if (ymax + scanline::kHalf <= band_top || ymin - scanline::kHalf >= band_bottom) continue;
       const ScreenTriangle st{{x0, x1, x2}, {y0, y1, y2}, area2};
-      typename Md::Source s;
-      Md::light_source(p, idx, s);
+      Source s;
+      ops.light(p, idx, s);
       s.var[0].depth = static_cast<int32_t>(v0.z);
       s.var[1].depth = static_cast<int32_t>(v1.z);
       s.var[2].depth = static_cast<int32_t>(v2.z);
-      if constexpr (Md::kPerspective) {
+      if (ops.perspective) {
         int32_t w[3];
         for (int k = 0; k < 3; ++k) {
           int32_t c[4];
           clip_coords(p.transform, mesh.positions[idx[k]], c);
           w[k] = c[3];
         }
-        s.q_shift = Md::premultiply_list(s.var, w, 3);
+        s.q_shift = premultiply(s.var, w, 3, ops.list, ops.textured);
       }
       if (kDiagnostics && p.trace != nullptr) {
         static constexpr int kCorner[3] = {0, 1, 2};
         trace(p, tri, idx, st, nullptr, kCorner);
       }
       const Varyings* const a[3] = {&s.var[0], &s.var[1], &s.var[2]};
-      Md::draw(ctx, s, st, a);
+      ops.draw(ctx, s, st, a);
       continue;
     }
     const int32_t o0 = v0.sy >= kInside ? 0 : (v0.sy & 63), o1 = v1.sy >= kInside ? 0 : (v1.sy & 63),
@@ -1382,7 +1439,7 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
     ClipVertex* poly = nullptr;
     const int n = clip_triangle(p, idx, static_cast<uint8_t>(o0 | o1 | o2), buf_a, buf_b, &poly);
     if (n < 3) continue;
-    typename Md::Source s;
+    Source s;
     bool lit = false;
     // Screen positions and varyings of each polygon vertex.
     int32_t sx[12], sy[12], w[12];
@@ -1403,17 +1460,17 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
       st.area2 = cross2(st.x[1] - st.x[0], st.y[2] - st.y[0], st.x[2] - st.x[0], st.y[1] - st.y[0]);
       if (st.area2 == 0 || (ctx.cull && st.area2 > 0)) continue;
       if (!lit) {
-        Md::light_source(p, idx, s);
+        ops.light(p, idx, s);
         for (int m = 0; m < n; ++m)
-          for (Slot sl : List::kSlots)
-            if (sl != Slot::kDepth && sl != Slot::kQ)
+          for (int j = 0; j < ops.list.count; ++j)
+            if (const Slot sl = ops.list.slots[j]; sl != Slot::kDepth && sl != Slot::kQ)
               a[m][sl] = combine(poly[m].bary, s.var[0][sl], s.var[1][sl], s.var[2][sl]);
-        if constexpr (Md::kPerspective) s.q_shift = Md::premultiply_list(a, w, n);
+        if (ops.perspective) s.q_shift = premultiply(a, w, n, ops.list, ops.textured);
         lit = true;
       }
       if (kDiagnostics && p.trace != nullptr) trace(p, tri, idx, st, poly, corner);
       const Varyings* const a3[3] = {&a[corner[0]], &a[corner[1]], &a[corner[2]]};
-      Md::draw(ctx, s, st, a3);
+      ops.draw(ctx, s, st, a3);
     }
   }
   if (stats != nullptr) {
@@ -1428,29 +1485,17 @@ Status raster_mode(const Prepared& p, const Target& target, DrawStats* stats) {
 
 }  // namespace
 
-RasterFn raster_fn(ShadingMode mode, bool textured) {
-  constexpr bool kTex = compiled(feature::kTexture);
+// One raster for every compiled mode, textured or not: it reads both from the Prepared.
+RasterFn raster_fn(ShadingMode mode, [[maybe_unused]] bool textured) {
   switch (mode) {
     case ShadingMode::kFlat:
-      if constexpr (compiled(feature::kFlatShading)) {
-        if constexpr (kTex)
-          if (textured) return &raster_mode<ShadingMode::kFlat, true>;
-        return &raster_mode<ShadingMode::kFlat, false>;
-      }
+      if constexpr (compiled(feature::kFlatShading)) return &raster_triangles;
       break;
     case ShadingMode::kGouraud:
-      if constexpr (compiled(feature::kGouraudShading)) {
-        if constexpr (kTex)
-          if (textured) return &raster_mode<ShadingMode::kGouraud, true>;
-        return &raster_mode<ShadingMode::kGouraud, false>;
-      }
+      if constexpr (compiled(feature::kGouraudShading)) return &raster_triangles;
       break;
     case ShadingMode::kPhong:
-      if constexpr (compiled(feature::kPhongShading)) {
-        if constexpr (kTex)
-          if (textured) return &raster_mode<ShadingMode::kPhong, true>;
-        return &raster_mode<ShadingMode::kPhong, false>;
-      }
+      if constexpr (compiled(feature::kPhongShading)) return &raster_triangles;
       break;
   }
   return nullptr;

@@ -7,8 +7,9 @@
 // space (Sutherland–Hodgman, weights kept as Q2.30 barycentrics of the source triangle) for
 // triangles that cross them; set-up of exact edges (scanline.hpp) and of the varyings' planes
 // (setup.hpp); then a walk down the rows that steps each varying along the left edge and
-// across each span. Only the row walkers and span loops are compiled per shading mode
-// (raster_mode<M>); clipping and set-up are shared.
+// across each span. Only the span passes and their set-up are compiled per shading mode
+// (untextured colour, untextured Phong, textured colour, textured Phong); the triangle loop,
+// clipping and lighting of the source triangle are shared, the mode chosen per draw.
 //
 // The varyings (their names and formats: varyings.hpp) are raw int32 values stepped with wrapping
 // arithmetic. The packed Gouraud colour word (PackedColor) holds all three colour channels with
