@@ -570,9 +570,6 @@ inline uint32_t packed_walk(const PackedTriangle& t, const scanline::Triangle& t
 }
 }  // namespace
 
-#undef FIXSHADE_SPAN_V6M
-#undef FIXSHADE_SPAN_V7M
-
 bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width) {
   lo_ = t.row_top > row_begin ? t.row_top : row_begin;
   hi_ = t.row_bottom < row_end ? t.row_bottom : row_end;
@@ -645,9 +642,14 @@ bool RowWalker::next_rows(RowBatch* b, uint32_t* covered) {
 bool RowWalker::next(RowBatch* b, uint32_t* covered) {
   return next_rows<true>(b, covered);
 }
+#if defined(FIXSHADE_SPAN_V7M)  // its only caller: packed_walk()
 bool RowWalker::next(RowBatch* b) {
   return next_rows<false>(b, nullptr);
 }
+#endif
+
+#undef FIXSHADE_SPAN_V6M
+#undef FIXSHADE_SPAN_V7M
 
 namespace {
 

@@ -230,7 +230,8 @@ class RowWalker {
   bool start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width);
   // The next batch of rows (false when none is left); adds its covered pixels to *covered.
   bool next(RowBatch* b, uint32_t* covered);
-  bool next(RowBatch* b);  // the same, not counting (Armv7-M's packed spans count their own)
+  // The same, not counting: defined only for Armv7-M's packed spans (they count their own).
+  bool next(RowBatch* b);
   int32_t first_row() const { return lo_; }
 
   // For a caller that walks the rows itself (a fused edge and span loop): the edges at
