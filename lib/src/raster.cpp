@@ -1193,20 +1193,34 @@ struct ModeSlots {
   using List = std::conditional_t<kPerspective, typename Slots0::template Plus<Slot::kQ>, Slots0>;
 };
 
-// A textured screen triangle (kPhong: lit per pixel; else flat or Gouraud).
-template <bool kPhong>
+// The span pass of a textured Phong triangle (lit per pixel).
+[[maybe_unused]] uint32_t walk_textured_phong(const RasterContext& ctx, const Source& s, const TriangleGradients& g,
+                                              const Slots<Plane>& pl, const TexturedTriangle& tri,
+                                              const scanline::Triangle& t) {
+  PhongShader<ModeSlots<ShadingMode::kPhong, true>::List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
+  return walk_rows(t, ctx, sh);
+}
+
+// A textured screen triangle, every mode: Phong lit per pixel, flat and Gouraud by their colours.
 [[maybe_unused]] void draw_textured(RasterContext& ctx, const Source& s, const ScreenTriangle& st,
                                     const Varyings* const a[3]) {
-  using Md = ModeSlots<kPhong ? ShadingMode::kPhong : ShadingMode::kGouraud, true>;
-  using List = typename Md::List;
-  constexpr bool kPerspective = Md::kPerspective;
+  using Phong = ModeSlots<ShadingMode::kPhong, true>;
+  using Colour = ModeSlots<ShadingMode::kGouraud, true>;
+  static_assert(Phong::kPerspective == Colour::kPerspective, "textured lists hold q alike");
+  constexpr bool kPerspective = Colour::kPerspective;
   const Prepared& p = *ctx.p;
+  const bool phong = compiled(feature::kPhongShading) && p.shading == ShadingMode::kPhong;
+  const SlotSpan list =
+      phong ? SlotSpan{Phong::List::kSlots, Phong::List::kCount} : SlotSpan{Colour::List::kSlots, Colour::List::kCount};
   TriangleGradients g;
   make_gradients(st.x, st.y, st.area2, &g);
   scanline::Triangle t;
   scanline::sort_triangle(st.x, st.y, st.area2, &t);
   Slots<Plane> pl;
-  for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+  for (int j = 0; j < list.count; ++j) {
+    const Slot k = list.slots[j];
+    set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+  }
   if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
   const TextureSetup& tex = p.texture;
   TexturedTriangle tri{};
@@ -1217,7 +1231,7 @@ template <bool kPhong>
   tri.z = lin(pl.depth);
   tri.u = lin(pl.u);
   tri.v = lin(pl.v);
-  if constexpr (!kPhong) tri.r = lin(pl.r), tri.g = lin(pl.g), tri.b = lin(pl.b);
+  if (!phong) tri.r = lin(pl.r), tri.g = lin(pl.g), tri.b = lin(pl.b);
   if constexpr (kPerspective) tri.q = lin(pl.q);
   tri.ru = {pl.u.lo, pl.u.hi};
   tri.rv = {pl.v.lo, pl.v.hi};
@@ -1229,7 +1243,7 @@ template <bool kPhong>
   tri.tex = &tex;
   tri.perspective = kPerspective && kTexPersp != precision::Perspective::kAffine;
   tri.q_shift = s.q_shift;
-  tri.color_perspective = kPerspective && kPerspOn && !kPhong;
+  tri.color_perspective = kPerspective && kPerspOn && !phong;
   tri.depth_test = ctx.tested();
   tri.dither = ctx.dithered();
   tri.clamped = g.clamped;
@@ -1247,9 +1261,8 @@ template <bool kPhong>
     tri.level = -1;
   }
   uint32_t covered = 0;
-  if constexpr (kPhong) {
-    PhongShader<List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
-    covered = walk_rows(t, ctx, sh);
+  if (phong) {
+    covered = walk_textured_phong(ctx, s, g, pl, tri, t);
   } else {
     const bool fast = tex.fast && ctx.tested() && !ctx.dithered() && !g.clamped;
     if (fast && tex.filter == TextureFilter::kNearest) {
@@ -1337,7 +1350,7 @@ constexpr ModeOps mode_ops() {
   else
     ops.light = &light_phong;
   if constexpr (kTextured)
-    ops.draw = &draw_textured<Md::kPhong>;
+    ops.draw = &draw_textured;
   else
     ops.draw = &draw_untextured<Md::kPhong>;
   ops.list = {Md::List::kSlots, Md::List::kCount};
