@@ -6,9 +6,9 @@
 # "features: <check> fails: …", which the canary tests, run on the full ELF, look for):
 #   no_pow_tables         no symbol of pow_detail's tables kG and kE (the specular and spot
 #                         exponent's pow; pow.hpp)
-#   no_other_modes        no raster pipeline raster_mode<ShadingMode, textured> of the flat or Phong mode
-#                         (raster.cpp instantiates one per compiled mode), and the Gouraud one
-#                         is there (else the check would see nothing)
+#   no_other_modes        no lighting or span pass of the flat or Phong mode (raster.cpp
+#                         compiles one per compiled mode), and the Gouraud lighting is there
+#                         (else the check would see nothing)
 #   no_positional_lights  no attenuation code (lighting_detail::attenuation), which point and
 #                         spot lights with attenuation need
 #   no_area_shadow        no area-light or shadow-map code (lighting_detail::area_terms, the
@@ -61,10 +61,14 @@ if(CHECK STREQUAL "no_pow_tables")
   fail_if_found("${syms}" " fixshade::pow_detail::k[GE]" "pow tables")
   message("no pow table (fixshade::pow_detail::kG, kE) in ${ELF}")
 elseif(CHECK STREQUAL "no_other_modes")
-  if(NOT syms MATCHES "raster_mode<\\(fixshade::ShadingMode\\)1, false>")
-    message(FATAL_ERROR "no Gouraud pipeline raster_mode<(fixshade::ShadingMode)1, false> in ${ELF}: the check sees nothing")
+  # raster.cpp: each mode's lighting of a source triangle (light_flat, light_gouraud, light_phong)
+  # and the span passes only Phong draws (draw_untextured<true>, walk_textured_phong).
+  if(NOT syms MATCHES "light_gouraud\\(")
+    message(FATAL_ERROR "no Gouraud pipeline (light_gouraud) in ${ELF}: the check sees nothing")
   endif()
-  fail_if_found("${syms}" "raster_mode<\\(fixshade::ShadingMode\\)[02], (true|false)>[^\n]*" "flat or Phong pipelines")
+  fail_if_found("${syms}"
+                "(light_flat|flat_rgb|light_phong|walk_textured_phong|draw_untextured<true>)\\([^\n]*"
+                "flat or Phong pipelines")
   message("only the Gouraud pipeline in ${ELF}")
 elseif(CHECK STREQUAL "no_positional_lights")
   fail_if_found("${syms}" "fixshade::lighting_detail::attenuation\\([^\n]*" "attenuation code")
