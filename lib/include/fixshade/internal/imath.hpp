@@ -201,7 +201,7 @@ constexpr int64_t sin_quadrant(int64_t k) {
 }
 }  // namespace detail_sincos
 
-constexpr SinCos sincos_binary(uint16_t angle) {
+FIXSHADE_V6M_OUTLINE constexpr SinCos sincos_binary(uint16_t angle) {
   const int32_t quadrant = angle >> 14;
   const int64_t k = angle & 0x3FFF;  // [0, 16384)
   const int64_t s = detail_sincos::sin_quadrant(k);

@@ -274,7 +274,7 @@ constexpr uint32_t mant_to_fixed(Mant m, int frac) {
 // Error per component ≤ 2^-13 (bound: magnitudes rounded to 15 bits ≤ 2^-15, rsqrt
 // 2.5e-6, factor rounding 2^-17, output rounding 2^-15; measured in tests/test_math.cpp).
 // Cost: ~50 x86 instructions, 3+1+5+3 32-bit multiplies, no division.
-constexpr bool normalize(int32_t x, int32_t y, int32_t z, Vec3u* out) {
+FIXSHADE_V6M_OUTLINE constexpr bool normalize(int32_t x, int32_t y, int32_t z, Vec3u* out) {
   uint32_t ax = math_detail::abs_u32(x), ay = math_detail::abs_u32(y), az = math_detail::abs_u32(z);
   const uint32_t m = ax | ay | az;  // same bit length as the largest magnitude
   if (m == 0) return false;
@@ -304,7 +304,7 @@ struct VecLength {
 
 // normalize for int64 components (|v| < 2^62): setup code, face normals, light vectors.
 // Same error bound. Optionally returns the length (may be null).
-constexpr bool normalize_len64(int64_t x, int64_t y, int64_t z, Vec3u* out, VecLength* len) {
+FIXSHADE_V6M_OUTLINE constexpr bool normalize_len64(int64_t x, int64_t y, int64_t z, Vec3u* out, VecLength* len) {
   uint64_t ax = math_detail::abs_u64(x), ay = math_detail::abs_u64(y), az = math_detail::abs_u64(z);
   const uint64_t m = ax | ay | az;
   if (m == 0) return false;
