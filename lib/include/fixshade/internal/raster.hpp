@@ -7,8 +7,9 @@
 // space (Sutherland–Hodgman, weights kept as Q2.30 barycentrics of the source triangle) for
 // triangles that cross them; set-up of exact edges (scanline.hpp) and of the varyings' planes
 // (setup.hpp); then a walk down the rows that steps each varying along the left edge and
-// across each span. Only the row walkers and span loops are compiled per shading mode
-// (raster_mode<M>); clipping and set-up are shared.
+// across each span. Only the span passes and their set-up are compiled per shading mode
+// (untextured colour, untextured Phong, textured colour, textured Phong); the triangle loop,
+// clipping and lighting of the source triangle are shared, the mode chosen per draw.
 //
 // The varyings (their names and formats: varyings.hpp) are raw int32 values stepped with wrapping
 // arithmetic. The packed Gouraud colour word (PackedColor) holds all three colour channels with
@@ -229,7 +230,8 @@ class RowWalker {
   bool start(const scanline::Triangle& t, int32_t row_begin, int32_t row_end, int32_t width);
   // The next batch of rows (false when none is left); adds its covered pixels to *covered.
   bool next(RowBatch* b, uint32_t* covered);
-  bool next(RowBatch* b);  // the same, not counting (Armv7-M's packed spans count their own)
+  // The same, not counting: defined only for Armv7-M's packed spans (they count their own).
+  bool next(RowBatch* b);
   int32_t first_row() const { return lo_; }
 
   // For a caller that walks the rows itself (a fused edge and span loop): the edges at
