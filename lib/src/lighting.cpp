@@ -490,13 +490,14 @@ AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q
 }
 
 // (2k+1)² taps of the depth map on a grid of radius R (texels, Q16.16) around (tx, ty) (texels,
-// Q16.16): counts the taps whose texel is below thr (a blocker) and adds their depths to
-// *blocked_sum (if not null). Out of line: shadow_visibility_of runs it once or twice.
+// Q16.16): counts the taps whose texel is below thr (a blocker) and stores the sum of their depths
+// in *blocked_sum (if not null). Out of line: shadow_visibility_of runs it once or twice.
 [[gnu::noinline]] int shadow_taps(const DepthView& depth, int64_t tx, int64_t ty, int k, int64_t radius16, int64_t thr,
                                   int64_t* blocked_sum) {
   const int64_t W = depth.width, H = depth.height;
   const int64_t step = k > 0 ? radius16 / k : 0;
   int blocked = 0;
+  int64_t sum = 0;
   for (int j = -k; j <= k; ++j) {
     const int64_t sy = (ty + j * step) >> 16;
     if (sy < 0 || sy >= H) continue;
@@ -507,10 +508,11 @@ AreaTerms area_terms_of(const LightingSetup& setup, const AreaGeometry& a, Vec3q
       const int64_t t16 = int64_t{row[sx]} << 16;
       if (t16 < thr) {
         ++blocked;
-        if (blocked_sum != nullptr) *blocked_sum += row[sx];
+        sum += row[sx];
       }
     }
   }
+  if (blocked_sum != nullptr) *blocked_sum = sum;
   return blocked;
 }
 
@@ -574,7 +576,9 @@ uint32_t shadow_visibility_of(const ShadowMap& m, Vec3q p, uint32_t ndl16) {
   const int64_t rs = clampr(
       static_cast<int64_t>((static_cast<uint64_t>(L) * static_cast<uint64_t>(w - near)) / static_cast<uint64_t>(w)) *
       65536 / (tau_near > 0 ? tau_near : 1));
-  int64_t sum = 0;
+  // Set by taps(), not zero-initialised here: GCC stores a zeroed int64 local through a VFP
+  // register on the M4F, and the library has no floating-point instructions.
+  int64_t sum;
   const int nb = taps(k, rs, dr - bias(rs), &sum);
   if (nb == 0) return 65536;
   // Mean blocker depth (texel units) → its distance w_b (raw).
