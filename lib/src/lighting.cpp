@@ -86,7 +86,7 @@ internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
 [[gnu::noinline]] PowN prepared_pow(uint32_t n) {
   return make_pow(n);
 }
-void prepare_specular_pow(uint32_t n, PowN* out) {
+[[maybe_unused]] void prepare_specular_pow(uint32_t n, PowN* out) {  // unused where the shininess table is uniform
   *out = prepared_pow(n);
 }
 template <int N, bool Lerp>
