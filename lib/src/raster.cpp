@@ -1035,6 +1035,12 @@ struct Source {
   bool shaded = true;        // textured Phong: lit per pixel (else tex_color everywhere)
   TexColor tex_color{};      // textured: the constant lit colour
   int q_shift = kTexQShift;  // textured, perspective: the premultiplication's shift
+
+  // One lit colour c for the triangle, packed and as units; `constant` is the caller's choice.
+  void set_flat(Rgb c) {
+    flat_units = to_units(c);
+    color = pack565(flat_units);
+  }
 };
 
 // ---- lighting of a source triangle, per mode ---------------------------------------------------
@@ -1059,8 +1065,7 @@ struct Source {
 
 // Flat: one colour for the triangle.
 [[maybe_unused]] void light_flat(const Prepared& p, const uint16_t idx[3], Source& s) {
-  s.flat_units = to_units(flat_rgb(p, idx));
-  s.color = pack565(s.flat_units);
+  s.set_flat(flat_rgb(p, idx));
   s.constant = true;
 }
 
@@ -1070,8 +1075,7 @@ struct Source {
   const LightingSetup& lit = p.lighting;
   const Mesh& mesh = *p.mesh;
   if (!lit.needs_normal && !needs_position(lit)) {
-    s.flat_units = to_units(shade(lit, {}, {}));
-    s.color = pack565(s.flat_units);
+    s.set_flat(shade(lit, {}, {}));
     s.constant = true;
     return;
   }
@@ -1108,8 +1112,7 @@ struct Source {
   const LightingSetup& lit = p.lighting;
   const Mesh& mesh = *p.mesh;
   if (!lit.needs_normal && !needs_position(lit)) {
-    s.flat_units = to_units(shade(lit, {}, {}));
-    s.color = pack565(s.flat_units);
+    s.set_flat(shade(lit, {}, {}));
     s.constant = !p.dither;  // dithered spans shade per pixel
   }
   s.face = face_normal(p, idx);
@@ -1370,7 +1373,7 @@ const ModeOps& ops_of(bool textured) {
   return kPlain;
 }
 
-// The steps of p's mode, which is compiled (raster_fn gives no other mode the raster): a build
+// The steps of p's mode, which is compiled (prepare() refuses any other mode): a build
 // with one shading mode has no choice to make.
 const ModeOps& ops_of(const Prepared& p) {
   constexpr bool kFlat = compiled(feature::kFlatShading), kGouraud = compiled(feature::kGouraudShading),
@@ -1382,7 +1385,10 @@ const ModeOps& ops_of(const Prepared& p) {
   return ops_of<ShadingMode::kGouraud>(p.textured);
 }
 
-// The triangles of a draw: culling, clipping, and the steps of its mode.
+}  // namespace
+
+// The triangles of a prepared draw (render.cpp's raster()): culling, clipping, and the steps of its
+// mode, which prepare() has checked is compiled.
 Status raster_triangles(const Prepared& p, const Target& target, DrawStats* stats) {
   const ModeOps& ops = ops_of(p);
   RasterContext ctx{};
@@ -1496,24 +1502,6 @@ Status raster_triangles(const Prepared& p, const Target& target, DrawStats* stat
     stats->pixels_covered += ctx.covered;
   }
   return Status::kOk;
-}
-
-}  // namespace
-
-// One raster for every compiled mode, textured or not: it reads both from the Prepared.
-RasterFn raster_fn(ShadingMode mode, [[maybe_unused]] bool textured) {
-  switch (mode) {
-    case ShadingMode::kFlat:
-      if constexpr (compiled(feature::kFlatShading)) return &raster_triangles;
-      break;
-    case ShadingMode::kGouraud:
-      if constexpr (compiled(feature::kGouraudShading)) return &raster_triangles;
-      break;
-    case ShadingMode::kPhong:
-      if constexpr (compiled(feature::kPhongShading)) return &raster_triangles;
-      break;
-  }
-  return nullptr;
 }
 
 }  // namespace fixshade::internal

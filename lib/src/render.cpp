@@ -10,7 +10,7 @@
 namespace fixshade {
 
 namespace internal {
-RasterFn raster_fn(ShadingMode mode, bool textured);
+Status raster_triangles(const Prepared& p, const Target& target, DrawStats* stats);  // raster.cpp
 }  // namespace internal
 
 namespace {
@@ -96,10 +96,7 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, 
   if (const Status s = prepare_lighting(call.lighting, mesh.material, &p.lighting); s != Status::kOk) return s;
   if (const Status s = validate_stage(call.texture, mesh); s != Status::kOk) return s;
   p.features = draw_features(call, p.lighting);
-  if ((p.features & ~kCompiledFeatures) != 0) {
-    p.fn = nullptr;
-    return Status::kFeatureNotCompiled;
-  }
+  if ((p.features & ~kCompiledFeatures) != 0) return Status::kFeatureNotCompiled;
   p.mesh = call.mesh;
   p.vertices = scratch;
   p.textured = call.texture.texture != nullptr;
@@ -136,8 +133,7 @@ Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, 
     v.sy = sv.y;
     v.z = sv.z;
   }
-  p.fn = internal::raster_fn(p.shading, p.textured);
-  if (p.fn == nullptr) return Status::kFeatureNotCompiled;  // (the feature check above already refuses it)
+  p.ready = true;
   return Status::kOk;
 }
 
@@ -145,8 +141,8 @@ Status raster(const Prepared& prepared, const Target& target, DrawStats* stats) 
   if (const Status s = target.validate(); s != Status::kOk) return s;
   if (target.frame_width != prepared.frame_width || target.frame_height != prepared.frame_height)
     return Status::kBufferMismatch;
-  if (prepared.fn == nullptr || prepared.mesh == nullptr) return Status::kBadMesh;
-  return prepared.fn(prepared, target, stats);
+  if (!prepared.ready || prepared.mesh == nullptr) return Status::kBadMesh;
+  return internal::raster_triangles(prepared, target, stats);
 }
 
 Status draw(const DrawCall& call, const Target& target, PreparedVertex* scratch, uint32_t scratch_count,

@@ -33,7 +33,6 @@ static_assert(sizeof(PreparedVertex) == 16, "PreparedVertex is 16 bytes");
 namespace internal {
 inline constexpr int32_t kOutside = INT32_MIN;   // sy of an outside vertex: kOutside | outcode
 inline constexpr uint32_t kUnlit = 0xFFFFFFFFu;  // never a packed colour (its green field is 63.97)
-using RasterFn = Status (*)(const Prepared&, const Target&, DrawStats*);
 }  // namespace internal
 
 struct Prepared {
@@ -52,7 +51,7 @@ struct Prepared {
   FeatureMask features = 0;     // what this draw uses (required_features)
   const void* trace = nullptr;  // TriangleSink*
   uint8_t* coverage_counts = nullptr;
-  internal::RasterFn fn = nullptr;
+  bool ready = false;  // prepare() succeeded: raster() may draw it
 };
 
 }  // namespace fixshade
