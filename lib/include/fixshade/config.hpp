@@ -55,11 +55,19 @@
 // arithmetic, an edge's start, a matrix product).
 #if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && defined(__OPTIMIZE__)
 #define FIXSHADE_V6M_OUTLINE __attribute__((noinline))
+#define FIXSHADE_COMPACT_CODE 1
 #else
 #define FIXSHADE_V6M_OUTLINE
+#define FIXSHADE_COMPACT_CODE 0
 #endif
 
 namespace fixshade {
+
+// Internal: true where code outside the benchmark's path (area lights, shadows, textures, the
+// general lighting forms) takes its smaller form, at some cost in speed on that core: Armv6-M,
+// whose parts have the least flash. Both forms compute the same results, bit for bit; other cores
+// keep the faster form.
+inline constexpr bool kCompactCode = FIXSHADE_COMPACT_CODE != 0;
 
 inline constexpr int kMaxLights = 8;             // lights per draw
 inline constexpr int kMaxShininess = 2048;       // n_shiny range is [0, kMaxShininess]
