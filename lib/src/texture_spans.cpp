@@ -36,6 +36,8 @@ inline int32_t clamp_range(int32_t v, TexturedTriangle::Range r) {
   return v < r.lo ? r.lo : (v > r.hi ? r.hi : v);
 }
 
+int32_t corrected(int32_t a, QRecip rq);
+
 // The exact point at pixel (x, row) of level lv. `fast`: the fast loops' triangles (no slivers,
 // powers of two), where moving to level k is a rounding shift.
 TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row, bool fast) {
@@ -45,9 +47,16 @@ TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, i
           b = static_cast<int32_t>(at(t.b, ux, ur));
   if (kTexPersp != precision::Perspective::kAffine && t.perspective) {
     const QRecip rq = q_recip(static_cast<int32_t>(at(t.q, ux, ur)), t.q_shift);
-    u = q_correct(u, rq);
-    v = q_correct(v, rq);
-    if (kPerspOn && t.color_perspective) r = q_correct(r, rq), g = q_correct(g, rq), b = q_correct(b, rq);
+    if constexpr (kCompactCode) {
+      // Armv6-M: q_correct's one out-of-line copy (the parts with the least flash).
+      u = corrected(u, rq);
+      v = corrected(v, rq);
+      if (kPerspOn && t.color_perspective) r = corrected(r, rq), g = corrected(g, rq), b = corrected(b, rq);
+    } else {
+      u = q_correct(u, rq);
+      v = q_correct(v, rq);
+      if (kPerspOn && t.color_perspective) r = q_correct(r, rq), g = q_correct(g, rq), b = q_correct(b, rq);
+    }
   }
   if (!fast && t.clamped) u = clamp_range(u, t.ru), v = clamp_range(v, t.rv);
   const auto unit = [](int32_t c) { return c < 0 ? 0 : (c > 65536 ? 65536 : c); };
@@ -63,15 +72,17 @@ TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, i
   }
 }
 
-// q_correct, one copy for the per-span level choice below (the segment ends keep it inline).
+// q_correct, one copy for the per-span level choice below (the segment ends keep it inline,
+// except on Armv6-M).
 [[gnu::noinline]] int32_t corrected(int32_t a, QRecip rq) {
   return q_correct(a, rq);
 }
 
 // |∂a/∂x| for a premultiplied slot A (value a = A·2^qshift/q) with steps dA, dq: exactly
-// (dA·2^qshift − a·dq)/q, saturated.
-uint32_t derivative(int32_t a, int32_t dA, int32_t dq, QRecip rq, int qshift) {
-  const int64_t num = (int64_t{dA} * (int64_t{1} << qshift)) - mul64(a, dq);
+// (dA·2^qshift − a·dq)/q, saturated. Armv6-M: one out-of-line copy, with mul64_setup's product
+// (the parts with the least flash).
+FIXSHADE_V6M_OUTLINE uint32_t derivative(int32_t a, int32_t dA, int32_t dq, QRecip rq, int qshift) {
+  const int64_t num = (int64_t{dA} * (int64_t{1} << qshift)) - (kCompactCode ? mul64_setup(a, dq) : mul64(a, dq));
   int64_t n = num >> qshift;
   n = n > INT32_MAX / 2 ? INT32_MAX / 2 : (n < -(INT32_MAX / 2) ? -(INT32_MAX / 2) : n);
   const int32_t d = corrected(static_cast<int32_t>(n), rq);

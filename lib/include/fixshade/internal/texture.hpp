@@ -167,7 +167,9 @@ uint32_t sample(const TextureSetup& t, const TexLevel& l, int32_t u, int32_t v);
 // Level-0 coordinate a on axis scale (scale30 = size_k·2^30/size_0) → level k, and the −½ texel
 // of bilinear. Error ≤ |a|·2^-31 + ½ raw unit.
 inline int32_t to_level(int32_t a, int32_t scale30, bool bilinear_filter) {
-  const int32_t k = static_cast<int32_t>((mul64(a, scale30) + (int64_t{1} << 29)) >> 30);
+  // Armv6-M: the product's one out-of-line copy (mul64_setup; the parts with the least flash).
+  const int64_t p = kCompactCode ? mul64_setup(a, scale30) : mul64(a, scale30);
+  const int32_t k = static_cast<int32_t>((p + (int64_t{1} << 29)) >> 30);
   return bilinear_filter ? k - (1 << (kTexFrac - 1)) : k;
 }
 
