@@ -16,8 +16,79 @@ constexpr uint16_t kGrey4Rgb565[16] = {grey4_rgb565(0),  grey4_rgb565(1),  grey4
                                        grey4_rgb565(8),  grey4_rgb565(9),  grey4_rgb565(10), grey4_rgb565(11),
                                        grey4_rgb565(12), grey4_rgb565(13), grey4_rgb565(14), grey4_rgb565(15)};
 
+namespace {
+
+// Texels i and i + 1 of axis a, each as wrap_index places it, from one look at the wrap: i + 1
+// repeats onto (i mod size) + 1, or 0 past the last texel. Repeating powers of two inline, the
+// rest in one out-of-line copy returning both indices (< 2^12) in one word.
+struct TexelPair {
+  int32_t first, next;
+};
+[[gnu::noinline]] uint32_t wrap_pair_general(const TexAxis& a, int32_t i) {
+  int32_t first = 0, next = 0;
+  if (a.wrap == Wrap::kClamp) {
+    first = wrap_index(a, i), next = wrap_index(a, i + 1);
+  } else {
+    first = wrap_index(a, i);
+    next = first + 1 == a.size ? 0 : first + 1;
+  }
+  return static_cast<uint32_t>(first) | (static_cast<uint32_t>(next) << 16);
+}
+inline TexelPair wrap_pair(const TexAxis& a, int32_t i) {
+  if (a.wrap != Wrap::kClamp && a.pow2) return {wrap_index(a, i), wrap_index(a, i + 1)};
+  const uint32_t w = wrap_pair_general(a, i);
+  return {static_cast<int32_t>(w & 0xFFFFu), static_cast<int32_t>(w >> 16)};
+}
+// wrap_index(a, i), the same way.
+inline int32_t wrap_first(const TexAxis& a, int32_t i) {
+  if (a.wrap != Wrap::kClamp && a.pow2) return wrap_index(a, i);
+  return static_cast<int32_t>(wrap_pair_general(a, i) & 0xFFFFu);
+}
+
+// Texels (x.first, y.first), (x.next, y.first), (x.first, y.next), (x.next, y.next) as texel()
+// reads them, the format chosen once.
+void texel_quad(const TextureSetup& t, const TexLevel& l, TexelPair x, TexelPair y, uint16_t out[4]) {
+  const uint8_t* r0 = l.texels + static_cast<intptr_t>(y.first) * l.row_bytes;
+  const uint8_t* r1 = l.texels + static_cast<intptr_t>(y.next) * l.row_bytes;
+  switch (t.format) {
+    case TexelFormat::kRgb565: {
+      const uint16_t* a = reinterpret_cast<const uint16_t*>(r0);
+      const uint16_t* b = reinterpret_cast<const uint16_t*>(r1);
+      out[0] = a[x.first], out[1] = a[x.next], out[2] = b[x.first], out[3] = b[x.next];
+      return;
+    }
+    case TexelFormat::kIndexed8:
+      out[0] = t.palette[r0[x.first]], out[1] = t.palette[r0[x.next]];
+      out[2] = t.palette[r1[x.first]], out[3] = t.palette[r1[x.next]];
+      return;
+    case TexelFormat::kGrey4: {
+      const auto g = [](const uint8_t* row, int32_t i) {
+        const uint8_t b = row[i >> 1];
+        return kGrey4Rgb565[(i & 1) != 0 ? b >> 4 : b & 15];
+      };
+      out[0] = g(r0, x.first), out[1] = g(r0, x.next), out[2] = g(r1, x.first), out[3] = g(r1, x.next);
+      return;
+    }
+  }
+  out[0] = out[1] = out[2] = out[3] = 0;
+}
+
+}  // namespace
+
 uint32_t sample(const TextureSetup& t, const TexLevel& l, int32_t u, int32_t v) {
   const int32_t iu = u >> kTexFrac, iv = v >> kTexFrac;  // floor
+  if constexpr (kCompactCode) {
+    // Armv6-M (the parts with the least flash): each axis wrapped once for both neighbours, the
+    // format chosen once for the four texels. The same texels as below, so the same value.
+    if (t.filter == TextureFilter::kNearest)
+      return nearest_spread(texel(t, l, wrap_first(l.s, iu), wrap_first(l.t, iv)));
+    const TexelPair x = wrap_pair(l.s, iu), y = wrap_pair(l.t, iv);
+    uint16_t c[4];
+    texel_quad(t, l, x, y, c);
+    const uint32_t uf = static_cast<uint32_t>(u >> (kTexFrac - kWeight)) & (kWeightOne - 1);
+    const uint32_t vf = static_cast<uint32_t>(v >> (kTexFrac - kWeight)) & (kWeightOne - 1);
+    return bilinear(c[0], c[1], c[2], c[3], uf, vf);
+  }
   if (t.filter == TextureFilter::kNearest) return nearest_spread(texel(t, l, wrap_index(l.s, iu), wrap_index(l.t, iv)));
   const uint32_t uf = static_cast<uint32_t>(u >> (kTexFrac - kWeight)) & (kWeightOne - 1);
   const uint32_t vf = static_cast<uint32_t>(v >> (kTexFrac - kWeight)) & (kWeightOne - 1);
