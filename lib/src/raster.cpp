@@ -802,8 +802,9 @@ struct ConstantShader {
 
 // ---- textures ---------------------------------------------------------------------------------
 
-// The lit colour as TexColor (shade() clamps each channel to [0, 1]).
-[[maybe_unused]] TexColor tex_color_of(Rgb c) {
+// The lit colour as TexColor (shade() clamps each channel to [0, 1]). Armv6-M: one out-of-line
+// copy (the parts with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE TexColor tex_color_of(Rgb c) {
   const auto u = [](Q16_16 v) { return static_cast<uint32_t>(v.raw() < 0 ? 0 : (v.raw() > 65536 ? 65536 : v.raw())); };
   return {u(c.r), u(c.g), u(c.b)};
 }
@@ -830,6 +831,13 @@ struct ConstantShader {
   return modulate(f, c);
 }
 
+// (s − k)·size for s in Q16.16 texture units (raw): Q16.16 texels → Q.12, rounded and saturated.
+// Armv6-M: one out-of-line copy (the parts with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE int32_t texcoord_texels(int32_t raw, int32_t k, int32_t size) {
+  const int64_t v = ((int64_t{raw} - int64_t{k} * 65536) * size + (1 << 3)) >> (16 - kTexFrac);
+  return static_cast<int32_t>(v > kTexLimit ? kTexLimit : (v < -kTexLimit ? -kTexLimit : v));
+}
+
 // The texture coordinates of a source triangle's vertices (the u, v slots): level-0 texels, on
 // repeat axes shifted by the whole periods below the smallest coordinate.
 [[maybe_unused]] void source_texcoords(const Prepared& p, const uint16_t idx[3], Varyings* var) {
@@ -844,14 +852,9 @@ struct ConstantShader {
   }
   if (!rep_s) ks = 0;
   if (!rep_t) kt = 0;
-  // (s − k)·size in Q16.16 texels → Q.12, rounded and saturated.
-  const auto texels = [](int32_t raw, int32_t k, int32_t size) {
-    const int64_t v = ((int64_t{raw} - int64_t{k} * 65536) * size + (1 << 3)) >> (16 - kTexFrac);
-    return static_cast<int32_t>(v > kTexLimit ? kTexLimit : (v < -kTexLimit ? -kTexLimit : v));
-  };
   for (int k = 0; k < 3; ++k) {
-    var[k].u = texels(tc[idx[k]].s.raw(), ks, tex.width0);
-    var[k].v = texels(tc[idx[k]].t.raw(), kt, tex.height0);
+    var[k].u = texcoord_texels(tc[idx[k]].s.raw(), ks, tex.width0);
+    var[k].v = texcoord_texels(tc[idx[k]].t.raw(), kt, tex.height0);
   }
 }
 
@@ -911,6 +914,14 @@ struct TexturedShader {
   const TexturedTriangle& tri;
   void start(int32_t) {}
   void rows(const RowBatch& batch) { textured_rows<L>(tri, batch); }
+};
+
+// The span pass of a textured triangle with the loop chosen at run time (Armv6-M's one row walk).
+struct TexturedRowsShader {
+  const TexturedTriangle& tri;
+  void (*rows_of)(const TexturedTriangle&, const RowBatch&);
+  void start(int32_t) {}
+  void rows(const RowBatch& batch) { rows_of(tri, batch); }
 };
 
 // Per-pixel colour: the packed path's fallback (slivers, dither) and the wide-colour and
@@ -1268,7 +1279,15 @@ struct ModeSlots {
     covered = walk_textured_phong(ctx, s, g, pl, tri, t);
   } else {
     const bool fast = tex.fast && ctx.tested() && !ctx.dithered() && !g.clamped;
-    if (fast && tex.filter == TextureFilter::kNearest) {
+    if constexpr (kCompactCode) {
+      // Armv6-M: one row walk for the three span loops (the parts with the least flash).
+      TexturedRowsShader sh{tri, &textured_rows<TexLoop::kGeneric>};
+      if (fast && tex.filter == TextureFilter::kNearest)
+        sh.rows_of = &textured_rows<TexLoop::kFastNearest>;
+      else if (fast && compiled(feature::kTextureBilinear))
+        sh.rows_of = &textured_rows<TexLoop::kFastBilinear>;
+      covered = walk_rows(t, ctx, sh);
+    } else if (fast && tex.filter == TextureFilter::kNearest) {
       TexturedShader<TexLoop::kFastNearest> sh{tri};
       covered = walk_rows(t, ctx, sh);
     } else if (fast && compiled(feature::kTextureBilinear)) {
