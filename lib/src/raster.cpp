@@ -1215,6 +1215,13 @@ struct ModeSlots {
   return walk_rows(t, ctx, sh);
 }
 
+// Plane q as the span pass reads it: its value at pixel (0, 0) and its steps; draw_textured's
+// conversion, out of line for Armv6-M (the parts with the least flash).
+[[maybe_unused]] [[gnu::noinline]] TexturedTriangle::Linear linear_of(const Plane& q, const TriangleGradients& g) {
+  return TexturedTriangle::Linear{static_cast<uint32_t>(q.at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(q.dx),
+                                  static_cast<uint32_t>(q.dy)};
+}
+
 // A textured screen triangle, every mode: Phong lit per pixel, flat and Gouraud by their colours.
 [[maybe_unused]] void draw_textured(RasterContext& ctx, const Source& s, const ScreenTriangle& st,
                                     const Varyings* const a[3]) {
@@ -1239,6 +1246,7 @@ struct ModeSlots {
   const TextureSetup& tex = p.texture;
   TexturedTriangle tri{};
   const auto lin = [&g](const Plane& q) {
+    if constexpr (kCompactCode) return linear_of(q, g);
     return TexturedTriangle::Linear{static_cast<uint32_t>(q.at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(q.dx),
                                     static_cast<uint32_t>(q.dy)};
   };
