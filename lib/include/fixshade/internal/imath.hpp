@@ -8,8 +8,16 @@
 
 namespace fixshade::internal {
 
+// Armv6-M (kCompactCode) calls one out-of-line copy of each helper below that carries an
+// `_outline` twin, for the whole library (defined in imath.cpp), instead of a copy per object;
+// constant evaluation and other cores use the body directly. Same results either way.
+uint32_t isqrt64_outline(uint64_t v);
+int64_t div_round_outline(int64_t n, int64_t d);
+struct SinCos;
+SinCos sincos_binary_outline(uint16_t angle);
+
 // floor(sqrt(v)) for v < 2^64, exact. Bit-by-bit, 32 iterations: setup only.
-FIXSHADE_V6M_OUTLINE constexpr uint32_t isqrt64(uint64_t v) {
+constexpr uint32_t isqrt64_of(uint64_t v) {
   uint64_t res = 0;
   uint64_t bit = uint64_t{1} << 62;
   while (bit > v) bit >>= 2;
@@ -24,6 +32,12 @@ FIXSHADE_V6M_OUTLINE constexpr uint32_t isqrt64(uint64_t v) {
   }
   return static_cast<uint32_t>(res);
 }
+constexpr uint32_t isqrt64(uint64_t v) {
+  if constexpr (kCompactCode) {
+    if (!__builtin_is_constant_evaluated()) return isqrt64_outline(v);
+  }
+  return isqrt64_of(v);
+}
 
 // round(sqrt(v)): isqrt64 then one correction (v < 2^62).
 constexpr uint32_t isqrt64_round(uint64_t v) {
@@ -33,12 +47,18 @@ constexpr uint32_t isqrt64_round(uint64_t v) {
 }
 
 // Division rounding to nearest, ties away from zero; d != 0: sign · floor((|n| + floor(|d|/2)) / |d|).
-FIXSHADE_V6M_OUTLINE constexpr int64_t div_round(int64_t n, int64_t d) {
+constexpr int64_t div_round_of(int64_t n, int64_t d) {
   const bool neg = (n < 0) != (d < 0);
   const uint64_t an = static_cast<uint64_t>(n < 0 ? -n : n);
   const uint64_t ad = static_cast<uint64_t>(d < 0 ? -d : d);
   const uint64_t q = (an + ad / 2) / ad;
   return neg ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+}
+constexpr int64_t div_round(int64_t n, int64_t d) {
+  if constexpr (kCompactCode) {
+    if (!__builtin_is_constant_evaluated()) return div_round_outline(n, d);
+  }
+  return div_round_of(n, d);
 }
 
 // ---- 64-bit products without a 64-bit multiplier -------------------------------------------
@@ -201,7 +221,7 @@ constexpr int64_t sin_quadrant(int64_t k) {
 }
 }  // namespace detail_sincos
 
-FIXSHADE_V6M_OUTLINE constexpr SinCos sincos_binary(uint16_t angle) {
+constexpr SinCos sincos_binary_of(uint16_t angle) {
   const int32_t quadrant = angle >> 14;
   const int64_t k = angle & 0x3FFF;  // [0, 16384)
   const int64_t s = detail_sincos::sin_quadrant(k);
@@ -216,6 +236,12 @@ FIXSHADE_V6M_OUTLINE constexpr SinCos sincos_binary(uint16_t angle) {
     default:
       return {static_cast<int32_t>(-c), static_cast<int32_t>(s)};
   }
+}
+constexpr SinCos sincos_binary(uint16_t angle) {
+  if constexpr (kCompactCode) {
+    if (!__builtin_is_constant_evaluated()) return sincos_binary_outline(angle);
+  }
+  return sincos_binary_of(angle);
 }
 
 }  // namespace fixshade::internal

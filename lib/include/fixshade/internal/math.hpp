@@ -274,7 +274,8 @@ constexpr uint32_t mant_to_fixed(Mant m, int frac) {
 // Error per component ≤ 2^-13 (bound: magnitudes rounded to 15 bits ≤ 2^-15, rsqrt
 // 2.5e-6, factor rounding 2^-17, output rounding 2^-15; measured in tests/test_math.cpp).
 // Cost: ~50 x86 instructions, 3+1+5+3 32-bit multiplies, no division.
-FIXSHADE_V6M_OUTLINE constexpr bool normalize(int32_t x, int32_t y, int32_t z, Vec3u* out) {
+namespace math_detail {
+constexpr bool normalize_of(int32_t x, int32_t y, int32_t z, Vec3u* out) {
   uint32_t ax = math_detail::abs_u32(x), ay = math_detail::abs_u32(y), az = math_detail::abs_u32(z);
   const uint32_t m = ax | ay | az;  // same bit length as the largest magnitude
   if (m == 0) return false;
@@ -285,8 +286,19 @@ FIXSHADE_V6M_OUTLINE constexpr bool normalize(int32_t x, int32_t y, int32_t z, V
   } else {
     ax <<= -sh, ay <<= -sh, az <<= -sh;
   }
-  math_detail::unit_from_mags(ax, ay, az, x < 0, y < 0, z < 0, out);
+  unit_from_mags(ax, ay, az, x < 0, y < 0, z < 0, out);
   return true;
+}
+// Armv6-M's one copy of normalize_of, defined in math.cpp (see normalize).
+bool normalize_outline(int32_t x, int32_t y, int32_t z, Vec3u* out);
+}  // namespace math_detail
+// Armv6-M (kCompactCode) calls one out-of-line copy for the whole library at run time, instead of
+// a copy per object; constant evaluation and other cores use the body directly.
+constexpr bool normalize(int32_t x, int32_t y, int32_t z, Vec3u* out) {
+  if constexpr (kCompactCode) {
+    if (!__builtin_is_constant_evaluated()) return math_detail::normalize_outline(x, y, z, out);
+  }
+  return math_detail::normalize_of(x, y, z, out);
 }
 constexpr bool normalize(Vec3<Q16_16> v, Vec3u* out) {
   return normalize(v.x.raw(), v.y.raw(), v.z.raw(), out);
@@ -304,7 +316,8 @@ struct VecLength {
 
 // normalize for int64 components (|v| < 2^62): setup code, face normals, light vectors.
 // Same error bound. Optionally returns the length (may be null).
-FIXSHADE_V6M_OUTLINE constexpr bool normalize_len64(int64_t x, int64_t y, int64_t z, Vec3u* out, VecLength* len) {
+namespace math_detail {
+constexpr bool normalize_len64_of(int64_t x, int64_t y, int64_t z, Vec3u* out, VecLength* len) {
   uint64_t ax = math_detail::abs_u64(x), ay = math_detail::abs_u64(y), az = math_detail::abs_u64(z);
   const uint64_t m = ax | ay | az;
   if (m == 0) return false;
@@ -329,6 +342,16 @@ FIXSHADE_V6M_OUTLINE constexpr bool normalize_len64(int64_t x, int64_t y, int64_
     len->sq_exp = 2 * sh;
   }
   return true;
+}
+// Armv6-M's one copy of normalize_len64_of, defined in math.cpp.
+bool normalize_len64_outline(int64_t x, int64_t y, int64_t z, Vec3u* out, VecLength* len);
+}  // namespace math_detail
+// One out-of-line copy on Armv6-M, as normalize.
+constexpr bool normalize_len64(int64_t x, int64_t y, int64_t z, Vec3u* out, VecLength* len) {
+  if constexpr (kCompactCode) {
+    if (!__builtin_is_constant_evaluated()) return math_detail::normalize_len64_outline(x, y, z, out, len);
+  }
+  return math_detail::normalize_len64_of(x, y, z, out, len);
 }
 constexpr bool normalize64(int64_t x, int64_t y, int64_t z, Vec3u* out) {
   return normalize_len64(x, y, z, out, nullptr);

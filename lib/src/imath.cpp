@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+// On Armv6-M, the one out-of-line copy of each internal/imath.hpp helper that header routes its
+// run-time calls to (elsewhere they are inlined and this file is empty).
+#include "fixshade/internal/imath.hpp"
+
+namespace fixshade::internal {
+
+#if FIXSHADE_COMPACT_CODE
+uint32_t isqrt64_outline(uint64_t v) {
+  return isqrt64_of(v);
+}
+int64_t div_round_outline(int64_t n, int64_t d) {
+  return div_round_of(n, d);
+}
+SinCos sincos_binary_outline(uint16_t angle) {
+  return sincos_binary_of(angle);
+}
+#endif
+
+}  // namespace fixshade::internal
