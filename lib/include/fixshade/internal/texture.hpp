@@ -189,7 +189,8 @@ inline QRecip q_recip(int32_t q, int qshift = kTexQShift) {
 // A·2^qshift/q, rounded, saturated to ±kTexLimit. Error ≤ |a|·2^-30 + ½ raw unit (recip62 is
 // within 2 units of 2^62/(q·2^z)).
 inline int32_t q_correct(int32_t a, QRecip r) {
-  const int64_t p = mul64(a, static_cast<int32_t>(r.r));  // r < 2^31 (recip62), |a| < 2^30
+  // r < 2^31 (recip62), |a| < 2^30. Armv6-M: mul64_setup's one copy (the parts with the least flash).
+  const int64_t p = kCompactCode ? mul64_setup(a, static_cast<int32_t>(r.r)) : mul64(a, static_cast<int32_t>(r.r));
   const int64_t v = (p + (int64_t{1} << (r.shift - 1))) >> r.shift;
   return v > kTexLimit ? kTexLimit : (v < -kTexLimit ? -kTexLimit : static_cast<int32_t>(v));
 }
