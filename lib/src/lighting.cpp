@@ -11,6 +11,12 @@ namespace fixshade {
 
 // internal/area.hpp's angle table: its one definition (constant-initialised, read-only).
 const internal::area_detail::AtanTable internal::area_detail::kAtan = internal::area_detail::make_atan_table();
+#if FIXSHADE_COMPACT_CODE
+// internal/area.hpp's atan2_q30 on Armv6-M: its one out-of-line copy.
+uint32_t internal::area_detail::atan2_q30_shared(uint64_t y, int64_t x) {
+  return atan2_q30<false>(y, x);
+}
+#endif
 
 using internal::AreaGeometry;
 
@@ -504,8 +510,10 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
         const uint32_t cl = q16_of_q28(-dot_q28(a.e, l));
         const uint32_t cs = q16_of_q28(dot_q28(n, l));
         if (cl == 0 || cs == 0) continue;
-        const Fl wgt = internal::fl_mul(a.area_n, internal::fl_recip(internal::fl_from_u64(len.sq, len.sq_exp)));
-        uint64_t wq = internal::fl_fixed(wgt, 30);
+        // The floating forms inline on every core: this runs per sample.
+        const Fl wgt =
+            internal::fl_mul<true>(a.area_n, internal::fl_recip<true>(internal::fl_from_u64<true>(len.sq, len.sq_exp)));
+        uint64_t wq = internal::fl_fixed<true>(wgt, 30);
         if (wq > (uint64_t{1} << 40)) wq = uint64_t{1} << 40;
         const uint64_t wl = (wq * cl) >> 16;
         if (!a.exact) gsum += (wl * cs) >> 16;

@@ -73,10 +73,19 @@ inline uint32_t atan_unit(uint64_t t_q32) {
   return lo + static_cast<uint32_t>((uint64_t{hi - lo} * f) >> (32 - area_detail::kAtanBits));
 }
 
+namespace area_detail {
+// Armv6-M: atan2_q30's one copy in the library (lighting.cpp), for the area lights and the shadow
+// map's fit; an inline function's out-of-line copy would be emitted by every object calling it.
+uint32_t atan2_q30_shared(uint64_t y, int64_t x);
+}  // namespace area_detail
+
 // atan2(y, x) in Q.30 for y ≥ 0 and any x: the angle in [0, π] (uint32: π·2^30 < 2^32) of the
 // vector (x, y). (0, 0) gives 0. Error ≤ 2.2e-5 rad: atan_unit's, plus the ratio's 1.5e-6
 // (recip) and 2^-31 (truncation).
+// kShared: the call goes to that one copy (whose body is atan2_q30<false>).
+template <bool kShared = kCompactCode>
 inline uint32_t atan2_q30(uint64_t y, int64_t x) {
+  if constexpr (kShared) return area_detail::atan2_q30_shared(y, x);
   const uint64_t ax = x < 0 ? 0 - static_cast<uint64_t>(x) : static_cast<uint64_t>(x);
   if (y == 0) return x < 0 ? kPiQ30 : 0;
   if (ax == 0) return kHalfPiQ30;
@@ -102,7 +111,7 @@ inline uint32_t atan2_q30(uint64_t y, int64_t x) {
 struct Dir {
   int32_t x, y, z;
 };
-constexpr Dir to_dir(int64_t x, int64_t y, int64_t z) {
+FIXSHADE_V6M_OUTLINE constexpr Dir to_dir(int64_t x, int64_t y, int64_t z) {
   const uint64_t m = math_detail::abs_u64(x) | math_detail::abs_u64(y) | math_detail::abs_u64(z);
   const int bits = 64 - math_detail::clz64(m);
   const int sh = bits - 29;
@@ -122,16 +131,32 @@ struct Fl {
   uint32_t m = 0;
   int32_t e = 0;
 };
+// The floating forms. fl_*<true>: the inline form, all the way down (what every core but Armv6-M
+// compiles for every call, and what the area lights' per-sample loop asks for on every core).
+// Armv6-M: a call without template arguments goes to the form's one out-of-line copy (the
+// overloads under FIXSHADE_COMPACT_CODE, a non-template being preferred), whose body is
+// fl_*<false>: the forms it uses are calls of their copies in turn.
+template <bool kInline = !kCompactCode>
 constexpr Fl fl_from_u64(uint64_t v, int32_t e = 0) {
   if (v == 0) return {};
   const int z = math_detail::clz64(v);
   if (z >= 32) return {static_cast<uint32_t>(v << (z - 32)), e - (z - 32)};
   return {static_cast<uint32_t>(v >> (32 - z)), e + (32 - z)};  // truncated: relative error < 2^-31
 }
+#if FIXSHADE_COMPACT_CODE
+FIXSHADE_V6M_OUTLINE constexpr Fl fl_from_u64(uint64_t v, int32_t e = 0) {
+  return fl_from_u64<false>(v, e);
+}
+#endif
+template <bool kInline = !kCompactCode>
 constexpr Fl fl_mul(Fl a, Fl b) {
   if (a.m == 0 || b.m == 0) return {};
-  return fl_from_u64(umul32x32(a.m, b.m), a.e + b.e);
+  if constexpr (kInline)
+    return fl_from_u64<true>(umul32x32(a.m, b.m), a.e + b.e);
+  else
+    return fl_from_u64(umul32x32(a.m, b.m), a.e + b.e);
 }
+template <bool kInline = !kCompactCode>
 constexpr Fl fl_add(Fl a, Fl b) {
   if (a.m == 0) return b;
   if (b.m == 0) return a;
@@ -142,14 +167,22 @@ constexpr Fl fl_add(Fl a, Fl b) {
   }
   const int d = a.e - b.e;
   const uint64_t s = uint64_t{a.m} + (d >= 32 ? 0 : (uint64_t{b.m} >> d));
-  return fl_from_u64(s, a.e);
+  if constexpr (kInline)
+    return fl_from_u64<true>(s, a.e);
+  else
+    return fl_from_u64(s, a.e);
 }
 // 1/a (a ≠ 0), relative error ≤ 1.5e-6 (recip).
+template <bool kInline = !kCompactCode>
 constexpr Fl fl_recip(Fl a) {
   const Mant r = recip(a.m);  // 1/m = mant·2^-shift
-  return fl_from_u64(r.mant, -r.shift - a.e);
+  if constexpr (kInline)
+    return fl_from_u64<true>(r.mant, -r.shift - a.e);
+  else
+    return fl_from_u64(r.mant, -r.shift - a.e);
 }
 // round(a·2^frac) saturated at 2^62.
+template <bool kInline = !kCompactCode>
 constexpr uint64_t fl_fixed(Fl a, int frac) {
   if (a.m == 0) return 0;
   const int s = a.e + frac;  // left shift
@@ -158,6 +191,20 @@ constexpr uint64_t fl_fixed(Fl a, int frac) {
   if (s <= -33) return 0;
   return (uint64_t{a.m} + (uint64_t{1} << (-s - 1))) >> -s;
 }
+#if FIXSHADE_COMPACT_CODE
+FIXSHADE_V6M_OUTLINE constexpr Fl fl_mul(Fl a, Fl b) {
+  return fl_mul<false>(a, b);
+}
+FIXSHADE_V6M_OUTLINE constexpr Fl fl_add(Fl a, Fl b) {
+  return fl_add<false>(a, b);
+}
+FIXSHADE_V6M_OUTLINE constexpr Fl fl_recip(Fl a) {
+  return fl_recip<false>(a);
+}
+FIXSHADE_V6M_OUTLINE constexpr uint64_t fl_fixed(Fl a, int frac) {
+  return fl_fixed<false>(a, frac);
+}
+#endif
 
 inline constexpr int kMaxPolygon = 16;  // a kDiscSides-gon clipped by one plane: kDiscSides + 1
 
