@@ -124,7 +124,8 @@ inline uint32_t attenuation(const PreparedLight& L, const VecLength* len) {
   uint64_t den = L.kc;  // Q16.16
   if (len != nullptr) {
     // kl·d: d = mant·2^exp raw Q16.16 → kl·mant·2^(exp−16); kq·d² = kq·sq·2^(sq_exp−32).
-    const auto term = [](uint32_t k, uint32_t m, int e) -> uint64_t {
+    // Armv6-M: one out-of-line copy for the two terms.
+    const auto term = [](uint32_t k, uint32_t m, int e) FIXSHADE_V6M_OUTLINE -> uint64_t {
       if (k == 0 || m == 0) return 0;
       const uint64_t p = uint64_t{k} * m;  // < 2^64
       if (e >= 0) return (e >= 60 || (p >> (60 - e)) != 0) ? (uint64_t{1} << 60) : (p << e);
