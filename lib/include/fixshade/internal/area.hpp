@@ -290,6 +290,7 @@ struct AreaGeometry {
   // (ca[i] = (2i + 1 − k)/k); a disc's centre + ring[i]·(ca[j]·u + cb[j]·w) (ring[i] =
   // sqrt((i + ½)/k), (ca, cb)[j] = (cos, sin)(2π(j + ½)/k)): the centres of k² equal-area strata.
   int16_t ring[kMaxAreaSamples]{}, ca[kMaxAreaSamples]{}, cb[kMaxAreaSamples]{};
+  Fl area_2pi{};  // A·(1/(2π)), the representative point's A/(2π); set on Armv6-M only (kCompactCode)
 };
 
 }  // namespace fixshade::internal
