@@ -585,13 +585,13 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   if (tx < 0 || ty < 0 || tx >= (W << 16) || ty >= (H << 16)) return 65536;  // outside the map: lit
   // Depths in Q.16 of the texels' units: d = 65535·(w − near)/(far − near).
   constexpr uint64_t kScale = uint64_t{65535} * 65536;
-  const auto depth16 = [&](int64_t scene_raw) {
+  const auto depth16 = [&](int64_t scene_raw) FIXSHADE_V6M_OUTLINE {
     return static_cast<int64_t>((static_cast<uint64_t>(scene_raw) * kScale) / static_cast<uint64_t>(fn));
   };
   // One texel's width (scene raw) at depth w', the larger of x and y.
   const int64_t px = p00 * W, py = p11 * H;  // Q16.16 · texels
   const int64_t pmin = px < py ? px : py;
-  const auto texel = [&](int64_t at) {  // raw scene units
+  const auto texel = [&](int64_t at) FIXSHADE_V6M_OUTLINE {  // raw scene units
     const int64_t num = (m.perspective ? 2 * at : int64_t{2} << 16) << 16;
     return pmin > 0 ? num / pmin : int64_t{1} << 30;
   };
@@ -604,7 +604,7 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   const int64_t bias_c = depth16(m.bias_constant.raw());
   const int64_t tw = texel(w);
   const int64_t tau_d = depth16(tw);  // Q.16 depth units per texel
-  const auto bias = [&](int64_t radius16) {
+  const auto bias = [&](int64_t radius16) FIXSHADE_V6M_OUTLINE {
     const int64_t slope = (((int64_t{m.bias_slope.raw()} * tau_d) >> 16) * static_cast<int64_t>(tan16)) >> 16;
     return bias_c + ((slope * (65536 + radius16)) >> 16);
   };
