@@ -11,6 +11,12 @@ namespace fixshade {
 
 // internal/area.hpp's angle table: its one definition (constant-initialised, read-only).
 const internal::area_detail::AtanTable internal::area_detail::kAtan = internal::area_detail::make_atan_table();
+#if FIXSHADE_COMPACT_CODE
+// internal/area.hpp's atan2_q30 on Armv6-M: its one out-of-line copy.
+uint32_t internal::area_detail::atan2_q30_shared(uint64_t y, int64_t x) {
+  return atan2_q30<false>(y, x);
+}
+#endif
 
 using internal::AreaGeometry;
 
@@ -190,6 +196,9 @@ bool make_area(const Light& src, AreaGeometry* a) {
       a->ring[i] = kDiscStrata.ring[o + i], a->ca[i] = kDiscStrata.c[o + i], a->cb[i] = kDiscStrata.s[o + i];
   }
   a->area_n = fl_over(a->area, static_cast<uint64_t>(k * k));
+  // Armv6-M: representative_specular's A·(1/(2π)) once per draw (its per-point calls cost most
+  // there); the same expression as its other form's.
+  if constexpr (kCompactCode) a->area_2pi = fl_mul(a->area, fl_recip(fl_from_u64(uint64_t{kPiQ30} * 2, -30)));
   return true;
 }
 
@@ -446,8 +455,12 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   const uint32_t cosc = q16_of_q28(-dot_q28(a.e, l_centre));
   if (cosc == 0) return 0;
   const Fl d2 = length_sq(rel[0], rel[1], rel[2]);
+#if FIXSHADE_COMPACT_CODE
+  const Fl den = internal::fl_add(d2, a.area_2pi);  // Armv6-M: A·(1/(2π)) as make_area formed it, once per draw
+#else
   const Fl inv_two_pi = internal::fl_recip(internal::fl_from_u64(uint64_t{internal::kPiQ30} * 2, -30));
   const Fl den = internal::fl_add(d2, internal::fl_mul(a.area, inv_two_pi));
+#endif
   const Fl om = internal::fl_mul(internal::fl_mul(a.area, internal::fl_from_u64(cosc, -16)), internal::fl_recip(den));
   const Fl eff =
       internal::fl_mul(internal::fl_mul(om, setup.lobe), internal::fl_recip(internal::fl_add(om, setup.lobe)));
@@ -504,8 +517,10 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
         const uint32_t cl = q16_of_q28(-dot_q28(a.e, l));
         const uint32_t cs = q16_of_q28(dot_q28(n, l));
         if (cl == 0 || cs == 0) continue;
-        const Fl wgt = internal::fl_mul(a.area_n, internal::fl_recip(internal::fl_from_u64(len.sq, len.sq_exp)));
-        uint64_t wq = internal::fl_fixed(wgt, 30);
+        // The floating forms inline on every core: this runs per sample.
+        const Fl wgt =
+            internal::fl_mul<true>(a.area_n, internal::fl_recip<true>(internal::fl_from_u64<true>(len.sq, len.sq_exp)));
+        uint64_t wq = internal::fl_fixed<true>(wgt, 30);
         if (wq > (uint64_t{1} << 40)) wq = uint64_t{1} << 40;
         const uint64_t wl = (wq * cl) >> 16;
         if (!a.exact) gsum += (wl * cs) >> 16;
@@ -570,13 +585,13 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   if (tx < 0 || ty < 0 || tx >= (W << 16) || ty >= (H << 16)) return 65536;  // outside the map: lit
   // Depths in Q.16 of the texels' units: d = 65535·(w − near)/(far − near).
   constexpr uint64_t kScale = uint64_t{65535} * 65536;
-  const auto depth16 = [&](int64_t scene_raw) {
+  const auto depth16 = [&](int64_t scene_raw) FIXSHADE_V6M_OUTLINE {
     return static_cast<int64_t>((static_cast<uint64_t>(scene_raw) * kScale) / static_cast<uint64_t>(fn));
   };
   // One texel's width (scene raw) at depth w', the larger of x and y.
   const int64_t px = p00 * W, py = p11 * H;  // Q16.16 · texels
   const int64_t pmin = px < py ? px : py;
-  const auto texel = [&](int64_t at) {  // raw scene units
+  const auto texel = [&](int64_t at) FIXSHADE_V6M_OUTLINE {  // raw scene units
     const int64_t num = (m.perspective ? 2 * at : int64_t{2} << 16) << 16;
     return pmin > 0 ? num / pmin : int64_t{1} << 30;
   };
@@ -589,7 +604,7 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   const int64_t bias_c = depth16(m.bias_constant.raw());
   const int64_t tw = texel(w);
   const int64_t tau_d = depth16(tw);  // Q.16 depth units per texel
-  const auto bias = [&](int64_t radius16) {
+  const auto bias = [&](int64_t radius16) FIXSHADE_V6M_OUTLINE {
     const int64_t slope = (((int64_t{m.bias_slope.raw()} * tau_d) >> 16) * static_cast<int64_t>(tan16)) >> 16;
     return bias_c + ((slope * (65536 + radius16)) >> 16);
   };
