@@ -279,16 +279,14 @@ void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz
     fast_pixels<kBilinear, Lit::kConstant>(cp, zp, n, z, dz, p, s, fl);
 }
 
-// Armv6-M: one copy of textured_rows' row loop (below) for the general and the fast bilinear
-// span loops (the parts with the least flash), the loop chosen per segment: the same steps in the
-// same order, so the same pixels. The fast nearest loop keeps its own copy, whose pixels this one
-// would make slower (its registers go to the other loops).
-[[maybe_unused]] [[gnu::noinline]] void shared_rows(const TexturedTriangle& t, const RowBatch& batch, TexLoop loop) {
+// textured_rows' row loop. kAnyLoop: the span loop is `loop` (the general or the fast bilinear
+// one), chosen per segment at run time; otherwise it is L.
+template <TexLoop L, bool kAnyLoop>
+[[gnu::always_inline]] inline void rows_loop(const TexturedTriangle& t, const RowBatch& batch, TexLoop loop) {
   uint16_t* crow = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
   uint16_t* zrow = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
   int32_t row = batch.row0;
-  FIXSHADE_ASSERT(loop != TexLoop::kFastNearest);
-  const bool fast = loop != TexLoop::kGeneric;
+  const bool fast = kAnyLoop ? loop != TexLoop::kGeneric : L != TexLoop::kGeneric;
   for (int i = 0; i < batch.n; ++i, ++row, crow += t.color_stride, zrow += t.depth_stride) {
     const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
     if (x0 >= x1) continue;
@@ -305,10 +303,16 @@ void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz
         s.du = step_of(a.u, b.u, n), s.dv = step_of(a.v, b.v, n);
         s.dr = step_of(a.r, b.r, n), s.dg = step_of(a.g, b.g, n), s.db = step_of(a.b, b.b, n);
       }
-      if (loop == TexLoop::kGeneric)
+      if constexpr (kAnyLoop) {
+        if (loop == TexLoop::kGeneric)
+          generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
+        else
+          fast_segment<true>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
+      } else if constexpr (L == TexLoop::kGeneric) {
         generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
-      else
-        fast_segment<true>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
+      } else {
+        fast_segment<L == TexLoop::kFastBilinear>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
+      }
       z += static_cast<uint32_t>(n) * t.z.dx;
       a = b;
       x += n;
@@ -316,43 +320,23 @@ void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz
   }
 }
 
+// Armv6-M: one copy of the row loop for the general and the fast bilinear span loops (the parts
+// with the least flash): the same steps in the same order, so the same pixels. The fast nearest
+// loop keeps its own copy, whose pixels this one would make slower (its registers go to the
+// other loops).
+[[maybe_unused]] [[gnu::noinline]] void shared_rows(const TexturedTriangle& t, const RowBatch& batch, TexLoop loop) {
+  FIXSHADE_ASSERT(loop != TexLoop::kFastNearest);
+  rows_loop<TexLoop::kGeneric, true>(t, batch, loop);
+}
+
 }  // namespace
 
 template <TexLoop L>
 void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
-  if constexpr (kCompactCode && L != TexLoop::kFastNearest) {
+  if constexpr (kCompactCode && L != TexLoop::kFastNearest)
     shared_rows(t, batch, L);
-    return;
-  }
-  uint16_t* crow = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
-  uint16_t* zrow = t.depth + static_cast<intptr_t>(batch.row0 - t.band_y) * t.depth_stride;
-  int32_t row = batch.row0;
-  for (int i = 0; i < batch.n; ++i, ++row, crow += t.color_stride, zrow += t.depth_stride) {
-    const int32_t x0 = batch.x0[i], x1 = batch.x1[i];
-    if (x0 >= x1) continue;
-    const TexLevel& lv = t.tex->levels[t.level >= 0 ? t.level : span_level_of(t, x0, row)];
-    uint32_t z = at(t.z, static_cast<uint32_t>(x0), static_cast<uint32_t>(row));
-    constexpr bool kFast = L != TexLoop::kGeneric;
-    TexPoint a = endpoint_of(t, lv, x0, row, kFast);
-    const FastLevel fl{reinterpret_cast<const uint16_t*>(lv.texels), lv.s.mask, lv.t.mask, lv.log2_width};
-    for (int32_t x = x0; x < x1;) {
-      const int32_t n = x1 - x < kTexSegment ? x1 - x : kTexSegment;
-      Steps s{0, 0, 0, 0, 0, t.z.dx};
-      TexPoint b = a;
-      if (n > 1 || kTexSegment == 1) {
-        b = endpoint_of(t, lv, x + n, row, kFast);
-        s.du = step_of(a.u, b.u, n), s.dv = step_of(a.v, b.v, n);
-        s.dr = step_of(a.r, b.r, n), s.dg = step_of(a.g, b.g, n), s.db = step_of(a.b, b.b, n);
-      }
-      if constexpr (L == TexLoop::kGeneric)
-        generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
-      else
-        fast_segment<L == TexLoop::kFastBilinear>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
-      z += static_cast<uint32_t>(n) * t.z.dx;
-      a = b;
-      x += n;
-    }
-  }
+  else
+    rows_loop<L, false>(t, batch, L);
 }
 
 TexPoint textured_point(const TexturedTriangle& t, const TexLevel& lv, int32_t x, int32_t row) {
