@@ -13,8 +13,8 @@ namespace fixshade {
 const internal::area_detail::AtanTable internal::area_detail::kAtan = internal::area_detail::make_atan_table();
 #if FIXSHADE_COMPACT_CODE
 // internal/area.hpp's atan2_q30 on Armv6-M: its one out-of-line copy.
-uint32_t internal::area_detail::atan2_q30_shared(uint64_t y, int64_t x) {
-  return atan2_q30<false>(y, x);
+uint32_t internal::area_detail::atan2_q30_outline(uint64_t y, int64_t x) {
+  return atan2_q30_of(y, x);
 }
 #endif
 
@@ -196,9 +196,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
       a->ring[i] = kDiscStrata.ring[o + i], a->ca[i] = kDiscStrata.c[o + i], a->cb[i] = kDiscStrata.s[o + i];
   }
   a->area_n = fl_over(a->area, static_cast<uint64_t>(k * k));
-  // Armv6-M: representative_specular's A·(1/(2π)) once per draw (its per-point calls cost most
-  // there); the same expression as its other form's.
-  if constexpr (kCompactCode) a->area_2pi = fl_mul(a->area, fl_recip(fl_from_u64(uint64_t{kPiQ30} * 2, -30)));
+  a->area_2pi = fl_mul(a->area, fl_recip(fl_from_u64(uint64_t{kPiQ30} * 2, -30)));
   return true;
 }
 
@@ -455,12 +453,7 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   const uint32_t cosc = q16_of_q28(-dot_q28(a.e, l_centre));
   if (cosc == 0) return 0;
   const Fl d2 = length_sq(rel[0], rel[1], rel[2]);
-#if FIXSHADE_COMPACT_CODE
-  const Fl den = internal::fl_add(d2, a.area_2pi);  // Armv6-M: A·(1/(2π)) as make_area formed it, once per draw
-#else
-  const Fl inv_two_pi = internal::fl_recip(internal::fl_from_u64(uint64_t{internal::kPiQ30} * 2, -30));
-  const Fl den = internal::fl_add(d2, internal::fl_mul(a.area, inv_two_pi));
-#endif
+  const Fl den = internal::fl_add(d2, a.area_2pi);
   const Fl om = internal::fl_mul(internal::fl_mul(a.area, internal::fl_from_u64(cosc, -16)), internal::fl_recip(den));
   const Fl eff =
       internal::fl_mul(internal::fl_mul(om, setup.lobe), internal::fl_recip(internal::fl_add(om, setup.lobe)));

@@ -1217,7 +1217,7 @@ struct ModeSlots {
 
 // Plane q as the span pass reads it: its value at pixel (0, 0) and its steps; draw_textured's
 // conversion, out of line for Armv6-M (the parts with the least flash).
-[[maybe_unused]] [[gnu::noinline]] TexturedTriangle::Linear linear_of(const Plane& q, const TriangleGradients& g) {
+FIXSHADE_V6M_OUTLINE TexturedTriangle::Linear linear_of(const Plane& q, const TriangleGradients& g) {
   return TexturedTriangle::Linear{static_cast<uint32_t>(q.at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(q.dx),
                                   static_cast<uint32_t>(q.dy)};
 }
@@ -1245,16 +1245,11 @@ struct ModeSlots {
   if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
   const TextureSetup& tex = p.texture;
   TexturedTriangle tri{};
-  const auto lin = [&g](const Plane& q) {
-    if constexpr (kCompactCode) return linear_of(q, g);
-    return TexturedTriangle::Linear{static_cast<uint32_t>(q.at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(q.dx),
-                                    static_cast<uint32_t>(q.dy)};
-  };
-  tri.z = lin(pl.depth);
-  tri.u = lin(pl.u);
-  tri.v = lin(pl.v);
-  if (!phong) tri.r = lin(pl.r), tri.g = lin(pl.g), tri.b = lin(pl.b);
-  if constexpr (kPerspective) tri.q = lin(pl.q);
+  tri.z = linear_of(pl.depth, g);
+  tri.u = linear_of(pl.u, g);
+  tri.v = linear_of(pl.v, g);
+  if (!phong) tri.r = linear_of(pl.r, g), tri.g = linear_of(pl.g, g), tri.b = linear_of(pl.b, g);
+  if constexpr (kPerspective) tri.q = linear_of(pl.q, g);
   tri.ru = {pl.u.lo, pl.u.hi};
   tri.rv = {pl.v.lo, pl.v.hi};
   tri.color = ctx.rows.color;

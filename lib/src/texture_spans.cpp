@@ -153,7 +153,7 @@ TexPoint endpoint_of(const TexturedTriangle& t, const TexLevel& lv, int32_t x, i
 // (dA·2^qshift − a·dq)/q, saturated. Armv6-M: one out-of-line copy, with mul64_setup's product
 // (the parts with the least flash).
 FIXSHADE_V6M_OUTLINE uint32_t derivative(int32_t a, int32_t dA, int32_t dq, QRecip rq, int qshift) {
-  const int64_t num = (int64_t{dA} * (int64_t{1} << qshift)) - (kCompactCode ? mul64_setup(a, dq) : mul64(a, dq));
+  const int64_t num = (int64_t{dA} * (int64_t{1} << qshift)) - mul64_setup(a, dq);
   int64_t n = num >> qshift;
   n = n > INT32_MAX / 2 ? INT32_MAX / 2 : (n < -(INT32_MAX / 2) ? -(INT32_MAX / 2) : n);
   const int32_t d = corrected(static_cast<int32_t>(n), rq);

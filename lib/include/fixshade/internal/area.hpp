@@ -76,16 +76,13 @@ inline uint32_t atan_unit(uint64_t t_q32) {
 namespace area_detail {
 // Armv6-M: atan2_q30's one copy in the library (lighting.cpp), for the area lights and the shadow
 // map's fit; an inline function's out-of-line copy would be emitted by every object calling it.
-uint32_t atan2_q30_shared(uint64_t y, int64_t x);
+uint32_t atan2_q30_outline(uint64_t y, int64_t x);
 }  // namespace area_detail
 
 // atan2(y, x) in Q.30 for y ≥ 0 and any x: the angle in [0, π] (uint32: π·2^30 < 2^32) of the
 // vector (x, y). (0, 0) gives 0. Error ≤ 2.2e-5 rad: atan_unit's, plus the ratio's 1.5e-6
 // (recip) and 2^-31 (truncation).
-// kShared: the call goes to that one copy (whose body is atan2_q30<false>).
-template <bool kShared = kCompactCode>
-inline uint32_t atan2_q30(uint64_t y, int64_t x) {
-  if constexpr (kShared) return area_detail::atan2_q30_shared(y, x);
+inline uint32_t atan2_q30_of(uint64_t y, int64_t x) {
   const uint64_t ax = x < 0 ? 0 - static_cast<uint64_t>(x) : static_cast<uint64_t>(x);
   if (y == 0) return x < 0 ? kPiQ30 : 0;
   if (ax == 0) return kHalfPiQ30;
@@ -104,6 +101,11 @@ inline uint32_t atan2_q30(uint64_t y, int64_t x) {
   uint32_t a = atan_unit(t);
   if (steep) a = kHalfPiQ30 - a;
   return x < 0 ? kPiQ30 - a : a;
+}
+// Armv6-M calls the library's one copy (area_detail::atan2_q30_outline); other cores inline it.
+inline uint32_t atan2_q30(uint64_t y, int64_t x) {
+  if constexpr (kCompactCode) return area_detail::atan2_q30_outline(y, x);
+  return atan2_q30_of(y, x);
 }
 
 // A direction of any positive scale as int32 components, the largest with exactly 29 bits
@@ -290,7 +292,7 @@ struct AreaGeometry {
   // (ca[i] = (2i + 1 − k)/k); a disc's centre + ring[i]·(ca[j]·u + cb[j]·w) (ring[i] =
   // sqrt((i + ½)/k), (ca, cb)[j] = (cos, sin)(2π(j + ½)/k)): the centres of k² equal-area strata.
   int16_t ring[kMaxAreaSamples]{}, ca[kMaxAreaSamples]{}, cb[kMaxAreaSamples]{};
-  Fl area_2pi{};  // A·(1/(2π)), the representative point's A/(2π); set on Armv6-M only (kCompactCode)
+  Fl area_2pi{};  // A·(1/(2π)): the representative point's A/(2π), formed once per draw
 };
 
 }  // namespace fixshade::internal

@@ -167,8 +167,7 @@ uint32_t sample(const TextureSetup& t, const TexLevel& l, int32_t u, int32_t v);
 // Level-0 coordinate a on axis scale (scale30 = size_k·2^30/size_0) → level k, and the −½ texel
 // of bilinear. Error ≤ |a|·2^-31 + ½ raw unit.
 inline int32_t to_level(int32_t a, int32_t scale30, bool bilinear_filter) {
-  // Armv6-M: the product's one out-of-line copy (mul64_setup; the parts with the least flash).
-  const int64_t p = kCompactCode ? mul64_setup(a, scale30) : mul64(a, scale30);
+  const int64_t p = mul64_setup(a, scale30);  // Armv6-M: the product's one out-of-line copy
   const int32_t k = static_cast<int32_t>((p + (int64_t{1} << 29)) >> 30);
   return bilinear_filter ? k - (1 << (kTexFrac - 1)) : k;
 }
@@ -189,8 +188,8 @@ inline QRecip q_recip(int32_t q, int qshift = kTexQShift) {
 // A·2^qshift/q, rounded, saturated to ±kTexLimit. Error ≤ |a|·2^-30 + ½ raw unit (recip62 is
 // within 2 units of 2^62/(q·2^z)).
 inline int32_t q_correct(int32_t a, QRecip r) {
-  // r < 2^31 (recip62), |a| < 2^30. Armv6-M: mul64_setup's one copy (the parts with the least flash).
-  const int64_t p = kCompactCode ? mul64_setup(a, static_cast<int32_t>(r.r)) : mul64(a, static_cast<int32_t>(r.r));
+  // r < 2^31 (recip62), |a| < 2^30. Armv6-M: mul64_setup's one out-of-line copy of the product.
+  const int64_t p = mul64_setup(a, static_cast<int32_t>(r.r));
   const int64_t v = (p + (int64_t{1} << (r.shift - 1))) >> r.shift;
   return v > kTexLimit ? kTexLimit : (v < -kTexLimit ? -kTexLimit : static_cast<int32_t>(v));
 }
