@@ -15,6 +15,9 @@ int64_t div_round_outline(int64_t n, int64_t d) {
 SinCos sincos_binary_outline(uint16_t angle) {
   return sincos_binary_of(angle);
 }
+uint32_t recip62_outline(uint32_t u) {
+  return recip62_of(u);
+}
 #endif
 
 }  // namespace fixshade::internal

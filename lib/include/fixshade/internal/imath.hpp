@@ -15,6 +15,7 @@ uint32_t isqrt64_outline(uint64_t v);
 int64_t div_round_outline(int64_t n, int64_t d);
 struct SinCos;
 SinCos sincos_binary_outline(uint16_t angle);
+uint32_t recip62_outline(uint32_t u);
 
 // floor(sqrt(v)) for v < 2^64, exact. Bit-by-bit, 32 iterations: setup only.
 constexpr uint32_t isqrt64_of(uint64_t v) {
@@ -122,6 +123,8 @@ constexpr int64_t mul64(int32_t a, int32_t b) {
 // mul64 for set-up code (per triangle or per vertex): on ARMv6-M one out-of-line copy of the
 // split product, which is smaller than a split at each call site and, there, no slower (the
 // split needs as many registers as a call clobbers). Loops over pixels call mul64 itself.
+// One copy per object: a call across objects costs the triangle set-up more (the caller must
+// assume every argument register clobbered).
 FIXSHADE_V6M_OUTLINE inline int64_t mul64_setup(int32_t a, int32_t b) {
   return mul64(a, b);
 }
@@ -160,12 +163,17 @@ constexpr int32_t dot3_q16_wrap(const int32_t m[3], int32_t x, int32_t y, int32_
 // Newton step y += y·(2^62 − u·y)/2^62 in 64 bits. Within 2 units of the exact quotient, and
 // below 2^31 (u = 2^31 gives 2^31 − 1). Cost: one table read, six 32-bit multiplies and two
 // 32×32 → 64-bit products.
-FIXSHADE_V6M_OUTLINE inline uint32_t recip62(uint32_t u) {
+inline uint32_t recip62_of(uint32_t u) {
   uint32_t y = math_detail::recip_core(u);                                        // (2^30, 2^31]
   const int64_t e = static_cast<int64_t>((uint64_t{1} << 62) - umul32x32(u, y));  // |e| < 2^43
   y = static_cast<uint32_t>(static_cast<int64_t>(y) +
                             (mul64(static_cast<int32_t>(y >> 1), static_cast<int32_t>(e >> 12)) >> 49));
   return y > 0x7FFFFFFFu ? 0x7FFFFFFFu : y;
+}
+// Armv6-M: one out-of-line copy for the whole library (imath.cpp).
+inline uint32_t recip62(uint32_t u) {
+  if constexpr (kCompactCode) return recip62_outline(u);
+  return recip62_of(u);
 }
 
 // a·b − c·d for int32 inputs, exact (each product ≤ 2^62, the difference < 2^63). When all
