@@ -43,8 +43,14 @@ int shrink_below(int64_t v[3], int bits) {
   for (int i = 0; i < 3; ++i) m |= math_detail::abs_u64(v[i]);
   const int k = m >> bits == 0 ? 0 : 64 - math_detail::clz64(m) - bits;
   for (int i = 0; i < 3; ++i) {
-    const uint64_t a = math_detail::abs_u64(v[i]) >> k;
-    v[i] = v[i] < 0 ? -static_cast<int64_t>(a) : static_cast<int64_t>(a);
+    if constexpr (kCompactCode) {
+      // Armv6-M: the same quotient by one library division instead of inline 64-bit shifts
+      // (the parts with the least flash; set-up only). k ≤ 64 − bits ≤ 34, so 2^k fits.
+      v[i] /= int64_t{1} << k;
+    } else {
+      const uint64_t a = math_detail::abs_u64(v[i]) >> k;
+      v[i] = v[i] < 0 ? -static_cast<int64_t>(a) : static_cast<int64_t>(a);
+    }
   }
   return k;
 }
