@@ -87,9 +87,18 @@ Status validate_light(const Light& l) {
   return Status::kOk;
 }
 
-// transform_dir, one copy for the three uses below.
+// transform_dir, one copy for the three uses below. Armv6-M (the parts with the least flash):
+// transform_point's copy on view with its translation zeroed, whose x, y, z are the same exact
+// sums, rounded half up by 2^16 and saturated the same way.
 [[gnu::noinline]] Vec3q move_vector(const Mat4& view, Vec3q v) {
-  return transform_dir(view, v);
+  if constexpr (kCompactCode) {
+    Mat4 linear = view;
+    for (int i = 0; i < 3; ++i) linear.m[i][3] = Q16_16::zero();
+    const Vec4q q = transform_point(linear, v);
+    return {q.x, q.y, q.z};
+  } else {
+    return transform_dir(view, v);
+  }
 }
 
 // A Q2.14 direction through the upper 3×3 of view (in Q16.16), renormalised.
