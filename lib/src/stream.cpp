@@ -65,12 +65,6 @@ Status draw_band(const StreamFrame& frame, const Draws& d, const Target& target,
   return Status::kOk;
 }
 
-// view.fill(v). Armv6-M: one out-of-line copy for the colour and the depth band (the parts with
-// the least flash).
-FIXSHADE_V6M_OUTLINE void fill(const View<uint16_t>& view, uint16_t v) {
-  view.fill(v);
-}
-
 // The band loop, one copy for both entry points. Armv6-M: out of line, so that the entry points
 // do not each inline its checks (the parts with the least flash).
 FIXSHADE_V6M_OUTLINE Status run(const StreamFrame& frame, const StreamBuffers& buffers, BandSink& sink,
@@ -100,8 +94,8 @@ FIXSHADE_V6M_OUTLINE Status run(const StreamFrame& frame, const StreamBuffers& b
     target.frame_width = frame.width;
     target.frame_height = frame.height;
     target.band_y = y;
-    fill(target.color, frame.clear_color);
-    fill(target.depth, kDepthClear);
+    target.color.fill(frame.clear_color);
+    target.depth.fill(kDepthClear);
     if (const Status s = draw_band(frame, d, target, stats); s != Status::kOk) return finish(s);
     const uint32_t pixels = static_cast<uint32_t>(frame.width) * static_cast<uint32_t>(rows);
     if (frame.order == PixelOrder::kBigEndian) store_big_endian(buffers.color[b], pixels);
