@@ -33,10 +33,11 @@ Vec4q transform_point(const Mat4& a, Vec3q p) {
     // Entries below 2^29 in magnitude (|value| < 8192, as in every usual MVP): each product
     // is below 2^60, so the exact sum (< 3·2^60 + 2^47) fits int64 and the same rounding
     // floor((Σ + 2^15)/2^16) needs no SumQ16 split — much cheaper without 64-bit hardware.
-    // A build optimised for size (GCC's -Os defines __OPTIMIZE_SIZE__) keeps only the general
-    // form, whose result is the same.
+    // A build optimised for size (GCC's -Os defines __OPTIMIZE_SIZE__) and Armv6-M (the parts
+    // with the least flash; transform_point is not on the benchmark's path) keep only the
+    // general form, whose result is the same.
     auto small = [](int32_t e) { return static_cast<uint32_t>(e) + (1u << 29) < (1u << 30); };
-    if (!kOptimizeSize && small(a.m[i][0].raw()) && small(a.m[i][1].raw()) && small(a.m[i][2].raw())) {
+    if (!kOptimizeSize && !kCompactCode && small(a.m[i][0].raw()) && small(a.m[i][1].raw()) && small(a.m[i][2].raw())) {
       const int64_t sum = int64_t{a.m[i][0].raw()} * p.x.raw() + int64_t{a.m[i][1].raw()} * p.y.raw() +
                           int64_t{a.m[i][2].raw()} * p.z.raw() + int64_t{a.m[i][3].raw()} * 65536 + 0x8000;
       out[i] = Q16_16::from_raw(Q16_16::clamp_rep(sum >> 16));
