@@ -7,6 +7,14 @@
 
 namespace fixshade::internal {
 
+namespace {
+// a + (b − a)·t/2^30, rounded half up (t in Q30, 0 ≤ t ≤ 2^30). Armv6-M: one out-of-line copy for
+// the coordinates and the weights (the parts with the least flash; clipped vertices only).
+FIXSHADE_V6M_OUTLINE int32_t lerp30(int32_t a, int32_t b, int64_t t) {
+  return static_cast<int32_t>(a + detail::shift_round((int64_t{b} - a) * t, 30));
+}
+}  // namespace
+
 int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, int axis, int32_t sign, int32_t k) {
   auto dist = [&](const ClipVertex& v) { return int64_t{sign} * v.c[axis] + int64_t{k} * v.c[3]; };
   int m = 0;
@@ -26,11 +34,10 @@ int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, int axis, int32_t
       }
       const int64_t t = div_round(num * (int64_t{1} << 30), den);
       ClipVertex v;
-      for (int j = 0; j < 4; ++j)
-        v.c[j] = static_cast<int32_t>(a.c[j] + detail::shift_round((int64_t{b.c[j]} - a.c[j]) * t, 30));
+      for (int j = 0; j < 4; ++j) v.c[j] = lerp30(a.c[j], b.c[j], t);
       int32_t s = 0;
       for (int j = 0; j < 2; ++j) {
-        v.bary[j] = static_cast<int32_t>(a.bary[j] + detail::shift_round((int64_t{b.bary[j]} - a.bary[j]) * t, 30));
+        v.bary[j] = lerp30(a.bary[j], b.bary[j], t);
         s += v.bary[j];
       }
       v.bary[2] = (1 << 30) - s;  // weights sum to exactly 2^30
