@@ -35,6 +35,11 @@ bool face_cross(const Vec3q* p, const uint16_t* idx, int64_t out[3]) {
   }
   return true;
 }
+// v·2^-s rounded down, narrowed (the caller bounds it to int32). Armv6-M: one out-of-line copy
+// of the 64-bit shift (the parts with the least flash).
+FIXSHADE_V6M_OUTLINE int32_t scaled(int64_t v, int s) {
+  return static_cast<int32_t>(v >> s);
+}
 }  // namespace
 
 Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uint16_t* indices, uint16_t triangle_count,
@@ -66,8 +71,7 @@ Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uin
   for (uint32_t t = 0; t < triangle_count; ++t) {
     int64_t c[3];
     (void)face_cross(positions, indices + 3 * t, c);
-    const int32_t cx = static_cast<int32_t>(c[0] >> shift), cy = static_cast<int32_t>(c[1] >> shift),
-                  cz = static_cast<int32_t>(c[2] >> shift);
+    const int32_t cx = scaled(c[0], shift), cy = scaled(c[1], shift), cz = scaled(c[2], shift);
     for (uint32_t k = 0; k < 3; ++k) {
       Vec3<int32_t>& s = scratch[indices[3 * t + k]];
       s.x += cx;
