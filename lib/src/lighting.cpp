@@ -382,8 +382,17 @@ __attribute__((always_inline)) inline uint32_t lobe_t(const LightingSetup& setup
   return t;
 }
 
+// pow_t's one out-of-line copy on Armv6-M (the parts with the least flash), for the spot factor
+// and the general and area forms' specular lobes; shade()'s fast form keeps its specular pow_t
+// inline (the benchmark's path), and other cores inline every call.
+template <typename P>
+[[gnu::noinline]] uint32_t pow_outline(const P& p, uint32_t t) {
+  return pow_t(p, t);
+}
+
 // (n⊙h)^s (Blinn) or (r⊙v)^s (Phong) in Q.16, for n·l > 0.
 uint32_t lobe(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
+  if constexpr (kCompactCode) return pow_outline(setup.shiny, lobe_t(setup, n, l, v, ndl16));
   return pow_t(setup.shiny, lobe_t(setup, n, l, v, ndl16));
 }
 
@@ -700,7 +709,8 @@ template <bool kGeneralCopy>
       if constexpr (kHasSpot) {
         if (L.spot) {
           const uint32_t ts = l_valid ? sum2(l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
-          const uint32_t spot = ts <= L.spot_tcut ? pow_t(L.spot_pow, ts) : 0;
+          uint32_t spot = 0;
+          if (ts <= L.spot_tcut) spot = kCompactCode ? pow_outline(L.spot_pow, ts) : pow_t(L.spot_pow, ts);
           s = mul_q16_small(s, spot);
         }
       }
@@ -735,7 +745,10 @@ template <bool kGeneralCopy>
       t = L.h_valid ? dist2(n, L.h) : 1u << 29;  // h precomputed (directional light, infinite viewer)
     else
       t = lobe_t(setup, n, l, v, ndl16);
-    add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
+    if constexpr (kCompactCode && kGeneralCopy)
+      add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_outline(setup.shiny, t)));
+    else
+      add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
   }
 }
 
