@@ -14,12 +14,25 @@ constexpr int64_t shift_round_any(int64_t v, int s) {
 FIXSHADE_V6M_OUTLINE constexpr int64_t scale_pow2(int64_t v, int s) {
   return s > 0 ? shift_round_any(v, s) : v * (int64_t{1} << -s);
 }
+// Σ_k row[k]·col[k] over four Q16.16 pairs: the exact sum (SumQ16), rounded half up by 2^16
+// and saturated to Q16.16. Armv6-M: one out-of-line copy for the matrix product and
+// transform_point (the parts with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE Q16_16 dot4(const Q16_16 row[4], const Q16_16 col[4]) {
+  detail::SumQ16 s;
+  for (int k = 0; k < 4; ++k) s.add(int64_t{row[k].raw()} * col[k].raw());
+  return Q16_16::from_raw(Q16_16::clamp_rep(s.rounded()));
+}
 }  // namespace
 
 Mat4 operator*(const Mat4& a, const Mat4& b) {
   Mat4 r{};
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
+      if constexpr (kCompactCode) {
+        const Q16_16 col[4] = {b.m[0][j], b.m[1][j], b.m[2][j], b.m[3][j]};
+        r.m[i][j] = dot4(a.m[i], col);
+        continue;
+      }
       detail::SumQ16 s;
       for (int k = 0; k < 4; ++k) s.add(int64_t{a.m[i][k].raw()} * b.m[k][j].raw());
       r.m[i][j] = Q16_16::from_raw(Q16_16::clamp_rep(s.rounded()));
@@ -29,15 +42,22 @@ Mat4 operator*(const Mat4& a, const Mat4& b) {
 
 Vec4q transform_point(const Mat4& a, Vec3q p) {
   Q16_16 out[4];
+  if constexpr (kCompactCode) {
+    // Armv6-M (the parts with the least flash; transform_point is off the benchmark's path):
+    // only the general form below, as dot4 with p extended by w = 1 — the translation's product
+    // a[i][3]·2^16 adds exactly a[i][3] to the high part and nothing to the low one.
+    const Q16_16 v[4] = {p.x, p.y, p.z, Q16_16::one()};
+    for (int i = 0; i < 4; ++i) out[i] = dot4(a.m[i], v);
+    return {out[0], out[1], out[2], out[3]};
+  }
   for (int i = 0; i < 4; ++i) {
     // Entries below 2^29 in magnitude (|value| < 8192, as in every usual MVP): each product
     // is below 2^60, so the exact sum (< 3·2^60 + 2^47) fits int64 and the same rounding
     // floor((Σ + 2^15)/2^16) needs no SumQ16 split — much cheaper without 64-bit hardware.
-    // A build optimised for size (GCC's -Os defines __OPTIMIZE_SIZE__) and Armv6-M (the parts
-    // with the least flash; transform_point is not on the benchmark's path) keep only the
-    // general form, whose result is the same.
+    // A build optimised for size (GCC's -Os defines __OPTIMIZE_SIZE__) keeps only the general
+    // form, whose result is the same.
     auto small = [](int32_t e) { return static_cast<uint32_t>(e) + (1u << 29) < (1u << 30); };
-    if (!kOptimizeSize && !kCompactCode && small(a.m[i][0].raw()) && small(a.m[i][1].raw()) && small(a.m[i][2].raw())) {
+    if (!kOptimizeSize && small(a.m[i][0].raw()) && small(a.m[i][1].raw()) && small(a.m[i][2].raw())) {
       const int64_t sum = int64_t{a.m[i][0].raw()} * p.x.raw() + int64_t{a.m[i][1].raw()} * p.y.raw() +
                           int64_t{a.m[i][2].raw()} * p.z.raw() + int64_t{a.m[i][3].raw()} * 65536 + 0x8000;
       out[i] = Q16_16::from_raw(Q16_16::clamp_rep(sum >> 16));
