@@ -964,8 +964,9 @@ struct WideShader {
   }
 };
 
-// Phong shading: normal and eye position interpolated, renormalised and lit per pixel.
-template <typename L>
+// Phong shading: normal and eye position interpolated, renormalised and lit per pixel. kPlain:
+// the leading slots of L an untextured draw (tex == nullptr) steps; the others are the texture's.
+template <typename L, int kPlain = L::kCount>
 struct PhongShader {
   PhongShader(const RasterContext& c, const TriangleGradients& gg, const Slots<Plane>& p, Vec3u f,
               const TexturedTriangle* t = nullptr, bool sh = true, TexColor tc = {})
@@ -979,16 +980,27 @@ struct PhongShader {
   TexColor tex_color;
   Slots<RowValue> e;  // the slots of L, set by start()
   int32_t row = 0;
+  // The slots the draw steps: L's first `live()` (all of L but for an untextured draw).
+  int live() const { return tex != nullptr ? L::kCount : kPlain; }
   void start(int32_t first) {
     row = first;
-    for (Slot k : L::kSlots) e[k].start(pl[k], g, first);
+    if constexpr (kPlain == L::kCount)
+      for (Slot k : L::kSlots) e[k].start(pl[k], g, first);
+    else
+      for (int j = 0; j < live(); ++j) e[L::kSlots[j]].start(pl[L::kSlots[j]], g, first);
   }
   void rows(const RowBatch& batch) {
     const LightingSetup& lit = ctx.p->lighting;
     for (int j = 0; j < batch.n; ++j, ++row) {
       const int32_t x0 = batch.x0[j], x1 = batch.x1[j];
       Slots<uint32_t> v;
-      for (Slot k : L::kSlots) v[k] = e[k].at(x0), e[k].base += e[k].dy;
+      if constexpr (kPlain == L::kCount)
+        for (Slot k : L::kSlots) v[k] = e[k].at(x0), e[k].base += e[k].dy;
+      else
+        for (int i = 0; i < live(); ++i) {
+          const Slot k = L::kSlots[i];
+          v[k] = e[k].at(x0), e[k].base += e[k].dy;
+        }
       if (x0 >= x1) continue;
       uint16_t* cp = ctx.rows.color_row(row);
       uint16_t* zp = ctx.rows.depth_row(row);
@@ -1001,7 +1013,10 @@ struct PhongShader {
           if (ctx.tested()) zp[x] = zv;
           if (tex != nullptr && !shaded) {
             cp[x] = textured_pixel(*tex, *lv, x, row, tex_color);
-            for (Slot k : L::kSlots) v[k] += e[k].dx;
+            if constexpr (kPlain == L::kCount)
+              for (Slot k : L::kSlots) v[k] += e[k].dx;
+            else
+              for (int i = 0; i < live(); ++i) v[L::kSlots[i]] += e[L::kSlots[i]].dx;
             continue;
           }
           const auto value = [&](Slot k) {
@@ -1030,7 +1045,10 @@ struct PhongShader {
             cp[x] = ctx.dithered() ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
           }
         }
-        for (Slot k : L::kSlots) v[k] += e[k].dx;
+        if constexpr (kPlain == L::kCount)
+          for (Slot k : L::kSlots) v[k] += e[k].dx;
+        else
+          for (int i = 0; i < live(); ++i) v[L::kSlots[i]] += e[L::kSlots[i]].dx;
       }
     }
   }
@@ -1207,12 +1225,53 @@ struct ModeSlots {
   using List = std::conditional_t<kPerspective, typename Slots0::template Plus<Slot::kQ>, Slots0>;
 };
 
-// The span pass of a textured Phong triangle (lit per pixel).
-[[maybe_unused]] uint32_t walk_textured_phong(const RasterContext& ctx, const Source& s, const TriangleGradients& g,
-                                              const Slots<Plane>& pl, const TexturedTriangle& tri,
-                                              const scanline::Triangle& t) {
-  PhongShader<ModeSlots<ShadingMode::kPhong, true>::List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
-  return walk_rows(t, ctx, sh);
+// Armv6-M's one Phong span pass, textured or not: the untextured Phong list, then the textured
+// list's other slots (u, v, and q where only the textured list holds it), so that an untextured
+// draw steps its first kPlain slots alone.
+struct PhongSlots {
+  using Plain = ModeSlots<ShadingMode::kPhong, false>::List;
+  using Textured = ModeSlots<ShadingMode::kPhong, true>::List;
+  static constexpr bool kExtraQ = Textured::contains(Slot::kQ) && !Plain::contains(Slot::kQ);
+  using List = std::conditional_t<kExtraQ, Plain::Plus<Slot::kU, Slot::kV, Slot::kQ>, Plain::Plus<Slot::kU, Slot::kV>>;
+  static constexpr int kPlain = Plain::kCount;
+  static constexpr bool same_slots() {
+    for (Slot k : List::kSlots)
+      if (!Textured::contains(k)) return false;
+    return List::kCount == Textured::kCount;
+  }
+};
+static_assert(PhongSlots::same_slots(), "the textured Phong list's slots, the untextured ones first");
+
+// The span pass of a textured Phong triangle (lit per pixel); with tri == nullptr, of an
+// untextured one (Armv6-M's one Phong pass), whose planes of u, v and q (if the untextured list
+// lacks it) are never read. Armv6-M: one out-of-line copy for both (the parts with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE uint32_t walk_phong(const RasterContext& ctx, const Source& s,
+                                                          const TriangleGradients& g, const Slots<Plane>& pl,
+                                                          const TexturedTriangle* tri, const scanline::Triangle& t) {
+  if constexpr (kCompactCode) {
+    PhongShader<PhongSlots::List, PhongSlots::kPlain> sh{ctx, g, pl, s.face, tri, s.shaded, s.tex_color};
+    return walk_rows(t, ctx, sh);
+  } else {
+    PhongShader<ModeSlots<ShadingMode::kPhong, true>::List> sh{ctx, g, pl, s.face, tri, s.shaded, s.tex_color};
+    return walk_rows(t, ctx, sh);
+  }
+}
+
+// A screen triangle's set-up, as draw_textured() does it: its gradients, its sorted edges, the
+// planes of the slots of `list` and the host's coverage count. Armv6-M only: one out-of-line
+// copy for its textured and untextured Phong passes (the parts with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE void set_up_triangle(const RasterContext& ctx, const ScreenTriangle& st,
+                                                           const Varyings* const a[3], SlotSpan list,
+                                                           TriangleGradients& g, scanline::Triangle& t,
+                                                           Slots<Plane>& pl) {
+  const Prepared& p = *ctx.p;
+  make_gradients(st.x, st.y, st.area2, &g);
+  scanline::sort_triangle(st.x, st.y, st.area2, &t);
+  for (int j = 0; j < list.count; ++j) {
+    const Slot k = list.slots[j];
+    set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+  }
+  if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
 }
 
 // Plane q as the span pass reads it: its value at pixel (0, 0) and its steps; draw_textured's
@@ -1234,15 +1293,19 @@ FIXSHADE_V6M_OUTLINE TexturedTriangle::Linear linear_of(const Plane& q, const Tr
   const SlotSpan list =
       phong ? SlotSpan{Phong::List::kSlots, Phong::List::kCount} : SlotSpan{Colour::List::kSlots, Colour::List::kCount};
   TriangleGradients g;
-  make_gradients(st.x, st.y, st.area2, &g);
   scanline::Triangle t;
-  scanline::sort_triangle(st.x, st.y, st.area2, &t);
   Slots<Plane> pl;
-  for (int j = 0; j < list.count; ++j) {
-    const Slot k = list.slots[j];
-    set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+  if constexpr (kCompactCode) {
+    set_up_triangle(ctx, st, a, list, g, t, pl);  // shared with Armv6-M's untextured Phong
+  } else {
+    make_gradients(st.x, st.y, st.area2, &g);
+    scanline::sort_triangle(st.x, st.y, st.area2, &t);
+    for (int j = 0; j < list.count; ++j) {
+      const Slot k = list.slots[j];
+      set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+    }
+    if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
   }
-  if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
   const TextureSetup& tex = p.texture;
   TexturedTriangle tri{};
   tri.z = linear_of(pl.depth, g);
@@ -1279,7 +1342,7 @@ FIXSHADE_V6M_OUTLINE TexturedTriangle::Linear linear_of(const Plane& q, const Tr
   }
   uint32_t covered = 0;
   if (phong) {
-    covered = walk_textured_phong(ctx, s, g, pl, tri, t);
+    covered = walk_phong(ctx, s, g, pl, &tri, t);
   } else {
     const bool fast = tex.fast && ctx.tested() && !ctx.dithered() && !g.clamped;
     if constexpr (kCompactCode) {
@@ -1312,6 +1375,27 @@ template <bool kPhong>
   using Md = ModeSlots<kPhong ? ShadingMode::kPhong : ShadingMode::kGouraud, false>;
   using List = typename Md::List;
   constexpr bool kPerspective = Md::kPerspective;
+  if constexpr (kPhong && kCompactCode) {
+    // Armv6-M: the textured Phong pass's set-up and span pass, without the texture (the parts
+    // with the least flash). It steps the untextured list's slots alone, from the same planes,
+    // so it draws the same pixels.
+    static_assert(std::is_same_v<List, PhongSlots::Plain>, "the untextured Phong list");
+    static_assert(List::kSlots[0] == Slot::kDepth, "depth first: a constant source sets up depth alone");
+    TriangleGradients g;
+    scanline::Triangle t;
+    Slots<Plane> pl;
+    set_up_triangle(ctx, st, a, {List::kSlots, s.constant ? 1 : List::kCount}, g, t, pl);
+    // light_phong() sets `constant` only without dither, so a constant source never reaches the
+    // Phong pass with its planes unset.
+    if (s.constant && !ctx.dithered()) {
+      ConstantShader sh{ctx, g, pl.depth, s.color};
+      ctx.covered += walk_rows(t, ctx, sh);
+    } else {
+      ctx.covered += walk_phong(ctx, s, g, pl, nullptr, t);
+    }
+    ++ctx.drawn;
+    return;
+  }
   TriangleGradients g;
   make_gradients(st.x, st.y, st.area2, &g);
   scanline::Triangle t;
