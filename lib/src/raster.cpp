@@ -621,17 +621,35 @@ bool RowWalker::next_rows(RowBatch* b, uint32_t* covered) {
   scanline::Edge l = left_, r = right_;
   uint32_t c = 0;
   int32_t row = row_;
-  if (mid > lo_ && mid >= row && mid < end) {  // the middle vertex's row lies in this batch
-    c += edge_rows<kCount>(l, r, row, mid, width_, b->x0, b->x1);
-    scanline::Edge e;  // the short edge v1→v2 starts at its row
-    scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
-    if (t_->long_left)
-      r = e;
-    else
-      l = e;
-    row = mid;
+  if constexpr (kCompactCode) {
+    // Armv6-M: one copy of the edge loop for the rows above the middle vertex's and those below
+    // (the parts with the least flash); the same rows and edges as the form below.
+    int32_t stop = mid > lo_ && mid >= row && mid < end ? mid : end;
+    for (;;) {
+      c += edge_rows<kCount>(l, r, row, stop, width_, b->x0 + (row - row_), b->x1 + (row - row_));
+      if (stop == end) break;
+      scanline::Edge e;  // the short edge v1→v2 starts at its row
+      scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
+      if (t_->long_left)
+        r = e;
+      else
+        l = e;
+      row = mid;
+      stop = end;
+    }
+  } else {
+    if (mid > lo_ && mid >= row && mid < end) {  // the middle vertex's row lies in this batch
+      c += edge_rows<kCount>(l, r, row, mid, width_, b->x0, b->x1);
+      scanline::Edge e;  // the short edge v1→v2 starts at its row
+      scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
+      if (t_->long_left)
+        r = e;
+      else
+        l = e;
+      row = mid;
+    }
+    c += edge_rows<kCount>(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
   }
-  c += edge_rows<kCount>(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
   left_ = l;
   right_ = r;
   row_ = end;
