@@ -241,12 +241,31 @@ __attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16
 #endif
 
 // The span of packed_span() with its colour in *stp (r, g, b at the first pixel and the chunk
+// steps), in C: chunk by chunk, each from its exact colour.
+__attribute__((always_inline)) inline void packed_span_c(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z,
+                                                         const ChunkColor* stp, const PackedSteps& s) {
+  uint32_t w = PackedColor::pack(stp->r, stp->g, stp->b);
+  const uint32_t dz = s.dz, dw = s.dw;
+  uint32_t r = stp->r, g = stp->g, b = stp->b;
+  for (;;) {
+    const int32_t c = n < kChunk ? n : kChunk;
+    packed_chunk_c(cp, zp, c, z, w, dz, dw);
+    n -= c;
+    if (n <= 0) return;
+    zp += c, cp += c;
+    z += static_cast<uint32_t>(c) * dz;
+    r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
+    w = PackedColor::pack(r, g, b);
+  }
+}
+
+// The span of packed_span() with its colour in *stp (r, g, b at the first pixel and the chunk
 // steps; updated), inlined where the caller keeps *stp from span to span.
 __attribute__((always_inline)) inline void packed_span_body(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z,
                                                             ChunkColor* stp, const PackedSteps& s) {
-  uint32_t w = PackedColor::pack(stp->r, stp->g, stp->b);
 #if defined(FIXSHADE_SPAN_V6M) || defined(FIXSHADE_SPAN_V7M)
   if constexpr (kChunk == 16) {
+    uint32_t w = PackedColor::pack(stp->r, stp->g, stp->b);
     uint32_t t0 = static_cast<uint32_t>(n), t1;
     uint32_t left = static_cast<uint32_t>(n);  // pixels from the current chunk's first on
     const uint32_t mask = PackedColor::kPixelMask, dz = s.dz, dw = s.dw;
@@ -355,18 +374,7 @@ __attribute__((always_inline)) inline void packed_span_body(uint16_t* cp, uint16
   }
 #undef FIXSHADE_PX
 #endif
-  const uint32_t dz = s.dz, dw = s.dw;
-  uint32_t r = stp->r, g = stp->g, b = stp->b;
-  for (;;) {
-    const int32_t c = n < kChunk ? n : kChunk;
-    packed_chunk_c(cp, zp, c, z, w, dz, dw);
-    n -= c;
-    if (n <= 0) return;
-    zp += c, cp += c;
-    z += static_cast<uint32_t>(c) * dz;
-    r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
-    w = PackedColor::pack(r, g, b);
-  }
+  packed_span_c(cp, zp, n, z, stp, s);
 }
 #undef FIXSHADE_CHUNK
 
@@ -379,6 +387,12 @@ void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, [[maybe_unused]] int32_t
   }
 #endif
   ChunkColor st{r, g, s.r_chunk, s.g_chunk, b, s.b_chunk};
+  if constexpr (kCompactCode) {
+    // Armv6-M: the library's spans never come here (packed_part inlines the assembly loop), so
+    // this copy takes the C loop, the same pixels in less flash (the parts with the least flash).
+    packed_span_c(cp, zp, n, z, &st, s);
+    return;
+  }
   packed_span_body(cp, zp, n, z, &st, s);
 }
 
