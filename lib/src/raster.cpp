@@ -1124,6 +1124,15 @@ struct Source {
   return shade(lit, centre, n);
 }
 
+// The lighting inputs at source vertex i: its normal (face where the mesh has none) where the
+// lighting reads normals and its eye position where it reads positions, else zero. Armv6-M: one
+// out-of-line copy for Phong and textured lighting (the parts with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE void vertex_inputs(const Prepared& p, uint16_t i, Vec3u face, Vec3u* n,
+                                                         Vec3q* e) {
+  *n = p.lighting.needs_normal ? vertex_normal(p, i, face) : Vec3u{};
+  *e = needs_position(p.lighting) ? eye_position(p.transform, p.mesh->positions[i]) : Vec3q{};
+}
+
 // Flat: one colour for the triangle.
 [[maybe_unused]] void light_flat(const Prepared& p, const uint16_t idx[3], Source& s) {
   s.set_flat(flat_rgb(p, idx));
@@ -1177,6 +1186,18 @@ struct Source {
     s.constant = !p.dither;  // dithered spans shade per pixel
   }
   s.face = face_normal(p, idx);
+  if constexpr (kCompactCode) {  // Armv6-M: the same inputs, from vertex_inputs()
+    for (int k = 0; k < 3; ++k) {
+      Vec3u n;
+      Vec3q e;
+      vertex_inputs(p, idx[k], s.face, &n, &e);
+      s.var[k].nx = n.x.raw() * (1 << 14);
+      s.var[k].ny = n.y.raw() * (1 << 14);
+      s.var[k].nz = n.z.raw() * (1 << 14);
+      s.var[k].ex = e.x.raw(), s.var[k].ey = e.y.raw(), s.var[k].ez = e.z.raw();
+    }
+    return;
+  }
   for (int k = 0; k < 3; ++k) {
     const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], s.face) : Vec3u{};
     s.var[k].nx = n.x.raw() * (1 << 14);
@@ -1213,17 +1234,33 @@ struct Source {
     const bool per_face = mesh.normals == nullptr && lit.needs_normal;
     Vec3u face{};
     if (per_face) face = face_normal(p, idx);
-    for (int k = 0; k < 3; ++k) {
-      PreparedVertex& v = p.vertices[idx[k]];
-      if (!per_face && v.color != kUnlit) {
-        c[k] = decode_tex_color(v.color);
-        continue;
+    if constexpr (kCompactCode) {  // Armv6-M: the same inputs, from vertex_inputs()
+      for (int k = 0; k < 3; ++k) {
+        PreparedVertex& v = p.vertices[idx[k]];
+        if (!per_face && v.color != kUnlit) {
+          c[k] = decode_tex_color(v.color);
+          continue;
+        }
+        Vec3u n;
+        Vec3q e;
+        vertex_inputs(p, idx[k], face, &n, &e);
+        const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
+        if (!per_face) v.color = w;
+        c[k] = decode_tex_color(w);
       }
-      const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
-      const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
-      const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
-      if (!per_face) v.color = w;
-      c[k] = decode_tex_color(w);
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        PreparedVertex& v = p.vertices[idx[k]];
+        if (!per_face && v.color != kUnlit) {
+          c[k] = decode_tex_color(v.color);
+          continue;
+        }
+        const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
+        const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+        const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
+        if (!per_face) v.color = w;
+        c[k] = decode_tex_color(w);
+      }
     }
   }
   for (int k = 0; k < 3; ++k) {
