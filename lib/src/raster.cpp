@@ -241,12 +241,31 @@ __attribute__((always_inline)) inline void packed_span_sse2(uint16_t* cp, uint16
 #endif
 
 // The span of packed_span() with its colour in *stp (r, g, b at the first pixel and the chunk
+// steps), in C: chunk by chunk, each from its exact colour.
+__attribute__((always_inline)) inline void packed_span_c(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z,
+                                                         const ChunkColor* stp, const PackedSteps& s) {
+  uint32_t w = PackedColor::pack(stp->r, stp->g, stp->b);
+  const uint32_t dz = s.dz, dw = s.dw;
+  uint32_t r = stp->r, g = stp->g, b = stp->b;
+  for (;;) {
+    const int32_t c = n < kChunk ? n : kChunk;
+    packed_chunk_c(cp, zp, c, z, w, dz, dw);
+    n -= c;
+    if (n <= 0) return;
+    zp += c, cp += c;
+    z += static_cast<uint32_t>(c) * dz;
+    r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
+    w = PackedColor::pack(r, g, b);
+  }
+}
+
+// The span of packed_span() with its colour in *stp (r, g, b at the first pixel and the chunk
 // steps; updated), inlined where the caller keeps *stp from span to span.
 __attribute__((always_inline)) inline void packed_span_body(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z,
                                                             ChunkColor* stp, const PackedSteps& s) {
-  uint32_t w = PackedColor::pack(stp->r, stp->g, stp->b);
 #if defined(FIXSHADE_SPAN_V6M) || defined(FIXSHADE_SPAN_V7M)
   if constexpr (kChunk == 16) {
+    uint32_t w = PackedColor::pack(stp->r, stp->g, stp->b);
     uint32_t t0 = static_cast<uint32_t>(n), t1;
     uint32_t left = static_cast<uint32_t>(n);  // pixels from the current chunk's first on
     const uint32_t mask = PackedColor::kPixelMask, dz = s.dz, dw = s.dw;
@@ -355,18 +374,7 @@ __attribute__((always_inline)) inline void packed_span_body(uint16_t* cp, uint16
   }
 #undef FIXSHADE_PX
 #endif
-  const uint32_t dz = s.dz, dw = s.dw;
-  uint32_t r = stp->r, g = stp->g, b = stp->b;
-  for (;;) {
-    const int32_t c = n < kChunk ? n : kChunk;
-    packed_chunk_c(cp, zp, c, z, w, dz, dw);
-    n -= c;
-    if (n <= 0) return;
-    zp += c, cp += c;
-    z += static_cast<uint32_t>(c) * dz;
-    r += s.r_chunk, g += s.g_chunk, b += s.b_chunk;
-    w = PackedColor::pack(r, g, b);
-  }
+  packed_span_c(cp, zp, n, z, stp, s);
 }
 #undef FIXSHADE_CHUNK
 
@@ -379,6 +387,12 @@ void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, [[maybe_unused]] int32_t
   }
 #endif
   ChunkColor st{r, g, s.r_chunk, s.g_chunk, b, s.b_chunk};
+  if constexpr (kCompactCode) {
+    // Armv6-M: the library's spans never come here (packed_part inlines the assembly loop), so
+    // this copy takes the C loop, the same pixels in less flash (the parts with the least flash).
+    packed_span_c(cp, zp, n, z, &st, s);
+    return;
+  }
   packed_span_body(cp, zp, n, z, &st, s);
 }
 
@@ -621,17 +635,35 @@ bool RowWalker::next_rows(RowBatch* b, uint32_t* covered) {
   scanline::Edge l = left_, r = right_;
   uint32_t c = 0;
   int32_t row = row_;
-  if (mid > lo_ && mid >= row && mid < end) {  // the middle vertex's row lies in this batch
-    c += edge_rows<kCount>(l, r, row, mid, width_, b->x0, b->x1);
-    scanline::Edge e;  // the short edge v1→v2 starts at its row
-    scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
-    if (t_->long_left)
-      r = e;
-    else
-      l = e;
-    row = mid;
+  if constexpr (kCompactCode) {
+    // Armv6-M: one copy of the edge loop for the rows above the middle vertex's and those below
+    // (the parts with the least flash); the same rows and edges as the form below.
+    int32_t stop = mid > lo_ && mid >= row && mid < end ? mid : end;
+    for (;;) {
+      c += edge_rows<kCount>(l, r, row, stop, width_, b->x0 + (row - row_), b->x1 + (row - row_));
+      if (stop == end) break;
+      scanline::Edge e;  // the short edge v1→v2 starts at its row
+      scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
+      if (t_->long_left)
+        r = e;
+      else
+        l = e;
+      row = mid;
+      stop = end;
+    }
+  } else {
+    if (mid > lo_ && mid >= row && mid < end) {  // the middle vertex's row lies in this batch
+      c += edge_rows<kCount>(l, r, row, mid, width_, b->x0, b->x1);
+      scanline::Edge e;  // the short edge v1→v2 starts at its row
+      scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
+      if (t_->long_left)
+        r = e;
+      else
+        l = e;
+      row = mid;
+    }
+    c += edge_rows<kCount>(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
   }
-  c += edge_rows<kCount>(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
   left_ = l;
   right_ = r;
   row_ = end;
@@ -964,8 +996,9 @@ struct WideShader {
   }
 };
 
-// Phong shading: normal and eye position interpolated, renormalised and lit per pixel.
-template <typename L>
+// Phong shading: normal and eye position interpolated, renormalised and lit per pixel. kPlain:
+// the leading slots of L an untextured draw (tex == nullptr) steps; the others are the texture's.
+template <typename L, int kPlain = L::kCount>
 struct PhongShader {
   PhongShader(const RasterContext& c, const TriangleGradients& gg, const Slots<Plane>& p, Vec3u f,
               const TexturedTriangle* t = nullptr, bool sh = true, TexColor tc = {})
@@ -979,16 +1012,27 @@ struct PhongShader {
   TexColor tex_color;
   Slots<RowValue> e;  // the slots of L, set by start()
   int32_t row = 0;
+  // The slots the draw steps: L's first `live()` (all of L but for an untextured draw).
+  int live() const { return tex != nullptr ? L::kCount : kPlain; }
   void start(int32_t first) {
     row = first;
-    for (Slot k : L::kSlots) e[k].start(pl[k], g, first);
+    if constexpr (kPlain == L::kCount)
+      for (Slot k : L::kSlots) e[k].start(pl[k], g, first);
+    else
+      for (int j = 0; j < live(); ++j) e[L::kSlots[j]].start(pl[L::kSlots[j]], g, first);
   }
   void rows(const RowBatch& batch) {
     const LightingSetup& lit = ctx.p->lighting;
     for (int j = 0; j < batch.n; ++j, ++row) {
       const int32_t x0 = batch.x0[j], x1 = batch.x1[j];
       Slots<uint32_t> v;
-      for (Slot k : L::kSlots) v[k] = e[k].at(x0), e[k].base += e[k].dy;
+      if constexpr (kPlain == L::kCount)
+        for (Slot k : L::kSlots) v[k] = e[k].at(x0), e[k].base += e[k].dy;
+      else
+        for (int i = 0; i < live(); ++i) {
+          const Slot k = L::kSlots[i];
+          v[k] = e[k].at(x0), e[k].base += e[k].dy;
+        }
       if (x0 >= x1) continue;
       uint16_t* cp = ctx.rows.color_row(row);
       uint16_t* zp = ctx.rows.depth_row(row);
@@ -1001,7 +1045,10 @@ struct PhongShader {
           if (ctx.tested()) zp[x] = zv;
           if (tex != nullptr && !shaded) {
             cp[x] = textured_pixel(*tex, *lv, x, row, tex_color);
-            for (Slot k : L::kSlots) v[k] += e[k].dx;
+            if constexpr (kPlain == L::kCount)
+              for (Slot k : L::kSlots) v[k] += e[k].dx;
+            else
+              for (int i = 0; i < live(); ++i) v[L::kSlots[i]] += e[L::kSlots[i]].dx;
             continue;
           }
           const auto value = [&](Slot k) {
@@ -1030,7 +1077,10 @@ struct PhongShader {
             cp[x] = ctx.dithered() ? pack565_dither<16>(c.r, c.g, c.b, x, row) : pack565(c);
           }
         }
-        for (Slot k : L::kSlots) v[k] += e[k].dx;
+        if constexpr (kPlain == L::kCount)
+          for (Slot k : L::kSlots) v[k] += e[k].dx;
+        else
+          for (int i = 0; i < live(); ++i) v[L::kSlots[i]] += e[L::kSlots[i]].dx;
       }
     }
   }
@@ -1072,6 +1122,15 @@ struct Source {
     centre = eye_position(p.transform, mc);
   }
   return shade(lit, centre, n);
+}
+
+// The lighting inputs at source vertex i: its normal (face where the mesh has none) where the
+// lighting reads normals and its eye position where it reads positions, else zero. Armv6-M: one
+// out-of-line copy for Phong and textured lighting (the parts with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE void vertex_inputs(const Prepared& p, uint16_t i, Vec3u face, Vec3u* n,
+                                                         Vec3q* e) {
+  *n = p.lighting.needs_normal ? vertex_normal(p, i, face) : Vec3u{};
+  *e = needs_position(p.lighting) ? eye_position(p.transform, p.mesh->positions[i]) : Vec3q{};
 }
 
 // Flat: one colour for the triangle.
@@ -1127,6 +1186,18 @@ struct Source {
     s.constant = !p.dither;  // dithered spans shade per pixel
   }
   s.face = face_normal(p, idx);
+  if constexpr (kCompactCode) {  // Armv6-M: the same inputs, from vertex_inputs()
+    for (int k = 0; k < 3; ++k) {
+      Vec3u n;
+      Vec3q e;
+      vertex_inputs(p, idx[k], s.face, &n, &e);
+      s.var[k].nx = n.x.raw() * (1 << 14);
+      s.var[k].ny = n.y.raw() * (1 << 14);
+      s.var[k].nz = n.z.raw() * (1 << 14);
+      s.var[k].ex = e.x.raw(), s.var[k].ey = e.y.raw(), s.var[k].ez = e.z.raw();
+    }
+    return;
+  }
   for (int k = 0; k < 3; ++k) {
     const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], s.face) : Vec3u{};
     s.var[k].nx = n.x.raw() * (1 << 14);
@@ -1163,17 +1234,33 @@ struct Source {
     const bool per_face = mesh.normals == nullptr && lit.needs_normal;
     Vec3u face{};
     if (per_face) face = face_normal(p, idx);
-    for (int k = 0; k < 3; ++k) {
-      PreparedVertex& v = p.vertices[idx[k]];
-      if (!per_face && v.color != kUnlit) {
-        c[k] = decode_tex_color(v.color);
-        continue;
+    if constexpr (kCompactCode) {  // Armv6-M: the same inputs, from vertex_inputs()
+      for (int k = 0; k < 3; ++k) {
+        PreparedVertex& v = p.vertices[idx[k]];
+        if (!per_face && v.color != kUnlit) {
+          c[k] = decode_tex_color(v.color);
+          continue;
+        }
+        Vec3u n;
+        Vec3q e;
+        vertex_inputs(p, idx[k], face, &n, &e);
+        const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
+        if (!per_face) v.color = w;
+        c[k] = decode_tex_color(w);
       }
-      const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
-      const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
-      const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
-      if (!per_face) v.color = w;
-      c[k] = decode_tex_color(w);
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        PreparedVertex& v = p.vertices[idx[k]];
+        if (!per_face && v.color != kUnlit) {
+          c[k] = decode_tex_color(v.color);
+          continue;
+        }
+        const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
+        const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
+        const uint32_t w = encode_tex_color(tex_color_of(shade(lit, e, n)));
+        if (!per_face) v.color = w;
+        c[k] = decode_tex_color(w);
+      }
     }
   }
   for (int k = 0; k < 3; ++k) {
@@ -1207,12 +1294,53 @@ struct ModeSlots {
   using List = std::conditional_t<kPerspective, typename Slots0::template Plus<Slot::kQ>, Slots0>;
 };
 
-// The span pass of a textured Phong triangle (lit per pixel).
-[[maybe_unused]] uint32_t walk_textured_phong(const RasterContext& ctx, const Source& s, const TriangleGradients& g,
-                                              const Slots<Plane>& pl, const TexturedTriangle& tri,
-                                              const scanline::Triangle& t) {
-  PhongShader<ModeSlots<ShadingMode::kPhong, true>::List> sh{ctx, g, pl, s.face, &tri, s.shaded, s.tex_color};
-  return walk_rows(t, ctx, sh);
+// Armv6-M's one Phong span pass, textured or not: the untextured Phong list, then the textured
+// list's other slots (u, v, and q where only the textured list holds it), so that an untextured
+// draw steps its first kPlain slots alone.
+struct PhongSlots {
+  using Plain = ModeSlots<ShadingMode::kPhong, false>::List;
+  using Textured = ModeSlots<ShadingMode::kPhong, true>::List;
+  static constexpr bool kExtraQ = Textured::contains(Slot::kQ) && !Plain::contains(Slot::kQ);
+  using List = std::conditional_t<kExtraQ, Plain::Plus<Slot::kU, Slot::kV, Slot::kQ>, Plain::Plus<Slot::kU, Slot::kV>>;
+  static constexpr int kPlain = Plain::kCount;
+  static constexpr bool same_slots() {
+    for (Slot k : List::kSlots)
+      if (!Textured::contains(k)) return false;
+    return List::kCount == Textured::kCount;
+  }
+};
+static_assert(PhongSlots::same_slots(), "the textured Phong list's slots, the untextured ones first");
+
+// The span pass of a textured Phong triangle (lit per pixel); with tri == nullptr, of an
+// untextured one (Armv6-M's one Phong pass), whose planes of u, v and q (if the untextured list
+// lacks it) are never read. Armv6-M: one out-of-line copy for both (the parts with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE uint32_t walk_phong(const RasterContext& ctx, const Source& s,
+                                                          const TriangleGradients& g, const Slots<Plane>& pl,
+                                                          const TexturedTriangle* tri, const scanline::Triangle& t) {
+  if constexpr (kCompactCode) {
+    PhongShader<PhongSlots::List, PhongSlots::kPlain> sh{ctx, g, pl, s.face, tri, s.shaded, s.tex_color};
+    return walk_rows(t, ctx, sh);
+  } else {
+    PhongShader<ModeSlots<ShadingMode::kPhong, true>::List> sh{ctx, g, pl, s.face, tri, s.shaded, s.tex_color};
+    return walk_rows(t, ctx, sh);
+  }
+}
+
+// A screen triangle's set-up, as draw_textured() does it: its gradients, its sorted edges, the
+// planes of the slots of `list` and the host's coverage count. Armv6-M only: one out-of-line
+// copy for its textured and untextured Phong passes (the parts with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE void set_up_triangle(const RasterContext& ctx, const ScreenTriangle& st,
+                                                           const Varyings* const a[3], SlotSpan list,
+                                                           TriangleGradients& g, scanline::Triangle& t,
+                                                           Slots<Plane>& pl) {
+  const Prepared& p = *ctx.p;
+  make_gradients(st.x, st.y, st.area2, &g);
+  scanline::sort_triangle(st.x, st.y, st.area2, &t);
+  for (int j = 0; j < list.count; ++j) {
+    const Slot k = list.slots[j];
+    set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+  }
+  if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
 }
 
 // Plane q as the span pass reads it: its value at pixel (0, 0) and its steps; draw_textured's
@@ -1234,15 +1362,19 @@ FIXSHADE_V6M_OUTLINE TexturedTriangle::Linear linear_of(const Plane& q, const Tr
   const SlotSpan list =
       phong ? SlotSpan{Phong::List::kSlots, Phong::List::kCount} : SlotSpan{Colour::List::kSlots, Colour::List::kCount};
   TriangleGradients g;
-  make_gradients(st.x, st.y, st.area2, &g);
   scanline::Triangle t;
-  scanline::sort_triangle(st.x, st.y, st.area2, &t);
   Slots<Plane> pl;
-  for (int j = 0; j < list.count; ++j) {
-    const Slot k = list.slots[j];
-    set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+  if constexpr (kCompactCode) {
+    set_up_triangle(ctx, st, a, list, g, t, pl);  // shared with Armv6-M's untextured Phong
+  } else {
+    make_gradients(st.x, st.y, st.area2, &g);
+    scanline::sort_triangle(st.x, st.y, st.area2, &t);
+    for (int j = 0; j < list.count; ++j) {
+      const Slot k = list.slots[j];
+      set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+    }
+    if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
   }
-  if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
   const TextureSetup& tex = p.texture;
   TexturedTriangle tri{};
   tri.z = linear_of(pl.depth, g);
@@ -1279,7 +1411,7 @@ FIXSHADE_V6M_OUTLINE TexturedTriangle::Linear linear_of(const Plane& q, const Tr
   }
   uint32_t covered = 0;
   if (phong) {
-    covered = walk_textured_phong(ctx, s, g, pl, tri, t);
+    covered = walk_phong(ctx, s, g, pl, &tri, t);
   } else {
     const bool fast = tex.fast && ctx.tested() && !ctx.dithered() && !g.clamped;
     if constexpr (kCompactCode) {
@@ -1312,6 +1444,27 @@ template <bool kPhong>
   using Md = ModeSlots<kPhong ? ShadingMode::kPhong : ShadingMode::kGouraud, false>;
   using List = typename Md::List;
   constexpr bool kPerspective = Md::kPerspective;
+  if constexpr (kPhong && kCompactCode) {
+    // Armv6-M: the textured Phong pass's set-up and span pass, without the texture (the parts
+    // with the least flash). It steps the untextured list's slots alone, from the same planes,
+    // so it draws the same pixels.
+    static_assert(std::is_same_v<List, PhongSlots::Plain>, "the untextured Phong list");
+    static_assert(List::kSlots[0] == Slot::kDepth, "depth first: a constant source sets up depth alone");
+    TriangleGradients g;
+    scanline::Triangle t;
+    Slots<Plane> pl;
+    set_up_triangle(ctx, st, a, {List::kSlots, s.constant ? 1 : List::kCount}, g, t, pl);
+    // light_phong() sets `constant` only without dither, so a constant source never reaches the
+    // Phong pass with its planes unset.
+    if (s.constant && !ctx.dithered()) {
+      ConstantShader sh{ctx, g, pl.depth, s.color};
+      ctx.covered += walk_rows(t, ctx, sh);
+    } else {
+      ctx.covered += walk_phong(ctx, s, g, pl, nullptr, t);
+    }
+    ++ctx.drawn;
+    return;
+  }
   TriangleGradients g;
   make_gradients(st.x, st.y, st.area2, &g);
   scanline::Triangle t;
