@@ -371,7 +371,7 @@ TEST_CASE("fixed scene: every bundled scene quantises, world lights land in eye 
     INFO(err);
     REQUIRE(make_fixed_scene(s, &f, &err));
     CHECK(f.draws.size() == s.meshes.size());
-    M4 view;
+    M4 view{};
     REQUIRE(m4_look_at(f.snapped.camera.eye, f.snapped.camera.target, f.snapped.camera.up, &view));
     for (size_t i = 0; i < s.lights.size(); ++i) {
       CHECK(f.snapped.lights[i].view_space);
