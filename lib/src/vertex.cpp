@@ -17,7 +17,7 @@ constexpr uint32_t uabs(int32_t v) {
 
 // The largest L such that every row maps points with components ≤ L to values below 2^31 − 1:
 // Σ_j |m_ij|·L/2^16 + |t_i| + 1 < 2^31.
-uint32_t row_limit(const TransformRow* rows, int n) {
+FIXSHADE_V6M_OUTLINE uint32_t row_limit(const TransformRow* rows, int n) {
   uint64_t lim = 0xFFFFFFFFu;
   for (int i = 0; i < n; ++i) {
     const uint64_t sum = uint64_t{uabs(rows[i].m[0])} + uabs(rows[i].m[1]) + uabs(rows[i].m[2]);
@@ -30,13 +30,24 @@ uint32_t row_limit(const TransformRow* rows, int n) {
   return static_cast<uint32_t>(lim);
 }
 
+// The smallest s ≥ 0 with v >> s below 2^bits (the loops of eye_face_normal, without a loop).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE int bits_beyond(uint64_t v, int bits) {
+  const int s = 64 - math_detail::clz64(v) - bits;
+  return s > 0 ? s : 0;
+}
+
+// v >> s (s in [0, 63]) as int32, which it fits where eye_face_normal uses it.
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE int32_t shifted(int64_t v, int s) {
+  return static_cast<int32_t>(v >> s);
+}
+
 uint32_t max_abs(Vec3q p) {
   const uint32_t a = uabs(p.x.raw()), b = uabs(p.y.raw()), c = uabs(p.z.raw());
   const uint32_t m = a > b ? a : b;
   return m > c ? m : c;
 }
 
-void set_row(const Mat4& a, int i, TransformRow* r) {
+FIXSHADE_V6M_OUTLINE void set_row(const Mat4& a, int i, TransformRow* r) {
   for (int j = 0; j < 3; ++j) {
     r->m[j] = a.m[i][j].raw();
     r->hi[j] = static_cast<int16_t>(r->m[j] >> 16);
@@ -168,9 +179,13 @@ bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u*
   }
   // Edges (< 2^33) scaled below 2^24 so the cross product (< 2^49) fits int64 with room.
   int sh = 0;
-  while ((mx >> sh) >= (uint64_t{1} << 24)) ++sh;
+  if constexpr (kCompactCode) {
+    sh = bits_beyond(mx, 24);
+  } else {
+    while ((mx >> sh) >= (uint64_t{1} << 24)) ++sh;
+  }
   int32_t u[3], v[3];
-  for (int i = 0; i < 3; ++i) u[i] = static_cast<int32_t>(e1[i] >> sh), v[i] = static_cast<int32_t>(e2[i] >> sh);
+  for (int i = 0; i < 3; ++i) u[i] = shifted(e1[i], sh), v[i] = shifted(e2[i], sh);
   int64_t cr[3];
   uint64_t cm = 0;
   for (int i = 0; i < 3; ++i) {  // cr_i = u_j·v_k − u_k·v_j for (i, j, k) a cyclic order
@@ -181,9 +196,13 @@ bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u*
   // Then below 2^15, so the normal-matrix products (≤ 2^14 each) stay in 32 bits.
   if (cm == 0) return false;
   int s2 = 0;
-  while ((cm >> s2) >= (uint64_t{1} << 15)) ++s2;
+  if constexpr (kCompactCode) {
+    s2 = bits_beyond(cm, 15);
+  } else {
+    while ((cm >> s2) >= (uint64_t{1} << 15)) ++s2;
+  }
   int32_t m[3];
-  for (int i = 0; i < 3; ++i) m[i] = static_cast<int32_t>(cr[i] >> s2);
+  for (int i = 0; i < 3; ++i) m[i] = shifted(cr[i], s2);
   int32_t n[3];
   for (int i = 0; i < 3; ++i) n[i] = t.nm[i][0] * m[0] + t.nm[i][1] * m[1] + t.nm[i][2] * m[2];
   return normalize(n[0], n[1], n[2], out);
