@@ -1653,7 +1653,10 @@ Status raster_triangles(const Prepared& p, const Target& target, DrawStats* stat
     for (int k = 1; k + 1 < n; ++k) {
       const int corner[3] = {0, k, k + 1};
       ScreenTriangle st{{sx[0], sx[k], sx[k + 1]}, {sy[0], sy[k], sy[k + 1]}, 0};
-      st.area2 = cross2(st.x[1] - st.x[0], st.y[2] - st.y[0], st.x[2] - st.x[0], st.y[1] - st.y[0]);
+      const int32_t ex1 = st.x[1] - st.x[0], ey2 = st.y[2] - st.y[0], ex2 = st.x[2] - st.x[0], ey1 = st.y[1] - st.y[0];
+      // Armv6-M: the exact products from the library's one 32×32 → 64 multiply (the parts with
+      // the least flash; a clipped triangle is rare).
+      st.area2 = kCompactCode ? mul64_setup(ex1, ey2) - mul64_setup(ex2, ey1) : cross2(ex1, ey2, ex2, ey1);
       if (st.area2 == 0 || (ctx.cull && st.area2 > 0)) continue;
       if (!lit) {
         ops.light(p, idx, s);
