@@ -13,6 +13,14 @@
 #include <emmintrin.h>
 #endif
 
+#if FIXSHADE_COMPACT_CODE
+namespace fixshade::scanline {
+FIXSHADE_V6M_OUTLINE void sort_triangle_outline(const int32_t x[3], const int32_t y[3], int64_t area2, Triangle* t) {
+  sort_triangle_of(x, y, area2, t);
+}
+}  // namespace fixshade::scanline
+#endif
+
 namespace fixshade::internal {
 
 namespace {

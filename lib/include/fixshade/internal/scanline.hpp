@@ -128,7 +128,7 @@ struct Triangle {
 
 // Sorts the vertices and finds the rows, given twice the signed area of (x, y) in its own
 // order (area2 ≠ 0; zero-area triangles cover nothing and are never set up).
-inline void sort_triangle(const int32_t x[3], const int32_t y[3], int64_t area2, Triangle* t) {
+inline void sort_triangle_of(const int32_t x[3], const int32_t y[3], int64_t area2, Triangle* t) {
   int i0 = 0, i1 = 1, i2 = 2;
   bool odd = false;  // an odd permutation flips the sign of the area
   if (y[i1] < y[i0]) {
@@ -159,6 +159,16 @@ inline void sort_triangle(const int32_t x[3], const int32_t y[3], int64_t area2,
   t->row_top = first_row(t->y[0]);
   t->row_mid = first_row(t->y[1]);
   t->row_bottom = first_row(t->y[2]);
+}
+// Armv6-M (kCompactCode): one out-of-line copy for the whole library (raster.cpp), instead of
+// one per set-up (the parts with the least flash).
+void sort_triangle_outline(const int32_t x[3], const int32_t y[3], int64_t area2, Triangle* t);
+inline void sort_triangle(const int32_t x[3], const int32_t y[3], int64_t area2, Triangle* t) {
+  if constexpr (kCompactCode) {
+    sort_triangle_outline(x, y, area2, t);
+    return;
+  }
+  sort_triangle_of(x, y, area2, t);
 }
 
 // Twice the signed area (x1 − x0)(y2 − y0) − (x2 − x0)(y1 − y0), exact.
