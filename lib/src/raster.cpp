@@ -1070,8 +1070,11 @@ struct PhongShader {
           Vec3u nn = face;
           // Interpolated normals shrink; renormalise, falling back to the face normal when the
           // length is below 1/100 of unit (squared < 1e-4).
-          const int64_t l2 = int64_t{nx >> 12} * (nx >> 12) + int64_t{ny >> 12} * (ny >> 12) +
-                             int64_t{nz >> 12} * (nz >> 12);  // unit ↦ 2^32
+          // Armv6-M: the same exact squares from the library's one 32×32 → 64 multiply.
+          const auto sq = [](int32_t c) {
+            return kCompactCode ? mul64_setup(c >> 12, c >> 12) : int64_t{c >> 12} * (c >> 12);
+          };
+          const int64_t l2 = sq(nx) + sq(ny) + sq(nz);  // unit ↦ 2^32
           if (l2 > (int64_t{1} << 32) / 10000) {
             Vec3u u;
             if (normalize(nx, ny, nz, &u)) nn = u;
@@ -1114,6 +1117,12 @@ struct Source {
 
 // ---- lighting of a source triangle, per mode ---------------------------------------------------
 
+// round((a + b + c)/3). Armv6-M: one out-of-line copy for the three coordinates (the parts
+// with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE Q16_16 centroid_of(Q16_16 a, Q16_16 b, Q16_16 c) {
+  return Q16_16::from_raw(static_cast<int32_t>(div_round(int64_t{a.raw()} + b.raw() + c.raw(), 3)));
+}
+
 // The flat lit colour of a source triangle: at its centroid, with the face normal.
 [[maybe_unused]] Rgb flat_rgb(const Prepared& p, const uint16_t idx[3]) {
   const LightingSetup& lit = p.lighting;
@@ -1122,9 +1131,7 @@ struct Source {
   Vec3q centre{};
   if (needs_position(lit)) {
     const Vec3q* pos = p.mesh->positions;
-    auto avg = [](Q16_16 a, Q16_16 b, Q16_16 c) {
-      return Q16_16::from_raw(static_cast<int32_t>(div_round(int64_t{a.raw()} + b.raw() + c.raw(), 3)));
-    };
+    auto avg = [](Q16_16 a, Q16_16 b, Q16_16 c) { return centroid_of(a, b, c); };
     const Vec3q mc{avg(pos[idx[0]].x, pos[idx[1]].x, pos[idx[2]].x), avg(pos[idx[0]].y, pos[idx[1]].y, pos[idx[2]].y),
                    avg(pos[idx[0]].z, pos[idx[1]].z, pos[idx[2]].z)};
     centre = eye_position(p.transform, mc);
