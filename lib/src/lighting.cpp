@@ -400,7 +400,11 @@ uint32_t q16_of_q28(int32_t c) {
   return c <= 0 ? 0u : min_u32((static_cast<uint32_t>(c) + (1u << 11)) >> 12, 65536);
 }
 
-int64_t dot_e(const int64_t r[3], Vec3u e) {
+// r·e for a raw vector r and a Q2.14 unit vector e. Every caller's |r_c| is below 2^44 (the point
+// to the centre, the reflected ray, offsets on the light's plane), so the sum is exact in int64.
+// Armv6-M: one out-of-line copy (the parts with the least flash); it runs a few times per lit
+// point, not per sample.
+FIXSHADE_V6M_OUTLINE int64_t dot_e(const int64_t r[3], Vec3u e) {
   return r[0] * e.x.raw() + r[1] * e.y.raw() + r[2] * e.z.raw();
 }
 
@@ -429,8 +433,8 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   // Clamp to the light (u ⟂ w for a rectangle; the disc to its radius).
   int64_t pt[3];
   if (!a.disc) {
-    int64_t su = (off[0] * a.uhat.x.raw() + off[1] * a.uhat.y.raw() + off[2] * a.uhat.z.raw()) / a.ulen;  // Q.14
-    int64_t sw = (off[0] * a.what.x.raw() + off[1] * a.what.y.raw() + off[2] * a.what.z.raw()) / a.wlen;
+    int64_t su = dot_e(off, a.uhat) / a.ulen;  // Q.14
+    int64_t sw = dot_e(off, a.what) / a.wlen;
     su = su < -16384 ? -16384 : (su > 16384 ? 16384 : su);
     sw = sw < -16384 ? -16384 : (sw > 16384 ? 16384 : sw);
     pt[0] = rel[0] + ((su * a.u.x.raw() + sw * a.w.x.raw()) >> 14);
