@@ -208,6 +208,12 @@ FIXSHADE_V6M_OUTLINE constexpr uint64_t fl_fixed(Fl a, int frac) {
 }
 #endif
 
+// x >> s, arithmetic, for 0 ≤ s < 64. Armv6-M: one out-of-line copy (the parts with the least
+// flash), where a 64-bit shift by a variable amount is some 90 bytes inline.
+FIXSHADE_V6M_OUTLINE constexpr int64_t asr64(int64_t x, int s) {
+  return x >> s;
+}
+
 inline constexpr int kMaxPolygon = 16;  // a kDiscSides-gon clipped by one plane: kDiscSides + 1
 
 // ½·Σ_edges θ_e·(n·γ_e) over the polygon of directions d[0 .. m) from the point (consecutive
@@ -249,7 +255,7 @@ inline uint32_t polygon_irradiance(const Dir* d, int m, Vec3u n) {
     // Common shift: components below 2^30, so Σc² < 3·2^60.
     const int bits = 64 - math_detail::clz64(mc);
     const int sh = bits > 30 ? bits - 30 : 0;
-    cx >>= sh, cy >>= sh, cz >>= sh, dd >>= sh;
+    cx = asr64(cx, sh), cy = asr64(cy, sh), cz = asr64(cz, sh), dd = asr64(dd, sh);
     const uint64_t sq = static_cast<uint64_t>(cx * cx + cy * cy + cz * cz);
     if (sq == 0) continue;
     // |c| and 1/|c| from one rsqrt of sq rounded to 32 bits (even shift 2k).
