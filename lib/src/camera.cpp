@@ -52,6 +52,25 @@ bool cross_unit(const int32_t a[3], const int32_t b[3], int32_t out[3]) {
   return unit16(s, out);
 }
 
+// Armv6-M: the projection matrix from its four entries, shared by perspective and orthographic
+// (the parts with the least flash; per frame). e[0], e[1] are the x and y scales, ≥ 0 by the
+// callers' checks, so "fits int32 and is not 0" is e ∈ [1, INT32_MAX]; e[2], e[3] the depth row
+// (perspective: both ≤ 0). A perspective matrix has −1 at [3][2], an orthographic one 1 at [3][3].
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE Status make_projection(const int64_t e[4], bool persp, Mat4* out) {
+  for (int i = 0; i < 4; ++i) {
+    const int64_t lo = i < 2 ? 1 : INT32_MIN;  // e ∈ [lo, INT32_MAX] as one unsigned compare
+    if (static_cast<uint64_t>(e[i] - lo) > static_cast<uint64_t>(INT32_MAX - lo)) return Status::kBadProjection;
+  }
+  *out = Mat4{};
+  Mat4& m = *out;
+  m.m[0][0] = Q16_16::from_raw(static_cast<int32_t>(e[0]));
+  m.m[1][1] = Q16_16::from_raw(static_cast<int32_t>(e[1]));
+  m.m[2][2] = Q16_16::from_raw(static_cast<int32_t>(e[2]));
+  m.m[2][3] = Q16_16::from_raw(static_cast<int32_t>(e[3]));
+  m.m[3][persp ? 2 : 3] = Q16_16::from_raw(persp ? -65536 : 65536);
+  return Status::kOk;
+}
+
 }  // namespace
 
 Status look_at(Vec3q eye, Vec3q target, Vec3q up, Mat4* out) {
@@ -95,8 +114,12 @@ Status perspective(Angle fov_x, int32_t width, int32_t height, Q16_16 near, Q16_
   if (sc.sin_q30 <= 0) return Status::kBadProjection;
   const int64_t fx = internal::div_round(int64_t{sc.cos_q30} * 65536, sc.sin_q30);  // Q16.16
   const int64_t fy = internal::div_round(fx * width, height);                       // square pixels
-  if (fx > INT32_MAX || fy > INT32_MAX || fx < 1 || fy < 1) return Status::kBadProjection;
   const int64_t n = near.raw(), f = far.raw();
+  if constexpr (kCompactCode) {
+    const int64_t e[4] = {fx, fy, internal::div_round(-(f + n) * 65536, f - n), internal::div_round(-2 * f * n, f - n)};
+    return make_projection(e, true, out);
+  }
+  if (fx > INT32_MAX || fy > INT32_MAX || fx < 1 || fy < 1) return Status::kBadProjection;
   const int64_t a = internal::div_round(-(f + n) * 65536, f - n);  // Q16.16
   const int64_t b = internal::div_round(-2 * f * n, f - n);        // Q16.16 (n·f is Q32)
   if (a < INT32_MIN || b < INT32_MIN) return Status::kBadProjection;
@@ -118,6 +141,7 @@ Status orthographic(Q16_16 half_w, Q16_16 half_h, Q16_16 near, Q16_16 far, Mat4*
                         internal::div_round(int64_t{65536} * 65536, half_h.raw()),
                         internal::div_round(int64_t{-2} * 65536 * 65536, f - n),
                         internal::div_round(-(f + n) * 65536, f - n)};
+  if constexpr (kCompactCode) return make_projection(e, false, out);
   for (const int64_t v : e)
     if (v > INT32_MAX || v < INT32_MIN) return Status::kBadProjection;
   Mat4 m = Mat4::identity();
