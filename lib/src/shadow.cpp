@@ -262,6 +262,14 @@ void draw_map_triangle(const ShadowMap& map, const MapTriangle& t, bool perspect
   st->texels_covered += covered;
 }
 
+// Source vertex k of a triangle as the clipper takes it (clip coordinates, weight 1 on itself);
+// returns its outcode. Armv6-M: one out-of-line copy (the parts with the least flash).
+FIXSHADE_V6M_OUTLINE uint8_t map_vertex(const internal::VertexTransform& xf, Vec3q p, int k, internal::ClipVertex* v) {
+  internal::clip_coords(xf, p, v->c);
+  for (int j = 0; j < 3; ++j) v->bary[j] = j == k ? (1 << 30) : 0;
+  return internal::outcode(xf, v->c);
+}
+
 }  // namespace
 
 Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& model, ShadowStats* stats) {
@@ -287,9 +295,14 @@ Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& mod
       internal::ClipVertex a[12], b[12];
       uint8_t oc_or = 0, oc_and = 0xFF;
       for (int k = 0; k < 3; ++k) {
-        internal::clip_coords(xf, mesh.positions[idx[k]], a[k].c);
-        for (int j = 0; j < 3; ++j) a[k].bary[j] = j == k ? (1 << 30) : 0;
-        const uint8_t oc = internal::outcode(xf, a[k].c);
+        uint8_t oc;
+        if constexpr (kCompactCode) {
+          oc = map_vertex(xf, mesh.positions[idx[k]], k, &a[k]);
+        } else {
+          internal::clip_coords(xf, mesh.positions[idx[k]], a[k].c);
+          for (int j = 0; j < 3; ++j) a[k].bary[j] = j == k ? (1 << 30) : 0;
+          oc = internal::outcode(xf, a[k].c);
+        }
         oc_or = static_cast<uint8_t>(oc_or | oc);
         oc_and = static_cast<uint8_t>(oc_and & oc);
       }
@@ -304,16 +317,38 @@ Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& mod
           int32_t sign, k;
         };
         const int32_t gd = xf.guard;
-        const P planes[6] = {{internal::kClipNear, 2, 1, 1},    {internal::kClipFar, 2, -1, 1},
-                             {internal::kClipLeft, 0, 1, gd},   {internal::kClipRight, 0, -1, gd},
-                             {internal::kClipBottom, 1, 1, gd}, {internal::kClipTop, 1, -1, gd}};
-        for (const P& p : planes) {
-          if ((oc_or & p.bit) == 0) continue;
-          n = internal::clip_polygon(in, n, out, p.axis, p.sign, p.k);
-          internal::ClipVertex* tmp = in;
-          in = out;
-          out = tmp;
-          if (n < 3) break;
+        if constexpr (kCompactCode) {
+          // Armv6-M: the planes from a table in flash rather than built on the stack (the parts
+          // with the least flash); the guard band's planes scale w by the guard factor.
+          struct Packed {
+            uint8_t bit, axis;
+            int8_t sign;
+            bool guarded;
+          };
+          static constexpr Packed kPlanes[6] = {
+              {internal::kClipNear, 2, 1, false},  {internal::kClipFar, 2, -1, false},
+              {internal::kClipLeft, 0, 1, true},   {internal::kClipRight, 0, -1, true},
+              {internal::kClipBottom, 1, 1, true}, {internal::kClipTop, 1, -1, true}};
+          for (const Packed& q : kPlanes) {
+            if ((oc_or & q.bit) == 0) continue;
+            n = internal::clip_polygon(in, n, out, q.axis, q.sign, q.guarded ? gd : 1);
+            internal::ClipVertex* tmp = in;
+            in = out;
+            out = tmp;
+            if (n < 3) break;
+          }
+        } else {
+          const P planes[6] = {{internal::kClipNear, 2, 1, 1},    {internal::kClipFar, 2, -1, 1},
+                               {internal::kClipLeft, 0, 1, gd},   {internal::kClipRight, 0, -1, gd},
+                               {internal::kClipBottom, 1, 1, gd}, {internal::kClipTop, 1, -1, gd}};
+          for (const P& p : planes) {
+            if ((oc_or & p.bit) == 0) continue;
+            n = internal::clip_polygon(in, n, out, p.axis, p.sign, p.k);
+            internal::ClipVertex* tmp = in;
+            in = out;
+            out = tmp;
+            if (n < 3) break;
+          }
         }
       }
       if (n < 3) continue;
