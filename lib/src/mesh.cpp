@@ -19,12 +19,29 @@ Status Mesh::validate() const {
 namespace {
 // (b − a) × (c − a) of the face idx, exact; false when an edge component exceeds 2^24 raw.
 bool face_cross(const Vec3q* p, const uint16_t* idx, int64_t out[3]) {
+  constexpr int64_t kLim = int64_t{1} << 24;
+  if constexpr (kCompactCode) {
+    // Armv6-M (the parts with the least flash; per mesh): the same edges and bound, one
+    // component and one edge per step of a loop; |d| ≤ 2^24 as one unsigned compare.
+    int32_t e[2][3];
+    for (int m = 0; m < 2; ++m)
+      for (int i = 0; i < 3; ++i) {
+        const auto comp = [i](const Vec3q& v) { return i == 0 ? v.x.raw() : (i == 1 ? v.y.raw() : v.z.raw()); };
+        const int64_t d = int64_t{comp(p[idx[m + 1]])} - comp(p[idx[0]]);
+        if (static_cast<uint64_t>(d + kLim) > static_cast<uint64_t>(2 * kLim)) return false;
+        e[m][i] = static_cast<int32_t>(d);
+      }
+    for (int i = 0; i < 3; ++i) {
+      const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
+      out[i] = internal::mul64_setup(e[0][j], e[1][k]) - internal::mul64_setup(e[0][k], e[1][j]);
+    }
+    return true;
+  }
   const Vec3q a = p[idx[0]], b = p[idx[1]], c = p[idx[2]];
   const int64_t e1[3] = {int64_t{b.x.raw()} - a.x.raw(), int64_t{b.y.raw()} - a.y.raw(),
                          int64_t{b.z.raw()} - a.z.raw()};
   const int64_t e2[3] = {int64_t{c.x.raw()} - a.x.raw(), int64_t{c.y.raw()} - a.y.raw(),
                          int64_t{c.z.raw()} - a.z.raw()};
-  constexpr int64_t kLim = int64_t{1} << 24;
   for (int i = 0; i < 3; ++i)
     if (internal::abs64(e1[i]) > kLim || internal::abs64(e2[i]) > kLim) return false;
   // Each edge component within ±2^24 fits int32, so the products are mul64_setup's.
