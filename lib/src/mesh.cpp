@@ -31,10 +31,7 @@ bool face_cross(const Vec3q* p, const uint16_t* idx, int64_t out[3]) {
         if (static_cast<uint64_t>(d + kLim) > static_cast<uint64_t>(2 * kLim)) return false;
         e[m][i] = static_cast<int32_t>(d);
       }
-    for (int i = 0; i < 3; ++i) {
-      const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
-      out[i] = internal::mul64_setup(e[0][j], e[1][k]) - internal::mul64_setup(e[0][k], e[1][j]);
-    }
+    detail::cross_exact(e[0], e[1], out);  // the library's one copy
     return true;
   }
   const Vec3q a = p[idx[0]], b = p[idx[1]], c = p[idx[2]];

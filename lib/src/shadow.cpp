@@ -132,9 +132,13 @@ Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* ma
     const Vec3q& v = L.edge_v;
     const int32_t u3[3] = {u.x.raw(), u.y.raw(), u.z.raw()}, v3[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
     int64_t n[3];  // u × v, exact
-    for (int i = 0; i < 3; ++i) {
-      const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
-      n[i] = internal::mul64_setup(u3[j], v3[k]) - internal::mul64_setup(u3[k], v3[j]);
+    if constexpr (kCompactCode) {
+      detail::cross_exact(u3, v3, n);  // Armv6-M: the library's one copy
+    } else {
+      for (int i = 0; i < 3; ++i) {
+        const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
+        n[i] = internal::mul64_setup(u3[j], v3[k]) - internal::mul64_setup(u3[k], v3[j]);
+      }
     }
     shrink_below(n, 61);
     if (!normalize64(n[0], n[1], n[2], &axis)) return Status::kBadLight;
