@@ -2,6 +2,7 @@
 #include "fixshade/camera.hpp"
 
 #include "fixshade/internal/imath.hpp"
+#include "fixshade/internal/math.hpp"
 
 namespace fixshade {
 namespace {
@@ -27,7 +28,12 @@ bool unit16(const int64_t v[3], int32_t out[3]) {
   const uint64_t m = magnitude_bits(v);
   if (m == 0) return false;
   int k = 0;
-  while ((m >> k) >= (uint64_t{1} << 30)) ++k;
+  if constexpr (kCompactCode) {
+    // Armv6-M: the same k (the fewest halvings leaving m below 2^30) from m's bit length.
+    k = (m >> 30) == 0 ? 0 : 64 - math_detail::clz64(m) - 30;
+  } else {
+    while ((m >> k) >= (uint64_t{1} << 30)) ++k;
+  }
   int32_t c[3];
   uint64_t len2 = 0;  // Q32, < 3·2^60
   for (int i = 0; i < 3; ++i) {
