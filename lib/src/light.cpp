@@ -17,8 +17,9 @@ int32_t sign_bits(Rgb c) {
 }
 
 // |v| within 2^-12 (4 LSB of Q2.14) of 1: |v|_raw in [16380, 16388], compared squared.
-// Each square ≤ 2^30, so their sum (< 2^32) is exact in uint32.
-bool unit(Vec3u v) {
+// Each square ≤ 2^30, so their sum (< 2^32) is exact in uint32. Armv6-M: one out-of-line copy
+// for its three uses (the parts with the least flash; per draw).
+FIXSHADE_V6M_OUTLINE bool unit(Vec3u v) {
   const auto sq = [](Q2_14 c) { return static_cast<uint32_t>(c.raw() * c.raw()); };
   const uint32_t s = sq(v.x) + sq(v.y) + sq(v.z);
   return s >= 16380u * 16380u && s <= 16388u * 16388u;
