@@ -192,10 +192,15 @@ void clear_shadow_map(const ShadowMap& map) {
 
 Status bind_shadow_camera(ShadowMap* map, const Mat4& v) {
   if (map == nullptr) return Status::kBadArgument;
+  // Armv6-M: the exact products by the object's one mul64 copy (the parts with the least flash;
+  // per frame).
+  const auto mul = [](Q16_16 a, Q16_16 b) { return internal::mul64_setup(a.raw(), b.raw()); };
   // A rigid view: rows of the 3×3 of unit length within 2^-8.
   for (int i = 0; i < 3; ++i) {
-    const int64_t s = int64_t{v.m[i][0].raw()} * v.m[i][0].raw() + int64_t{v.m[i][1].raw()} * v.m[i][1].raw() +
-                      int64_t{v.m[i][2].raw()} * v.m[i][2].raw();
+    const int64_t s = kCompactCode
+                          ? mul(v.m[i][0], v.m[i][0]) + mul(v.m[i][1], v.m[i][1]) + mul(v.m[i][2], v.m[i][2])
+                          : int64_t{v.m[i][0].raw()} * v.m[i][0].raw() + int64_t{v.m[i][1].raw()} * v.m[i][1].raw() +
+                                int64_t{v.m[i][2].raw()} * v.m[i][2].raw();
     if (iabs(s - (int64_t{1} << 32)) > (int64_t{1} << 25)) return Status::kDegenerateCamera;
     if (v.m[3][i].raw() != 0) return Status::kDegenerateCamera;
   }
@@ -205,7 +210,7 @@ Status bind_shadow_camera(ShadowMap* map, const Mat4& v) {
     int64_t t = 0;
     for (int j = 0; j < 3; ++j) {
       inv.m[i][j] = v.m[j][i];
-      t += int64_t{v.m[j][i].raw()} * v.m[j][3].raw();
+      t += kCompactCode ? mul(v.m[j][i], v.m[j][3]) : int64_t{v.m[j][i].raw()} * v.m[j][3].raw();
     }
     const int64_t tr = -detail::shift_round(t, 16);
     if (tr > INT32_MAX || tr < INT32_MIN) return Status::kOutOfRange;
