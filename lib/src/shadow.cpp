@@ -132,9 +132,13 @@ Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* ma
     const Vec3q& v = L.edge_v;
     const int32_t u3[3] = {u.x.raw(), u.y.raw(), u.z.raw()}, v3[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
     int64_t n[3];  // u × v, exact
-    for (int i = 0; i < 3; ++i) {
-      const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
-      n[i] = internal::mul64_setup(u3[j], v3[k]) - internal::mul64_setup(u3[k], v3[j]);
+    if constexpr (kCompactCode) {
+      detail::cross_exact(u3, v3, n);  // Armv6-M: the library's one copy
+    } else {
+      for (int i = 0; i < 3; ++i) {
+        const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
+        n[i] = internal::mul64_setup(u3[j], v3[k]) - internal::mul64_setup(u3[k], v3[j]);
+      }
     }
     shrink_below(n, 61);
     if (!normalize64(n[0], n[1], n[2], &axis)) return Status::kBadLight;
@@ -188,10 +192,15 @@ void clear_shadow_map(const ShadowMap& map) {
 
 Status bind_shadow_camera(ShadowMap* map, const Mat4& v) {
   if (map == nullptr) return Status::kBadArgument;
+  // Armv6-M: the exact products by the object's one mul64 copy (the parts with the least flash;
+  // per frame).
+  const auto mul = [](Q16_16 a, Q16_16 b) { return internal::mul64_setup(a.raw(), b.raw()); };
   // A rigid view: rows of the 3×3 of unit length within 2^-8.
   for (int i = 0; i < 3; ++i) {
-    const int64_t s = int64_t{v.m[i][0].raw()} * v.m[i][0].raw() + int64_t{v.m[i][1].raw()} * v.m[i][1].raw() +
-                      int64_t{v.m[i][2].raw()} * v.m[i][2].raw();
+    const int64_t s = kCompactCode
+                          ? mul(v.m[i][0], v.m[i][0]) + mul(v.m[i][1], v.m[i][1]) + mul(v.m[i][2], v.m[i][2])
+                          : int64_t{v.m[i][0].raw()} * v.m[i][0].raw() + int64_t{v.m[i][1].raw()} * v.m[i][1].raw() +
+                                int64_t{v.m[i][2].raw()} * v.m[i][2].raw();
     if (iabs(s - (int64_t{1} << 32)) > (int64_t{1} << 25)) return Status::kDegenerateCamera;
     if (v.m[3][i].raw() != 0) return Status::kDegenerateCamera;
   }
@@ -201,7 +210,7 @@ Status bind_shadow_camera(ShadowMap* map, const Mat4& v) {
     int64_t t = 0;
     for (int j = 0; j < 3; ++j) {
       inv.m[i][j] = v.m[j][i];
-      t += int64_t{v.m[j][i].raw()} * v.m[j][3].raw();
+      t += kCompactCode ? mul(v.m[j][i], v.m[j][3]) : int64_t{v.m[j][i].raw()} * v.m[j][3].raw();
     }
     const int64_t tr = -detail::shift_round(t, 16);
     if (tr > INT32_MAX || tr < INT32_MIN) return Status::kOutOfRange;
@@ -262,6 +271,14 @@ void draw_map_triangle(const ShadowMap& map, const MapTriangle& t, bool perspect
   st->texels_covered += covered;
 }
 
+// Source vertex k of a triangle as the clipper takes it (clip coordinates, weight 1 on itself);
+// returns its outcode. Armv6-M: one out-of-line copy (the parts with the least flash).
+FIXSHADE_V6M_OUTLINE uint8_t map_vertex(const internal::VertexTransform& xf, Vec3q p, int k, internal::ClipVertex* v) {
+  internal::clip_coords(xf, p, v->c);
+  for (int j = 0; j < 3; ++j) v->bary[j] = j == k ? (1 << 30) : 0;
+  return internal::outcode(xf, v->c);
+}
+
 }  // namespace
 
 Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& model, ShadowStats* stats) {
@@ -287,9 +304,14 @@ Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& mod
       internal::ClipVertex a[12], b[12];
       uint8_t oc_or = 0, oc_and = 0xFF;
       for (int k = 0; k < 3; ++k) {
-        internal::clip_coords(xf, mesh.positions[idx[k]], a[k].c);
-        for (int j = 0; j < 3; ++j) a[k].bary[j] = j == k ? (1 << 30) : 0;
-        const uint8_t oc = internal::outcode(xf, a[k].c);
+        uint8_t oc;
+        if constexpr (kCompactCode) {
+          oc = map_vertex(xf, mesh.positions[idx[k]], k, &a[k]);
+        } else {
+          internal::clip_coords(xf, mesh.positions[idx[k]], a[k].c);
+          for (int j = 0; j < 3; ++j) a[k].bary[j] = j == k ? (1 << 30) : 0;
+          oc = internal::outcode(xf, a[k].c);
+        }
         oc_or = static_cast<uint8_t>(oc_or | oc);
         oc_and = static_cast<uint8_t>(oc_and & oc);
       }
@@ -304,16 +326,38 @@ Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& mod
           int32_t sign, k;
         };
         const int32_t gd = xf.guard;
-        const P planes[6] = {{internal::kClipNear, 2, 1, 1},    {internal::kClipFar, 2, -1, 1},
-                             {internal::kClipLeft, 0, 1, gd},   {internal::kClipRight, 0, -1, gd},
-                             {internal::kClipBottom, 1, 1, gd}, {internal::kClipTop, 1, -1, gd}};
-        for (const P& p : planes) {
-          if ((oc_or & p.bit) == 0) continue;
-          n = internal::clip_polygon(in, n, out, p.axis, p.sign, p.k);
-          internal::ClipVertex* tmp = in;
-          in = out;
-          out = tmp;
-          if (n < 3) break;
+        if constexpr (kCompactCode) {
+          // Armv6-M: the planes from a table in flash rather than built on the stack (the parts
+          // with the least flash); the guard band's planes scale w by the guard factor.
+          struct Packed {
+            uint8_t bit, axis;
+            int8_t sign;
+            bool guarded;
+          };
+          static constexpr Packed kPlanes[6] = {
+              {internal::kClipNear, 2, 1, false},  {internal::kClipFar, 2, -1, false},
+              {internal::kClipLeft, 0, 1, true},   {internal::kClipRight, 0, -1, true},
+              {internal::kClipBottom, 1, 1, true}, {internal::kClipTop, 1, -1, true}};
+          for (const Packed& q : kPlanes) {
+            if ((oc_or & q.bit) == 0) continue;
+            n = internal::clip_polygon(in, n, out, q.axis, q.sign, q.guarded ? gd : 1);
+            internal::ClipVertex* tmp = in;
+            in = out;
+            out = tmp;
+            if (n < 3) break;
+          }
+        } else {
+          const P planes[6] = {{internal::kClipNear, 2, 1, 1},    {internal::kClipFar, 2, -1, 1},
+                               {internal::kClipLeft, 0, 1, gd},   {internal::kClipRight, 0, -1, gd},
+                               {internal::kClipBottom, 1, 1, gd}, {internal::kClipTop, 1, -1, gd}};
+          for (const P& p : planes) {
+            if ((oc_or & p.bit) == 0) continue;
+            n = internal::clip_polygon(in, n, out, p.axis, p.sign, p.k);
+            internal::ClipVertex* tmp = in;
+            in = out;
+            out = tmp;
+            if (n < 3) break;
+          }
         }
       }
       if (n < 3) continue;
