@@ -614,6 +614,18 @@ void RowWalker::switch_short() {
 }
 
 namespace {
+// The short edge v1→v2, started at the middle vertex's row mid, in place of the edge on the
+// triangle's short side (r when the long edge is on the left, else l).
+[[gnu::always_inline]] inline void take_short(const scanline::Triangle& t, int32_t mid, scanline::Edge& l,
+                                              scanline::Edge& r) {
+  scanline::Edge e;
+  scanline::start_edge(e, t.x[1], t.y[1], t.x[2], t.y[2], mid);
+  if (t.long_left)
+    r = e;
+  else
+    l = e;
+}
+
 // Rows [from, to) between edges l and r (both plain locals of the caller's loop); with kCount,
 // returns the pixels they cover.
 template <bool kCount>
@@ -650,24 +662,14 @@ bool RowWalker::next_rows(RowBatch* b, uint32_t* covered) {
     for (;;) {
       c += edge_rows<kCount>(l, r, row, stop, width_, b->x0 + (row - row_), b->x1 + (row - row_));
       if (stop == end) break;
-      scanline::Edge e;  // the short edge v1→v2 starts at its row
-      scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
-      if (t_->long_left)
-        r = e;
-      else
-        l = e;
+      take_short(*t_, mid, l, r);
       row = mid;
       stop = end;
     }
   } else {
     if (mid > lo_ && mid >= row && mid < end) {  // the middle vertex's row lies in this batch
       c += edge_rows<kCount>(l, r, row, mid, width_, b->x0, b->x1);
-      scanline::Edge e;  // the short edge v1→v2 starts at its row
-      scanline::start_edge(e, t_->x[1], t_->y[1], t_->x[2], t_->y[2], mid);
-      if (t_->long_left)
-        r = e;
-      else
-        l = e;
+      take_short(*t_, mid, l, r);
       row = mid;
     }
     c += edge_rows<kCount>(l, r, row, end, width_, b->x0 + (row - row_), b->x1 + (row - row_));
