@@ -1343,13 +1343,11 @@ static_assert(PhongSlots::same_slots(), "the textured Phong list's slots, the un
   }
 }
 
-// A screen triangle's set-up, as draw_textured() does it: its gradients, its sorted edges, the
-// planes of the slots of `list` and the host's coverage count. Armv6-M only: one out-of-line
-// copy for its textured and untextured Phong passes (the parts with the least flash).
-[[maybe_unused]] FIXSHADE_V6M_OUTLINE void set_up_triangle(const RasterContext& ctx, const ScreenTriangle& st,
-                                                           const Varyings* const a[3], SlotSpan list,
-                                                           TriangleGradients& g, scanline::Triangle& t,
-                                                           Slots<Plane>& pl) {
+// A screen triangle's set-up: its gradients, its sorted edges, the planes of the slots of `list`
+// and the host's coverage count.
+[[gnu::always_inline]] inline void set_up_triangle_of(const RasterContext& ctx, const ScreenTriangle& st,
+                                                      const Varyings* const a[3], SlotSpan list, TriangleGradients& g,
+                                                      scanline::Triangle& t, Slots<Plane>& pl) {
   const Prepared& p = *ctx.p;
   make_gradients(st.x, st.y, st.area2, &g);
   scanline::sort_triangle(st.x, st.y, st.area2, &t);
@@ -1358,6 +1356,14 @@ static_assert(PhongSlots::same_slots(), "the textured Phong list's slots, the un
     set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
   }
   if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
+}
+// Armv6-M only: its one out-of-line copy, for the textured pass and both Phong passes (the parts
+// with the least flash).
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE void set_up_triangle(const RasterContext& ctx, const ScreenTriangle& st,
+                                                           const Varyings* const a[3], SlotSpan list,
+                                                           TriangleGradients& g, scanline::Triangle& t,
+                                                           Slots<Plane>& pl) {
+  set_up_triangle_of(ctx, st, a, list, g, t, pl);
 }
 
 // Plane q as the span pass reads it: its value at pixel (0, 0) and its steps; draw_textured's
@@ -1381,17 +1387,10 @@ FIXSHADE_V6M_OUTLINE TexturedTriangle::Linear linear_of(const Plane& q, const Tr
   TriangleGradients g;
   scanline::Triangle t;
   Slots<Plane> pl;
-  if constexpr (kCompactCode) {
-    set_up_triangle(ctx, st, a, list, g, t, pl);  // shared with Armv6-M's untextured Phong
-  } else {
-    make_gradients(st.x, st.y, st.area2, &g);
-    scanline::sort_triangle(st.x, st.y, st.area2, &t);
-    for (int j = 0; j < list.count; ++j) {
-      const Slot k = list.slots[j];
-      set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
-    }
-    if (kDiagnostics && p.coverage_counts != nullptr) count_coverage(ctx, t);
-  }
+  if constexpr (kCompactCode)
+    set_up_triangle(ctx, st, a, list, g, t, pl);
+  else
+    set_up_triangle_of(ctx, st, a, list, g, t, pl);
   const TextureSetup& tex = p.texture;
   TexturedTriangle tri{};
   tri.z = linear_of(pl.depth, g);
