@@ -50,16 +50,8 @@ bool unit16(const int64_t v[3], int32_t out[3]) {
 // component of the rounded product is below 2^-12 (a, b parallel within ~2^-12 rad).
 bool cross_unit(const int32_t a[3], const int32_t b[3], int32_t out[3]) {
   int64_t s[3];
-  if constexpr (kCompactCode) {
-    // Armv6-M: the library's one cross product (the parts with the least flash; per frame).
-    detail::cross_exact(a, b, s);
-    for (int64_t& c : s) c = detail::shift_round(c, 16);
-  } else {
-    for (int i = 0; i < 3; ++i) {
-      const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
-      s[i] = detail::shift_round(mul64_setup(a[j], b[k]) - mul64_setup(a[k], b[j]), 16);
-    }
-  }
+  detail::cross_exact(a, b, s);  // the library's one cross product (per frame)
+  for (int64_t& c : s) c = detail::shift_round(c, 16);
   if (magnitude_bits(s) < (uint64_t{1} << 4)) return false;  // < 2^-12
   return unit16(s, out);
 }

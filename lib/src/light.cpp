@@ -46,22 +46,12 @@ Status validate_area(const Light& l) {
     const Vec3q& u = l.edge_u;
     const Vec3q& v = l.edge_v;
     const int32_t u3[3] = {u.x.raw(), u.y.raw(), u.z.raw()}, v3[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
-    bool flat = true;  // u × v = 0: zero area
-    if constexpr (kCompactCode) {
-      // Armv6-M: the library's one cross product, exact, so a component is 0 iff its two
-      // products are equal.
-      int64_t c[3];
-      detail::cross_exact(u3, v3, c);
-      flat = (c[0] | c[1] | c[2]) == 0;
-      for (int i = 0; i < 3; ++i) ext[i] = abs64(u3[i]) + abs64(v3[i]);
-    } else {
-      for (int i = 0; i < 3; ++i) {
-        const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
-        flat = flat && int64_t{u3[j]} * v3[k] == int64_t{u3[k]} * v3[j];
-        ext[i] = abs64(u3[i]) + abs64(v3[i]);
-      }
-    }
-    if (flat) return Status::kBadLight;
+    // u × v = 0: zero area. The library's one cross product, exact, so a component is 0 iff its
+    // two products are equal.
+    int64_t c[3];
+    detail::cross_exact(u3, v3, c);
+    for (int i = 0; i < 3; ++i) ext[i] = abs64(u3[i]) + abs64(v3[i]);
+    if ((c[0] | c[1] | c[2]) == 0) return Status::kBadLight;
   } else {
     if (l.radius.raw() <= 0 || !unit(l.spot_direction)) return Status::kBadLight;
     // The equal-area polygon reaches 1.05·radius (lighting.hpp); 1.25 keeps a margin.

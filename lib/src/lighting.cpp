@@ -71,14 +71,6 @@ internal::Fl length_sq(int64_t x, int64_t y, int64_t z) {
   return normalize64(x, y, z, out);
 }
 
-// a × b of int32 vectors, exact in int64 (each product < 2^62).
-[[gnu::noinline]] void cross64(const int32_t a[3], const int32_t b[3], int64_t out[3]) {
-  for (int c = 0; c < 3; ++c) {
-    const int i = c == 2 ? 0 : c + 1, j = c == 0 ? 2 : c - 1;
-    out[c] = int64_t{a[i]} * b[j] - int64_t{a[j]} * b[i];
-  }
-}
-
 // The set-up's floating-point forms, one out-of-line copy each (shade() keeps its inline ones).
 [[gnu::noinline]] internal::Fl fl_of(uint64_t v, int32_t e) {
   return internal::fl_from_u64(v, e);
@@ -139,7 +131,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
     const Vec3q& v = src.edge_v;
     const int32_t ur[3] = {u.x.raw(), u.y.raw(), u.z.raw()}, vr[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
     int64_t uv[3];
-    cross64(ur, vr, uv);
+    detail::cross_exact(ur, vr, uv);
     int64_t cx = uv[0], cy = uv[1], cz = uv[2];
     const Fl c2 = length_sq(cx, cy, cz);  // |u × v|² in raw⁴
     if (c2.m == 0) return false;
@@ -175,7 +167,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
     int32_t t[3] = {0, 0, 0};
     t[ax <= ay && ax <= az ? 0 : ay <= az ? 1 : 2] = 1;
     int64_t pe[3];
-    cross64(e, t, pe);
+    detail::cross_exact(e, t, pe);
     Vec3u pu{};
     if (!unit64(pe[0], pe[1], pe[2], &pu)) return false;
     const int64_t r = src.radius.raw();
@@ -183,7 +175,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
     a->uhat = pu;
     const int32_t pr[3] = {pu.x.raw(), pu.y.raw(), pu.z.raw()};
     int64_t w[3];  // e × u/|u|, Q.28, |w| = 1
-    cross64(e, pr, w);
+    detail::cross_exact(e, pr, w);
     int32_t ur[3], wr[3];
     for (int c = 0; c < 3; ++c)
       ur[c] = static_cast<int32_t>((r * pr[c]) >> 14), wr[c] = static_cast<int32_t>((r * w[c]) >> 28);

@@ -24,14 +24,12 @@ FIXSHADE_V6M_OUTLINE constexpr int64_t scale_pow2(int64_t v, int s) {
 }
 }  // namespace
 
-#if FIXSHADE_COMPACT_CODE
 void detail::cross_exact(const int32_t a[3], const int32_t b[3], int64_t out[3]) {
   for (int i = 0; i < 3; ++i) {
     const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
     out[i] = int64_t{a[j]} * b[k] - int64_t{a[k]} * b[j];
   }
 }
-#endif
 
 Mat4 operator*(const Mat4& a, const Mat4& b) {
   Mat4 r{};

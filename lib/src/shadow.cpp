@@ -132,14 +132,7 @@ Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* ma
     const Vec3q& v = L.edge_v;
     const int32_t u3[3] = {u.x.raw(), u.y.raw(), u.z.raw()}, v3[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
     int64_t n[3];  // u × v, exact
-    if constexpr (kCompactCode) {
-      detail::cross_exact(u3, v3, n);  // Armv6-M: the library's one copy
-    } else {
-      for (int i = 0; i < 3; ++i) {
-        const int j = i == 2 ? 0 : i + 1, k = 3 - i - j;  // (i + 1) mod 3, (i + 2) mod 3
-        n[i] = internal::mul64_setup(u3[j], v3[k]) - internal::mul64_setup(u3[k], v3[j]);
-      }
-    }
+    detail::cross_exact(u3, v3, n);
     shrink_below(n, 61);
     if (!normalize64(n[0], n[1], n[2], &axis)) return Status::kBadLight;
     m.light_size = q16(length_raw(u.x.raw(), u.y.raw(), u.z.raw()) + length_raw(v.x.raw(), v.y.raw(), v.z.raw()));
@@ -272,7 +265,8 @@ void draw_map_triangle(const ShadowMap& map, const MapTriangle& t, bool perspect
 }
 
 // Source vertex k of a triangle as the clipper takes it (clip coordinates, weight 1 on itself);
-// returns its outcode. Armv6-M: one out-of-line copy (the parts with the least flash).
+// returns its outcode. Armv6-M: out of line, one copy for the three (the parts with the least
+// flash).
 FIXSHADE_V6M_OUTLINE uint8_t map_vertex(const internal::VertexTransform& xf, Vec3q p, int k, internal::ClipVertex* v) {
   internal::clip_coords(xf, p, v->c);
   for (int j = 0; j < 3; ++j) v->bary[j] = j == k ? (1 << 30) : 0;
@@ -304,14 +298,7 @@ Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& mod
       internal::ClipVertex a[12], b[12];
       uint8_t oc_or = 0, oc_and = 0xFF;
       for (int k = 0; k < 3; ++k) {
-        uint8_t oc;
-        if constexpr (kCompactCode) {
-          oc = map_vertex(xf, mesh.positions[idx[k]], k, &a[k]);
-        } else {
-          internal::clip_coords(xf, mesh.positions[idx[k]], a[k].c);
-          for (int j = 0; j < 3; ++j) a[k].bary[j] = j == k ? (1 << 30) : 0;
-          oc = internal::outcode(xf, a[k].c);
-        }
+        const uint8_t oc = map_vertex(xf, mesh.positions[idx[k]], k, &a[k]);
         oc_or = static_cast<uint8_t>(oc_or | oc);
         oc_and = static_cast<uint8_t>(oc_and & oc);
       }
@@ -320,44 +307,22 @@ Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& mod
       internal::ClipVertex* in = a;
       internal::ClipVertex* out = b;
       if (oc_or != 0) {
-        struct P {
-          uint8_t bit;
-          int axis;
-          int32_t sign, k;
+        // The six planes, a table in flash; the guard band's planes scale w by the guard factor.
+        struct Plane {
+          uint8_t bit, axis;
+          int8_t sign;
+          bool guarded;
         };
-        const int32_t gd = xf.guard;
-        if constexpr (kCompactCode) {
-          // Armv6-M: the planes from a table in flash rather than built on the stack (the parts
-          // with the least flash); the guard band's planes scale w by the guard factor.
-          struct Packed {
-            uint8_t bit, axis;
-            int8_t sign;
-            bool guarded;
-          };
-          static constexpr Packed kPlanes[6] = {
-              {internal::kClipNear, 2, 1, false},  {internal::kClipFar, 2, -1, false},
-              {internal::kClipLeft, 0, 1, true},   {internal::kClipRight, 0, -1, true},
-              {internal::kClipBottom, 1, 1, true}, {internal::kClipTop, 1, -1, true}};
-          for (const Packed& q : kPlanes) {
-            if ((oc_or & q.bit) == 0) continue;
-            n = internal::clip_polygon(in, n, out, q.axis, q.sign, q.guarded ? gd : 1);
-            internal::ClipVertex* tmp = in;
-            in = out;
-            out = tmp;
-            if (n < 3) break;
-          }
-        } else {
-          const P planes[6] = {{internal::kClipNear, 2, 1, 1},    {internal::kClipFar, 2, -1, 1},
-                               {internal::kClipLeft, 0, 1, gd},   {internal::kClipRight, 0, -1, gd},
-                               {internal::kClipBottom, 1, 1, gd}, {internal::kClipTop, 1, -1, gd}};
-          for (const P& p : planes) {
-            if ((oc_or & p.bit) == 0) continue;
-            n = internal::clip_polygon(in, n, out, p.axis, p.sign, p.k);
-            internal::ClipVertex* tmp = in;
-            in = out;
-            out = tmp;
-            if (n < 3) break;
-          }
+        static constexpr Plane kPlanes[6] = {{internal::kClipNear, 2, 1, false},  {internal::kClipFar, 2, -1, false},
+                                             {internal::kClipLeft, 0, 1, true},   {internal::kClipRight, 0, -1, true},
+                                             {internal::kClipBottom, 1, 1, true}, {internal::kClipTop, 1, -1, true}};
+        for (const Plane& q : kPlanes) {
+          if ((oc_or & q.bit) == 0) continue;
+          n = internal::clip_polygon(in, n, out, q.axis, q.sign, q.guarded ? xf.guard : 1);
+          internal::ClipVertex* tmp = in;
+          in = out;
+          out = tmp;
+          if (n < 3) break;
         }
       }
       if (n < 3) continue;

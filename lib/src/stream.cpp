@@ -94,21 +94,20 @@ FIXSHADE_V6M_OUTLINE Status run(const StreamFrame& frame, const StreamBuffers& b
     target.frame_width = frame.width;
     target.frame_height = frame.height;
     target.band_y = y;
+    const uint32_t pixels = static_cast<uint32_t>(frame.width) * static_cast<uint32_t>(rows);
     if constexpr (kCompactCode) {
       // Armv6-M (the parts with the least flash): the band's rows are contiguous (stride =
       // width), so each buffer clears in one loop, depth by bytes (kDepthClear is all ones).
       static_assert(kDepthClear == 0xFFFF);
-      const uint32_t n = static_cast<uint32_t>(frame.width) * static_cast<uint32_t>(rows);
       uint16_t* const c = buffers.color[b];
       const uint16_t clear = frame.clear_color;  // a local: the stores cannot change it
-      for (uint32_t i = 0; i < n; ++i) c[i] = clear;
-      __builtin_memset(buffers.depth, 0xFF, n * sizeof(uint16_t));
+      for (uint32_t i = 0; i < pixels; ++i) c[i] = clear;
+      __builtin_memset(buffers.depth, 0xFF, pixels * sizeof(uint16_t));
     } else {
       target.color.fill(frame.clear_color);
       target.depth.fill(kDepthClear);
     }
     if (const Status s = draw_band(frame, d, target, stats); s != Status::kOk) return finish(s);
-    const uint32_t pixels = static_cast<uint32_t>(frame.width) * static_cast<uint32_t>(rows);
     if (frame.order == PixelOrder::kBigEndian) store_big_endian(buffers.color[b], pixels);
     if (const Status s = finish(Status::kOk); s != Status::kOk) return s;
     Band band;

@@ -130,16 +130,11 @@ void make_vertex_transform(const Mat4& mv, const Mat4& proj, int32_t width, int3
 }
 
 namespace {
-// Points beyond fast_limit: the saturating general transform, out of line so the common path
-// keeps a small stack frame.
-[[maybe_unused]] [[gnu::noinline]] void clip_coords_general(const VertexTransform& t, Vec3q p, int32_t c[4]) {
-  const Vec4q q = transform_point(to_mat4(t.mvp, 4), p);  // saturates where the sums leave Q16.16
-  c[0] = q.x.raw(), c[1] = q.y.raw(), c[2] = q.z.raw(), c[3] = q.w.raw();
-}
-// The same for the n ≤ 4 rows at `rows` (c[n..3]: the identity's rows). Armv6-M's one copy for
-// clip and eye coordinates (the parts with the least flash).
-[[maybe_unused]] [[gnu::noinline]] void rows_general(const TransformRow* rows, int n, Vec3q p, int32_t c[4]) {
-  const Vec4q q = transform_point(to_mat4(rows, n), p);
+// Points beyond fast_limit: the saturating general transform of the n ≤ 4 rows at `rows`
+// (c[n..3]: the identity's rows), one copy for clip and eye coordinates, out of line so the
+// common path keeps a small stack frame.
+[[gnu::noinline]] void rows_general(const TransformRow* rows, int n, Vec3q p, int32_t c[4]) {
+  const Vec4q q = transform_point(to_mat4(rows, n), p);  // saturates where the sums leave Q16.16
   c[0] = q.x.raw(), c[1] = q.y.raw(), c[2] = q.z.raw(), c[3] = q.w.raw();
 }
 }  // namespace
@@ -147,28 +142,17 @@ namespace {
 void clip_coords(const VertexTransform& t, Vec3q p, int32_t c[4]) {
   if (max_abs(p) <= t.fast_limit)
     apply_rows<4>(t.mvp, p, c);
-  else if constexpr (kCompactCode)
-    rows_general(t.mvp, 4, p, c);
   else
-    clip_coords_general(t, p, c);
+    rows_general(t.mvp, 4, p, c);
 }
 
 Vec3q eye_position(const VertexTransform& t, Vec3q p) {
-  if constexpr (kCompactCode) {
-    int32_t e[4];
-    if (max_abs(p) <= t.fast_limit)
-      apply_rows<3>(t.mv, p, e);
-    else
-      rows_general(t.mv, 3, p, e);
-    return raw3(e[0], e[1], e[2]);
-  }
-  if (max_abs(p) <= t.fast_limit) {
-    int32_t e[3];
+  int32_t e[4];
+  if (max_abs(p) <= t.fast_limit)
     apply_rows<3>(t.mv, p, e);
-    return raw3(e[0], e[1], e[2]);
-  }
-  const Vec4q q = transform_point(to_mat4(t.mv, 3), p);
-  return {q.x, q.y, q.z};
+  else
+    rows_general(t.mv, 3, p, e);
+  return raw3(e[0], e[1], e[2]);
 }
 
 bool eye_normal(const VertexTransform& t, Vec3u n, Vec3u* out) {

@@ -103,9 +103,8 @@ struct Mat4 {
 
 namespace detail {
 // a × b of integer vectors, each component exact: a product of int32 values lies in
-// [−2^62 + 2^31, 2^62], so their difference within ±(2^63 − 2^31). Armv6-M only (mat.cpp):
-// one copy for the set-up code that forms cross products (look-at, shadow fitting, area-light
-// checks, face normals) on the parts with the least flash.
+// [−2^62 + 2^31, 2^62], so their difference within ±(2^63 − 2^31). One copy (mat.cpp) for the
+// set-up code that forms cross products: look-at, shadow fitting, area lights, face normals.
 void cross_exact(const int32_t a[3], const int32_t b[3], int64_t out[3]);
 }  // namespace detail
 
