@@ -137,13 +137,18 @@ namespace {
   const Vec4q q = transform_point(to_mat4(rows, n), p);  // saturates where the sums leave Q16.16
   c[0] = q.x.raw(), c[1] = q.y.raw(), c[2] = q.z.raw(), c[3] = q.w.raw();
 }
+// rows_general for clip coordinates: a call of three arguments keeps clip_coords, which runs per
+// vertex, as small as its fast path needs.
+[[gnu::noinline]] void clip_coords_general(const VertexTransform& t, Vec3q p, int32_t c[4]) {
+  rows_general(t.mvp, 4, p, c);
+}
 }  // namespace
 
 void clip_coords(const VertexTransform& t, Vec3q p, int32_t c[4]) {
   if (max_abs(p) <= t.fast_limit)
     apply_rows<4>(t.mvp, p, c);
   else
-    rows_general(t.mvp, 4, p, c);
+    clip_coords_general(t, p, c);
 }
 
 Vec3q eye_position(const VertexTransform& t, Vec3q p) {
