@@ -77,7 +77,7 @@ bool cross_unit(const int32_t a[3], const int32_t b[3], int32_t out[3]) {
 
 }  // namespace
 
-Status look_at(Vec3q eye, Vec3q target, Vec3q up, Mat4* out) {
+FIXSHADE_V6M_COLD Status look_at(Vec3q eye, Vec3q target, Vec3q up, Mat4* out) {
   const int32_t e[3] = {eye.x.raw(), eye.y.raw(), eye.z.raw()};
   // eye − target (raw, |.| < 2^32) and up.
   const int64_t back[3] = {int64_t{e[0]} - target.x.raw(), int64_t{e[1]} - target.y.raw(),
@@ -109,7 +109,7 @@ Status look_at(Vec3q eye, Vec3q target, Vec3q up, Mat4* out) {
   return Status::kOk;
 }
 
-Status perspective(Angle fov_x, int32_t width, int32_t height, Q16_16 near, Q16_16 far, Mat4* out) {
+FIXSHADE_V6M_COLD Status perspective(Angle fov_x, int32_t width, int32_t height, Q16_16 near, Q16_16 far, Mat4* out) {
   if (fov_x.units == 0 || fov_x.units >= 32768) return Status::kBadProjection;  // (0°, 180°)
   if (width < 1 || height < 1 || width > kMaxBufferDim || height > kMaxBufferDim) return Status::kBadProjection;
   if (near.raw() <= 0 || far <= near) return Status::kBadProjection;
@@ -137,7 +137,7 @@ Status perspective(Angle fov_x, int32_t width, int32_t height, Q16_16 near, Q16_
   return Status::kOk;
 }
 
-Status orthographic(Q16_16 half_w, Q16_16 half_h, Q16_16 near, Q16_16 far, Mat4* out) {
+FIXSHADE_V6M_COLD Status orthographic(Q16_16 half_w, Q16_16 half_h, Q16_16 near, Q16_16 far, Mat4* out) {
   if (half_w.raw() <= 0 || half_h.raw() <= 0 || far <= near) return Status::kBadProjection;
   const int64_t n = near.raw(), f = far.raw();
   // Every entry must fit Q16.16 (tiny extents or depth ranges give scales ≥ 32768).

@@ -12,7 +12,7 @@ uint32_t isqrt64_outline(uint64_t v) {
 int64_t div_round_outline(int64_t n, int64_t d) {
   return div_round_of(n, d);
 }
-SinCos sincos_binary_outline(uint16_t angle) {
+FIXSHADE_V6M_COLD SinCos sincos_binary_outline(uint16_t angle) {
   return sincos_binary_of(angle);
 }
 uint32_t recip62_outline(uint32_t u) {

@@ -36,7 +36,7 @@ int64_t abs64(int32_t v) {
   return v < 0 ? -int64_t{v} : int64_t{v};
 }
 
-Status validate_area(const Light& l) {
+FIXSHADE_V6M_COLD Status validate_area(const Light& l) {
   if (l.area_diffuse != AreaDiffuse::kExact && l.area_diffuse != AreaDiffuse::kSampled) return Status::kBadLight;
   if (l.area_specular != AreaSpecular::kRepresentative && l.area_specular != AreaSpecular::kSampled)
     return Status::kBadLight;
@@ -61,7 +61,7 @@ Status validate_area(const Light& l) {
   return corners_fit(l.position, ext) ? Status::kOk : Status::kBadLight;
 }
 
-Status validate_light(const Light& l) {
+FIXSHADE_V6M_COLD Status validate_light(const Light& l) {
   if (l.type != LightType::kDirectional && l.type != LightType::kPoint && l.type != LightType::kSpot &&
       l.type != LightType::kRectangle && l.type != LightType::kDisc)
     return Status::kBadLight;
@@ -121,7 +121,7 @@ bool move_position(const Mat4& view, Vec3q p, Vec3q* out) {
 
 }  // namespace
 
-Status validate(const LightingParams& params) {
+FIXSHADE_V6M_COLD Status validate(const LightingParams& params) {
   if (params.light_count > kMaxLights) return Status::kTooManyLights;
   if (params.light_count > 0 && params.lights == nullptr) return Status::kBadLight;
   if (sign_bits(params.global_ambient) < 0) return Status::kBadLight;
@@ -133,14 +133,14 @@ Status validate(const LightingParams& params) {
   return Status::kOk;
 }
 
-Status validate(const Material& m) {
+FIXSHADE_V6M_COLD Status validate(const Material& m) {
   if ((sign_bits(m.emission) | sign_bits(m.ambient) | sign_bits(m.diffuse) | sign_bits(m.specular)) < 0)
     return Status::kBadMaterial;
   if (m.shininess > kMaxShininess) return Status::kBadMaterial;
   return Status::kOk;
 }
 
-Status to_eye_space(const Light& world, const Mat4& view, Light* eye) {
+FIXSHADE_V6M_COLD Status to_eye_space(const Light& world, const Mat4& view, Light* eye) {
   if (const Status s = validate_light(world); s != Status::kOk) return s;
   Light e = world;
   if (world.type == LightType::kDirectional) {

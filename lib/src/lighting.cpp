@@ -194,7 +194,7 @@ bool make_area(const Light& src, AreaGeometry* a) {
 
 }  // namespace
 
-Status prepare_lighting(const LightingParams& params, const Material& material, LightingSetup* out) {
+FIXSHADE_V6M_COLD Status prepare_lighting(const LightingParams& params, const Material& material, LightingSetup* out) {
   if (const Status s = validate(params); s != Status::kOk) return s;
   if (const Status s = validate(material); s != Status::kOk) return s;
   LightingSetup& st = *::new (static_cast<void*>(out)) LightingSetup{};  // reset in place

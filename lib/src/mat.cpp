@@ -80,7 +80,7 @@ Vec4q transform_point(const Mat4& a, Vec3q p) {
   return {out[0], out[1], out[2], out[3]};
 }
 
-NormalMatrix normal_matrix(const Mat4& a) {
+FIXSHADE_V6M_COLD NormalMatrix normal_matrix(const Mat4& a) {
   // Cofactors of the 3×3 block, exact in 64 bits (Q32 values).
   int64_t c[3][3];
   auto e = [&](int r, int col) { return int64_t{a.m[r][col].raw()}; };

@@ -6,7 +6,7 @@
 
 namespace fixshade {
 
-Status Mesh::validate() const {
+FIXSHADE_V6M_COLD Status Mesh::validate() const {
   if (positions == nullptr || indices == nullptr || vertex_count == 0 || triangle_count == 0) return Status::kBadMesh;
   // A triangle's three indices per iteration (a third of the loop's branches).
   for (uint32_t t = 0; t < triangle_count; ++t) {
@@ -56,8 +56,8 @@ FIXSHADE_V6M_OUTLINE int32_t scaled(int64_t v, int s) {
 }
 }  // namespace
 
-Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uint16_t* indices, uint16_t triangle_count,
-                        Vec3<int32_t>* scratch, Vec3u* out) {
+FIXSHADE_V6M_COLD Status estimate_normals(const Vec3q* positions, uint16_t vertex_count, const uint16_t* indices,
+                                          uint16_t triangle_count, Vec3<int32_t>* scratch, Vec3u* out) {
   if (positions == nullptr || indices == nullptr || scratch == nullptr || out == nullptr || vertex_count == 0)
     return Status::kBadMesh;
   for (uint32_t i = 0; i < uint32_t{triangle_count} * 3; ++i)

@@ -80,8 +80,8 @@ FeatureMask required_features(const DrawCall& call) {
   return draw_features(call, setup);
 }
 
-Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, PreparedVertex* scratch,
-               uint32_t scratch_count, Prepared* out) {
+FIXSHADE_V6M_COLD Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height,
+                                 PreparedVertex* scratch, uint32_t scratch_count, Prepared* out) {
   if (out == nullptr) return Status::kBadArgument;
   if (call.mesh == nullptr) return Status::kBadMesh;
   if (call.camera == nullptr) return Status::kBadCamera;
@@ -145,8 +145,8 @@ Status raster(const Prepared& prepared, const Target& target, DrawStats* stats) 
   return internal::raster_triangles(prepared, target, stats);
 }
 
-Status draw(const DrawCall& call, const Target& target, PreparedVertex* scratch, uint32_t scratch_count,
-            DrawStats* stats) {
+FIXSHADE_V6M_COLD Status draw(const DrawCall& call, const Target& target, PreparedVertex* scratch,
+                              uint32_t scratch_count, DrawStats* stats) {
   if (const Status s = target.validate(); s != Status::kOk) return s;
   Prepared p;
   if (const Status s = prepare(call, target.frame_width, target.frame_height, scratch, scratch_count, &p);

@@ -23,7 +23,7 @@ int64_t iabs(int64_t v) {
 
 // The binary angle in [0, 32768] whose cosine is c (Q2.30, clamped to [−1, 1]): bisection on
 // sincos_binary (setup only). Within one unit (360°/65536).
-uint16_t acos_units(int64_t c) {
+FIXSHADE_V6M_COLD uint16_t acos_units(int64_t c) {
   uint32_t lo = 0, hi = 32768;  // cos decreasing on [0°, 180°]
   while (hi - lo > 1) {
     const uint32_t mid = (lo + hi) / 2;
@@ -38,7 +38,7 @@ uint16_t acos_units(int64_t c) {
 // v[i] halved (rounding towards zero) until every |v[i]| is below 2^bits; returns the number of
 // halvings k. k halvings are one truncating division by 2^k, and the or of the magnitudes
 // compares with a power of two as the largest magnitude does.
-int shrink_below(int64_t v[3], int bits) {
+FIXSHADE_V6M_COLD int shrink_below(int64_t v[3], int bits) {
   uint64_t m = 0;
   for (int i = 0; i < 3; ++i) m |= math_detail::abs_u64(v[i]);
   const int k = m >> bits == 0 ? 0 : 64 - math_detail::clz64(m) - bits;
@@ -76,7 +76,7 @@ bool beyond_int32(int64_t v) {
 }
 
 // A look-at from eye along the unit direction d (Q2.14), with an up vector not parallel to it.
-Status look_along(Vec3q eye, Vec3u d, Mat4* view) {
+FIXSHADE_V6M_COLD Status look_along(Vec3q eye, Vec3u d, Mat4* view) {
   const Vec3q target = {q16(int64_t{eye.x.raw()} + d.x.raw() * 4), q16(int64_t{eye.y.raw()} + d.y.raw() * 4),
                         q16(int64_t{eye.z.raw()} + d.z.raw() * 4)};
   const bool steep = iabs(d.y.raw()) > 14746;  // |d_y| > 0.9
@@ -91,7 +91,7 @@ bool shadow_map_valid(const ShadowMap& m) {
          m.bias_constant.raw() >= 0 && m.bias_slope.raw() >= 0 && m.light_size.raw() >= 0 && m.bound;
 }
 
-Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* map) {
+FIXSHADE_V6M_COLD Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* map) {
   if (map == nullptr) return Status::kBadArgument;
   if (radius.raw() <= 0) return Status::kOutOfRange;
   Light check = L;
@@ -183,7 +183,7 @@ void clear_shadow_map(const ShadowMap& map) {
   if (map.depth.validate() == Status::kOk) map.depth.fill(kDepthClear);
 }
 
-Status bind_shadow_camera(ShadowMap* map, const Mat4& v) {
+FIXSHADE_V6M_COLD Status bind_shadow_camera(ShadowMap* map, const Mat4& v) {
   if (map == nullptr) return Status::kBadArgument;
   // Armv6-M: the exact products by the object's one mul64 copy (the parts with the least flash;
   // per frame).

@@ -28,7 +28,7 @@ int32_t row_bytes(TexelFormat f, int32_t width) {
 }
 }  // namespace
 
-Status Texture::validate() const {
+FIXSHADE_V6M_COLD Status Texture::validate() const {
   if (levels == nullptr || level_count < 1 || level_count > kMaxTextureLevels) return Status::kBadTexture;
   if (format != TexelFormat::kRgb565 && format != TexelFormat::kIndexed8 && format != TexelFormat::kGrey4)
     return Status::kBadTexture;
@@ -68,7 +68,7 @@ namespace {
 }
 }  // namespace
 
-void prepare_texture(const TextureStage& stage, TextureSetup* out) {
+FIXSHADE_V6M_COLD void prepare_texture(const TextureStage& stage, TextureSetup* out) {
   const Texture& t = *stage.texture;
   TextureSetup& s = *out;
   s = TextureSetup{};

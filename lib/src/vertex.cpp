@@ -99,7 +99,8 @@ void apply_rows(const TransformRow* rows, Vec3q p, int32_t* out) {
 
 }  // namespace
 
-void make_vertex_transform(const Mat4& mv, const Mat4& proj, int32_t width, int32_t height, VertexTransform* out) {
+FIXSHADE_V6M_COLD void make_vertex_transform(const Mat4& mv, const Mat4& proj, int32_t width, int32_t height,
+                                             VertexTransform* out) {
   VertexTransform& t = *out;
   const Mat4 mvp = proj * mv;
   for (int i = 0; i < 4; ++i) set_row(mvp, i, &t.mvp[i]);

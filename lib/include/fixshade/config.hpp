@@ -53,11 +53,18 @@
 // keep out of line, one copy instead of one per call site; other cores inline it. Used where
 // the copy saves flash at no cost to the benchmark frame (a 64-bit product or division, set-up
 // arithmetic, an edge's start, a matrix product).
+//
+// FIXSHADE_V6M_COLD marks a function that runs once per draw, per frame or per mesh (set-up,
+// validation, fitting a shadow map, estimating normals), never per vertex, triangle or pixel.
+// Armv6-M builds give it GCC's cold attribute: compiled for size, and calls to it are laid out as
+// the unlikely path. Other cores compile it as before.
 #if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && defined(__OPTIMIZE__)
 #define FIXSHADE_V6M_OUTLINE __attribute__((noinline))
+#define FIXSHADE_V6M_COLD __attribute__((cold))
 #define FIXSHADE_COMPACT_CODE 1
 #else
 #define FIXSHADE_V6M_OUTLINE
+#define FIXSHADE_V6M_COLD
 #define FIXSHADE_COMPACT_CODE 0
 #endif
 
