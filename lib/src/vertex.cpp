@@ -214,6 +214,14 @@ bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u*
   return normalize(n[0], n[1], n[2], out);
 }
 
+namespace {
+// round(a·b / 2^sh) for sh in [1, 62], truncated to int32 (project's ratios and screen
+// coordinates fit). Armv6-M: project's one copy of the product and its variable 64-bit shift.
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE int32_t product_rounded(int32_t a, int32_t b, int sh) {
+  return static_cast<int32_t>((mul64_setup(a, b) + (int64_t{1} << (sh - 1))) >> sh);
+}
+}  // namespace
+
 ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
   FIXSHADE_ASSERT(c[3] > 0);
   const uint32_t w = static_cast<uint32_t>(c[3]);
@@ -223,6 +231,7 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
   const int f = t.ratio_bits;
   const auto ratio = [y, s](int32_t v, int frac) {
     const int sh = 62 - frac - s;  // ≥ 1
+    if constexpr (kCompactCode) return product_rounded(v, static_cast<int32_t>(y), sh);
     return static_cast<int32_t>((mul64_setup(v, static_cast<int32_t>(y)) + (int64_t{1} << (sh - 1))) >> sh);
   };
   const int32_t rx = ratio(c[0], f), ry = ratio(c[1], f);
@@ -230,7 +239,8 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
   // and sh = F + 1 − subpixel_bits. Where sh ≥ 16, from u's 16-bit halves in 32 bits (W ≤ 2^12,
   // so W·u_hi and W·u_lo fit; floor(floor(a/2^16)/2^k) = floor(a/2^(16+k)) keeps it exact).
   const int sh = f + 1 - scanline::kSubpixelBits;
-  const auto screen = [f, sh](int32_t dim, int32_t r) {
+  // Armv6-M: one out-of-line copy for both axes.
+  const auto screen = [f, sh](int32_t dim, int32_t r) FIXSHADE_V6M_OUTLINE {
     // Wraps (defined) only where a hostile vertex makes r ≥ 2^31 − 2^F; the clamp below keeps
     // even that result a coordinate.
     const int32_t u = static_cast<int32_t>(static_cast<uint32_t>(r) + (uint32_t{1} << f));
@@ -240,7 +250,10 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
       const uint32_t lo = static_cast<uint32_t>(dim) * (static_cast<uint32_t>(u) & 0xFFFFu) + (1u << (sh - 1));
       v = (hi + static_cast<int32_t>(lo >> 16)) >> (sh - 16);
     } else {
-      v = static_cast<int32_t>((mul64_setup(dim, u) + (int64_t{1} << (sh - 1))) >> sh);
+      if constexpr (kCompactCode)
+        v = product_rounded(dim, u, sh);
+      else
+        v = static_cast<int32_t>((mul64_setup(dim, u) + (int64_t{1} << (sh - 1))) >> sh);
     }
     return v < -scanline::kMaxCoord ? -scanline::kMaxCoord : (v > scanline::kMaxCoord ? scanline::kMaxCoord : v);
   };
