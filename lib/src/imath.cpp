@@ -15,6 +15,9 @@ int64_t div_round_outline(int64_t n, int64_t d) {
 FIXSHADE_V6M_COLD SinCos sincos_binary_outline(uint16_t angle) {
   return sincos_binary_of(angle);
 }
+int64_t mul64_setup_outline(int32_t a, int32_t b) {
+  return mul64(a, b);
+}
 uint32_t recip62_outline(uint32_t u) {
   return recip62_of(u);
 }

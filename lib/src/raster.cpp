@@ -731,7 +731,7 @@ int clip_triangle(const Prepared& p, const uint16_t idx[3], uint8_t oc_or, ClipV
 
 // round(Σ w_j·a_j / 2^30) for Q2.30 weights summing to 2^30.
 int32_t combine(const int32_t w[3], int32_t a0, int32_t a1, int32_t a2) {
-  const int64_t s = mul64_setup(w[0], a0) + mul64_setup(w[1], a1) + mul64_setup(w[2], a2);
+  const int64_t s = mul64_local(w[0], a0) + mul64_local(w[1], a1) + mul64_local(w[2], a2);
   return static_cast<int32_t>(detail::shift_round(s, 30));
 }
 
@@ -1072,9 +1072,9 @@ struct PhongShader {
           Vec3u nn = face;
           // Interpolated normals shrink; renormalise, falling back to the face normal when the
           // length is below 1/100 of unit (squared < 1e-4).
-          // Armv6-M: the same exact squares from the library's one 32×32 → 64 multiply.
+          // Armv6-M: the same exact squares from this object's one 32×32 → 64 multiply.
           const auto sq = [](int32_t c) {
-            return kCompactCode ? mul64_setup(c >> 12, c >> 12) : int64_t{c >> 12} * (c >> 12);
+            return kCompactCode ? mul64_local(c >> 12, c >> 12) : int64_t{c >> 12} * (c >> 12);
           };
           const int64_t l2 = sq(nx) + sq(ny) + sq(nz);  // unit ↦ 2^32
           if (l2 > (int64_t{1} << 32) / 10000) {
@@ -1670,9 +1670,9 @@ Status raster_triangles(const Prepared& p, const Target& target, DrawStats* stat
       const int corner[3] = {0, k, k + 1};
       ScreenTriangle st{{sx[0], sx[k], sx[k + 1]}, {sy[0], sy[k], sy[k + 1]}, 0};
       const int32_t ex1 = st.x[1] - st.x[0], ey2 = st.y[2] - st.y[0], ex2 = st.x[2] - st.x[0], ey1 = st.y[1] - st.y[0];
-      // Armv6-M: the exact products from the library's one 32×32 → 64 multiply (the parts with
+      // Armv6-M: the exact products from this object's one 32×32 → 64 multiply (the parts with
       // the least flash; a clipped triangle is rare).
-      st.area2 = kCompactCode ? mul64_setup(ex1, ey2) - mul64_setup(ex2, ey1) : cross2(ex1, ey2, ex2, ey1);
+      st.area2 = kCompactCode ? mul64_local(ex1, ey2) - mul64_local(ex2, ey1) : cross2(ex1, ey2, ex2, ey1);
       if (st.area2 == 0 || (ctx.cull && st.area2 > 0)) continue;
       if (!lit) {
         ops.light(p, idx, s);

@@ -121,11 +121,18 @@ constexpr int64_t mul64(int32_t a, int32_t b) {
 }
 
 // mul64 for set-up code (per triangle or per vertex): on ARMv6-M one out-of-line copy of the
-// split product, which is smaller than a split at each call site and, there, no slower (the
-// split needs as many registers as a call clobbers). Loops over pixels call mul64 itself.
-// One copy per object: a call across objects costs the triangle set-up more (the caller must
-// assume every argument register clobbered).
-FIXSHADE_V6M_OUTLINE inline int64_t mul64_setup(int32_t a, int32_t b) {
+// split product for the whole library (imath.cpp), which is smaller than a split at each call
+// site or a copy per object (a call across objects costs the triangle set-up slightly more: the
+// caller must assume every argument register clobbered). Loops over pixels call mul64 itself.
+int64_t mul64_setup_outline(int32_t a, int32_t b);
+inline int64_t mul64_setup(int32_t a, int32_t b) {
+  if constexpr (kCompactCode) return mul64_setup_outline(a, b);
+  return mul64(a, b);
+}
+// mul64_setup with one out-of-line copy per object on ARMv6-M, for callers where the call's
+// clobbers cost more than the copy (raster.cpp's triangle loop and Phong renormalisation: within
+// one object the compiler knows which registers the copy uses).
+FIXSHADE_V6M_OUTLINE inline int64_t mul64_local(int32_t a, int32_t b) {
   return mul64(a, b);
 }
 
