@@ -1481,18 +1481,25 @@ template <bool kPhong>
     ++ctx.drawn;
     return;
   }
+  // Armv6-M: the shared set-up's one out-of-line copy (the parts with the least flash), with the
+  // same planes (depth alone for a constant source); other cores inline it.
   TriangleGradients g;
-  make_gradients(st.x, st.y, st.area2, &g);
+  if constexpr (!kCompactCode) make_gradients(st.x, st.y, st.area2, &g);
   scanline::Triangle t;
-  scanline::sort_triangle(st.x, st.y, st.area2, &t);
+  if constexpr (!kCompactCode) scanline::sort_triangle(st.x, st.y, st.area2, &t);
   Slots<Plane> pl;
   // Flat-only builds: every source is constant.
   const bool constant = (!kPhong && !compiled(feature::kGouraudShading)) || s.constant;
-  if (constant)
-    set_plane(g, a[0]->depth, a[1]->depth, a[2]->depth, pl.depth);
-  else
-    for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
-  if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
+  if constexpr (kCompactCode) {
+    static_assert(List::kSlots[0] == Slot::kDepth, "depth first: a constant source sets up depth alone");
+    set_up_triangle(ctx, st, a, {List::kSlots, constant ? 1 : List::kCount}, g, t, pl);
+  } else {
+    if (constant)
+      set_plane(g, a[0]->depth, a[1]->depth, a[2]->depth, pl.depth);
+    else
+      for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+    if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
+  }
   uint32_t covered = 0;
   if (constant && !ctx.dithered()) {
     ConstantShader sh{ctx, g, pl.depth, s.color};
