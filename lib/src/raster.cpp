@@ -1176,6 +1176,14 @@ struct Source {
       w[k] = v.color;
       continue;
     }
+    if constexpr (kCompactCode) {  // Armv6-M: the same inputs, from vertex_inputs()
+      Vec3u n;
+      Vec3q e;
+      vertex_inputs(p, idx[k], face, &n, &e);
+      w[k] = PackedColor::pack(to_units(shade(lit, e, n)));
+      if (!per_face) v.color = w[k];
+      continue;
+    }
     const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
     const Vec3q e = needs_position(lit) ? eye_position(p.transform, mesh.positions[idx[k]]) : Vec3q{};
     w[k] = PackedColor::pack(to_units(shade(lit, e, n)));
