@@ -61,7 +61,9 @@ void make_gradients(const int32_t x[3], const int32_t y[3], int64_t area2, Trian
 
 namespace setup_detail {
 // round(v / 2^e) for e ≥ 1, or v·2^-e (wrapping) for e ≤ 0; tells whether it left int32.
-inline int32_t scale_down(int64_t v, int e, bool* clamped) {
+// Armv6-M: one out-of-line copy of its variable 64-bit shifts for both steps of set_plane's
+// rarer path (slivers and huge triangles).
+FIXSHADE_V6M_OUTLINE inline int32_t scale_down(int64_t v, int e, bool* clamped) {
   int64_t r;
   if (e >= 1) {
     r = (v + (int64_t{1} << (e - 1))) >> e;
