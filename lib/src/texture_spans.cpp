@@ -271,6 +271,15 @@ void fast_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz,
 template <bool kBilinear>
 void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz, const TexPoint& p, const Steps& s,
                   FastLevel fl) {
+  if constexpr (kCompactCode) {
+    // Armv6-M: a constant lit colour takes the varying loop, whose steps are then zero: the same
+    // values with one loop less per filter (the parts with the least flash).
+    if ((s.dr | s.dg | s.db) == 0 && p.r == 65536 && p.g == 65536 && p.b == 65536)
+      fast_pixels<kBilinear, Lit::kOne>(cp, zp, n, z, dz, p, s, fl);
+    else
+      fast_pixels<kBilinear, Lit::kVarying>(cp, zp, n, z, dz, p, s, fl);
+    return;
+  }
   if (s.dr != 0 || s.dg != 0 || s.db != 0)
     fast_pixels<kBilinear, Lit::kVarying>(cp, zp, n, z, dz, p, s, fl);
   else if (p.r == 65536 && p.g == 65536 && p.b == 65536)
