@@ -936,7 +936,15 @@ struct SlotSpan {
       }
   }
   int shift = 0;
-  while (shift < kTexQShift && (largest >> shift) >= (uint64_t{1} << 30)) ++shift;
+  if constexpr (kCompactCode) {
+    // Armv6-M: the same shift from the bit length of `largest`, without a variable 64-bit shift
+    // per step (the parts with the least flash): the smallest s with largest >> s < 2^30 is
+    // max(0, bit length − 30).
+    shift = 64 - math_detail::clz64(largest) - 30;
+    shift = shift < 0 ? 0 : (shift > kTexQShift ? kTexQShift : shift);
+  } else {
+    while (shift < kTexQShift && (largest >> shift) >= (uint64_t{1} << 30)) ++shift;
+  }
   for (int k = 0; k < count; ++k) {
     for (int j = 0; j < list.count; ++j) {
       const Slot s = list.slots[j];
