@@ -58,8 +58,9 @@ constexpr uint16_t pack565(ColorUnits u) {
                                (static_cast<uint32_t>(u.b) >> 16));
 }
 // Dithered RGB565: min(k, floor(k·c + (B + ½)/16)), from units with `frac` fraction bits.
+// Armv6-M: out of line, one copy for the span loops that dither (the parts with the least flash).
 template <int kFrac>
-constexpr uint16_t pack565_dither(int32_t r, int32_t g, int32_t b, int32_t px, int32_t py) {
+FIXSHADE_V6M_OUTLINE constexpr uint16_t pack565_dither(int32_t r, int32_t g, int32_t b, int32_t px, int32_t py) {
   // (B + ½)/16 − ½ in units of 2^-frac.
   const int32_t off = ((2 * kBayer[py & 3][px & 3] + 1) * 2048 - 32768) >> (16 - kFrac);
   auto q = [off](int32_t v, int32_t mx) {
