@@ -288,8 +288,8 @@ void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz
     fast_pixels<kBilinear, Lit::kConstant>(cp, zp, n, z, dz, p, s, fl);
 }
 
-// textured_rows' row loop. kAnyLoop: the span loop is `loop` (the general or the fast bilinear
-// one), chosen per segment at run time; otherwise it is L.
+// textured_rows' row loop. kAnyLoop: the span loop is `loop`, chosen per segment at run time;
+// otherwise it is L.
 template <TexLoop L, bool kAnyLoop>
 [[gnu::always_inline]] inline void rows_loop(const TexturedTriangle& t, const RowBatch& batch, TexLoop loop) {
   uint16_t* crow = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
@@ -315,8 +315,10 @@ template <TexLoop L, bool kAnyLoop>
       if constexpr (kAnyLoop) {
         if (loop == TexLoop::kGeneric)
           generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
-        else
+        else if (loop == TexLoop::kFastBilinear)
           fast_segment<true>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
+        else
+          fast_segment<false>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
       } else if constexpr (L == TexLoop::kGeneric) {
         generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
       } else {
@@ -329,12 +331,9 @@ template <TexLoop L, bool kAnyLoop>
   }
 }
 
-// Armv6-M: one copy of the row loop for the general and the fast bilinear span loops (the parts
-// with the least flash): the same steps in the same order, so the same pixels. The fast nearest
-// loop keeps its own copy, whose pixels this one would make slower (its registers go to the
-// other loops).
+// Armv6-M: one copy of the row loop for the general and both fast span loops (the parts with the
+// least flash): the same steps in the same order, so the same pixels.
 [[maybe_unused]] [[gnu::noinline]] void shared_rows(const TexturedTriangle& t, const RowBatch& batch, TexLoop loop) {
-  FIXSHADE_ASSERT(loop != TexLoop::kFastNearest);
   rows_loop<TexLoop::kGeneric, true>(t, batch, loop);
 }
 
@@ -342,7 +341,7 @@ template <TexLoop L, bool kAnyLoop>
 
 template <TexLoop L>
 void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
-  if constexpr (kCompactCode && L != TexLoop::kFastNearest)
+  if constexpr (kCompactCode)
     shared_rows(t, batch, L);
   else
     rows_loop<L, false>(t, batch, L);
