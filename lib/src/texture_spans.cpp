@@ -272,12 +272,11 @@ template <bool kBilinear>
 void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz, const TexPoint& p, const Steps& s,
                   FastLevel fl) {
   if constexpr (kCompactCode) {
-    // Armv6-M: a constant lit colour takes the varying loop, whose steps are then zero: the same
-    // values with one loop less per filter (the parts with the least flash).
-    if ((s.dr | s.dg | s.db) == 0 && p.r == 65536 && p.g == 65536 && p.b == 65536)
-      fast_pixels<kBilinear, Lit::kOne>(cp, zp, n, z, dz, p, s, fl);
-    else
-      fast_pixels<kBilinear, Lit::kVarying>(cp, zp, n, z, dz, p, s, fl);
+    // Armv6-M: one loop per filter (the parts with the least flash). A constant lit colour is the
+    // varying one with zero steps; and the colour 1 (65536 per channel) modulates each channel
+    // to itself: nearest, (t_c·2^16 + 2^15) >> 16 = t_c; bilinear, (f_c·2^16 + 2^20) >> 21 =
+    // (f_c + 16) >> 5, the rounding kOne takes (f_c + 16 < 2^11 carries into no other field).
+    fast_pixels<kBilinear, Lit::kVarying>(cp, zp, n, z, dz, p, s, fl);
     return;
   }
   if (s.dr != 0 || s.dg != 0 || s.db != 0)
