@@ -133,7 +133,7 @@ FIXSHADE_V6M_COLD Status validate(const LightingParams& params) {
   return Status::kOk;
 }
 
-FIXSHADE_V6M_COLD Status validate(const Material& m) {
+Status validate(const Material& m) {
   if ((sign_bits(m.emission) | sign_bits(m.ambient) | sign_bits(m.diffuse) | sign_bits(m.specular)) < 0)
     return Status::kBadMaterial;
   if (m.shininess > kMaxShininess) return Status::kBadMaterial;

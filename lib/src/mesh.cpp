@@ -6,7 +6,7 @@
 
 namespace fixshade {
 
-FIXSHADE_V6M_COLD Status Mesh::validate() const {
+Status Mesh::validate() const {
   if (positions == nullptr || indices == nullptr || vertex_count == 0 || triangle_count == 0) return Status::kBadMesh;
   // A triangle's three indices per iteration (a third of the loop's branches).
   for (uint32_t t = 0; t < triangle_count; ++t) {

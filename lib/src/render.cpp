@@ -80,8 +80,12 @@ FeatureMask required_features(const DrawCall& call) {
   return draw_features(call, setup);
 }
 
-FIXSHADE_V6M_COLD Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height,
-                                 PreparedVertex* scratch, uint32_t scratch_count, Prepared* out) {
+namespace {
+
+// prepare's checks and per-draw set-up: everything but the loop over the vertices. Cold on Armv6-M
+// (compiled for size); prepare calls it first, so that its own vertex loop keeps the speed form.
+FIXSHADE_V6M_COLD Status prepare_draw(const DrawCall& call, int32_t frame_width, int32_t frame_height,
+                                      PreparedVertex* scratch, uint32_t scratch_count, Prepared* out) {
   if (out == nullptr) return Status::kBadArgument;
   if (call.mesh == nullptr) return Status::kBadMesh;
   if (call.camera == nullptr) return Status::kBadCamera;
@@ -112,6 +116,17 @@ FIXSHADE_V6M_COLD Status prepare(const DrawCall& call, int32_t frame_width, int3
   p.coverage_counts = call.options.coverage_counts;
   internal::make_vertex_transform(call.camera->view * call.model, call.camera->projection, frame_width, frame_height,
                                   &p.transform);
+  return Status::kOk;
+}
+
+}  // namespace
+
+Status prepare(const DrawCall& call, int32_t frame_width, int32_t frame_height, PreparedVertex* scratch,
+               uint32_t scratch_count, Prepared* out) {
+  if (const Status s = prepare_draw(call, frame_width, frame_height, scratch, scratch_count, out); s != Status::kOk)
+    return s;
+  Prepared& p = *out;
+  const Mesh& mesh = *call.mesh;
 
   // Clip coordinates, outcodes and, for vertices inside, the screen position and depth. Lighting
   // is done later, for vertices of triangles that survive culling (raster.cpp).

@@ -273,19 +273,28 @@ FIXSHADE_V6M_OUTLINE uint8_t map_vertex(const internal::VertexTransform& xf, Vec
   return internal::outcode(xf, v->c);
 }
 
+// render_shadow_map's checks and per-mesh set-up: the transform, and kq = 65535·2^F·near/(far − near)
+// (perspective linear depth). Cold on Armv6-M (compiled for size); render_shadow_map calls it first,
+// so that its triangle loop keeps the speed form.
+FIXSHADE_V6M_COLD Status begin_map(const ShadowMap& map, const Mesh& mesh, const Mat4& model,
+                                   internal::VertexTransform* xf, uint64_t* kq) {
+  if (const Status s = mesh.validate(); s != Status::kOk) return s;
+  if (map.depth.validate() != Status::kOk || map.near.raw() <= 0 || map.far <= map.near) return Status::kBadBuffer;
+  internal::make_vertex_transform(map.view * model, map.projection, map.depth.width, map.depth.height, xf);
+  *kq = static_cast<uint64_t>(
+      internal::div_round(int64_t{65535} * map.near.raw() << kDepthFrac, int64_t{map.far.raw()} - map.near.raw()));
+  return Status::kOk;
+}
+
 }  // namespace
 
 Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& model, ShadowStats* stats) {
   if constexpr (!compiled(feature::kShadow)) {
     return Status::kFeatureNotCompiled;
   } else {
-    if (const Status s = mesh.validate(); s != Status::kOk) return s;
-    if (map.depth.validate() != Status::kOk || map.near.raw() <= 0 || map.far <= map.near) return Status::kBadBuffer;
     internal::VertexTransform xf;
-    internal::make_vertex_transform(map.view * model, map.projection, map.depth.width, map.depth.height, &xf);
-    // kq = 65535·2^F·near/(far − near) (perspective linear depth).
-    const uint64_t kq = static_cast<uint64_t>(
-        internal::div_round(int64_t{65535} * map.near.raw() << kDepthFrac, int64_t{map.far.raw()} - map.near.raw()));
+    uint64_t kq = 0;
+    if (const Status s = begin_map(map, mesh, model, &xf, &kq); s != Status::kOk) return s;
     const bool persp = map.perspective;
     ShadowStats st{};
     const auto value = [&](const int32_t c[4], uint32_t z) -> int32_t {

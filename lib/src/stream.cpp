@@ -30,7 +30,7 @@ void add(DrawStats* total, const DrawStats& s) {
   total->pixels_covered += s.pixels_covered;
 }
 
-FIXSHADE_V6M_COLD Status check(const StreamFrame& frame, const StreamBuffers& buffers) {
+Status check(const StreamFrame& frame, const StreamBuffers& buffers) {
   if (frame.width < 1 || frame.height < 1 || frame.width > kMaxBufferDim || frame.height > kMaxBufferDim)
     return Status::kBadBuffer;
   if (buffers.color[0] == nullptr || buffers.depth == nullptr || buffers.band_rows < 1 ||
@@ -67,8 +67,8 @@ Status draw_band(const StreamFrame& frame, const Draws& d, const Target& target,
 
 // The band loop, one copy for both entry points. Armv6-M: out of line, so that the entry points
 // do not each inline its checks (the parts with the least flash).
-FIXSHADE_V6M_COLD FIXSHADE_V6M_OUTLINE Status run(const StreamFrame& frame, const StreamBuffers& buffers,
-                                                  BandSink& sink, DrawStats* stats, const Draws& d) {
+FIXSHADE_V6M_OUTLINE Status run(const StreamFrame& frame, const StreamBuffers& buffers, BandSink& sink,
+                                DrawStats* stats, const Draws& d) {
   if (const Status s = check(frame, buffers); s != Status::kOk) return s;
   if (stats != nullptr) *stats = DrawStats{};
   const bool two = buffers.color[1] != nullptr && buffers.color[1] != buffers.color[0];
@@ -126,15 +126,15 @@ FIXSHADE_V6M_COLD FIXSHADE_V6M_OUTLINE Status run(const StreamFrame& frame, cons
 
 }  // namespace
 
-FIXSHADE_V6M_COLD Status stream_frame(const StreamFrame& frame, const Prepared* draws, uint32_t draw_count,
-                                      const StreamBuffers& buffers, BandSink& sink, DrawStats* stats) {
+Status stream_frame(const StreamFrame& frame, const Prepared* draws, uint32_t draw_count, const StreamBuffers& buffers,
+                    BandSink& sink, DrawStats* stats) {
   if (draws == nullptr && draw_count > 0) return Status::kBadBuffer;
   return run(frame, buffers, sink, stats, Draws{draws, nullptr, draw_count, nullptr, 0, nullptr});
 }
 
-FIXSHADE_V6M_COLD Status stream_draws(const StreamFrame& frame, const DrawCall* calls, uint32_t call_count,
-                                      PreparedVertex* scratch, uint32_t scratch_count, Prepared* work,
-                                      const StreamBuffers& buffers, BandSink& sink, DrawStats* stats) {
+Status stream_draws(const StreamFrame& frame, const DrawCall* calls, uint32_t call_count, PreparedVertex* scratch,
+                    uint32_t scratch_count, Prepared* work, const StreamBuffers& buffers, BandSink& sink,
+                    DrawStats* stats) {
   if ((calls == nullptr && call_count > 0) || work == nullptr) return Status::kBadBuffer;
   return run(frame, buffers, sink, stats, Draws{nullptr, calls, call_count, scratch, scratch_count, work});
 }
