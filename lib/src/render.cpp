@@ -72,7 +72,7 @@ FeatureMask draw_features(const DrawCall& call, const LightingSetup& setup) {
 
 }  // namespace
 
-FeatureMask required_features(const DrawCall& call) {
+FIXSHADE_V6M_COLD FeatureMask required_features(const DrawCall& call) {
   if (call.mesh == nullptr || call.camera == nullptr || !valid_shading(call.options.shading)) return 0;
   LightingSetup setup;
   if (prepare_lighting(call.lighting, call.mesh->material, &setup) != Status::kOk) return 0;

@@ -75,6 +75,12 @@ bool beyond_int32(int64_t v) {
   return Q16_16::from_raw(Q16_16::clamp_rep(raw));
 }
 
+// The map's texels can be drawn into and its depth range is positive: what rendering into it needs.
+// Armv6-M: one out-of-line copy for its two callers (the parts with the least flash).
+FIXSHADE_V6M_OUTLINE bool map_depth_valid(const ShadowMap& m) {
+  return m.depth.validate() == Status::kOk && m.near.raw() > 0 && m.far > m.near;
+}
+
 // A look-at from eye along the unit direction d (Q2.14), with an up vector not parallel to it.
 FIXSHADE_V6M_COLD Status look_along(Vec3q eye, Vec3u d, Mat4* view) {
   const Vec3q target = {q16(int64_t{eye.x.raw()} + d.x.raw() * 4), q16(int64_t{eye.y.raw()} + d.y.raw() * 4),
@@ -87,8 +93,8 @@ FIXSHADE_V6M_COLD Status look_along(Vec3q eye, Vec3u d, Mat4* view) {
 }  // namespace
 
 bool shadow_map_valid(const ShadowMap& m) {
-  return m.depth.validate() == Status::kOk && m.near.raw() > 0 && m.far > m.near && m.filter <= kMaxShadowFilter &&
-         m.bias_constant.raw() >= 0 && m.bias_slope.raw() >= 0 && m.light_size.raw() >= 0 && m.bound;
+  return map_depth_valid(m) && m.filter <= kMaxShadowFilter && m.bias_constant.raw() >= 0 && m.bias_slope.raw() >= 0 &&
+         m.light_size.raw() >= 0 && m.bound;
 }
 
 FIXSHADE_V6M_COLD Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* map) {
@@ -279,7 +285,7 @@ FIXSHADE_V6M_OUTLINE uint8_t map_vertex(const internal::VertexTransform& xf, Vec
 FIXSHADE_V6M_COLD Status begin_map(const ShadowMap& map, const Mesh& mesh, const Mat4& model,
                                    internal::VertexTransform* xf, uint64_t* kq) {
   if (const Status s = mesh.validate(); s != Status::kOk) return s;
-  if (map.depth.validate() != Status::kOk || map.near.raw() <= 0 || map.far <= map.near) return Status::kBadBuffer;
+  if (!map_depth_valid(map)) return Status::kBadBuffer;
   internal::make_vertex_transform(map.view * model, map.projection, map.depth.width, map.depth.height, xf);
   *kq = static_cast<uint64_t>(
       internal::div_round(int64_t{65535} * map.near.raw() << kDepthFrac, int64_t{map.far.raw()} - map.near.raw()));
