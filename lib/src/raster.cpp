@@ -827,7 +827,7 @@ struct ConstantShader {
       uint32_t zz = z.at(x0);
       uint16_t* cp = crow + x0;
       uint16_t* zp = zrow + x0;
-      if (g.clamped) {  // a sliver: each value clamped to the vertices' range
+      if (!kCompactCode && g.clamped) {  // a sliver: each value clamped to the vertices' range
         for (int32_t k = 0; k < x1 - x0; ++k, zz += z.dx) {
           const uint16_t zv = static_cast<uint16_t>(depth.clamp(static_cast<int32_t>(zz)) >> kDepthFrac);
           if (!ctx.tested() || zv < zp[k]) {
@@ -1471,8 +1471,8 @@ FIXSHADE_V6M_OUTLINE TexturedTriangle::Linear linear_of(const Plane& q, const Tr
 
 // An untextured screen triangle (kPhong: lit per pixel; else flat or Gouraud).
 template <bool kPhong>
-[[maybe_unused]] void draw_untextured(RasterContext& ctx, const Source& s, const ScreenTriangle& st,
-                                      const Varyings* const a[3]) {
+[[maybe_unused]] FIXSHADE_V6M_OUTLINE void draw_untextured(RasterContext& ctx, const Source& s,
+                                                           const ScreenTriangle& st, const Varyings* const a[3]) {
   using Md = ModeSlots<kPhong ? ShadingMode::kPhong : ShadingMode::kGouraud, false>;
   using List = typename Md::List;
   constexpr bool kPerspective = Md::kPerspective;
@@ -1482,18 +1482,17 @@ template <bool kPhong>
     // so it draws the same pixels.
     static_assert(std::is_same_v<List, PhongSlots::Plain>, "the untextured Phong list");
     static_assert(List::kSlots[0] == Slot::kDepth, "depth first: a constant source sets up depth alone");
+    // light_phong() sets `constant` only without dither, so a constant source never reaches the
+    // Phong pass with its planes unset. A constant colour is Gouraud's (its flat units set).
+    if (s.constant && !ctx.dithered()) {
+      draw_untextured<false>(ctx, s, st, a);
+      return;
+    }
     TriangleGradients g;
     scanline::Triangle t;
     Slots<Plane> pl;
-    set_up_triangle(ctx, st, a, {List::kSlots, s.constant ? 1 : List::kCount}, g, t, pl);
-    // light_phong() sets `constant` only without dither, so a constant source never reaches the
-    // Phong pass with its planes unset.
-    if (s.constant && !ctx.dithered()) {
-      ConstantShader sh{ctx, g, pl.depth, s.color};
-      ctx.covered += walk_rows(t, ctx, sh);
-    } else {
-      ctx.covered += walk_phong(ctx, s, g, pl, nullptr, t);
-    }
+    set_up_triangle(ctx, st, a, {List::kSlots, List::kCount}, g, t, pl);
+    ctx.covered += walk_phong(ctx, s, g, pl, nullptr, t);
     ++ctx.drawn;
     return;
   }
@@ -1517,7 +1516,9 @@ template <bool kPhong>
     if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
   }
   uint32_t covered = 0;
-  if (constant && !ctx.dithered()) {
+  // Armv6-M: a sliver of constant colour takes the per-pixel path below, so the constant pass
+  // has no clamping loop (the parts with the least flash; slivers are rare).
+  if (constant && !ctx.dithered() && !(kCompactCode && g.clamped)) {
     ConstantShader sh{ctx, g, pl.depth, s.color};
     covered = walk_rows(t, ctx, sh);
   } else if constexpr (kPhong) {
@@ -1526,7 +1527,7 @@ template <bool kPhong>
   } else {
     using Colour = SlotList<Slot::kDepth, Slot::kR, Slot::kG, Slot::kB>;
     using Wide = std::conditional_t<kPerspective, Colour::Plus<Slot::kQ>, Colour>;
-    if (constant) {  // dithered constant colour: the per-pixel path with constant units
+    if (constant) {  // dithered constant colour (Armv6-M: or a sliver): the per-pixel path with constant units
       const auto flat = [](int32_t u) { return Plane{u, 0, 0, u, u}; };
       pl.r = flat(s.flat_units.r >> (16 - kColorFrac));
       pl.g = flat(s.flat_units.g >> (16 - kColorFrac));
