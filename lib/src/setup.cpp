@@ -54,10 +54,10 @@ void set_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2, Plane& 
   // The differences in 32 bits where they fit (a subtraction and an overflow test each).
   int32_t e1, e2;
   const bool fits = !__builtin_sub_overflow(a1, a0, &e1) && !__builtin_sub_overflow(a2, a0, &e2);
-  if (g.e == 32 && fits) {
-    // The common case: each step is the high word of a rounded 64-bit sum (modulo 2^64; the true
-    // sum is below 2^62 in magnitude).
-    const int64_t half = int64_t{1} << 31;
+  // The common case: each step is the high word of a rounded 64-bit sum (modulo 2^64; the true
+  // sum is below 2^62 in magnitude).
+  constexpr int64_t half = int64_t{1} << 31;
+  if (!kCompactCode && g.e == 32 && fits) {
     pl.dx = static_cast<int32_t>((half + mul64_setup(e1, g.mx1) + mul64_setup(e2, g.mx2)) >>
                                  32);  // arithmetic shift: floor
     pl.dy = static_cast<int32_t>((half + mul64_setup(e1, g.my1) + mul64_setup(e2, g.my2)) >> 32);
@@ -74,8 +74,15 @@ void set_plane(TriangleGradients& g, int32_t a0, int32_t a1, int32_t a2, Plane& 
       sx = (mul64_setup(h1, g.mx1) + mul64_setup(h2, g.mx2)) * 2 + l1 * int64_t{g.mx1} + l2 * int64_t{g.mx2};
       sy = (mul64_setup(h1, g.my1) + mul64_setup(h2, g.my2)) * 2 + l1 * int64_t{g.my1} + l2 * int64_t{g.my2};
     }
-    pl.dx = scale_down(sx, g.e, &g.clamped);
-    pl.dy = scale_down(sy, g.e, &g.clamped);
+    if (kCompactCode && g.e == 32 && fits) {
+      // Armv6-M: the common case from the same sums (one copy of the products: the parts with
+      // the least flash).
+      pl.dx = static_cast<int32_t>((half + sx) >> 32);
+      pl.dy = static_cast<int32_t>((half + sy) >> 32);
+    } else {
+      pl.dx = scale_down(sx, g.e, &g.clamped);
+      pl.dy = scale_down(sy, g.e, &g.clamped);
+    }
   }
   // Reference value: a0 + (ox·dx + oy·dy)/S, rounded. Without a long multiply: |ox|, |oy| ≤ S/2
   // ≤ 2^7, so with each step split into its high and low 16 bits every product fits 32 bits,
