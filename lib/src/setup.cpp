@@ -40,7 +40,8 @@ void make_gradients(const int32_t x[3], const int32_t y[3], int64_t area2, Trian
     sh += g->e - 62;
     g->e = 62;
   }
-  const auto take = [sh](int64_t v) {
+  // Armv6-M: one out-of-line copy of the variable 64-bit shift (the parts with the least flash).
+  const auto take = [sh](int64_t v) FIXSHADE_V6M_OUTLINE {
     return static_cast<int32_t>(sh >= 0 ? v >> (sh > 63 ? 63 : sh) : v * (int64_t{1} << -sh));
   };
   g->mx1 = take(p[0]);
