@@ -68,9 +68,10 @@ Mat4 to_mat4(const TransformRow* rows, int n) {
 // round(Σ_j m_j·p_j / 2^16) + t modulo 2^32 for each of N rows, exact (dot3_q16_wrap). On cores
 // without a long multiply from the halves of the matrix (precomputed) and of the point (split
 // once here): nine 32-bit multiplies per row, no 64-bit arithmetic.
-template <int N>
-void apply_rows(const TransformRow* rows, Vec3q p, int32_t* out) {
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+// Armv6-M: one out-of-line copy for the 4 rows of clip_coords and the 3 of eye_position (the
+// parts with the least flash).
+FIXSHADE_V6M_OUTLINE void apply_n_rows(const TransformRow* rows, int n, Vec3q p, int32_t* out) {
   const uint32_t x = static_cast<uint32_t>(p.x.raw()), y = static_cast<uint32_t>(p.y.raw()),
                  z = static_cast<uint32_t>(p.z.raw());
   const int32_t xh = p.x.raw() >> 16, yh = p.y.raw() >> 16, zh = p.z.raw() >> 16;
@@ -82,7 +83,7 @@ void apply_rows(const TransformRow* rows, Vec3q p, int32_t* out) {
     low += ll & 0xFFFFu;
     return static_cast<uint32_t>(mh) * pv + static_cast<uint32_t>(static_cast<int32_t>(ml) * ph) + (ll >> 16);
   };
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < n; ++i) {
     const TransformRow& r = rows[i];
     uint32_t low = 0x8000u;
     uint32_t acc = static_cast<uint32_t>(r.t);
@@ -91,6 +92,13 @@ void apply_rows(const TransformRow* rows, Vec3q p, int32_t* out) {
     acc += term(r.hi[2], r.lo[2], z, zh, zl, low);
     out[i] = static_cast<int32_t>(acc + (low >> 16));
   }
+}
+#endif
+
+template <int N>
+void apply_rows(const TransformRow* rows, Vec3q p, int32_t* out) {
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+  apply_n_rows(rows, N, p, out);
 #else
 #pragma GCC unroll 4
   for (int i = 0; i < N; ++i) out[i] = dot3_q16_wrap(rows[i].m, p.x.raw(), p.y.raw(), p.z.raw(), rows[i].t);
