@@ -20,6 +20,10 @@
 #pragma once
 
 #include <cstdint>
+#include <new>
+#include <type_traits>
+
+#include "fixshade/config.hpp"
 
 namespace fixshade::internal {
 
@@ -39,8 +43,19 @@ struct Slots {
   static constexpr T Slots::*kMember[kSlotCount] = {
       &Slots::depth, &Slots::r,  &Slots::g, &Slots::b, &Slots::nx, &Slots::ny, &Slots::nz, &Slots::ex,
       &Slots::ey,    &Slots::ez, &Slots::u, &Slots::v, &Slots::lx, &Slots::ly, &Slots::lz, &Slots::q};
-  constexpr T& operator[](Slot s) { return this->*kMember[static_cast<int>(s)]; }
-  constexpr const T& operator[](Slot s) const { return this->*kMember[static_cast<int>(s)]; }
+  constexpr T& operator[](Slot s) {
+    if constexpr (kCompactCode) return *std::launder(reinterpret_cast<T*>(byte_of(s)));
+    return this->*kMember[static_cast<int>(s)];
+  }
+  constexpr const T& operator[](Slot s) const { return const_cast<Slots&>(*this)[s]; }
+
+ private:
+  // Armv6-M: a slot's address from its index, not from a table of member pointers per T (the
+  // parts with the least flash): the members are consecutive Ts, the first at the start.
+  unsigned char* byte_of(Slot s) {
+    static_assert(std::is_standard_layout_v<Slots> && sizeof(Slots) == kSlotCount * sizeof(T), "no padding");
+    return reinterpret_cast<unsigned char*>(this) + static_cast<int>(s) * sizeof(T);
+  }
 };
 
 using Varyings = Slots<int32_t>;
