@@ -324,6 +324,13 @@ FeatureMask lighting_features(const LightingSetup& setup) {
 
 namespace lighting_detail {
 
+#if FIXSHADE_COMPACT_CODE
+// mul_q16_wide's value, (col·k + 2^15) >> 16, in its 64-bit form (k > 2^16 here).
+[[gnu::noinline]] void add3_acc_wide(uint64_t acc[3], const uint32_t col[3], uint32_t k) {
+  for (int c = 0; c < 3; ++c) acc[c] += (uint64_t{col[c]} * k + 0x8000u) >> 16;
+}
+#endif
+
 namespace {
 
 using internal::Dir;

@@ -145,9 +145,21 @@ inline uint32_t attenuation(const PreparedLight& L, const VecLength* len) {
   return mant_to_fixed(m, 32);
 }
 
-// acc[c] += round(col[c]·k / 2^16) for the three channels.
+// acc[c] += round(col[c]·k / 2^16) for the three channels, with k > 2^16 (an attenuation above
+// 1): Armv6-M's one out-of-line copy of the 64-bit products (lighting.cpp).
+void add3_acc_wide(uint64_t acc[3], const uint32_t col[3], uint32_t k);
+
+// acc[c] += round(col[c]·k / 2^16) for the three channels. Armv6-M: one test of k ≤ 2^16 (every
+// directional light's term; a positional light's unless attenuated above 1) takes mul_q16_wide's
+// 32-bit form inline for all three, which is what mul_q16_wide computes there; the 64-bit products
+// are one call.
 [[gnu::always_inline]] inline void add3_acc(uint64_t acc[3], const uint32_t col[3], uint32_t k) {
-  acc[0] += mul_q16_wide(col[0], k), acc[1] += mul_q16_wide(col[1], k), acc[2] += mul_q16_wide(col[2], k);
+  if constexpr (kCompactCode) {
+    if (k > 65536u) return add3_acc_wide(acc, col, k);
+    acc[0] += mul_q16_small(col[0], k), acc[1] += mul_q16_small(col[1], k), acc[2] += mul_q16_small(col[2], k);
+  } else {
+    acc[0] += mul_q16_wide(col[0], k), acc[1] += mul_q16_wide(col[1], k), acc[2] += mul_q16_wide(col[2], k);
+  }
 }
 
 // Squares in uint32 wrap (never undefined behaviour); for the near-unit vectors shade()
