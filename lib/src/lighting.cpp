@@ -407,6 +407,17 @@ FIXSHADE_V6M_OUTLINE int64_t dot_e(const int64_t r[3], Vec3u e) {
   return r[0] * e.x.raw() + r[1] * e.y.raw() + r[2] * e.z.raw();
 }
 
+// out = base + ((cu·u + cw·w) >> frac) per component, u and w the light's half-edges or radius
+// vectors (raw int32): a point of the light's plane relative to the shaded point, for coefficients
+// cu, cw with frac fraction bits. Every caller's |cu|, |cw| ≤ 2^30.04 (the polygon's Q.30
+// vertices; Q.14 samples and clamped offsets ≤ 2^14), so |cu·u_c + cw·w_c| < 2^62.1: exact.
+// Armv6-M's one copy (the parts with the least flash); other cores inline their forms.
+[[gnu::noinline, maybe_unused]] void on_plane(const int64_t base[3], const AreaGeometry& a, int64_t cu, int64_t cw,
+                                              int frac, int64_t out[3]) {
+  const int32_t u[3] = {a.u.x.raw(), a.u.y.raw(), a.u.z.raw()}, w[3] = {a.w.x.raw(), a.w.y.raw(), a.w.z.raw()};
+  for (int c = 0; c < 3; ++c) out[c] = base[c] + internal::asr64(cu * u[c] + cw * w[c], frac);
+}
+
 // The representative point's specular factor S in Q.28 (light.hpp, lighting.hpp).
 uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry& a, const int64_t rel[3], Vec3u n,
                                  Vec3u v, Vec3u l_centre) {
@@ -436,9 +447,13 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
     int64_t sw = dot_e(off, a.what) / a.wlen;
     su = su < -16384 ? -16384 : (su > 16384 ? 16384 : su);
     sw = sw < -16384 ? -16384 : (sw > 16384 ? 16384 : sw);
-    pt[0] = rel[0] + ((su * a.u.x.raw() + sw * a.w.x.raw()) >> 14);
-    pt[1] = rel[1] + ((su * a.u.y.raw() + sw * a.w.y.raw()) >> 14);
-    pt[2] = rel[2] + ((su * a.u.z.raw() + sw * a.w.z.raw()) >> 14);
+    if constexpr (kCompactCode) {
+      on_plane(rel, a, su, sw, 14, pt);
+    } else {
+      pt[0] = rel[0] + ((su * a.u.x.raw() + sw * a.w.x.raw()) >> 14);
+      pt[1] = rel[1] + ((su * a.u.y.raw() + sw * a.w.y.raw()) >> 14);
+      pt[2] = rel[2] + ((su * a.u.z.raw() + sw * a.w.z.raw()) >> 14);
+    }
   } else {
     Vec3u od{};
     VecLength ol{};
@@ -489,7 +504,18 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   if (a.exact) {
     Dir d[kDiscSides > 4 ? kDiscSides : 4];
     int m = 0;
-    if (!a.disc) {
+    if constexpr (kCompactCode) {
+      // One loop for both shapes: the rectangle's ±u ± w as Q.30 coefficients ±2^30, exactly.
+      static constexpr int8_t kSu[4] = {1, 1, -1, -1}, kSw[4] = {1, -1, -1, 1};
+      m = a.disc ? kDiscSides : 4;
+      for (int k = 0; k < m; ++k) {
+        const int64_t c = a.disc ? kDiscPolygon.c[kDiscSides - 1 - k] : int64_t{kSu[k]} * (int64_t{1} << 30);
+        const int64_t s = a.disc ? kDiscPolygon.s[kDiscSides - 1 - k] : int64_t{kSw[k]} * (int64_t{1} << 30);
+        int64_t r[3];
+        on_plane(rel, a, c, s, 30, r);
+        d[k] = internal::to_dir(r[0], r[1], r[2]);
+      }
+    } else if (!a.disc) {
       // Clockwise around e (u → −w → …): counter-clockwise seen from the lit side.
       static constexpr int kSu[4] = {1, 1, -1, -1}, kSw[4] = {1, -1, -1, 1};
       for (int k = 0; k < 4; ++k)
@@ -515,7 +541,10 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
           cu = (int64_t{a.ring[i]} * a.ca[j]) >> 14, cw = (int64_t{a.ring[i]} * a.cb[j]) >> 14;
         }
         int64_t r[3];
-        for (int c = 0; c < 3; ++c) r[c] = rel[c] + ((cu * u[c] + cw * w[c]) >> 14);
+        if constexpr (kCompactCode)
+          on_plane(rel, a, cu, cw, 14, r);
+        else
+          for (int c = 0; c < 3; ++c) r[c] = rel[c] + ((cu * u[c] + cw * w[c]) >> 14);
         Vec3u l{};
         VecLength len{};
         if (!normalize_len64(r[0], r[1], r[2], &l, &len)) continue;
