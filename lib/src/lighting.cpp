@@ -411,7 +411,8 @@ FIXSHADE_V6M_OUTLINE int64_t dot_e(const int64_t r[3], Vec3u e) {
 // vectors (raw int32): a point of the light's plane relative to the shaded point, for coefficients
 // cu, cw with frac fraction bits. Every caller's |cu|, |cw| ≤ 2^30.04 (the polygon's Q.30
 // vertices; Q.14 samples and clamped offsets ≤ 2^14), so |cu·u_c + cw·w_c| < 2^62.1: exact.
-// Armv6-M's one copy (the parts with the least flash); other cores inline their forms.
+// Armv6-M's one copy for the polygon's vertices and the representative point (the parts with the
+// least flash; the samples keep their inline form); other cores inline their forms.
 [[gnu::noinline, maybe_unused]] void on_plane(const int64_t base[3], const AreaGeometry& a, int64_t cu, int64_t cw,
                                               int frac, int64_t out[3]) {
   const int32_t u[3] = {a.u.x.raw(), a.u.y.raw(), a.u.z.raw()}, w[3] = {a.w.x.raw(), a.w.y.raw(), a.w.z.raw()};
@@ -541,10 +542,7 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
           cu = (int64_t{a.ring[i]} * a.ca[j]) >> 14, cw = (int64_t{a.ring[i]} * a.cb[j]) >> 14;
         }
         int64_t r[3];
-        if constexpr (kCompactCode)
-          on_plane(rel, a, cu, cw, 14, r);
-        else
-          for (int c = 0; c < 3; ++c) r[c] = rel[c] + ((cu * u[c] + cw * w[c]) >> 14);
+        for (int c = 0; c < 3; ++c) r[c] = rel[c] + ((cu * u[c] + cw * w[c]) >> 14);
         Vec3u l{};
         VecLength len{};
         if (!normalize_len64(r[0], r[1], r[2], &l, &len)) continue;
