@@ -358,8 +358,8 @@ constexpr DiscPolygon kDiscPolygon = make_disc_polygon();
 
 // The pow table's argument t = |n − h|²/2 (Blinn, h = normalize(l + v)) or |r − v|²/2 (Phong,
 // r = 2(n·l)n − l), for n·l > 0 (ndl16 = n·l Q.16); 2^29 (cos = 0) where h is undefined.
-// Always inlined into its two callers: it runs per pixel and per area-light sample, where a
-// call costs more than the body.
+// Always inlined into its two callers on every core but Armv6-M (lobe_t_outline): it runs per pixel
+// and per area-light sample, where a call costs more than the body.
 __attribute__((always_inline)) inline uint32_t lobe_t(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v,
                                                       uint32_t ndl16) {
   uint32_t t = 1u << 29;
@@ -381,6 +381,14 @@ __attribute__((always_inline)) inline uint32_t lobe_t(const LightingSetup& setup
   return t;
 }
 
+// Armv6-M: lobe_t's one out-of-line copy (the parts with the least flash), for lobe() and shade()'s
+// fast form, which computes t itself only for a point light or Phong's model (the benchmark's
+// directional Blinn lights read their precomputed h).
+[[gnu::noinline, maybe_unused]] uint32_t lobe_t_outline(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v,
+                                                        uint32_t ndl16) {
+  return lobe_t(setup, n, l, v, ndl16);
+}
+
 // pow_t's one out-of-line copy on Armv6-M (the parts with the least flash), for the spot factor
 // and the general and area forms' specular lobes; shade()'s fast form keeps its specular pow_t
 // inline (the benchmark's path), and other cores inline every call.
@@ -390,8 +398,8 @@ template <typename P>
 }
 
 // (n⊙h)^s (Blinn) or (r⊙v)^s (Phong) in Q.16, for n·l > 0.
-uint32_t lobe(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
-  if constexpr (kCompactCode) return pow_outline(setup.shiny, lobe_t(setup, n, l, v, ndl16));
+FIXSHADE_V6M_OUTLINE uint32_t lobe(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
+  if constexpr (kCompactCode) return pow_outline(setup.shiny, lobe_t_outline(setup, n, l, v, ndl16));
   return pow_t(setup.shiny, lobe_t(setup, n, l, v, ndl16));
 }
 
@@ -712,6 +720,35 @@ template <bool kOutline>
     add3_acc(acc, col, k);
 }
 
+// Armv6-M: the start of light_terms for a point or spot light, one copy for shade()'s fast and
+// general forms (the parts with the least flash; a directional light, the benchmark's, does not
+// call it): its direction *l from p (false if the light is at p), its attenuation times spot factor
+// *s (Q16.16; 65536 on entry) and its ambient term added to acc. Other cores inline light_terms'
+// own form of the same code.
+[[gnu::noinline, maybe_unused]] bool positional_terms_outline(const PreparedLight& L, Vec3q p, Vec3u* l, uint32_t* s,
+                                                              uint64_t acc[3]) {
+  using namespace lighting_detail;
+  const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
+  const int64_t dy = int64_t{L.position.y.raw()} - p.y.raw();
+  const int64_t dz = int64_t{L.position.z.raw()} - p.z.raw();
+  const bool need_len = kHasAttenuation && L.attenuated;
+  VecLength len{};
+  const bool l_valid = normalize_len64(dx, dy, dz, l, need_len ? &len : nullptr);
+  if constexpr (kHasAttenuation) {
+    if (need_len) *s = attenuation(L, l_valid ? &len : nullptr);
+  }
+  if constexpr (kHasSpot) {
+    if (L.spot) {
+      const uint32_t ts = l_valid ? sum2(*l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
+      uint32_t spot = 0;
+      if (ts <= L.spot_tcut) spot = pow_outline(L.spot_pow, ts);
+      *s = mul_q16_small(*s, spot);
+    }
+  }
+  if (L.ambient) add3_acc(acc, L.amb, *s);
+  return l_valid;
+}
+
 // The terms of one point, spot or directional light at (p, n) seen from v, added to acc: the body
 // of shade()'s loop. kGeneralCopy (the general form's one out-of-line copy): the light's diffuse
 // and specular terms are multiplied by its shadow map's visibility (ambient is not) unless map is
@@ -727,24 +764,28 @@ template <bool kGeneralCopy>
   if constexpr (kHasPositional) {
     if (L.type != LightType::kDirectional) {
       positional = true;
-      const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
-      const int64_t dy = int64_t{L.position.y.raw()} - p.y.raw();
-      const int64_t dz = int64_t{L.position.z.raw()} - p.z.raw();
-      const bool need_len = kHasAttenuation && L.attenuated;
-      VecLength len{};
-      l_valid = normalize_len64(dx, dy, dz, &l, need_len ? &len : nullptr);
-      if constexpr (kHasAttenuation) {
-        if (need_len) s = attenuation(L, l_valid ? &len : nullptr);
-      }
-      if constexpr (kHasSpot) {
-        if (L.spot) {
-          const uint32_t ts = l_valid ? sum2(l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
-          uint32_t spot = 0;
-          if (ts <= L.spot_tcut) spot = kCompactCode ? pow_outline(L.spot_pow, ts) : pow_t(L.spot_pow, ts);
-          s = mul_q16_small(s, spot);
+      if constexpr (kCompactCode) {
+        l_valid = positional_terms_outline(L, p, &l, &s, acc);
+      } else {
+        const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
+        const int64_t dy = int64_t{L.position.y.raw()} - p.y.raw();
+        const int64_t dz = int64_t{L.position.z.raw()} - p.z.raw();
+        const bool need_len = kHasAttenuation && L.attenuated;
+        VecLength len{};
+        l_valid = normalize_len64(dx, dy, dz, &l, need_len ? &len : nullptr);
+        if constexpr (kHasAttenuation) {
+          if (need_len) s = attenuation(L, l_valid ? &len : nullptr);
         }
+        if constexpr (kHasSpot) {
+          if (L.spot) {
+            const uint32_t ts = l_valid ? sum2(l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
+            uint32_t spot = 0;
+            if (ts <= L.spot_tcut) spot = pow_t(L.spot_pow, ts);
+            s = mul_q16_small(s, spot);
+          }
+        }
+        if (L.ambient) add3<kGeneralCopy>(acc, L.amb, s);
       }
-      if (L.ambient) add3<kGeneralCopy>(acc, L.amb, s);
     }
   }
   if (!L.diffuse && !L.specular) return;
@@ -774,7 +815,7 @@ template <bool kGeneralCopy>
     if (h_precomputed)
       t = L.h_valid ? dist2(n, L.h) : 1u << 29;  // h precomputed (directional light, infinite viewer)
     else
-      t = lobe_t(setup, n, l, v, ndl16);
+      t = kCompactCode ? lobe_t_outline(setup, n, l, v, ndl16) : lobe_t(setup, n, l, v, ndl16);
     if constexpr (kCompactCode && kGeneralCopy)
       add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_outline(setup.shiny, t)));
     else
