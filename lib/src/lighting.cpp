@@ -873,14 +873,10 @@ constexpr bool kSplitShade = kHasArea || kHasShadow;
 namespace {
 
 // shade() itself. kGeneral: with the local viewer's v and the second loop (area and shadowed
-// lights); kFast: the infinite viewer's v = (0, 0, 1) and the first loop alone; kEither (Armv6-M,
-// the parts with the least flash): one body for both, setup.general choosing per light.
-enum class ShadeForm { kFast, kGeneral, kEither };
-template <ShadeForm kForm>
+// lights); without, the infinite viewer's v = (0, 0, 1) and the first loop alone.
+template <bool kGeneral>
 [[gnu::always_inline]] inline Rgb shade_impl(const LightingSetup& setup, Vec3q p, Vec3u n) {
   using namespace lighting_detail;
-  constexpr bool kGeneral = kForm != ShadeForm::kFast;  // may take the general form
-  const bool general = kForm == ShadeForm::kEither ? setup.general : kGeneral;
   uint64_t acc[3] = {setup.base[0], setup.base[1], setup.base[2]};  // terms < 2^48 each: no overflow
   Vec3u v = raw3u(0, 0, 16384);
   if constexpr (kGeneral && kHasLocalViewer) {
@@ -891,7 +887,7 @@ template <ShadeForm kForm>
   }
   const int count = setup.count;
   for (int i = 0; i < count; ++i) {
-    if (kGeneral && kSplitShade && general)
+    if constexpr (kGeneral && kSplitShade)
       light_terms_general(setup, setup.lights[i], p, n, v, acc, nullptr);
     else
       light_terms<false>(setup, setup.lights[i], p, n, v, acc, nullptr);
@@ -904,7 +900,7 @@ template <ShadeForm kForm>
 }
 
 [[gnu::noinline, maybe_unused]] Rgb shade_general(const LightingSetup& setup, Vec3q p, Vec3u n) {
-  return shade_impl<ShadeForm::kGeneral>(setup, p, n);
+  return shade_impl<true>(setup, p, n);
 }
 
 }  // namespace
@@ -912,15 +908,12 @@ template <ShadeForm kForm>
 // With area lights or shadows compiled in, one test of setup.general (a local viewer or a second
 // loop) picks the general form out of line, so a draw without them pays what the library without
 // them pays for its local-viewer test; without them compiled in, the general form is inline.
-// Armv6-M: one body for both forms (a test of setup.general per light).
 Rgb shade(const LightingSetup& setup, Vec3q p, Vec3u n) {
-  if constexpr ((kHasArea || kHasShadow) && kCompactCode) {
-    return shade_impl<ShadeForm::kEither>(setup, p, n);
-  } else if constexpr (kHasArea || kHasShadow) {
+  if constexpr (kHasArea || kHasShadow) {
     if (setup.general) return shade_general(setup, p, n);
-    return shade_impl<ShadeForm::kFast>(setup, p, n);
+    return shade_impl<false>(setup, p, n);
   } else {
-    return shade_impl<ShadeForm::kGeneral>(setup, p, n);
+    return shade_impl<true>(setup, p, n);
   }
 }
 
