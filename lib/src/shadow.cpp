@@ -75,6 +75,12 @@ bool beyond_int32(int64_t v) {
   return Q16_16::from_raw(Q16_16::clamp_rep(raw));
 }
 
+// The map's texels can be drawn into and its depth range is positive: what rendering into it needs.
+// Armv6-M: one out-of-line copy for its two callers (the parts with the least flash).
+FIXSHADE_V6M_OUTLINE bool map_depth_valid(const ShadowMap& m) {
+  return m.depth.validate() == Status::kOk && m.near.raw() > 0 && m.far > m.near;
+}
+
 // A look-at from eye along the unit direction d (Q2.14), with an up vector not parallel to it.
 FIXSHADE_V6M_COLD Status look_along(Vec3q eye, Vec3u d, Mat4* view) {
   const Vec3q target = {q16(int64_t{eye.x.raw()} + d.x.raw() * 4), q16(int64_t{eye.y.raw()} + d.y.raw() * 4),
@@ -87,8 +93,8 @@ FIXSHADE_V6M_COLD Status look_along(Vec3q eye, Vec3u d, Mat4* view) {
 }  // namespace
 
 bool shadow_map_valid(const ShadowMap& m) {
-  return m.depth.validate() == Status::kOk && m.near.raw() > 0 && m.far > m.near && m.filter <= kMaxShadowFilter &&
-         m.bias_constant.raw() >= 0 && m.bias_slope.raw() >= 0 && m.light_size.raw() >= 0 && m.bound;
+  return map_depth_valid(m) && m.filter <= kMaxShadowFilter && m.bias_constant.raw() >= 0 && m.bias_slope.raw() >= 0 &&
+         m.light_size.raw() >= 0 && m.bound;
 }
 
 FIXSHADE_V6M_COLD Status fit_shadow_map(const Light& L, Vec3q centre, Q16_16 radius, ShadowMap* map) {
@@ -273,19 +279,28 @@ FIXSHADE_V6M_OUTLINE uint8_t map_vertex(const internal::VertexTransform& xf, Vec
   return internal::outcode(xf, v->c);
 }
 
+// render_shadow_map's checks and per-mesh set-up: the transform, and kq = 65535·2^F·near/(far − near)
+// (perspective linear depth). Cold on Armv6-M (compiled for size); render_shadow_map calls it first,
+// so that its triangle loop keeps the speed form.
+FIXSHADE_V6M_COLD Status begin_map(const ShadowMap& map, const Mesh& mesh, const Mat4& model,
+                                   internal::VertexTransform* xf, uint64_t* kq) {
+  if (const Status s = mesh.validate(); s != Status::kOk) return s;
+  if (!map_depth_valid(map)) return Status::kBadBuffer;
+  internal::make_vertex_transform(map.view * model, map.projection, map.depth.width, map.depth.height, xf);
+  *kq = static_cast<uint64_t>(
+      internal::div_round(int64_t{65535} * map.near.raw() << kDepthFrac, int64_t{map.far.raw()} - map.near.raw()));
+  return Status::kOk;
+}
+
 }  // namespace
 
 Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& model, ShadowStats* stats) {
   if constexpr (!compiled(feature::kShadow)) {
     return Status::kFeatureNotCompiled;
   } else {
-    if (const Status s = mesh.validate(); s != Status::kOk) return s;
-    if (map.depth.validate() != Status::kOk || map.near.raw() <= 0 || map.far <= map.near) return Status::kBadBuffer;
     internal::VertexTransform xf;
-    internal::make_vertex_transform(map.view * model, map.projection, map.depth.width, map.depth.height, &xf);
-    // kq = 65535·2^F·near/(far − near) (perspective linear depth).
-    const uint64_t kq = static_cast<uint64_t>(
-        internal::div_round(int64_t{65535} * map.near.raw() << kDepthFrac, int64_t{map.far.raw()} - map.near.raw()));
+    uint64_t kq = 0;
+    if (const Status s = begin_map(map, mesh, model, &xf, &kq); s != Status::kOk) return s;
     const bool persp = map.perspective;
     ShadowStats st{};
     const auto value = [&](const int32_t c[4], uint32_t z) -> int32_t {
