@@ -708,7 +708,8 @@ namespace {
 
 using lighting_detail::add3_acc;
 
-// add3_acc out of line, for the general form's copy of light_terms.
+// add3_acc out of line, for the general form's copy of light_terms and (Armv6-M) a positional light's
+// ambient term.
 [[gnu::noinline, maybe_unused]] void add3_acc_outline(uint64_t acc[3], const uint32_t col[3], uint32_t k) {
   add3_acc(acc, col, k);
 }
@@ -745,7 +746,7 @@ template <bool kOutline>
       *s = mul_q16_small(*s, spot);
     }
   }
-  if (L.ambient) add3_acc(acc, L.amb, *s);
+  if (L.ambient) add3_acc_outline(acc, L.amb, *s);
   return l_valid;
 }
 
