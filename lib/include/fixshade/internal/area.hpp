@@ -246,17 +246,43 @@ inline uint32_t polygon_irradiance(const Dir* d, int m, Vec3u n) {
   int64_t sum = 0;  // Q.30
   for (int k = 0; k < count; ++k) {
     const Dir a = poly[k], b = poly[k + 1 == count ? 0 : k + 1];
-    int64_t cx = int64_t{a.y} * b.z - int64_t{a.z} * b.y;  // |.| < 2^59
-    int64_t cy = int64_t{a.z} * b.x - int64_t{a.x} * b.z;
-    int64_t cz = int64_t{a.x} * b.y - int64_t{a.y} * b.x;
-    int64_t dd = int64_t{a.x} * b.x + int64_t{a.y} * b.y + int64_t{a.z} * b.z;  // |.| < 3·2^58
-    const uint64_t mc = math_detail::abs_u64(cx) | math_detail::abs_u64(cy) | math_detail::abs_u64(cz);
-    if (mc == 0) continue;  // a zero-length edge (or antiparallel directions: impossible in front)
-    // Common shift: components below 2^30, so Σc² < 3·2^60.
-    const int bits = 64 - math_detail::clz64(mc);
-    const int sh = bits > 30 ? bits - 30 : 0;
-    cx = asr64(cx, sh), cy = asr64(cy, sh), cz = asr64(cz, sh), dd = asr64(dd, sh);
-    const uint64_t sq = static_cast<uint64_t>(cx * cx + cy * cy + cz * cz);
+    int64_t cx, cy, cz, dd;
+    int64_t nc_v6m = 0;  // Armv6-M: n·c, formed in the loop
+    uint64_t sq;
+    if constexpr (kCompactCode) {
+      // Armv6-M (the parts with the least flash): the same exact sums as loops over the
+      // components, one copy of each 64-bit product instead of three.
+      const int32_t av[3] = {a.x, a.y, a.z}, bv[3] = {b.x, b.y, b.z}, nv[3] = {nx, ny, nz};
+      int64_t c[3];
+      uint64_t mc = 0;
+      dd = 0;
+      for (int i = 0; i < 3; ++i) {
+        const int j = i == 2 ? 0 : i + 1, l = j == 2 ? 0 : j + 1;
+        c[i] = int64_t{av[j]} * bv[l] - int64_t{av[l]} * bv[j];  // (a × b)_i
+        dd += int64_t{av[i]} * bv[i];
+        mc |= math_detail::abs_u64(c[i]);
+      }
+      if (mc == 0) continue;
+      const int bits = 64 - math_detail::clz64(mc);
+      const int sh = bits > 30 ? bits - 30 : 0;
+      dd = asr64(dd, sh);
+      int64_t s2 = 0;
+      for (int i = 0; i < 3; ++i) c[i] = asr64(c[i], sh), s2 += c[i] * c[i], nc_v6m += nv[i] * c[i];
+      cx = c[0], cy = c[1], cz = c[2];
+      sq = static_cast<uint64_t>(s2);
+    } else {
+      cx = int64_t{a.y} * b.z - int64_t{a.z} * b.y;  // |.| < 2^59
+      cy = int64_t{a.z} * b.x - int64_t{a.x} * b.z;
+      cz = int64_t{a.x} * b.y - int64_t{a.y} * b.x;
+      dd = int64_t{a.x} * b.x + int64_t{a.y} * b.y + int64_t{a.z} * b.z;  // |.| < 3·2^58
+      const uint64_t mc = math_detail::abs_u64(cx) | math_detail::abs_u64(cy) | math_detail::abs_u64(cz);
+      if (mc == 0) continue;  // a zero-length edge (or antiparallel directions: impossible in front)
+      // Common shift: components below 2^30, so Σc² < 3·2^60.
+      const int bits = 64 - math_detail::clz64(mc);
+      const int sh = bits > 30 ? bits - 30 : 0;
+      cx = asr64(cx, sh), cy = asr64(cy, sh), cz = asr64(cz, sh), dd = asr64(dd, sh);
+      sq = static_cast<uint64_t>(cx * cx + cy * cy + cz * cz);
+    }
     if (sq == 0) continue;
     // |c| and 1/|c| from one rsqrt of sq rounded to 32 bits (even shift 2k).
     const int zb = 64 - math_detail::clz64(sq);
@@ -267,9 +293,10 @@ inline uint32_t polygon_irradiance(const Dir* d, int m, Vec3u n) {
     const uint64_t len_c = umul32x32(s32, rs.mant) >> (rs.shift - k2 / 2);
     const uint32_t theta = atan2_q30(len_c, dd);
     // n·c/|c| in Q.30 = (n·c >> 16)·2^32/|c| = (n·c >> 16)·mant·2^(32 − shift − k2/2).
-    const int64_t nc = (int64_t{nx} * cx + int64_t{ny} * cy + int64_t{nz} * cz) >> 16;  // |.| < 2^31
-    const int64_t pr = nc * static_cast<int64_t>(rs.mant);                              // |.| < 2^62
-    const int e = rs.shift + k2 / 2 - 32;                                               // right shift
+    const int64_t nc =
+        (kCompactCode ? nc_v6m : int64_t{nx} * cx + int64_t{ny} * cy + int64_t{nz} * cz) >> 16;  // |.| < 2^31
+    const int64_t pr = nc * static_cast<int64_t>(rs.mant);                                       // |.| < 2^62
+    const int e = rs.shift + k2 / 2 - 32;                                                        // right shift
     const int64_t ratio = e >= 0 ? (e >= 63 ? 0 : pr >> e) : pr * (int64_t{1} << (-e > 30 ? 30 : -e));
     sum += (static_cast<int64_t>(theta) * ratio) >> 30;
   }
