@@ -731,7 +731,7 @@ int clip_triangle(const Prepared& p, const uint16_t idx[3], uint8_t oc_or, ClipV
 
 // round(Σ w_j·a_j / 2^30) for Q2.30 weights summing to 2^30.
 int32_t combine(const int32_t w[3], int32_t a0, int32_t a1, int32_t a2) {
-  const int64_t s = mul64_setup(w[0], a0) + mul64_setup(w[1], a1) + mul64_setup(w[2], a2);
+  const int64_t s = mul64_local(w[0], a0) + mul64_local(w[1], a1) + mul64_local(w[2], a2);
   return static_cast<int32_t>(detail::shift_round(s, 30));
 }
 
@@ -936,7 +936,15 @@ struct SlotSpan {
       }
   }
   int shift = 0;
-  while (shift < kTexQShift && (largest >> shift) >= (uint64_t{1} << 30)) ++shift;
+  if constexpr (kCompactCode) {
+    // Armv6-M: the same shift from the bit length of `largest`, without a variable 64-bit shift
+    // per step (the parts with the least flash): the smallest s with largest >> s < 2^30 is
+    // max(0, bit length − 30).
+    shift = 64 - math_detail::clz64(largest) - 30;
+    shift = shift < 0 ? 0 : (shift > kTexQShift ? kTexQShift : shift);
+  } else {
+    while (shift < kTexQShift && (largest >> shift) >= (uint64_t{1} << 30)) ++shift;
+  }
   for (int k = 0; k < count; ++k) {
     for (int j = 0; j < list.count; ++j) {
       const Slot s = list.slots[j];
@@ -1072,9 +1080,9 @@ struct PhongShader {
           Vec3u nn = face;
           // Interpolated normals shrink; renormalise, falling back to the face normal when the
           // length is below 1/100 of unit (squared < 1e-4).
-          // Armv6-M: the same exact squares from the library's one 32×32 → 64 multiply.
+          // Armv6-M: the same exact squares from this object's one 32×32 → 64 multiply.
           const auto sq = [](int32_t c) {
-            return kCompactCode ? mul64_setup(c >> 12, c >> 12) : int64_t{c >> 12} * (c >> 12);
+            return kCompactCode ? mul64_local(c >> 12, c >> 12) : int64_t{c >> 12} * (c >> 12);
           };
           const int64_t l2 = sq(nx) + sq(ny) + sq(nz);  // unit ↦ 2^32
           if (l2 > (int64_t{1} << 32) / 10000) {
@@ -1174,6 +1182,14 @@ struct Source {
     PreparedVertex& v = p.vertices[idx[k]];
     if (!per_face && v.color != kUnlit) {
       w[k] = v.color;
+      continue;
+    }
+    if constexpr (kCompactCode) {  // Armv6-M: the same inputs, from vertex_inputs()
+      Vec3u n;
+      Vec3q e;
+      vertex_inputs(p, idx[k], face, &n, &e);
+      w[k] = PackedColor::pack(to_units(shade(lit, e, n)));
+      if (!per_face) v.color = w[k];
       continue;
     }
     const Vec3u n = lit.needs_normal ? vertex_normal(p, idx[k], face) : Vec3u{};
@@ -1481,18 +1497,25 @@ template <bool kPhong>
     ++ctx.drawn;
     return;
   }
+  // Armv6-M: the shared set-up's one out-of-line copy (the parts with the least flash), with the
+  // same planes (depth alone for a constant source); other cores inline it.
   TriangleGradients g;
-  make_gradients(st.x, st.y, st.area2, &g);
+  if constexpr (!kCompactCode) make_gradients(st.x, st.y, st.area2, &g);
   scanline::Triangle t;
-  scanline::sort_triangle(st.x, st.y, st.area2, &t);
+  if constexpr (!kCompactCode) scanline::sort_triangle(st.x, st.y, st.area2, &t);
   Slots<Plane> pl;
   // Flat-only builds: every source is constant.
   const bool constant = (!kPhong && !compiled(feature::kGouraudShading)) || s.constant;
-  if (constant)
-    set_plane(g, a[0]->depth, a[1]->depth, a[2]->depth, pl.depth);
-  else
-    for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
-  if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
+  if constexpr (kCompactCode) {
+    static_assert(List::kSlots[0] == Slot::kDepth, "depth first: a constant source sets up depth alone");
+    set_up_triangle(ctx, st, a, {List::kSlots, constant ? 1 : List::kCount}, g, t, pl);
+  } else {
+    if (constant)
+      set_plane(g, a[0]->depth, a[1]->depth, a[2]->depth, pl.depth);
+    else
+      for (Slot k : List::kSlots) set_plane(g, (*a[0])[k], (*a[1])[k], (*a[2])[k], pl[k]);
+    if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
+  }
   uint32_t covered = 0;
   if (constant && !ctx.dithered()) {
     ConstantShader sh{ctx, g, pl.depth, s.color};
@@ -1670,9 +1693,9 @@ Status raster_triangles(const Prepared& p, const Target& target, DrawStats* stat
       const int corner[3] = {0, k, k + 1};
       ScreenTriangle st{{sx[0], sx[k], sx[k + 1]}, {sy[0], sy[k], sy[k + 1]}, 0};
       const int32_t ex1 = st.x[1] - st.x[0], ey2 = st.y[2] - st.y[0], ex2 = st.x[2] - st.x[0], ey1 = st.y[1] - st.y[0];
-      // Armv6-M: the exact products from the library's one 32×32 → 64 multiply (the parts with
+      // Armv6-M: the exact products from this object's one 32×32 → 64 multiply (the parts with
       // the least flash; a clipped triangle is rare).
-      st.area2 = kCompactCode ? mul64_setup(ex1, ey2) - mul64_setup(ex2, ey1) : cross2(ex1, ey2, ex2, ey1);
+      st.area2 = kCompactCode ? mul64_local(ex1, ey2) - mul64_local(ex2, ey1) : cross2(ex1, ey2, ex2, ey1);
       if (st.area2 == 0 || (ctx.cull && st.area2 > 0)) continue;
       if (!lit) {
         ops.light(p, idx, s);

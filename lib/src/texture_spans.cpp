@@ -271,6 +271,14 @@ void fast_pixels(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz,
 template <bool kBilinear>
 void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz, const TexPoint& p, const Steps& s,
                   FastLevel fl) {
+  if constexpr (kCompactCode) {
+    // Armv6-M: one loop per filter (the parts with the least flash). A constant lit colour is the
+    // varying one with zero steps; and the colour 1 (65536 per channel) modulates each channel
+    // to itself: nearest, (t_c·2^16 + 2^15) >> 16 = t_c; bilinear, (f_c·2^16 + 2^20) >> 21 =
+    // (f_c + 16) >> 5, the rounding kOne takes (f_c + 16 < 2^11 carries into no other field).
+    fast_pixels<kBilinear, Lit::kVarying>(cp, zp, n, z, dz, p, s, fl);
+    return;
+  }
   if (s.dr != 0 || s.dg != 0 || s.db != 0)
     fast_pixels<kBilinear, Lit::kVarying>(cp, zp, n, z, dz, p, s, fl);
   else if (p.r == 65536 && p.g == 65536 && p.b == 65536)
@@ -279,8 +287,8 @@ void fast_segment(uint16_t* cp, uint16_t* zp, int32_t n, uint32_t z, uint32_t dz
     fast_pixels<kBilinear, Lit::kConstant>(cp, zp, n, z, dz, p, s, fl);
 }
 
-// textured_rows' row loop. kAnyLoop: the span loop is `loop` (the general or the fast bilinear
-// one), chosen per segment at run time; otherwise it is L.
+// textured_rows' row loop. kAnyLoop: the span loop is `loop`, chosen per segment at run time;
+// otherwise it is L.
 template <TexLoop L, bool kAnyLoop>
 [[gnu::always_inline]] inline void rows_loop(const TexturedTriangle& t, const RowBatch& batch, TexLoop loop) {
   uint16_t* crow = t.color + static_cast<intptr_t>(batch.row0 - t.band_y) * t.color_stride;
@@ -306,8 +314,10 @@ template <TexLoop L, bool kAnyLoop>
       if constexpr (kAnyLoop) {
         if (loop == TexLoop::kGeneric)
           generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
-        else
+        else if (loop == TexLoop::kFastBilinear)
           fast_segment<true>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
+        else
+          fast_segment<false>(crow + x, zrow + x, n, z, t.z.dx, a, s, fl);
       } else if constexpr (L == TexLoop::kGeneric) {
         generic_pixels(t, lv, crow + x, zrow + x, n, z, a, s, x, row);
       } else {
@@ -320,12 +330,9 @@ template <TexLoop L, bool kAnyLoop>
   }
 }
 
-// Armv6-M: one copy of the row loop for the general and the fast bilinear span loops (the parts
-// with the least flash): the same steps in the same order, so the same pixels. The fast nearest
-// loop keeps its own copy, whose pixels this one would make slower (its registers go to the
-// other loops).
+// Armv6-M: one copy of the row loop for the general and both fast span loops (the parts with the
+// least flash): the same steps in the same order, so the same pixels.
 [[maybe_unused]] [[gnu::noinline]] void shared_rows(const TexturedTriangle& t, const RowBatch& batch, TexLoop loop) {
-  FIXSHADE_ASSERT(loop != TexLoop::kFastNearest);
   rows_loop<TexLoop::kGeneric, true>(t, batch, loop);
 }
 
@@ -333,7 +340,7 @@ template <TexLoop L, bool kAnyLoop>
 
 template <TexLoop L>
 void textured_rows(const TexturedTriangle& t, const RowBatch& batch) {
-  if constexpr (kCompactCode && L != TexLoop::kFastNearest)
+  if constexpr (kCompactCode)
     shared_rows(t, batch, L);
   else
     rows_loop<L, false>(t, batch, L);
