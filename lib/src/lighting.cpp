@@ -454,8 +454,10 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   if (!a.disc) {
     int64_t su = dot_e(off, a.uhat) / a.ulen;  // Q.14
     int64_t sw = dot_e(off, a.what) / a.wlen;
-    su = su < -16384 ? -16384 : (su > 16384 ? 16384 : su);
-    sw = sw < -16384 ? -16384 : (sw > 16384 ? 16384 : sw);
+    // To [−1, 1] in Q.14 (Armv6-M: one copy for both).
+    const auto clamp_q14 = [](int64_t c) FIXSHADE_V6M_OUTLINE { return c < -16384 ? -16384 : (c > 16384 ? 16384 : c); };
+    su = clamp_q14(su);
+    sw = clamp_q14(sw);
     if constexpr (kCompactCode) {
       on_plane(rel, a, su, sw, 14, pt);
     } else {
