@@ -31,7 +31,7 @@ void detail::cross_exact(const int32_t a[3], const int32_t b[3], int64_t out[3])
   }
 }
 
-Mat4 operator*(const Mat4& a, const Mat4& b) {
+FIXSHADE_V6M_COLD Mat4 operator*(const Mat4& a, const Mat4& b) {
   Mat4 r{};
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {

@@ -92,7 +92,7 @@ FIXSHADE_V6M_COLD Status look_along(Vec3q eye, Vec3u d, Mat4* view) {
 
 }  // namespace
 
-bool shadow_map_valid(const ShadowMap& m) {
+FIXSHADE_V6M_COLD bool shadow_map_valid(const ShadowMap& m) {
   return map_depth_valid(m) && m.filter <= kMaxShadowFilter && m.bias_constant.raw() >= 0 && m.bias_slope.raw() >= 0 &&
          m.light_size.raw() >= 0 && m.bound;
 }
