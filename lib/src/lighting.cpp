@@ -324,6 +324,13 @@ FeatureMask lighting_features(const LightingSetup& setup) {
 
 namespace lighting_detail {
 
+#if FIXSHADE_COMPACT_CODE
+// mul_q16_wide's value, (col·k + 2^15) >> 16, in its 64-bit form (k > 2^16 here).
+[[gnu::noinline]] void add3_acc_wide(uint64_t acc[3], const uint32_t col[3], uint32_t k) {
+  for (int c = 0; c < 3; ++c) acc[c] += (uint64_t{col[c]} * k + 0x8000u) >> 16;
+}
+#endif
+
 namespace {
 
 using internal::Dir;
@@ -351,8 +358,8 @@ constexpr DiscPolygon kDiscPolygon = make_disc_polygon();
 
 // The pow table's argument t = |n − h|²/2 (Blinn, h = normalize(l + v)) or |r − v|²/2 (Phong,
 // r = 2(n·l)n − l), for n·l > 0 (ndl16 = n·l Q.16); 2^29 (cos = 0) where h is undefined.
-// Always inlined into its two callers: it runs per pixel and per area-light sample, where a
-// call costs more than the body.
+// Always inlined into its two callers on every core but Armv6-M (lobe_t_outline): it runs per pixel
+// and per area-light sample, where a call costs more than the body.
 __attribute__((always_inline)) inline uint32_t lobe_t(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v,
                                                       uint32_t ndl16) {
   uint32_t t = 1u << 29;
@@ -374,6 +381,14 @@ __attribute__((always_inline)) inline uint32_t lobe_t(const LightingSetup& setup
   return t;
 }
 
+// Armv6-M: lobe_t's one out-of-line copy (the parts with the least flash), for lobe() and shade()'s
+// fast form, which computes t itself only for a point light or Phong's model (the benchmark's
+// directional Blinn lights read their precomputed h).
+[[gnu::noinline, maybe_unused]] uint32_t lobe_t_outline(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v,
+                                                        uint32_t ndl16) {
+  return lobe_t(setup, n, l, v, ndl16);
+}
+
 // pow_t's one out-of-line copy on Armv6-M (the parts with the least flash), for the spot factor
 // and the general and area forms' specular lobes; shade()'s fast form keeps its specular pow_t
 // inline (the benchmark's path), and other cores inline every call.
@@ -383,8 +398,8 @@ template <typename P>
 }
 
 // (n⊙h)^s (Blinn) or (r⊙v)^s (Phong) in Q.16, for n·l > 0.
-uint32_t lobe(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
-  if constexpr (kCompactCode) return pow_outline(setup.shiny, lobe_t(setup, n, l, v, ndl16));
+FIXSHADE_V6M_OUTLINE uint32_t lobe(const LightingSetup& setup, Vec3u n, Vec3u l, Vec3u v, uint32_t ndl16) {
+  if constexpr (kCompactCode) return pow_outline(setup.shiny, lobe_t_outline(setup, n, l, v, ndl16));
   return pow_t(setup.shiny, lobe_t(setup, n, l, v, ndl16));
 }
 
@@ -398,6 +413,18 @@ uint32_t q16_of_q28(int32_t c) {
 // point, not per sample.
 FIXSHADE_V6M_OUTLINE int64_t dot_e(const int64_t r[3], Vec3u e) {
   return r[0] * e.x.raw() + r[1] * e.y.raw() + r[2] * e.z.raw();
+}
+
+// out = base + ((cu·u + cw·w) >> frac) per component, u and w the light's half-edges or radius
+// vectors (raw int32): a point of the light's plane relative to the shaded point, for coefficients
+// cu, cw with frac fraction bits. Every caller's |cu|, |cw| ≤ 2^30.04 (the polygon's Q.30
+// vertices; Q.14 samples and clamped offsets ≤ 2^14), so |cu·u_c + cw·w_c| < 2^62.1: exact.
+// Armv6-M's one copy for the polygon's vertices and the representative point (the parts with the
+// least flash; the samples keep their inline form); other cores inline their forms.
+[[gnu::noinline, maybe_unused]] void on_plane(const int64_t base[3], const AreaGeometry& a, int64_t cu, int64_t cw,
+                                              int frac, int64_t out[3]) {
+  const int32_t u[3] = {a.u.x.raw(), a.u.y.raw(), a.u.z.raw()}, w[3] = {a.w.x.raw(), a.w.y.raw(), a.w.z.raw()};
+  for (int c = 0; c < 3; ++c) out[c] = base[c] + internal::asr64(cu * u[c] + cw * w[c], frac);
 }
 
 // The representative point's specular factor S in Q.28 (light.hpp, lighting.hpp).
@@ -427,11 +454,17 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   if (!a.disc) {
     int64_t su = dot_e(off, a.uhat) / a.ulen;  // Q.14
     int64_t sw = dot_e(off, a.what) / a.wlen;
-    su = su < -16384 ? -16384 : (su > 16384 ? 16384 : su);
-    sw = sw < -16384 ? -16384 : (sw > 16384 ? 16384 : sw);
-    pt[0] = rel[0] + ((su * a.u.x.raw() + sw * a.w.x.raw()) >> 14);
-    pt[1] = rel[1] + ((su * a.u.y.raw() + sw * a.w.y.raw()) >> 14);
-    pt[2] = rel[2] + ((su * a.u.z.raw() + sw * a.w.z.raw()) >> 14);
+    // To [−1, 1] in Q.14 (Armv6-M: one copy for both).
+    const auto clamp_q14 = [](int64_t c) FIXSHADE_V6M_OUTLINE { return c < -16384 ? -16384 : (c > 16384 ? 16384 : c); };
+    su = clamp_q14(su);
+    sw = clamp_q14(sw);
+    if constexpr (kCompactCode) {
+      on_plane(rel, a, su, sw, 14, pt);
+    } else {
+      pt[0] = rel[0] + ((su * a.u.x.raw() + sw * a.w.x.raw()) >> 14);
+      pt[1] = rel[1] + ((su * a.u.y.raw() + sw * a.w.y.raw()) >> 14);
+      pt[2] = rel[2] + ((su * a.u.z.raw() + sw * a.w.z.raw()) >> 14);
+    }
   } else {
     Vec3u od{};
     VecLength ol{};
@@ -482,7 +515,18 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
   if (a.exact) {
     Dir d[kDiscSides > 4 ? kDiscSides : 4];
     int m = 0;
-    if (!a.disc) {
+    if constexpr (kCompactCode) {
+      // One loop for both shapes: the rectangle's ±u ± w as Q.30 coefficients ±2^30, exactly.
+      static constexpr int8_t kSu[4] = {1, 1, -1, -1}, kSw[4] = {1, -1, -1, 1};
+      m = a.disc ? kDiscSides : 4;
+      for (int k = 0; k < m; ++k) {
+        const int64_t c = a.disc ? kDiscPolygon.c[kDiscSides - 1 - k] : int64_t{kSu[k]} * (int64_t{1} << 30);
+        const int64_t s = a.disc ? kDiscPolygon.s[kDiscSides - 1 - k] : int64_t{kSw[k]} * (int64_t{1} << 30);
+        int64_t r[3];
+        on_plane(rel, a, c, s, 30, r);
+        d[k] = internal::to_dir(r[0], r[1], r[2]);
+      }
+    } else if (!a.disc) {
       // Clockwise around e (u → −w → …): counter-clockwise seen from the lit side.
       static constexpr int kSu[4] = {1, 1, -1, -1}, kSw[4] = {1, -1, -1, 1};
       for (int k = 0; k < 4; ++k)
@@ -666,7 +710,8 @@ namespace {
 
 using lighting_detail::add3_acc;
 
-// add3_acc out of line, for the general form's copy of light_terms.
+// add3_acc out of line, for the general form's copy of light_terms and (Armv6-M) a positional light's
+// ambient term.
 [[gnu::noinline, maybe_unused]] void add3_acc_outline(uint64_t acc[3], const uint32_t col[3], uint32_t k) {
   add3_acc(acc, col, k);
 }
@@ -676,6 +721,35 @@ template <bool kOutline>
     add3_acc_outline(acc, col, k);
   else
     add3_acc(acc, col, k);
+}
+
+// Armv6-M: the start of light_terms for a point or spot light, one copy for shade()'s fast and
+// general forms (the parts with the least flash; a directional light, the benchmark's, does not
+// call it): its direction *l from p (false if the light is at p), its attenuation times spot factor
+// *s (Q16.16; 65536 on entry) and its ambient term added to acc. Other cores inline light_terms'
+// own form of the same code.
+[[gnu::noinline, maybe_unused]] bool positional_terms_outline(const PreparedLight& L, Vec3q p, Vec3u* l, uint32_t* s,
+                                                              uint64_t acc[3]) {
+  using namespace lighting_detail;
+  const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
+  const int64_t dy = int64_t{L.position.y.raw()} - p.y.raw();
+  const int64_t dz = int64_t{L.position.z.raw()} - p.z.raw();
+  const bool need_len = kHasAttenuation && L.attenuated;
+  VecLength len{};
+  const bool l_valid = normalize_len64(dx, dy, dz, l, need_len ? &len : nullptr);
+  if constexpr (kHasAttenuation) {
+    if (need_len) *s = attenuation(L, l_valid ? &len : nullptr);
+  }
+  if constexpr (kHasSpot) {
+    if (L.spot) {
+      const uint32_t ts = l_valid ? sum2(*l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
+      uint32_t spot = 0;
+      if (ts <= L.spot_tcut) spot = pow_outline(L.spot_pow, ts);
+      *s = mul_q16_small(*s, spot);
+    }
+  }
+  if (L.ambient) add3_acc_outline(acc, L.amb, *s);
+  return l_valid;
 }
 
 // The terms of one point, spot or directional light at (p, n) seen from v, added to acc: the body
@@ -693,24 +767,28 @@ template <bool kGeneralCopy>
   if constexpr (kHasPositional) {
     if (L.type != LightType::kDirectional) {
       positional = true;
-      const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
-      const int64_t dy = int64_t{L.position.y.raw()} - p.y.raw();
-      const int64_t dz = int64_t{L.position.z.raw()} - p.z.raw();
-      const bool need_len = kHasAttenuation && L.attenuated;
-      VecLength len{};
-      l_valid = normalize_len64(dx, dy, dz, &l, need_len ? &len : nullptr);
-      if constexpr (kHasAttenuation) {
-        if (need_len) s = attenuation(L, l_valid ? &len : nullptr);
-      }
-      if constexpr (kHasSpot) {
-        if (L.spot) {
-          const uint32_t ts = l_valid ? sum2(l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
-          uint32_t spot = 0;
-          if (ts <= L.spot_tcut) spot = kCompactCode ? pow_outline(L.spot_pow, ts) : pow_t(L.spot_pow, ts);
-          s = mul_q16_small(s, spot);
+      if constexpr (kCompactCode) {
+        l_valid = positional_terms_outline(L, p, &l, &s, acc);
+      } else {
+        const int64_t dx = int64_t{L.position.x.raw()} - p.x.raw();
+        const int64_t dy = int64_t{L.position.y.raw()} - p.y.raw();
+        const int64_t dz = int64_t{L.position.z.raw()} - p.z.raw();
+        const bool need_len = kHasAttenuation && L.attenuated;
+        VecLength len{};
+        l_valid = normalize_len64(dx, dy, dz, &l, need_len ? &len : nullptr);
+        if constexpr (kHasAttenuation) {
+          if (need_len) s = attenuation(L, l_valid ? &len : nullptr);
         }
+        if constexpr (kHasSpot) {
+          if (L.spot) {
+            const uint32_t ts = l_valid ? sum2(l, L.spot_dir) : (1u << 29);  // −l·s = 0 if l = 0
+            uint32_t spot = 0;
+            if (ts <= L.spot_tcut) spot = pow_t(L.spot_pow, ts);
+            s = mul_q16_small(s, spot);
+          }
+        }
+        if (L.ambient) add3<kGeneralCopy>(acc, L.amb, s);
       }
-      if (L.ambient) add3<kGeneralCopy>(acc, L.amb, s);
     }
   }
   if (!L.diffuse && !L.specular) return;
@@ -740,7 +818,7 @@ template <bool kGeneralCopy>
     if (h_precomputed)
       t = L.h_valid ? dist2(n, L.h) : 1u << 29;  // h precomputed (directional light, infinite viewer)
     else
-      t = lobe_t(setup, n, l, v, ndl16);
+      t = kCompactCode ? lobe_t_outline(setup, n, l, v, ndl16) : lobe_t(setup, n, l, v, ndl16);
     if constexpr (kCompactCode && kGeneralCopy)
       add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_outline(setup.shiny, t)));
     else
