@@ -4,6 +4,7 @@
 
 #include "fixshade/fixed.hpp"
 #include "fixshade/internal/imath.hpp"
+#include "fixshade/internal/vertex.hpp"
 
 namespace fixshade::internal {
 
@@ -45,6 +46,29 @@ int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, int axis, int32_t
     }
   }
   return m;
+}
+
+int clip_triangle_planes(ClipVertex* a, ClipVertex* b, uint8_t oc_or, int32_t guard, ClipVertex** result) {
+  struct Plane {
+    uint8_t bit, axis;
+    int8_t sign;
+    bool guarded;
+  };
+  static constexpr Plane kPlanes[6] = {{kClipNear, 2, 1, false},  {kClipFar, 2, -1, false},  {kClipLeft, 0, 1, true},
+                                       {kClipRight, 0, -1, true}, {kClipBottom, 1, 1, true}, {kClipTop, 1, -1, true}};
+  int n = 3;
+  ClipVertex* in = a;
+  ClipVertex* out = b;
+  for (const Plane& q : kPlanes) {
+    if ((oc_or & q.bit) == 0) continue;
+    n = clip_polygon(in, n, out, q.axis, q.sign, q.guarded ? guard : 1);
+    ClipVertex* tmp = in;
+    in = out;
+    out = tmp;
+    if (n < 3) break;
+  }
+  *result = in;
+  return n;
 }
 
 }  // namespace fixshade::internal

@@ -705,28 +705,7 @@ int clip_triangle(const Prepared& p, const uint16_t idx[3], uint8_t oc_or, ClipV
     clip_coords(p.transform, p.mesh->positions[idx[k]], buf_a[k].c);
     for (int j = 0; j < 3; ++j) buf_a[k].bary[j] = (j == k) ? (1 << 30) : 0;
   }
-  int n = 3;
-  ClipVertex* in = buf_a;
-  ClipVertex* out = buf_b;
-  struct Plane {
-    uint8_t bit;
-    int axis;
-    int32_t sign;
-    int32_t k;
-  };
-  const int32_t g = p.transform.guard;
-  const Plane planes[6] = {{kClipNear, 2, 1, 1},   {kClipFar, 2, -1, 1},   {kClipLeft, 0, 1, g},
-                           {kClipRight, 0, -1, g}, {kClipBottom, 1, 1, g}, {kClipTop, 1, -1, g}};
-  for (const Plane& pl : planes) {
-    if ((oc_or & pl.bit) == 0) continue;
-    n = clip_polygon(in, n, out, pl.axis, pl.sign, pl.k);
-    ClipVertex* tmp = in;
-    in = out;
-    out = tmp;
-    if (n < 3) break;
-  }
-  *result = in;
-  return n;
+  return clip_triangle_planes(buf_a, buf_b, oc_or, p.transform.guard, result);
 }
 
 // round(Σ w_j·a_j / 2^30) for Q2.30 weights summing to 2^30.

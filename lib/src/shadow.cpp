@@ -318,28 +318,8 @@ Status render_shadow_map(const ShadowMap& map, const Mesh& mesh, const Mat4& mod
         oc_and = static_cast<uint8_t>(oc_and & oc);
       }
       if (oc_and != 0) continue;
-      int n = 3;
       internal::ClipVertex* in = a;
-      internal::ClipVertex* out = b;
-      if (oc_or != 0) {
-        // The six planes, a table in flash; the guard band's planes scale w by the guard factor.
-        struct Plane {
-          uint8_t bit, axis;
-          int8_t sign;
-          bool guarded;
-        };
-        static constexpr Plane kPlanes[6] = {{internal::kClipNear, 2, 1, false},  {internal::kClipFar, 2, -1, false},
-                                             {internal::kClipLeft, 0, 1, true},   {internal::kClipRight, 0, -1, true},
-                                             {internal::kClipBottom, 1, 1, true}, {internal::kClipTop, 1, -1, true}};
-        for (const Plane& q : kPlanes) {
-          if ((oc_or & q.bit) == 0) continue;
-          n = internal::clip_polygon(in, n, out, q.axis, q.sign, q.guarded ? xf.guard : 1);
-          internal::ClipVertex* tmp = in;
-          in = out;
-          out = tmp;
-          if (n < 3) break;
-        }
-      }
+      const int n = oc_or != 0 ? internal::clip_triangle_planes(a, b, oc_or, xf.guard, &in) : 3;
       if (n < 3) continue;
       int32_t sx[12], sy[12], av[12];
       bool ok = true;

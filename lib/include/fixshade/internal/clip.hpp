@@ -20,4 +20,10 @@ struct ClipVertex {
 // weights are those of the interpolation, summing to exactly 2^30.
 int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, int axis, int32_t sign, int32_t k);
 
+// A triangle (a[0..3)) clipped against every plane that oc_or, the or of its vertices' outcodes,
+// names (near, far, and the sides of the guard band, whose planes scale w by guard): clip_polygon
+// per plane, alternating between a and b (12 vertices each). Returns the polygon's vertex count
+// (< 3: nothing is left) and sets *result to the buffer that holds it.
+int clip_triangle_planes(ClipVertex* a, ClipVertex* b, uint8_t oc_or, int32_t guard, ClipVertex** result);
+
 }  // namespace fixshade::internal
