@@ -756,7 +756,9 @@ template <bool kOutline>
 // of shade()'s loop. kGeneralCopy (the general form's one out-of-line copy): the light's diffuse
 // and specular terms are multiplied by its shadow map's visibility (ambient is not) unless map is
 // null, and the specular lobe of a point light or a local viewer is lobe()'s out-of-line copy.
-template <bool kGeneralCopy>
+// kDirectionalBlinn: the caller has sent every other light elsewhere (a directional light under
+// Blinn's model with the infinite viewer only), so the positional and lobe code is left out.
+template <bool kGeneralCopy, bool kDirectionalBlinn = false>
 [[gnu::always_inline]] inline void light_terms(const LightingSetup& setup, const PreparedLight& L, Vec3q p, Vec3u n,
                                                Vec3u v, uint64_t acc[3], const ShadowMap* map) {
   using namespace lighting_detail;
@@ -764,7 +766,7 @@ template <bool kGeneralCopy>
   bool l_valid = true;
   bool positional = false;
   uint32_t s = 65536;  // att·spot, Q16.16
-  if constexpr (kHasPositional) {
+  if constexpr (kHasPositional && !kDirectionalBlinn) {
     if (L.type != LightType::kDirectional) {
       positional = true;
       if constexpr (kCompactCode) {
@@ -807,8 +809,8 @@ template <bool kGeneralCopy>
   if constexpr (kHasSpecular) {
     if (!L.specular) return;
     uint32_t t;
-    const bool h_precomputed =
-        (!kHasPhongSpecular || setup.blinn) && !positional && !(kHasLocalViewer && setup.local_viewer);
+    const bool h_precomputed = kDirectionalBlinn || ((!kHasPhongSpecular || setup.blinn) && !positional &&
+                                                     !(kHasLocalViewer && setup.local_viewer));
     if constexpr (kGeneralCopy) {
       if (!h_precomputed) {
         add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, lobe(setup, n, l, v, ndl16)));
@@ -890,10 +892,20 @@ template <bool kGeneral>
   }
   const int count = setup.count;
   for (int i = 0; i < count; ++i) {
-    if constexpr (kGeneral && kSplitShade)
-      light_terms_general(setup, setup.lights[i], p, n, v, acc, nullptr);
-    else
-      light_terms<false>(setup, setup.lights[i], p, n, v, acc, nullptr);
+    const PreparedLight& L = setup.lights[i];
+    if constexpr (kGeneral && kSplitShade) {
+      light_terms_general(setup, L, p, n, v, acc, nullptr);
+    } else if constexpr (kCompactCode && kSplitShade) {
+      // Armv6-M (the parts with the least flash): the fast form keeps a directional Blinn light
+      // (the benchmark's) inline and sends point, spot and Phong lights to the general form's one
+      // copy, which computes the same terms (no map: unshadowed; v is the infinite viewer's).
+      if ((!kHasPositional || L.type == LightType::kDirectional) && (!kHasPhongSpecular || setup.blinn))
+        light_terms<false, true>(setup, L, p, n, v, acc, nullptr);
+      else
+        light_terms_general(setup, L, p, n, v, acc, nullptr);
+    } else {
+      light_terms<false>(setup, L, p, n, v, acc, nullptr);
+    }
   }
   if constexpr (kGeneral && (kHasArea || kHasShadow)) {
     if (setup.extra_count != 0) shade_extra(setup, p, n, v, acc);
