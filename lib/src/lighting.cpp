@@ -805,7 +805,9 @@ template <bool kGeneralCopy, bool kDirectionalBlinn = false>
       s = mul_q16_small(s, vis);
     }
   }
-  if (L.diffuse) add3<kGeneralCopy>(acc, L.dif, mul_q16_small(s, min_u32(ndl16, 65536)));
+  // Armv6-M: the directional Blinn light's two products are add3_acc's one out-of-line copy too.
+  constexpr bool kOutline = kGeneralCopy || (kCompactCode && kDirectionalBlinn);
+  if (L.diffuse) add3<kOutline>(acc, L.dif, mul_q16_small(s, min_u32(ndl16, 65536)));
   if constexpr (kHasSpecular) {
     if (!L.specular) return;
     uint32_t t;
@@ -824,7 +826,7 @@ template <bool kGeneralCopy, bool kDirectionalBlinn = false>
     if constexpr (kCompactCode && kGeneralCopy)
       add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_outline(setup.shiny, t)));
     else
-      add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
+      add3<kOutline>(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
   }
 }
 
