@@ -668,7 +668,10 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
     k = k < 1 ? 1 : k;
     const int64_t L = m.light_size.raw();
     const int64_t tau_near = texel(near);
-    const auto clampr = [&](int64_t r) { return r < (int64_t{k} << 16) ? (int64_t{k} << 16) : (r > rmax ? rmax : r); };
+    // Armv6-M: one copy for both radii.
+    const auto clampr = [&](int64_t r) FIXSHADE_V6M_OUTLINE {
+      return r < (int64_t{k} << 16) ? (int64_t{k} << 16) : (r > rmax ? rmax : r);
+    };
     const int64_t rs = clampr(
         static_cast<int64_t>((static_cast<uint64_t>(L) * static_cast<uint64_t>(w - near)) / static_cast<uint64_t>(w)) *
         65536 / (tau_near > 0 ? tau_near : 1));
