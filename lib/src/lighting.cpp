@@ -315,12 +315,8 @@ FIXSHADE_V6M_COLD Status prepare_lighting(const LightingParams& params, const Ma
   st.needs_position = positional || (specular && st.local_viewer);
   st.features = fx;
   st.general = st.local_viewer || st.extra_count != 0;
-  if constexpr (kCompactCode && (kHasArea || kHasShadow)) {
-    // Armv6-M: shade()'s fast form handles directional Blinn lights alone (lighting.hpp).
-    if (kHasPhongSpecular && !st.blinn) st.general = true;
-    for (int i = 0; i < st.count; ++i)
-      if (kHasPositional && st.lights[i].type != LightType::kDirectional) st.general = true;
-  }
+  // Armv6-M: shade()'s fast form takes Blinn's model alone.
+  if (kCompactCode && (kHasArea || kHasShadow) && kHasPhongSpecular && !st.blinn) st.general = true;
   return Status::kOk;
 }
 
@@ -907,10 +903,14 @@ template <bool kGeneral>
     if constexpr (kGeneral && kSplitShade) {
       light_terms_general(setup, L, p, n, v, acc, nullptr);
     } else if constexpr (kCompactCode && kSplitShade) {
-      // Armv6-M (the parts with the least flash): the fast form's lights are directional Blinn
-      // lights (the benchmark's); a setup with a point, spot or Phong light takes the general form
-      // (prepare_lighting sets general).
-      light_terms<false, true>(setup, L, p, n, v, acc, nullptr);
+      // Armv6-M (the parts with the least flash): the fast form keeps a directional light (the
+      // benchmark's) inline, under Blinn's model (Phong's takes the general form: prepare_lighting
+      // sets general), and sends point and spot lights to the general form's one copy, which
+      // computes the same terms (no map: unshadowed; v is the infinite viewer's).
+      if (!kHasPositional || L.type == LightType::kDirectional)
+        light_terms<false, true>(setup, L, p, n, v, acc, nullptr);
+      else
+        light_terms_general(setup, L, p, n, v, acc, nullptr);
     } else {
       light_terms<false>(setup, L, p, n, v, acc, nullptr);
     }
