@@ -315,6 +315,8 @@ FIXSHADE_V6M_COLD Status prepare_lighting(const LightingParams& params, const Ma
   st.needs_position = positional || (specular && st.local_viewer);
   st.features = fx;
   st.general = st.local_viewer || st.extra_count != 0;
+  // Armv6-M: shade()'s fast form takes Blinn's model alone.
+  if (kCompactCode && (kHasArea || kHasShadow) && kHasPhongSpecular && !st.blinn) st.general = true;
   return Status::kOk;
 }
 
@@ -662,7 +664,10 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
     k = k < 1 ? 1 : k;
     const int64_t L = m.light_size.raw();
     const int64_t tau_near = texel(near);
-    const auto clampr = [&](int64_t r) { return r < (int64_t{k} << 16) ? (int64_t{k} << 16) : (r > rmax ? rmax : r); };
+    // Armv6-M: one copy for both radii.
+    const auto clampr = [&](int64_t r) FIXSHADE_V6M_OUTLINE {
+      return r < (int64_t{k} << 16) ? (int64_t{k} << 16) : (r > rmax ? rmax : r);
+    };
     const int64_t rs = clampr(
         static_cast<int64_t>((static_cast<uint64_t>(L) * static_cast<uint64_t>(w - near)) / static_cast<uint64_t>(w)) *
         65536 / (tau_near > 0 ? tau_near : 1));
@@ -756,7 +761,9 @@ template <bool kOutline>
 // of shade()'s loop. kGeneralCopy (the general form's one out-of-line copy): the light's diffuse
 // and specular terms are multiplied by its shadow map's visibility (ambient is not) unless map is
 // null, and the specular lobe of a point light or a local viewer is lobe()'s out-of-line copy.
-template <bool kGeneralCopy>
+// kDirectionalBlinn: the caller has sent every other light elsewhere (a directional light under
+// Blinn's model with the infinite viewer only), so the positional and lobe code is left out.
+template <bool kGeneralCopy, bool kDirectionalBlinn = false>
 [[gnu::always_inline]] inline void light_terms(const LightingSetup& setup, const PreparedLight& L, Vec3q p, Vec3u n,
                                                Vec3u v, uint64_t acc[3], const ShadowMap* map) {
   using namespace lighting_detail;
@@ -764,7 +771,7 @@ template <bool kGeneralCopy>
   bool l_valid = true;
   bool positional = false;
   uint32_t s = 65536;  // att·spot, Q16.16
-  if constexpr (kHasPositional) {
+  if constexpr (kHasPositional && !kDirectionalBlinn) {
     if (L.type != LightType::kDirectional) {
       positional = true;
       if constexpr (kCompactCode) {
@@ -803,12 +810,14 @@ template <bool kGeneralCopy>
       s = mul_q16_small(s, vis);
     }
   }
-  if (L.diffuse) add3<kGeneralCopy>(acc, L.dif, mul_q16_small(s, min_u32(ndl16, 65536)));
+  // Armv6-M: the directional Blinn light's two products are add3_acc's one out-of-line copy too.
+  constexpr bool kOutline = kGeneralCopy || (kCompactCode && kDirectionalBlinn);
+  if (L.diffuse) add3<kOutline>(acc, L.dif, mul_q16_small(s, min_u32(ndl16, 65536)));
   if constexpr (kHasSpecular) {
     if (!L.specular) return;
     uint32_t t;
-    const bool h_precomputed =
-        (!kHasPhongSpecular || setup.blinn) && !positional && !(kHasLocalViewer && setup.local_viewer);
+    const bool h_precomputed = kDirectionalBlinn || ((!kHasPhongSpecular || setup.blinn) && !positional &&
+                                                     !(kHasLocalViewer && setup.local_viewer));
     if constexpr (kGeneralCopy) {
       if (!h_precomputed) {
         add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, lobe(setup, n, l, v, ndl16)));
@@ -822,7 +831,7 @@ template <bool kGeneralCopy>
     if constexpr (kCompactCode && kGeneralCopy)
       add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_outline(setup.shiny, t)));
     else
-      add3<kGeneralCopy>(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
+      add3<kOutline>(acc, L.spe, mul_q16_small(s, pow_t(setup.shiny, t)));
   }
 }
 
@@ -890,10 +899,21 @@ template <bool kGeneral>
   }
   const int count = setup.count;
   for (int i = 0; i < count; ++i) {
-    if constexpr (kGeneral && kSplitShade)
-      light_terms_general(setup, setup.lights[i], p, n, v, acc, nullptr);
-    else
-      light_terms<false>(setup, setup.lights[i], p, n, v, acc, nullptr);
+    const PreparedLight& L = setup.lights[i];
+    if constexpr (kGeneral && kSplitShade) {
+      light_terms_general(setup, L, p, n, v, acc, nullptr);
+    } else if constexpr (kCompactCode && kSplitShade) {
+      // Armv6-M (the parts with the least flash): the fast form keeps a directional light (the
+      // benchmark's) inline, under Blinn's model (Phong's takes the general form: prepare_lighting
+      // sets general), and sends point and spot lights to the general form's one copy, which
+      // computes the same terms (no map: unshadowed; v is the infinite viewer's).
+      if (!kHasPositional || L.type == LightType::kDirectional)
+        light_terms<false, true>(setup, L, p, n, v, acc, nullptr);
+      else
+        light_terms_general(setup, L, p, n, v, acc, nullptr);
+    } else {
+      light_terms<false>(setup, L, p, n, v, acc, nullptr);
+    }
   }
   if constexpr (kGeneral && (kHasArea || kHasShadow)) {
     if (setup.extra_count != 0) shade_extra(setup, p, n, v, acc);
