@@ -1495,9 +1495,13 @@ template <bool kPhong>
     if (kDiagnostics && ctx.p->coverage_counts != nullptr) count_coverage(ctx, t);
   }
   uint32_t covered = 0;
-  // Armv6-M: a sliver of constant colour takes the per-pixel path below, so the constant pass
-  // has no clamping loop (the parts with the least flash; slivers are rare).
-  if (constant && !ctx.dithered() && !(kCompactCode && g.clamped)) {
+  // Armv6-M: a constant colour without dither takes the packed Gouraud pass with zero colour
+  // steps, so it has no span loop of its own (the parts with the least flash): the packed word
+  // of its units is its RGB565 colour (s.color) at every pixel, and depth is the same plane
+  // stepped the same way (modulo 2^32). A sliver of constant colour takes the per-pixel path
+  // below (slivers are rare).
+  constexpr bool kConstantPacked = kCompactCode && kPacked;
+  if (!kConstantPacked && constant && !ctx.dithered() && !(kCompactCode && g.clamped)) {
     ConstantShader sh{ctx, g, pl.depth, s.color};
     covered = walk_rows(t, ctx, sh);
   } else if constexpr (kPhong) {
@@ -1506,7 +1510,8 @@ template <bool kPhong>
   } else {
     using Colour = SlotList<Slot::kDepth, Slot::kR, Slot::kG, Slot::kB>;
     using Wide = std::conditional_t<kPerspective, Colour::Plus<Slot::kQ>, Colour>;
-    if (constant) {  // dithered constant colour (Armv6-M: or a sliver): the per-pixel path with constant units
+    // Dithered constant colour (Armv6-M: or a sliver): the per-pixel path with constant units.
+    if (constant && !(kConstantPacked && !g.clamped && !ctx.dithered())) {
       const auto flat = [](int32_t u) { return Plane{u, 0, 0, u, u}; };
       pl.r = flat(s.flat_units.r >> (16 - kColorFrac));
       pl.g = flat(s.flat_units.g >> (16 - kColorFrac));
@@ -1514,7 +1519,7 @@ template <bool kPhong>
       WideShader<Colour> sh{ctx, g, pl};
       covered = walk_rows(t, ctx, sh);
     } else if (kPacked && !g.clamped && !ctx.dithered()) {
-      PackedShader sh(ctx, g, pl);
+      const PackedShader sh(ctx, g, pl, kConstantPacked && constant ? &s.flat_units : nullptr);
       covered = packed_walk(sh.tri, t, ctx.row_begin, ctx.row_end, ctx.width);
     } else {
       WideShader<Wide> sh{ctx, g, pl};

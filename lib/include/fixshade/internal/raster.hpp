@@ -297,17 +297,40 @@ uint32_t packed_rows(const PackedTriangle& t, const RowBatch& batch);
 
 struct PackedShader {
   PackedTriangle tri;
-  PackedShader(const RasterContext& ctx, const TriangleGradients& g, const Slots<Plane>& pl) {
-    const Plane* const src[4] = {&pl.depth, &pl.r, &pl.g, &pl.b};
-    for (int i = 0; i < 4; ++i)
-      tri.v[i] = {static_cast<uint32_t>(src[i]->at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(src[i]->dx),
-                  static_cast<uint32_t>(src[i]->dy)};
+  // constant ≠ nullptr (Armv6-M's constant colour; other cores never pass it): a constant colour,
+  // its units (16 fraction bits, as color_packed requires) with zero steps, so the packed word is
+  // pack565(*constant) at every pixel; pl's colour planes are not read.
+  PackedShader(const RasterContext& ctx, const TriangleGradients& g, const Slots<Plane>& pl,
+               [[maybe_unused]] const ColorUnits* constant = nullptr) {
+    if constexpr (kCompactCode) {
+      const auto linear = [&g](const Plane& p) {
+        return PackedTriangle::Linear{static_cast<uint32_t>(p.at(0, 0, g.px_ref, g.py_ref)),
+                                      static_cast<uint32_t>(p.dx), static_cast<uint32_t>(p.dy)};
+      };
+      tri.v[0] = linear(pl.depth);
+      if (constant != nullptr) {
+        tri.v[1] = {static_cast<uint32_t>(constant->r), 0, 0};
+        tri.v[2] = {static_cast<uint32_t>(constant->g), 0, 0};
+        tri.v[3] = {static_cast<uint32_t>(constant->b), 0, 0};
+        tri.steps = make_packed_steps(pl.depth.dx, 0, 0, 0);
+      } else {
+        tri.v[1] = linear(pl.r);
+        tri.v[2] = linear(pl.g);
+        tri.v[3] = linear(pl.b);
+        tri.steps = make_packed_steps(pl.depth.dx, pl.r.dx, pl.g.dx, pl.b.dx);
+      }
+    } else {
+      const Plane* const src[4] = {&pl.depth, &pl.r, &pl.g, &pl.b};
+      for (int i = 0; i < 4; ++i)
+        tri.v[i] = {static_cast<uint32_t>(src[i]->at(0, 0, g.px_ref, g.py_ref)), static_cast<uint32_t>(src[i]->dx),
+                    static_cast<uint32_t>(src[i]->dy)};
+    }
     tri.color = ctx.rows.color;
     tri.depth = ctx.rows.depth;
     tri.band_y = ctx.rows.band_y;
     tri.color_stride = ctx.rows.color_stride;
     tri.depth_stride = ctx.rows.depth_stride;
-    tri.steps = make_packed_steps(pl.depth.dx, pl.r.dx, pl.g.dx, pl.b.dx);
+    if constexpr (!kCompactCode) tri.steps = make_packed_steps(pl.depth.dx, pl.r.dx, pl.g.dx, pl.b.dx);
     tri.depth_test = ctx.depth_test;
   }
 };
