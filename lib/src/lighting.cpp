@@ -268,9 +268,14 @@ FIXSHADE_V6M_COLD Status prepare_lighting(const LightingParams& params, const Ma
       // by the 32-bit normalize.
       auto x = static_cast<int32_t>(unit30(lx)), y = static_cast<int32_t>(unit30(ly));
       const int64_t z = unit30(lz) + (int64_t{1} << 30);
-      const bool wide = z > INT32_MAX;
-      if (wide) x /= 2, y /= 2;
-      L.h_valid = normalize(x, y, static_cast<int32_t>(wide ? z / 2 : z), &L.h);
+      if constexpr (kCompactCode) {
+        // Armv6-M: normalize64's one copy, the same h (above) in less flash (per draw).
+        L.h_valid = normalize64(x, y, z, &L.h);
+      } else {
+        const bool wide = z > INT32_MAX;
+        if (wide) x /= 2, y /= 2;
+        L.h_valid = normalize(x, y, static_cast<int32_t>(wide ? z / 2 : z), &L.h);
+      }
     } else {
       // The features are recorded in every build; without point_light (spot_light) the light's
       // (cone's) fields are not filled: prepare() refuses the draw naming the feature, and
@@ -561,10 +566,10 @@ uint32_t representative_specular(const LightingSetup& setup, const AreaGeometry&
         const uint32_t cl = q16_of_q28(-dot_q28(a.e, l));
         const uint32_t cs = q16_of_q28(dot_q28(n, l));
         if (cl == 0 || cs == 0) continue;
-        // The floating forms inline on every core: this runs per sample.
-        const Fl wgt =
-            internal::fl_mul<true>(a.area_n, internal::fl_recip<true>(internal::fl_from_u64<true>(len.sq, len.sq_exp)));
-        uint64_t wq = internal::fl_fixed<true>(wgt, 30);
+        // The floating forms run per sample: inline on most cores; Armv6-M calls their one copy each
+        // (the parts with the least flash, where a sampled area light takes seconds per frame).
+        const Fl wgt = internal::fl_mul(a.area_n, internal::fl_recip(internal::fl_from_u64(len.sq, len.sq_exp)));
+        uint64_t wq = internal::fl_fixed(wgt, 30);
         if (wq > (uint64_t{1} << 40)) wq = uint64_t{1} << 40;
         const uint64_t wl = (wq * cl) >> 16;
         if (!a.exact) gsum += (wl * cs) >> 16;
