@@ -386,6 +386,9 @@ __attribute__((always_inline)) inline void packed_span_body(uint16_t* cp, uint16
 }
 #undef FIXSHADE_CHUNK
 
+#if !defined(FIXSHADE_SPAN_V6M)
+// Not compiled where the Armv6-M assembly loop is (at -O1 and above, not -Os): packed_part and
+// packed_rows inline that loop, and nothing else in the library calls packed_span there.
 void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, [[maybe_unused]] int32_t room, uint32_t z, uint32_t r,
                  uint32_t g, uint32_t b, const PackedSteps& s) {
 #if defined(FIXSHADE_SPAN_SSE2)
@@ -395,14 +398,9 @@ void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, [[maybe_unused]] int32_t
   }
 #endif
   ChunkColor st{r, g, s.r_chunk, s.g_chunk, b, s.b_chunk};
-  if constexpr (kCompactCode) {
-    // Armv6-M: the library's spans never come here (packed_part inlines the assembly loop), so
-    // this copy takes the C loop, the same pixels in less flash (the parts with the least flash).
-    packed_span_c(cp, zp, n, z, &st, s);
-    return;
-  }
   packed_span_body(cp, zp, n, z, &st, s);
 }
+#endif
 
 #if defined(FIXSHADE_SPAN_V7M)
 // The span pass over one batch of rows (RowWalker::next): everything a row needs is recomputed
@@ -607,10 +605,6 @@ bool RowWalker::start(const scanline::Triangle& t, int32_t row_begin, int32_t ro
   else
     scanline::start_edge(shrt, t.x[1], t.y[1], t.x[2], t.y[2], lo_);
   return true;
-}
-
-void RowWalker::switch_short() {
-  scanline::start_edge(t_->long_left ? right_ : left_, t_->x[1], t_->y[1], t_->x[2], t_->y[2], t_->row_mid);
 }
 
 namespace {

@@ -175,7 +175,8 @@ inline PackedSteps make_packed_steps(int32_t dz, int32_t dr, int32_t dg, int32_t
 // 2^(16+kDepthFrac) over the span. room ≥ n pixels of the row lie from cp/zp on: the loop may
 // read and rewrite, unchanged, those past the span (x86's SSE2 loop ends a span with a whole
 // block of 8 where the row has them). Compiled once, out of line (raster.cpp): the loop then has
-// every register of the core to itself.
+// every register of the core to itself. Not compiled for Armv6-M at -O1 and above (except -Os),
+// whose rasterizer inlines its assembly loop and never calls it (only the host tests do).
 void packed_span(uint16_t* cp, uint16_t* zp, int32_t n, int32_t room, uint32_t z, uint32_t r, uint32_t g, uint32_t b,
                  const PackedSteps& s);
 
@@ -242,7 +243,9 @@ class RowWalker {
   scanline::Edge& right() { return right_; }
   int32_t end() const { return hi_; }
   int32_t split() const { return lo_ < t_->row_mid && t_->row_mid < hi_ ? t_->row_mid : hi_; }
-  void switch_short();
+  void switch_short() {
+    scanline::start_edge(t_->long_left ? right_ : left_, t_->x[1], t_->y[1], t_->x[2], t_->y[2], t_->row_mid);
+  }
 
  private:
   template <bool kCount>
