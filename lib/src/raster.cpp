@@ -692,15 +692,23 @@ namespace {
 // ---- clipping --------------------------------------------------------------------------------
 
 // The polygon of the source triangle inside every plane its vertices' outcodes name; returns
-// its vertex count (< 3: nothing left). out has room for 12 vertices.
-int clip_triangle(const Prepared& p, const uint16_t idx[3], uint8_t oc_or, ClipVertex* buf_a, ClipVertex* buf_b,
-                  ClipVertex** result) {
+// its vertex count (< 3: nothing left). out has room for 12 vertices. Out of line except on
+// Armv6-M, where inline is smaller: a clipped triangle is rare, and inlined into raster_triangles
+// this path costs the triangle loop registers on the other cores.
+#if FIXSHADE_COMPACT_CODE
+#define FIXSHADE_CLIP_PATH
+#else
+#define FIXSHADE_CLIP_PATH [[gnu::noinline]]
+#endif
+FIXSHADE_CLIP_PATH int clip_triangle(const Prepared& p, const uint16_t idx[3], uint8_t oc_or, ClipVertex* buf_a,
+                                     ClipVertex* buf_b, ClipVertex** result) {
   for (int k = 0; k < 3; ++k) {
     clip_coords(p.transform, p.mesh->positions[idx[k]], buf_a[k].c);
     for (int j = 0; j < 3; ++j) buf_a[k].bary[j] = (j == k) ? (1 << 30) : 0;
   }
   return clip_triangle_planes(buf_a, buf_b, oc_or, p.transform.guard, result);
 }
+#undef FIXSHADE_CLIP_PATH
 
 // round(Σ w_j·a_j / 2^30) for Q2.30 weights summing to 2^30.
 int32_t combine(const int32_t w[3], int32_t a0, int32_t a1, int32_t a2) {
