@@ -51,11 +51,11 @@ namespace fixshade::precision {
 enum class PowMethod : uint8_t { kUniform, kTIndexed };
 enum class Perspective : uint8_t { kAffine, kExact, kEveryN };
 
-// The shipped default: the configuration on the accuracy-versus-cost Pareto front chosen in
-// docs/accuracy.md.
+// The shipped default. docs/accuracy.md measures it against every other configuration and says
+// why each knob is where it is.
 struct Default {
   static constexpr PowMethod pow_method = PowMethod::kTIndexed;
-  static constexpr int pow_entries = 64;
+  static constexpr int pow_entries = 32;
   static constexpr bool pow_lerp = true;
   static constexpr bool color_packed = true;
   static constexpr int color_chunk = 16;

@@ -12,15 +12,15 @@
 //   n < 16  square-and-multiply on x = 1 − t rounded to UQ0.16 (≤ 4 squarings, ≤ 3 products,
 //           each rounded half up; monotonic because every step is).
 //   n ≥ 16  xⁿ = 2^(−w), w = n·G(t), G(t) = −log2(1 − t) = t·g(t). g is smooth on [0, ½)
-//           (1/ln2 … 2): 65-entry table (pow_entries + 1, precision.hpp), linear
+//           (1/ln2 … 2): 33-entry table (pow_entries + 1, precision.hpp), linear
 //           interpolation (or the nearest entry: pow_lerp). 2^(−w) = 2^(−⌊w⌋)·2^(−frac):
 //           33-entry table of 2^(−j/32), linear interpolation, then a rounded shift.
 //           Beyond w ≥ 16 (t ≥ 16·ln2/n at the latest) the result is below 2^-16 and 0 is
 //           returned. Because n·t is formed exactly, the error does not grow with n.
 // Error against the exact (1 − t)ⁿ for the exact input t: ≤ 1/512 required for every
-// n in 1..2048; stated bound 4e-4 for the default 64-bin interpolated table, measured max in
+// n in 1..2048; stated bound 4e-4 for the default 32-bin interpolated table, measured max in
 // tests/test_pow.cpp (see docs/numerics.md); other pow_entries/pow_lerp: docs/accuracy.md.
-// Tables: 65 + 33 uint16 = 196 bytes by default, generated here by integer constexpr code.
+// Tables: 33 + 33 uint16 = 132 bytes by default, generated here by integer constexpr code.
 // Cost (n ≥ 16): two table lerps, three 32-bit multiplies, ~25 x86 instructions.
 //
 // The other method (precision knob pow_method = kUniform, for comparison in the accuracy
@@ -48,7 +48,7 @@ static_assert(kLn2Q56 > (int64_t{49946518145322873} - 64) && kLn2Q56 < (int64_t{
               "ln2 series");  // round(ln 2 · 2^56) = 49946518145322873
 
 // The g table's size is the precision knob pow_entries (precision.hpp): N = 2^kGBits bins
-// over t in [0, ½), N + 1 entries; 64 by default. pow_lerp chooses linear interpolation
+// over t in [0, ½), N + 1 entries; 32 by default. pow_lerp chooses linear interpolation
 // (default) or the nearest entry.
 constexpr int log2_exact(int n) {
   int b = 0;
