@@ -224,8 +224,9 @@ bool eye_face_normal(const VertexTransform& t, Vec3q a, Vec3q b, Vec3q c, Vec3u*
 
 namespace {
 // round(a·b / 2^sh) for sh in [1, 62], truncated to int32 (project's ratios and screen
-// coordinates fit). Armv6-M: project's one copy of the product and its variable 64-bit shift.
-[[maybe_unused]] FIXSHADE_V6M_OUTLINE int32_t product_rounded(int32_t a, int32_t b, int sh) {
+// coordinates fit). Armv6-M: project's one copy of the product and its variable 64-bit shift;
+// other cores inline it.
+FIXSHADE_V6M_OUTLINE int32_t product_rounded(int32_t a, int32_t b, int sh) {
   return static_cast<int32_t>((mul64_setup(a, b) + (int64_t{1} << (sh - 1))) >> sh);
 }
 }  // namespace
@@ -239,8 +240,7 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
   const int f = t.ratio_bits;
   const auto ratio = [y, s](int32_t v, int frac) {
     const int sh = 62 - frac - s;  // ≥ 1
-    if constexpr (kCompactCode) return product_rounded(v, static_cast<int32_t>(y), sh);
-    return static_cast<int32_t>((mul64_setup(v, static_cast<int32_t>(y)) + (int64_t{1} << (sh - 1))) >> sh);
+    return product_rounded(v, static_cast<int32_t>(y), sh);
   };
   const int32_t rx = ratio(c[0], f), ry = ratio(c[1], f);
   // screen = (1 ± ratio)·W·S/2, rounded: (W·u + 2^(sh−1)) >> sh with u = 2^F ± r (|u| < 2^31)
@@ -258,10 +258,7 @@ ScreenVertex project(const VertexTransform& t, const int32_t c[4]) {
       const uint32_t lo = static_cast<uint32_t>(dim) * (static_cast<uint32_t>(u) & 0xFFFFu) + (1u << (sh - 1));
       v = (hi + static_cast<int32_t>(lo >> 16)) >> (sh - 16);
     } else {
-      if constexpr (kCompactCode)
-        v = product_rounded(dim, u, sh);
-      else
-        v = static_cast<int32_t>((mul64_setup(dim, u) + (int64_t{1} << (sh - 1))) >> sh);
+      v = product_rounded(dim, u, sh);
     }
     return v < -scanline::kMaxCoord ? -scanline::kMaxCoord : (v > scanline::kMaxCoord ? scanline::kMaxCoord : v);
   };

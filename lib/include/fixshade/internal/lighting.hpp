@@ -88,10 +88,8 @@ struct LightingSetup {
   // second loop, which a draw without them never enters.
   ExtraLight extra[kExtraSlots]{};
   uint8_t extra_count = 0;
-  // local_viewer or extra_count != 0 (Armv6-M also: Phong's model):
-  // shade()'s general form.
-  bool general = false;
-  internal::Fl lobe{};  // 8π/(n_shiny + 4), the specular lobe's solid angle; set with the first specular area light
+  bool general = false;  // shade()'s general form: local_viewer or extra_count != 0 (Armv6-M also Phong's model)
+  internal::Fl lobe{};   // 8π/(n_shiny + 4), the specular lobe's solid angle; set with the first specular area light
 };
 
 // The PreparedLight of extra[i].
